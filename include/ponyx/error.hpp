@@ -1,0 +1,29 @@
+#ifndef PONYX_ERROR_HPP
+#define PONYX_ERROR_HPP
+
+#include <stdexcept>
+#include <string>
+
+namespace ponyx {
+
+/// Bad input or usage: the message names the offending field. CLI exit code 2.
+class Input_error : public std::runtime_error {
+ public:
+  explicit Input_error(const std::string& what) : std::runtime_error(what) {}
+};
+
+/// A method that cannot handle this instance (e.g. `two-robot` on 3 robots).
+class Unsupported_error : public Input_error {
+ public:
+  using Input_error::Input_error;
+};
+
+/// Something that must not happen (a proof step that failed). CLI exit code 1.
+class Internal_error : public std::runtime_error {
+ public:
+  explicit Internal_error(const std::string& what) : std::runtime_error(what) {}
+};
+
+}  // namespace ponyx
+
+#endif

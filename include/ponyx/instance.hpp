@@ -1,0 +1,42 @@
+// The pony-express instance: source S, destination D, robots (MATH.md §1).
+#ifndef PONYX_INSTANCE_HPP
+#define PONYX_INSTANCE_HPP
+
+#include <ponyx/number.hpp>
+
+#include <string>
+#include <vector>
+
+namespace ponyx {
+
+/// A point of the plane with exact rational coordinates.
+struct Point_2 {
+  Rational x, y;
+  friend bool operator==(const Point_2& a, const Point_2& b) {
+    return a.x == b.x && a.y == b.y;
+  }
+  friend bool operator!=(const Point_2& a, const Point_2& b) { return !(a == b); }
+};
+
+/// Exact squared Euclidean distance.
+inline Rational squared_distance(const Point_2& a, const Point_2& b) {
+  Rational dx = a.x - b.x, dy = a.y - b.y;
+  return dx * dx + dy * dy;
+}
+
+/// A robot: start position and maximum speed (> 0).
+struct Robot {
+  std::string id;
+  Point_2 position;
+  Rational speed;
+};
+
+struct Instance {
+  Point_2 source;
+  Point_2 destination;
+  std::vector<Robot> robots;
+};
+
+}  // namespace ponyx
+
+#endif

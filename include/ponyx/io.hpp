@@ -1,0 +1,29 @@
+// JSON instances in, JSON results out (INTERFACE.md).
+#ifndef PONYX_IO_HPP
+#define PONYX_IO_HPP
+
+#include <ponyx/instance.hpp>
+#include <ponyx/result.hpp>
+
+#include <string>
+#include <string_view>
+
+namespace ponyx {
+
+struct Parse_limits {
+  std::size_t max_bytes = std::size_t(1) << 30;  ///< 1 GiB of JSON text
+  std::size_t max_depth = 32;
+  std::size_t max_robots = 10000000;
+};
+
+/// Parses an instance. A number's value is the exact rational of its literal
+/// text; strings may hold a decimal or a fraction "p/q". Throws Input_error
+/// with a message naming the field (e.g. "robots[1].speed: ...").
+Instance parse_instance(std::string_view json, const Parse_limits& limits = {});
+
+/// The INTERFACE.md result object, as compact (indent < 0) or indented JSON.
+std::string to_json(const Result& result, int indent = 2);
+
+}  // namespace ponyx
+
+#endif

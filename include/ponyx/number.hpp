@@ -1,0 +1,37 @@
+// Exact numbers of ponyx: every input coordinate and speed is a rational.
+#ifndef PONYX_NUMBER_HPP
+#define PONYX_NUMBER_HPP
+
+#include <gmpxx.h>
+#include <string>
+#include <string_view>
+
+namespace ponyx {
+
+/// Exact rational number (GMP). Inputs are never rounded.
+using Rational = mpq_class;
+/// Exact integer (GMP).
+using Integer = mpz_class;
+
+/// Parses the exact value of a decimal literal (`-12.5e-3`, the JSON number
+/// grammar, leading `+` allowed in strings) or a fraction `p/q`.
+/// Returns false and sets `why` when the text is not such a number (NaN,
+/// Infinity, hex, empty, trailing garbage, zero denominator, or an exponent
+/// beyond +-`max_exponent`, which would make an absurdly large integer).
+bool parse_rational(std::string_view text, Rational& out, std::string& why,
+                    long max_exponent = 4000);
+
+/// Exact textual form: an integer, a terminating decimal when the value has
+/// one of at most `max_digits` digits, otherwise `p/q`.
+std::string to_exact_string(const Rational& q, std::size_t max_digits = 80);
+
+/// Decimal string with `digits` significant digits, rounded toward -inf
+/// (`down` = true) or +inf; the result is an exact rational bound of q.
+std::string to_directed_decimal(const Rational& q, int digits, bool down);
+
+/// Nearest double to q (round to nearest, ties to even), exactly.
+double to_nearest_double(const Rational& q);
+
+}  // namespace ponyx
+
+#endif

@@ -1,0 +1,47 @@
+// Results of the solvers (INTERFACE.md "Result").
+#ifndef PONYX_RESULT_HPP
+#define PONYX_RESULT_HPP
+
+#include <ponyx/certified.hpp>
+
+#include <string>
+#include <vector>
+
+namespace ponyx {
+
+/// The two-robot cases of MATH.md §2, plus the trivial ones.
+enum class Two_robot_case {
+  source_is_destination,  ///< S = D: T = 0
+  fast_solo,              ///< §2 item 1
+  slow_solo,              ///< §2 item 2
+  straight,               ///< §2 item 3a: segment KD meets F
+  tangent,                ///< §2 item 3b: ellipse tangent to the boundary of F
+  single_robot            ///< one robot only: it walks S then D
+};
+const char* to_string(Two_robot_case c);
+
+struct Handover {
+  std::string from, to;
+  Certified_number time;  ///< both robots are at `point` at this time
+  Certified_number x, y;  ///< the handover point
+};
+
+struct Result {
+  std::string method;
+  bool certified = true;
+  std::string case_label;
+  Certified_number delivery_time;
+  std::vector<std::string> chain;  ///< carriers of the message, in order
+  std::vector<Handover> handovers;
+  /// Extra, documented facts: e.g. "mirror_optimum" (D on line SK, so the
+  /// reflected handover point is optimal too), "equal_speeds".
+  std::vector<std::string> notes;
+  /// The parameter the certified handover is computed from (MATH.md §2.2:
+  /// s = |SM|; §2 item 3a: lambda with M = K + lambda (D - K)).
+  std::string parameter_name;
+  std::optional<Certified_number> parameter;
+};
+
+}  // namespace ponyx
+
+#endif

@@ -1,0 +1,29 @@
+// One entry point for every method (INTERFACE.md "Methods").
+#ifndef PONYX_SOLVE_HPP
+#define PONYX_SOLVE_HPP
+
+#include <ponyx/instance.hpp>
+#include <ponyx/result.hpp>
+#include <ponyx/two_robot.hpp>
+
+#include <string>
+
+namespace ponyx {
+
+enum class Method { automatic, two_robot, exact, grid, online };
+
+/// Parses a method name of INTERFACE.md; throws Input_error on an unknown one.
+Method parse_method(const std::string& name);
+
+/// Validates an instance beyond what the parser checks (speeds > 0, ...).
+/// Throws Input_error naming the field.
+void validate(const Instance& instance);
+
+/// Solves with the given method. `automatic` picks the best certified method
+/// available: the one-robot walk, the two-robot solver, and (not yet: issue 4)
+/// the exact n-robot solver. Unavailable methods throw Unsupported_error.
+Result solve(const Instance& instance, Method method, const Solve_options& options = {});
+
+}  // namespace ponyx
+
+#endif

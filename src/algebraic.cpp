@@ -1,0 +1,180 @@
+#include "internal/algebraic.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ponyx::internal {
+
+Polynomial_1 to_integer_polynomial(const Rational_polynomial& P) {
+  Integer l = 1;
+  for (const Rational& c : P) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), c.get_den().get_mpz_t());
+  std::vector<Integer> z;
+  Integer g = 0;
+  for (const Rational& c : P) {
+    Integer n = c.get_num() * (l / c.get_den());
+    z.push_back(n);
+    mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), n.get_mpz_t());
+  }
+  while (!z.empty() && z.back() == 0) z.pop_back();
+  std::vector<CGAL::Gmpz> coeffs;
+  for (Integer& n : z) {
+    if (g > 1) n /= g;
+    coeffs.emplace_back(n.get_mpz_t());
+  }
+  if (coeffs.empty()) coeffs.emplace_back(0);
+  return Polynomial_1(coeffs.begin(), coeffs.end());
+}
+
+Rational_polynomial compose_linear(const Rational_polynomial& P, const Rational& alpha,
+                                   const Rational& beta) {
+  // Horner: R = (...((c_n) y + c_{n-1}) y + ...) with y = alpha x + beta.
+  Rational_polynomial R;
+  for (auto it = P.rbegin(); it != P.rend(); ++it) {
+    Rational_polynomial next(R.size() + 1, Rational(0));
+    for (std::size_t i = 0; i < R.size(); ++i) {
+      next[i] += R[i] * beta;
+      next[i + 1] += R[i] * alpha;
+    }
+    next[0] += *it;
+    R = std::move(next);
+  }
+  return R;
+}
+
+std::vector<Integer> coefficients(const Polynomial_1& P) {
+  std::vector<Integer> out;
+  for (int i = 0; i <= P.degree(); ++i) out.emplace_back(P[i].mpz());
+  return out;
+}
+
+std::vector<Algebraic_real_1> real_roots(const Polynomial_1& P) {
+  if (P.is_zero()) throw Internal_error("root isolation of the zero polynomial");
+  std::vector<std::pair<Algebraic_real_1, AK::Multiplicity_type>> roots;
+  AK().solve_1_object()(P, std::back_inserter(roots));
+  std::vector<Algebraic_real_1> out;
+  for (auto& r : roots) out.push_back(r.first);
+  return out;
+}
+
+Interval enclosure(const Algebraic_real_1& x, mpfr_prec_t prec) {
+  auto bounds = AK().approximate_absolute_1_object()(x, static_cast<int>(prec));
+  // Absolute width 2^-prec; enough for relative precision as long as |x| is
+  // not tiny, and callers raise prec until their target is met.
+  return Interval(to_rational(bounds.first), to_rational(bounds.second), prec + 16);
+}
+
+namespace {
+int decimal_digits_for(int bits) {
+  return static_cast<int>(std::ceil((bits + 6) * 0.30102999566398120)) + 2;
+}
+
+Certified_number from_interval(const Interval& I, int bits) {
+  Rational lo = I.lower(), hi = I.upper();
+  if (lo == hi) return Certified_number::from_rational(lo);
+  Certified_number c;
+  int digits = decimal_digits_for(bits);
+  Rational dlo, dhi;
+  std::string why;
+  parse_rational(to_directed_decimal(lo, digits, true), dlo, why);
+  parse_rational(to_directed_decimal(hi, digits, false), dhi, why);
+  c.lower = dlo;
+  c.upper = dhi;
+  c.value = I.mid_double();
+  return c;
+}
+
+// The rational of least denominator in [lo, hi] (continued fractions).
+Rational simplest_between(Rational lo, Rational hi) {
+  if (lo <= 0 && hi >= 0) return 0;
+  if (hi < 0) return -simplest_between(-hi, -lo);
+  // 0 < lo <= hi. Expand x = a0 + 1/(a1 + ...) while both ends share terms.
+  std::vector<Integer> terms;
+  Rational last;
+  for (int guard = 0; guard < 20000; ++guard) {
+    Integer fl;
+    mpz_fdiv_q(fl.get_mpz_t(), lo.get_num().get_mpz_t(), lo.get_den().get_mpz_t());
+    if (Rational(fl) == lo) { last = fl; break; }
+    if (Rational(fl + 1) <= hi) { last = fl + 1; break; }
+    terms.push_back(fl);
+    Rational nlo = 1 / (hi - fl), nhi = 1 / (lo - fl);
+    lo = nlo;
+    hi = nhi;
+  }
+  Rational x = last;
+  for (auto it = terms.rbegin(); it != terms.rend(); ++it) x = Rational(*it) + 1 / x;
+  return x;
+}
+
+bool vanishes_at(const Polynomial_1& P, const Rational& x) {
+  Rational acc = 0;
+  for (int i = P.degree(); i >= 0; --i) acc = acc * x + Rational(Integer(P[i].mpz()));
+  return acc == 0;
+}
+
+std::size_t roots_in(const std::vector<Algebraic_real_1>& roots, const Rational& lo,
+                     const Rational& hi) {
+  auto cmp = AK().compare_1_object();
+  std::size_t n = 0;
+  for (const auto& r : roots)
+    if (cmp(r, to_bound(lo)) != CGAL::SMALLER && cmp(r, to_bound(hi)) != CGAL::LARGER) ++n;
+  return n;
+}
+}  // namespace
+
+Certified_number certify(const Enclosure_fn& enclose, int bits, const Polynomial_1* P) {
+  std::vector<Algebraic_real_1> roots;
+  if (P) roots = real_roots(*P);
+  const mpfr_prec_t cap = static_cast<mpfr_prec_t>(16 * (bits + 64));
+  Certified_number best;
+  bool have = false;
+  for (mpfr_prec_t prec = bits + 32;; prec *= 2) {
+    Interval I = enclose(prec);
+    if (I.is_bounded()) {
+      best = from_interval(I, bits);
+      have = true;
+      bool tight = best.relative_width_at_most(bits);
+      if (tight && P) {
+        std::size_t n = roots_in(roots, best.lower, best.upper);
+        if (n == 0)
+          throw Internal_error("enclosure holds no root of the defining polynomial");
+        if (n == 1) {
+          // A rational root is reported exactly when the simplest rational of
+          // the isolating interval is a root (a proof: P(r) = 0, r isolated).
+          if (bits <= 4096) {
+            Rational r = simplest_between(best.lower, best.upper);
+            if (vanishes_at(*P, r)) return Certified_number::from_rational(r);
+          }
+          best.algebraic = Algebraic_description{coefficients(*P), best.lower, best.upper};
+          return best;
+        }
+      } else if (tight) {
+        return best;
+      }
+    }
+    if (prec > cap) break;
+  }
+  if (!have) throw Internal_error("no bounded enclosure reached at the precision cap");
+  return best;  // straddles zero (or is not isolating) at the cap: absolute width only
+}
+
+Algebraic_real_1 identify_root(const Polynomial_1& P, const Enclosure_fn& enclose) {
+  std::vector<Algebraic_real_1> roots = real_roots(P);
+  auto cmp = AK().compare_1_object();
+  for (mpfr_prec_t prec = 64; prec < (1 << 20); prec *= 2) {
+    Interval I = enclose(prec);
+    if (!I.is_bounded()) continue;
+    Rational lo = I.lower(), hi = I.upper();
+    const Algebraic_real_1* found = nullptr;
+    std::size_t n = 0;
+    for (const auto& r : roots)
+      if (cmp(r, to_bound(lo)) != CGAL::SMALLER && cmp(r, to_bound(hi)) != CGAL::LARGER) {
+        ++n;
+        found = &r;
+      }
+    if (n == 0) throw Internal_error("enclosure holds no root of the defining polynomial");
+    if (n == 1) return *found;
+  }
+  throw Internal_error("could not isolate a root");
+}
+
+}  // namespace ponyx::internal

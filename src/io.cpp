@@ -1,0 +1,221 @@
+#include <ponyx/error.hpp>
+#include <ponyx/io.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <map>
+#include <memory>
+#include <set>
+
+namespace ponyx {
+
+namespace {
+
+using nlohmann::json;
+
+// A JSON value that keeps number literals as text (their exact value).
+struct Node {
+  enum Kind { null, boolean, number, string, array, object } kind = null;
+  std::string text;  // number literal or string
+  std::vector<std::unique_ptr<Node>> items;
+  std::vector<std::pair<std::string, std::unique_ptr<Node>>> members;
+};
+
+const char* kind_name(Node::Kind k) {
+  switch (k) {
+    case Node::null: return "null";
+    case Node::boolean: return "a boolean";
+    case Node::number: return "a number";
+    case Node::string: return "a string";
+    case Node::array: return "an array";
+    case Node::object: return "an object";
+  }
+  return "?";
+}
+
+// nlohmann's SAX parser is iterative; we build the tree with an explicit
+// stack and a depth limit, so deep nesting is an error, never a stack overflow.
+class Tree_builder : public json::json_sax_t {
+ public:
+  explicit Tree_builder(std::size_t max_depth) : max_depth_(max_depth) {}
+  std::unique_ptr<Node> root;
+  std::string error;
+
+  bool null() override { return leaf(Node::null, ""); }
+  bool boolean(bool b) override { return leaf(Node::boolean, b ? "true" : "false"); }
+  bool number_integer(number_integer_t v) override { return leaf(Node::number, std::to_string(v)); }
+  bool number_unsigned(number_unsigned_t v) override { return leaf(Node::number, std::to_string(v)); }
+  bool number_float(number_float_t, const string_t& s) override { return leaf(Node::number, s); }
+  bool string(string_t& s) override { return leaf(Node::string, s); }
+  bool binary(binary_t&) override { return fail("binary values are not JSON text"); }
+  bool start_object(std::size_t) override { return open(Node::object); }
+  bool key(string_t& k) override {
+    stack_.back()->members.emplace_back(k, nullptr);
+    return true;
+  }
+  bool end_object() override { stack_.pop_back(); return true; }
+  bool start_array(std::size_t) override { return open(Node::array); }
+  bool end_array() override { stack_.pop_back(); return true; }
+  bool parse_error(std::size_t pos, const std::string&, const nlohmann::detail::exception& e) override {
+    error = "malformed JSON at byte " + std::to_string(pos) + ": " + strip(e.what());
+    return false;
+  }
+
+ private:
+  static std::string strip(const std::string& w) {
+    auto p = w.find("] ");
+    return p == std::string::npos ? w : w.substr(p + 2);
+  }
+  bool fail(const std::string& m) { error = m; return false; }
+  Node* attach(std::unique_ptr<Node> n) {
+    Node* raw = n.get();
+    if (stack_.empty()) {
+      root = std::move(n);
+    } else if (stack_.back()->kind == Node::array) {
+      stack_.back()->items.push_back(std::move(n));
+    } else {
+      stack_.back()->members.back().second = std::move(n);
+    }
+    return raw;
+  }
+  bool leaf(Node::Kind k, std::string text) {
+    auto n = std::make_unique<Node>();
+    n->kind = k;
+    n->text = std::move(text);
+    attach(std::move(n));
+    return true;
+  }
+  bool open(Node::Kind k) {
+    if (stack_.size() >= max_depth_)
+      return fail("JSON nested deeper than " + std::to_string(max_depth_) + " levels");
+    auto n = std::make_unique<Node>();
+    n->kind = k;
+    stack_.push_back(attach(std::move(n)));
+    return true;
+  }
+  std::size_t max_depth_;
+  std::vector<Node*> stack_;
+};
+
+[[noreturn]] void bad(const std::string& field, const std::string& what) {
+  throw Input_error(field + ": " + what);
+}
+
+const Node* member(const Node& obj, const std::string& name) {
+  for (const auto& m : obj.members)
+    if (m.first == name) return m.second.get();
+  return nullptr;
+}
+
+void check_keys(const Node& obj, const std::string& field, const std::set<std::string>& allowed) {
+  std::set<std::string> seen;
+  for (const auto& m : obj.members) {
+    if (!allowed.count(m.first))
+      bad(field.empty() ? m.first : field + "." + m.first, "unknown field");
+    if (!seen.insert(m.first).second)
+      bad(field.empty() ? m.first : field + "." + m.first, "duplicate field");
+  }
+}
+
+Rational number(const Node* n, const std::string& field) {
+  if (!n) bad(field, "missing");
+  if (n->kind != Node::number && n->kind != Node::string)
+    bad(field, "expected a number or a numeric string, got " + std::string(kind_name(n->kind)));
+  Rational q;
+  std::string why;
+  if (!parse_rational(n->text, q, why)) bad(field, why);
+  return q;
+}
+
+Point_2 point(const Node* n, const std::string& field) {
+  if (!n) bad(field, "missing");
+  if (n->kind != Node::array) bad(field, "expected [x, y], got " + std::string(kind_name(n->kind)));
+  if (n->items.size() != 2)
+    bad(field, "expected [x, y] (2 coordinates), got " + std::to_string(n->items.size()));
+  return {number(n->items[0].get(), field + "[0]"), number(n->items[1].get(), field + "[1]")};
+}
+
+}  // namespace
+
+Instance parse_instance(std::string_view text, const Parse_limits& limits) {
+  if (text.size() > limits.max_bytes)
+    throw Input_error("input: larger than " + std::to_string(limits.max_bytes) + " bytes");
+  Tree_builder tb(limits.max_depth);
+  bool ok = json::sax_parse(text.begin(), text.end(), &tb, json::input_format_t::json, true);
+  if (!ok || !tb.root)
+    throw Input_error("input: " + (tb.error.empty() ? std::string("malformed JSON") : tb.error));
+  const Node& root = *tb.root;
+  if (root.kind != Node::object)
+    throw Input_error("input: expected a JSON object, got " + std::string(kind_name(root.kind)));
+  check_keys(root, "", {"source", "destination", "robots", "name", "comment", "meta"});
+
+  Instance in;
+  in.source = point(member(root, "source"), "source");
+  in.destination = point(member(root, "destination"), "destination");
+  const Node* robots = member(root, "robots");
+  if (!robots) bad("robots", "missing");
+  if (robots->kind != Node::array)
+    bad("robots", "expected an array, got " + std::string(kind_name(robots->kind)));
+  if (robots->items.empty()) bad("robots", "at least one robot is required");
+  if (robots->items.size() > limits.max_robots)
+    bad("robots", "more than " + std::to_string(limits.max_robots) + " robots");
+  std::set<std::string> ids;
+  for (std::size_t i = 0; i < robots->items.size(); ++i) {
+    const std::string field = "robots[" + std::to_string(i) + "]";
+    const Node& r = *robots->items[i];
+    if (r.kind != Node::object) bad(field, "expected an object, got " + std::string(kind_name(r.kind)));
+    check_keys(r, field, {"id", "position", "speed", "name", "comment"});
+    Robot robot;
+    if (const Node* id = member(r, "id")) {
+      if (id->kind != Node::string) bad(field + ".id", "expected a string");
+      if (id->text.empty()) bad(field + ".id", "must not be empty");
+      robot.id = id->text;
+    } else {
+      robot.id = "r" + std::to_string(i);
+    }
+    if (!ids.insert(robot.id).second) bad(field + ".id", "duplicate id '" + robot.id + "'");
+    robot.position = point(member(r, "position"), field + ".position");
+    robot.speed = number(member(r, "speed"), field + ".speed");
+    if (robot.speed <= 0)
+      bad(field + ".speed", "must be positive, got " + to_exact_string(robot.speed));
+    in.robots.push_back(std::move(robot));
+  }
+  return in;
+}
+
+namespace {
+json to_json(const Certified_number& c) {
+  json j;
+  j["value"] = c.value;
+  j["lower"] = to_exact_string(c.lower);
+  j["upper"] = to_exact_string(c.upper);
+  if (c.algebraic) {
+    json coeffs = json::array();
+    for (const Integer& z : c.algebraic->coefficients) coeffs.push_back(z.get_str());
+    j["algebraic"] = {{"polynomial", coeffs},
+                      {"isolating_interval",
+                       {to_exact_string(c.algebraic->lower), to_exact_string(c.algebraic->upper)}}};
+  }
+  return j;
+}
+}  // namespace
+
+std::string to_json(const Result& r, int indent) {
+  json j;
+  j["method"] = r.method;
+  j["certified"] = r.certified;
+  j["case"] = r.case_label;
+  j["delivery_time"] = to_json(r.delivery_time);
+  j["chain"] = r.chain;
+  json hs = json::array();
+  for (const Handover& h : r.handovers)
+    hs.push_back({{"from", h.from}, {"to", h.to}, {"time", to_json(h.time)},
+                  {"point", {{"x", to_json(h.x)}, {"y", to_json(h.y)}}}});
+  j["handovers"] = hs;
+  if (r.parameter)
+    j["parameter"] = {{"name", r.parameter_name}, {"value", to_json(*r.parameter)}};
+  if (!r.notes.empty()) j["notes"] = r.notes;
+  return j.dump(indent);
+}
+
+}  // namespace ponyx

@@ -1,0 +1,66 @@
+#include <ponyx/error.hpp>
+#include <ponyx/solve.hpp>
+
+#include <set>
+
+namespace ponyx {
+
+Method parse_method(const std::string& name) {
+  if (name == "auto") return Method::automatic;
+  if (name == "two-robot") return Method::two_robot;
+  if (name == "exact") return Method::exact;
+  if (name == "grid") return Method::grid;
+  if (name == "online") return Method::online;
+  throw Input_error("--method: unknown method '" + name +
+                    "' (expected auto, two-robot, exact, grid or online)");
+}
+
+void validate(const Instance& in) {
+  if (in.robots.empty()) throw Input_error("robots: at least one robot is required");
+  std::set<std::string> ids;
+  for (std::size_t i = 0; i < in.robots.size(); ++i) {
+    const Robot& r = in.robots[i];
+    if (r.speed <= 0)
+      throw Input_error("robots[" + std::to_string(i) + "].speed: must be positive, got " +
+                        to_exact_string(r.speed));
+    if (!ids.insert(r.id).second)
+      throw Input_error("robots[" + std::to_string(i) + "].id: duplicate id '" + r.id + "'");
+  }
+}
+
+namespace {
+// One robot: it walks to S, then to D (any delivery is such a walk).
+Result solve_single(const Instance& in, const Solve_options& options) {
+  Two_robot_configuration c{in.source, in.destination, in.robots[0].position,
+                            in.robots[0].position, in.robots[0].speed, in.robots[0].speed,
+                            in.robots[0].id, in.robots[0].id};
+  Result r = solve_two_robot(c, options);  // both "robots" coincide: a solo
+  r.method = "single-robot";
+  r.notes.clear();
+  if (c.S != c.D) r.case_label = to_string(Two_robot_case::single_robot);
+  return r;
+}
+}  // namespace
+
+Result solve(const Instance& in, Method method, const Solve_options& options) {
+  validate(in);
+  if (options.bits < 1 || options.bits > 100000)
+    throw Input_error("--bits: must be between 1 and 100000");
+  switch (method) {
+    case Method::automatic:
+      if (in.robots.size() == 1) return solve_single(in, options);
+      if (in.robots.size() == 2) return solve_two_robot(in, options);
+      throw Unsupported_error(
+          "method auto: instances with more than two robots need the exact n-robot "
+          "solver, which is not available yet");
+    case Method::two_robot:
+      return solve_two_robot(in, options);
+    case Method::exact:
+    case Method::grid:
+    case Method::online:
+      throw Unsupported_error("method not available yet in this version of ponyx");
+  }
+  throw Internal_error("unknown method");
+}
+
+}  // namespace ponyx

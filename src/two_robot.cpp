@@ -1,0 +1,452 @@
+// The certified two-robot solver: MATH.md §2 (paper Section 2, errata fixed).
+//
+// Decisions (which case, which root, which side) are exact: CORE::Expr for
+// expressions with square roots, CGAL's algebraic kernel for polynomial
+// roots. Constructions are enclosed with MPFI intervals evaluated from the
+// same formulas, so every reported bound is proved.
+#include <ponyx/error.hpp>
+#include <ponyx/two_robot.hpp>
+
+#include "internal/algebraic.hpp"
+#include "internal/frame.hpp"
+#include "internal/interval.hpp"
+
+#include <CGAL/CORE_Expr.h>
+
+#include <algorithm>
+#include <optional>
+
+namespace ponyx {
+
+using internal::Frame;
+using internal::Interval;
+using Expr = CORE::Expr;
+
+const char* to_string(Two_robot_case c) {
+  switch (c) {
+    case Two_robot_case::source_is_destination: return "source-is-destination";
+    case Two_robot_case::fast_solo: return "fast-solo";
+    case Two_robot_case::slow_solo: return "slow-solo";
+    case Two_robot_case::straight: return "straight";
+    case Two_robot_case::tangent: return "tangent";
+    case Two_robot_case::single_robot: return "single-robot";
+  }
+  return "?";
+}
+
+namespace {
+
+// ---- number-type adaptors: one formula, three evaluations ----------------
+// Expr_ops decides exactly; Interval_ops encloses at a given precision.
+struct Expr_ops {
+  Expr operator()(const Rational& q) const { return Expr(CORE::BigRat(q.get_mpq_t())); }
+  Expr sqrt(const Expr& x) const { return CORE::sqrt(x); }
+};
+struct Interval_ops {
+  mpfr_prec_t prec;
+  Interval operator()(const Rational& q) const { return Interval(q, prec); }
+  Interval sqrt(const Interval& x) const { return sqrt_nonneg(x); }  // x >= 0 proved
+};
+
+int expr_sign(const Expr& x) { return x.sign(); }
+
+// ---- §2 item 3a: where segment KD enters F ---------------------------------
+// M(λ) = K + λ (D − K). |KM| = v (a + |SM|) with λ d ≥ v a, squared:
+//   d²(1 − v²) λ² − 2 (v a d + v² e·h) λ + v² (a² − k²) = 0.
+template <class Ops>
+auto straight_lambda(const Frame& f, const Ops& o, int root_sign) {
+  auto d = o.sqrt(o(f.d2));
+  auto a = o.sqrt(o(f.A));
+  auto c2 = o(f.d2 * (1 - f.v2));
+  auto c1 = o(Rational(-2)) * (o(f.v) * a * d + o(f.v2 * f.eh));
+  auto c0 = o(f.v2 * (f.A - f.k2));
+  auto r = o.sqrt(c1 * c1 - o(Rational(4)) * c2 * c0);
+  return (-c1 + (root_sign > 0 ? r : -r)) / (o(Rational(2)) * c2);
+}
+
+// The smallest valid λ (root_sign of that root), if segment KD meets F.
+std::optional<int> straight_root(const Frame& f) {
+  if (f.d2 == 0) return std::nullopt;  // K = D: the segment is K, not in F
+  Expr_ops o;
+  Expr a = o.sqrt(o(f.A)), d = o.sqrt(o(f.d2));
+  Expr c1 = Expr(-2) * (o(f.v) * a * d + o(f.v2 * f.eh));
+  Expr disc = c1 * c1 - Expr(4) * o(f.d2 * (1 - f.v2)) * o(f.v2 * (f.A - f.k2));
+  if (expr_sign(disc) < 0) return std::nullopt;
+  std::optional<int> best;
+  std::optional<Expr> best_lambda;
+  for (int s : {+1, -1}) {
+    Expr lam = straight_lambda(f, o, s);
+    bool valid = expr_sign(lam) >= 0 && lam <= Expr(1) && lam * d >= o(f.v) * a;
+    if (valid && (!best_lambda || lam < *best_lambda)) {
+      best = s;
+      best_lambda = lam;
+    }
+  }
+  return best;
+}
+
+// ---- §2.2: the boundary of F, parametrised by s = |SM| ---------------------
+// α(s) = (k² + s² − v²(a + s)²)/(2k²), β(s)² = s²/k² − α², M = S + α e + β e⊥.
+struct Oval_point {
+  Interval s, alpha, beta, x, y, f, T, t;  // f = |KM| + |MD|, T, t real times
+};
+
+Oval_point oval_point(const Frame& f, const Interval& s, bool on_axis, int side,
+                      mpfr_prec_t prec) {
+  Interval_ops o{prec};
+  Interval a = o.sqrt(o(f.A));
+  Interval as = a + s;
+  Interval alpha = (o(f.k2) + s * s - o(f.v2) * as * as) / o(2 * f.k2);
+  Interval beta = on_axis ? o(Rational(0))
+                          : o.sqrt(s * s / o(f.k2) - alpha * alpha);  // β² ≥ 0 on [s+, s−]
+  if (side < 0) beta = -beta;
+  Interval x = o(f.S.x) + alpha * o(f.ex) - beta * o(f.ey);
+  Interval y = o(f.S.y) + alpha * o(f.ey) + beta * o(f.ex);
+  // |MD|² = s² − 2(α p + β q) + W
+  Interval g = o.sqrt(s * s - o(Rational(2)) * (alpha * o(f.p) + beta * o(f.q)) + o(f.W));
+  Interval fv = o(f.v) * as + g;
+  return {s, alpha, beta, x, y, fv, fv / o(f.uf), as / o(f.us)};
+}
+
+// Polynomials over Q(a), a² = A: coefficient r + i·a.
+struct Qa {
+  Rational r, i;
+};
+using Poly_qa = std::vector<Qa>;
+
+struct Qa_algebra {
+  Rational A;
+  Poly_qa add(const Poly_qa& x, const Poly_qa& y, int sy = 1) const {
+    Poly_qa z(std::max(x.size(), y.size()), Qa{0, 0});
+    for (std::size_t k = 0; k < x.size(); ++k) { z[k].r += x[k].r; z[k].i += x[k].i; }
+    for (std::size_t k = 0; k < y.size(); ++k) { z[k].r += sy * y[k].r; z[k].i += sy * y[k].i; }
+    return z;
+  }
+  Poly_qa sub(const Poly_qa& x, const Poly_qa& y) const { return add(x, y, -1); }
+  Poly_qa mul(const Poly_qa& x, const Poly_qa& y) const {
+    if (x.empty() || y.empty()) return {};
+    Poly_qa z(x.size() + y.size() - 1, Qa{0, 0});
+    for (std::size_t j = 0; j < x.size(); ++j)
+      for (std::size_t k = 0; k < y.size(); ++k) {
+        z[j + k].r += x[j].r * y[k].r + A * x[j].i * y[k].i;
+        z[j + k].i += x[j].r * y[k].i + x[j].i * y[k].r;
+      }
+    return z;
+  }
+  Poly_qa scale(const Poly_qa& x, const Rational& c) const {
+    Poly_qa z = x;
+    for (Qa& t : z) { t.r *= c; t.i *= c; }
+    return z;
+  }
+  Poly_qa conj(const Poly_qa& x) const {
+    Poly_qa z = x;
+    for (Qa& t : z) t.i = -t.i;
+    return z;
+  }
+};
+
+// MATH.md §2.2: f'(s) = 0 for f = v(a + s) + |MD(s)|. With U = s − α'p,
+// V = q(s/k² − αα'), G = s² − 2αp + W (|MD|² = G − 2βq) the condition
+// Uβ − V = −v|MD|β squares to X + βY = 0, X = BU² + V² − v²BG,
+// Y = 2v²qB − 2UV, B = β²; hence X² − BY² = 0 (degree 12 over Q(a)), and
+// times its conjugate a → −a, degree 24 over Q. Its roots contain every
+// critical point of f on the boundary of F (and spurious ones, harmless:
+// each root in (s+, s−) is a feasible meeting point).
+Poly_qa critical_polynomial_qa(const Frame& f) {
+  Qa_algebra Q{f.A};
+  auto c = [](const Rational& r, const Rational& i = 0) { return Qa{r, i}; };
+  Poly_qa alpha{c((f.k2 - f.v2 * f.A) / (2 * f.k2)), c(0, -f.v2 / f.k2),
+                c((1 - f.v2) / (2 * f.k2))};
+  Poly_qa dalpha{alpha[1], c(2 * alpha[2].r)};
+  Poly_qa B = Q.sub(Poly_qa{c(0), c(0), c(1 / f.k2)}, Q.mul(alpha, alpha));
+  Poly_qa U = Q.sub(Poly_qa{c(0), c(1)}, Q.scale(dalpha, f.p));
+  Poly_qa V = Q.scale(Q.sub(Poly_qa{c(0), c(1 / f.k2)}, Q.mul(alpha, dalpha)), f.q);
+  Poly_qa G = Q.sub(Poly_qa{c(f.W), c(0), c(1)}, Q.scale(alpha, 2 * f.p));
+  Poly_qa X = Q.sub(Q.add(Q.mul(B, Q.mul(U, U)), Q.mul(V, V)), Q.scale(Q.mul(B, G), f.v2));
+  Poly_qa Y = Q.sub(Q.scale(B, 2 * f.v2 * f.q), Q.scale(Q.mul(U, V), 2));
+  return Q.sub(Q.mul(X, X), Q.mul(B, Q.mul(Y, Y)));
+}
+
+internal::Rational_polynomial critical_polynomial(const Frame& f) {
+  Qa_algebra Q{f.A};
+  Poly_qa P = critical_polynomial_qa(f);
+  if (f.A != 0) P = Q.mul(P, Q.conj(P));
+  internal::Rational_polynomial R;
+  for (const Qa& t : P) {
+    // a = 0: the i-parts are multiplied by a and vanish.
+    if (f.A != 0 && t.i != 0) throw Internal_error("conjugate product is not rational");
+    R.push_back(t.r);
+  }
+  return R;
+}
+
+// The oval's points on line SK: s± = (k − v a)/(v ± 1) (s+ towards K, s−
+// behind S). Defining polynomial of s = (k − v a)/m: (m²s² − k² + v²a²)² − 4m²v²a²s².
+internal::Rational_polynomial axis_polynomial(const Frame& f, const Rational& m) {
+  Rational m2 = m * m, c = f.k2 - f.v2 * f.A;
+  // (m² s² − c)² − 4 m² v² A s² = m⁴ s⁴ − (2 m² c + 4 m² v² A) s² + c²
+  return {c * c, 0, -(2 * m2 * c + 4 * m2 * f.v2 * f.A), 0, m2 * m2};
+}
+Interval axis_s(const Frame& f, const Rational& m, mpfr_prec_t prec) {
+  Interval_ops o{prec};
+  return (o.sqrt(o(f.k2)) - o(f.v) * o.sqrt(o(f.A))) / o(m);
+}
+
+// ---- helpers for results -------------------------------------------------
+// (√p + √q)/c, with its defining polynomial (c²x² − p − q)² − 4pq.
+std::optional<Rational> exact_sqrt(const Rational& x) {
+  if (mpz_perfect_square_p(x.get_num().get_mpz_t()) == 0 ||
+      mpz_perfect_square_p(x.get_den().get_mpz_t()) == 0)
+    return std::nullopt;
+  Integer n, d;
+  mpz_sqrt(n.get_mpz_t(), x.get_num().get_mpz_t());
+  mpz_sqrt(d.get_mpz_t(), x.get_den().get_mpz_t());
+  return Rational(n, d);
+}
+
+Certified_number certify_root_sum(const Rational& p, const Rational& q, const Rational& c,
+                                  int bits) {
+  auto rp = exact_sqrt(p), rq = exact_sqrt(q);
+  if (rp && rq) return Certified_number::from_rational((*rp + *rq) / c);
+  Rational c2 = c * c;
+  internal::Rational_polynomial P{(p + q) * (p + q) - 4 * p * q, 0, -2 * c2 * (p + q), 0,
+                                  c2 * c2};
+  auto I = internal::to_integer_polynomial(P);
+  return internal::certify(
+      [&](mpfr_prec_t prec) {
+        Interval_ops o{prec};
+        return (o.sqrt(o(p)) + o.sqrt(o(q))) / o(c);
+      },
+      bits, &I);
+}
+
+Result base_result(const Two_robot_configuration& c, Two_robot_case k) {
+  Result r;
+  r.method = "two-robot";
+  r.certified = true;
+  r.case_label = to_string(k);
+  if (c.slow_speed == c.fast_speed) r.notes.push_back("equal_speeds");
+  return r;
+}
+
+}  // namespace
+
+// ===========================================================================
+
+Two_robot_configuration make_two_robot_configuration(const Instance& in) {
+  if (in.robots.size() != 2)
+    throw Unsupported_error("method two-robot needs exactly 2 robots, the instance has " +
+                            std::to_string(in.robots.size()));
+  const Robot* slow = &in.robots[0];
+  const Robot* fast = &in.robots[1];
+  if (slow->speed > fast->speed ||
+      (slow->speed == fast->speed &&
+       squared_distance(slow->position, in.source) < squared_distance(fast->position, in.source)))
+    std::swap(slow, fast);
+  return {in.source,   in.destination, slow->position, fast->position,
+          slow->speed, fast->speed,    slow->id,       fast->id};
+}
+
+Apollonius_circle_2 apollonius_circle(const Point_2& S, const Point_2& K, const Rational& v) {
+  if (v <= 1) throw Input_error("apollonius_circle: v must exceed 1");
+  Rational m = v * v - 1;
+  Point_2 C{S.x + (S.x - K.x) / m, S.y + (S.y - K.y) / m};
+  return {C, v * v * squared_distance(S, K) / (m * m)};
+}
+
+int compare_arrival(const Two_robot_configuration& c, const Point_2& M) {
+  Expr_ops o;
+  Expr slow = o.sqrt(o(squared_distance(c.L, c.S))) + o.sqrt(o(squared_distance(c.S, M)));
+  Expr fast = o.sqrt(o(squared_distance(c.K, M))) / o(c.v());
+  return expr_sign(slow - fast);
+}
+
+bool has_on_region_F(const Two_robot_configuration& c, const Point_2& M) {
+  return compare_arrival(c, M) <= 0;
+}
+
+bool fast_solo_is_optimal(const Two_robot_configuration& c) {
+  Frame f(c);
+  return f.k2 <= f.v2 * f.A;  // |KS|² <= v² |LS|²
+}
+
+bool slow_solo_is_optimal(const Two_robot_configuration& c) {
+  Frame f(c);
+  Expr_ops o;
+  return o.sqrt(o(f.d2)) >= o(f.v) * (o.sqrt(o(f.A)) + o.sqrt(o(f.W)));
+}
+
+bool segment_KD_meets_region_F(const Two_robot_configuration& c) {
+  return straight_root(Frame(c)).has_value();
+}
+
+Two_robot_case classify(const Two_robot_configuration& c) {
+  if (c.S == c.D) return Two_robot_case::source_is_destination;
+  if (fast_solo_is_optimal(c)) return Two_robot_case::fast_solo;
+  if (slow_solo_is_optimal(c)) return Two_robot_case::slow_solo;
+  return segment_KD_meets_region_F(c) ? Two_robot_case::straight : Two_robot_case::tangent;
+}
+
+Result solve_two_robot(const Instance& instance, const Solve_options& options) {
+  return solve_two_robot(make_two_robot_configuration(instance), options);
+}
+
+Result solve_two_robot(const Two_robot_configuration& c, const Solve_options& options) {
+  const int bits = options.bits;
+  const Frame f(c);
+  const Two_robot_case k = classify(c);
+  Result r = base_result(c, k);
+
+  switch (k) {
+    case Two_robot_case::source_is_destination:
+    case Two_robot_case::single_robot:
+      r.delivery_time = Certified_number::from_rational(0);
+      return r;
+    case Two_robot_case::fast_solo:  // T = (|KS| + |SD|) / u_f
+      r.chain = {c.fast_id};
+      r.delivery_time = certify_root_sum(f.k2, f.W, f.uf, bits);
+      return r;
+    case Two_robot_case::slow_solo:  // T = (|LS| + |SD|) / u_s
+      r.chain = {c.slow_id};
+      r.delivery_time = certify_root_sum(f.A, f.W, f.us, bits);
+      return r;
+    case Two_robot_case::straight: {
+      // T = |KD| / u_f; handover at M = K + λ (D − K), time λ|KD|/u_f.
+      r.chain = {c.slow_id, c.fast_id};
+      r.delivery_time = certify_root_sum(f.d2, 0, f.uf, bits);
+      const int root_sign = *straight_root(f);
+      auto lambda_at = [&](mpfr_prec_t prec) {
+        return straight_lambda(f, Interval_ops{prec}, root_sign);
+      };
+      // λ is a root of (c2 λ² − 2v² e·h λ + c0)² − 4 d² v² a² λ².
+      Rational c2 = f.d2 * (1 - f.v2), c1 = -2 * f.v2 * f.eh, c0 = f.v2 * (f.A - f.k2);
+      internal::Rational_polynomial Pl{c0 * c0, 2 * c0 * c1,
+                                       c1 * c1 + 2 * c0 * c2 - 4 * f.d2 * f.v2 * f.A,
+                                       2 * c1 * c2, c2 * c2};
+      auto Il = internal::to_integer_polynomial(Pl);
+      r.parameter_name = "lambda";
+      r.parameter = internal::certify(lambda_at, bits, &Il);
+      Handover h;
+      h.from = c.slow_id;
+      h.to = c.fast_id;
+      auto coord = [&](const Rational& K0, const Rational& dh) {
+        if (dh == 0) return Certified_number::from_rational(K0);
+        // x = K0 + λ dh, so λ = (x − K0)/dh: P_λ((x − K0)/dh).
+        auto Px = internal::to_integer_polynomial(
+            internal::compose_linear(Pl, 1 / dh, -K0 / dh));
+        return internal::certify(
+            [&](mpfr_prec_t prec) {
+              Interval_ops o{prec};
+              return o(K0) + lambda_at(prec) * o(dh);
+            },
+            bits, &Px);
+      };
+      h.x = coord(f.K.x, f.hx);
+      h.y = coord(f.K.y, f.hy);
+      h.time = internal::certify(
+          [&](mpfr_prec_t prec) {
+            Interval_ops o{prec};
+            return lambda_at(prec) * o.sqrt(o(f.d2)) / o(f.uf);
+          },
+          bits);
+      r.handovers.push_back(h);
+      return r;
+    }
+    case Two_robot_case::tangent:
+      break;
+  }
+
+  // ---- §2 item 3b: minimise f = |KM| + |MD| over the boundary of F --------
+  r.chain = {c.slow_id, c.fast_id};
+  const int side = f.q >= 0 ? +1 : -1;  // D's side of line SK (reflection argument)
+  using internal::Algebraic_real_1;
+  auto cmp = internal::AK().compare_1_object();
+
+  // Endpoints s+ < s− (the oval's two points on line SK), as exact algebraic numbers.
+  const Rational m_plus = f.v + 1, m_minus = f.v - 1;
+  auto E_plus = internal::to_integer_polynomial(axis_polynomial(f, m_plus));
+  auto E_minus = internal::to_integer_polynomial(axis_polynomial(f, m_minus));
+  Algebraic_real_1 s_plus = internal::identify_root(
+      E_plus, [&](mpfr_prec_t prec) { return axis_s(f, m_plus, prec); });
+  Algebraic_real_1 s_minus = internal::identify_root(
+      E_minus, [&](mpfr_prec_t prec) { return axis_s(f, m_minus, prec); });
+
+  struct Candidate {
+    Algebraic_real_1 s;
+    internal::Polynomial_1 poly;
+    bool on_axis;
+    int side;
+  };
+  auto poly_of = internal::AK().compute_polynomial_1_object();
+  std::vector<Candidate> cands{{s_plus, poly_of(s_plus), true, side},
+                               {s_minus, poly_of(s_minus), true, side}};
+  internal::Polynomial_1 P = internal::to_integer_polynomial(critical_polynomial(f));
+  if (!P.is_zero()) {
+    for (const Algebraic_real_1& root : internal::real_roots(P))
+      if (cmp(root, s_plus) == CGAL::LARGER && cmp(root, s_minus) == CGAL::SMALLER)
+        cands.push_back({root, poly_of(root), false, side});
+  }
+
+  // Enclose every candidate's f; the optimum's enclosure is the interval
+  // minimum (sound without knowing which candidate wins). Refine until the
+  // winner is separated from the others and every output is tight.
+  const mpfr_prec_t cap = static_cast<mpfr_prec_t>(16 * (bits + 64));
+  std::size_t best = 0;
+  bool separated = false;
+  std::vector<Oval_point> pts;
+  mpfr_prec_t prec = bits + 32;
+  for (;; prec *= 2) {
+    pts.clear();
+    for (const Candidate& cd : cands)
+      pts.push_back(oval_point(f, internal::enclosure(cd.s, prec), cd.on_axis, cd.side, prec));
+    best = 0;
+    for (std::size_t i = 1; i < pts.size(); ++i)
+      if (mpfr_less_p(&pts[i].f.get()->right, &pts[best].f.get()->right)) best = i;
+    separated = true;
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      if (i != best && !certainly_less(pts[best].f, pts[i].f)) separated = false;
+    if (separated || prec > cap) break;
+  }
+  if (!separated) r.notes.push_back("handover_not_separated_from_another_candidate");
+  const Candidate& win = cands[best];
+  if (f.q == 0 && !win.on_axis) r.notes.push_back("mirror_optimum");
+
+  auto at = [&](mpfr_prec_t p) {
+    return oval_point(f, internal::enclosure(win.s, p), win.on_axis, win.side, p);
+  };
+  r.delivery_time = internal::certify(
+      [&](mpfr_prec_t p) {
+        // interval minimum over all candidates: contains the optimum for sure
+        Interval m = at(p).T;
+        for (std::size_t i = 0; i < cands.size(); ++i)
+          if (i != best)
+            m = min(m, oval_point(f, internal::enclosure(cands[i].s, p), cands[i].on_axis,
+                                  cands[i].side, p).T);
+        return m;
+      },
+      bits);
+  r.parameter_name = "s";
+  r.parameter = internal::certify([&](mpfr_prec_t p) { return internal::enclosure(win.s, p); },
+                                  bits, &win.poly);
+  Handover h;
+  h.from = c.slow_id;
+  h.to = c.fast_id;
+  h.x = internal::certify([&](mpfr_prec_t p) { return at(p).x; }, bits);
+  h.y = internal::certify([&](mpfr_prec_t p) { return at(p).y; }, bits);
+  if (f.A == 0) {  // t = s / u_s: a root of P(u_s t)
+    auto Pt = internal::to_integer_polynomial(internal::compose_linear(
+        [&] {
+          internal::Rational_polynomial R;
+          for (int i = 0; i <= win.poly.degree(); ++i) R.emplace_back(Integer(win.poly[i].mpz()));
+          return R;
+        }(),
+        f.us, 0));
+    h.time = internal::certify([&](mpfr_prec_t p) { return at(p).t; }, bits, &Pt);
+  } else {
+    h.time = internal::certify([&](mpfr_prec_t p) { return at(p).t; }, bits);
+  }
+  r.handovers.push_back(h);
+  return r;
+}
+
+}  // namespace ponyx

@@ -1,0 +1,97 @@
+// Enclosure soundness and accuracy against the independent MPFR reference
+// (tests/reference.hpp) on random instances with a fixed seed, a = 0 and a > 0.
+#include "reference.hpp"
+
+#include <ponyx/two_robot.hpp>
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <random>
+
+namespace ponyx::test {
+namespace {
+
+Rational rnd(std::mt19937_64& g, long lo, long hi, long den) {
+  long n = lo + static_cast<long>(g() % static_cast<unsigned long>(hi - lo + 1));
+  return Rational(n, den);
+}
+
+Two_robot_configuration random_configuration(std::mt19937_64& g, bool at_source) {
+  Two_robot_configuration c;
+  c.S = {rnd(g, -5000, 5000, 1000), rnd(g, -5000, 5000, 1000)};
+  c.D = {rnd(g, -5000, 5000, 1000), rnd(g, -5000, 5000, 1000)};
+  c.K = {rnd(g, -5000, 5000, 1000), rnd(g, -5000, 5000, 1000)};
+  // a > 0: L near S (at a random scale), so every case occurs with a > 0 too.
+  const long scale = 1 + static_cast<long>(g() % 4);
+  c.L = at_source ? c.S
+                  : Point_2{c.S.x + rnd(g, -500 * scale, 500 * scale, 1000),
+                            c.S.y + rnd(g, -500 * scale, 500 * scale, 1000)};
+  c.slow_speed = rnd(g, 1, 400, 100);
+  c.fast_speed = c.slow_speed * rnd(g, 1010, 6000, 1000);
+  for (Rational* x : {&c.S.x, &c.S.y, &c.D.x, &c.D.y, &c.K.x, &c.K.y, &c.L.x, &c.L.y, &c.slow_speed, &c.fast_speed})
+    x->canonicalize();
+  c.slow_id = "slow";
+  c.fast_id = "fast";
+  return c;
+}
+
+// The reference is accurate to far better than 1e-40 relative; allow that.
+void expect_encloses(const Certified_number& c, const Real& x, const char* what) {
+  Real tol = 1e-40 * (1 + abs(x));
+  EXPECT_LE(R(c.lower) - tol, x) << what;
+  EXPECT_GE(R(c.upper) + tol, x) << what;
+}
+
+TEST(RandomReference, EnclosuresContainIndependentValues) {
+  std::mt19937_64 g(20261213);
+  std::map<std::string, int> seen;
+  int points_checked = 0;
+  const int n = 400;
+  for (int i = 0; i < n; ++i) {
+    Two_robot_configuration c = random_configuration(g, i % 2 == 0);
+    SCOPED_TRACE("instance " + std::to_string(i));
+    Result r = solve_two_robot(c);
+    Reference ref = reference_two_robot(c.S, c.D, c.L, c.K, c.slow_speed, c.fast_speed, 2048);
+    seen[r.case_label + (c.L == c.S ? " a=0" : " a>0")]++;
+    expect_encloses(r.delivery_time, ref.T, "delivery time");
+    EXPECT_TRUE(r.delivery_time.relative_width_at_most(64));
+    // 12 significant digits (in fact ~19): the printed value agrees.
+    EXPECT_NEAR(r.delivery_time.value, static_cast<double>(ref.T), 1e-12 * static_cast<double>(ref.T));
+    // Case labels are consistent with the independent values.
+    if (r.case_label == "fast-solo") EXPECT_LT(abs(ref.T - ref.T_fast), 1e-40);
+    if (r.case_label == "slow-solo") EXPECT_LT(abs(ref.T - ref.T_slow), 1e-40);
+    if (r.case_label == "straight" || r.case_label == "tangent") {
+      ASSERT_TRUE(ref.T_hand.has_value());
+      EXPECT_LT(ref.T, ref.T_fast);
+      EXPECT_LT(ref.T, ref.T_slow);
+      Real kd = sqrt(R(squared_distance(c.K, c.D))) / R(c.fast_speed);
+      if (r.case_label == "straight") EXPECT_LT(abs(ref.T - kd), 1e-40);
+      if (r.case_label == "tangent") EXPECT_GT(ref.T, kd);
+      ASSERT_EQ(r.handovers.size(), 1u);
+      const Handover& h = r.handovers[0];
+      // The handover point is a meeting point: both arrive at h.time.
+      Real mx = R(h.x.lower), my = R(h.y.lower);
+      Real slow_t = (sqrt(R(squared_distance(c.L, c.S))) +
+                     sqrt((mx - R(c.S.x)) * (mx - R(c.S.x)) + (my - R(c.S.y)) * (my - R(c.S.y)))) /
+                    R(c.slow_speed);
+      Real fast_t = sqrt((mx - R(c.K.x)) * (mx - R(c.K.x)) + (my - R(c.K.y)) * (my - R(c.K.y))) /
+                    R(c.fast_speed);
+      EXPECT_NEAR(static_cast<double>(slow_t), h.time.value, 1e-12 * (1 + h.time.value));
+      EXPECT_NEAR(static_cast<double>(fast_t), h.time.value, 1e-12 * (1 + h.time.value));
+      if (r.case_label == "tangent" && ref.second_best_gap > 1e-6) {
+        expect_encloses(h.x, ref.Mx, "handover x");
+        expect_encloses(h.y, ref.My, "handover y");
+        ++points_checked;
+      }
+    }
+  }
+  for (auto& [k, v] : seen) std::cout << "  " << k << ": " << v << "\n";
+  std::cout << "  handover points checked against the reference: " << points_checked << "\n";
+  for (const char* k : {"fast-solo a>0", "slow-solo a=0", "slow-solo a>0", "straight a=0",
+                        "straight a>0", "tangent a=0", "tangent a>0"})
+    EXPECT_GT(seen[k], 0) << "no random instance of case " << k;
+}
+
+}  // namespace
+}  // namespace ponyx::test
