@@ -133,22 +133,25 @@ Certified_number certify(const Enclosure_fn& enclose, int bits, const Polynomial
       best = from_interval(I, bits);
       have = true;
       bool tight = best.relative_width_at_most(bits);
-      if (tight && P) {
+      if (!P) {
+        if (tight) return best;
+      } else {
         std::size_t n = roots_in(roots, best.lower, best.upper);
         if (n == 0)
           throw Internal_error("enclosure holds no root of the defining polynomial");
         if (n == 1) {
           // A rational root is reported exactly when the simplest rational of
           // the isolating interval is a root (a proof: P(r) = 0, r isolated).
+          // This also settles values that are exactly 0.
           if (bits <= 4096) {
             Rational r = simplest_between(best.lower, best.upper);
             if (vanishes_at(*P, r)) return Certified_number::from_rational(r);
           }
-          best.algebraic = Algebraic_description{coefficients(*P), best.lower, best.upper};
-          return best;
+          if (tight) {
+            best.algebraic = Algebraic_description{coefficients(*P), best.lower, best.upper};
+            return best;
+          }
         }
-      } else if (tight) {
-        return best;
       }
     }
     if (prec > cap) break;

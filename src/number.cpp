@@ -124,24 +124,38 @@ bool parse_rational(std::string_view text, Rational& out, std::string& why,
 }
 
 std::string to_exact_string(const Rational& q, std::size_t max_digits) {
-  if (q.get_den() == 1) return q.get_num().get_str();
-  // Terminating decimal iff the denominator is 2^a 5^b.
+  // Terminating decimal iff the denominator is 2^a 5^b: q = n / 10^scale.
   Integer d = q.get_den();
   unsigned long twos = mpz_remove(d.get_mpz_t(), d.get_mpz_t(), Integer(2).get_mpz_t());
   unsigned long fives = mpz_remove(d.get_mpz_t(), d.get_mpz_t(), Integer(5).get_mpz_t());
   unsigned long scale = twos > fives ? twos : fives;
-  if (d == 1 && scale <= max_digits) {
-    Integer n = q.get_num() * pow10(scale) / q.get_den();  // exact
-    bool neg = n < 0;
-    if (neg) n = -n;
-    std::string digits = n.get_str();
-    if (digits.size() <= scale) digits.insert(0, scale - digits.size() + 1, '0');
-    digits.insert(digits.size() - scale, ".");
-    while (digits.back() == '0') digits.pop_back();
-    if (digits.back() == '.') digits.pop_back();
-    return (neg ? "-" : "") + digits;
+  if (d != 1 || scale > max_digits) return q.get_str();
+  Integer n = q.get_num() * pow10(scale) / q.get_den();  // exact
+  if (n == 0) return "0";
+  bool neg = n < 0;
+  if (neg) n = -n;
+  std::string digits = n.get_str();
+  long exp10 = -static_cast<long>(scale);  // value = digits * 10^exp10
+  while (digits.size() > 1 && digits.back() == '0') {
+    digits.pop_back();
+    ++exp10;
   }
-  return q.get_str();
+  // Plain notation while it stays short, otherwise d.ddd e X (both exact).
+  long point = static_cast<long>(digits.size()) + exp10;  // digits before the point
+  std::string out;
+  if (exp10 >= 0 && point <= 40) {
+    out = digits + std::string(static_cast<std::size_t>(exp10), '0');
+  } else if (exp10 < 0 && point > 0) {
+    out = digits.substr(0, static_cast<std::size_t>(point)) + "." +
+          digits.substr(static_cast<std::size_t>(point));
+  } else if (exp10 < 0 && point > -6) {
+    out = "0." + std::string(static_cast<std::size_t>(-point), '0') + digits;
+  } else {
+    out = digits.substr(0, 1);
+    if (digits.size() > 1) out += "." + digits.substr(1);
+    out += "e" + std::to_string(point - 1);
+  }
+  return (neg ? "-" : "") + out;
 }
 
 std::string to_directed_decimal(const Rational& q, int digits, bool down) {

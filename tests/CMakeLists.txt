@@ -10,3 +10,5 @@ function(ponyx_test name)
 endfunction()
 
 ponyx_test(test_random_reference test_random_reference.cpp)
+ponyx_test(test_two_robot test_two_robot.cpp)
+ponyx_test(test_io test_io.cpp)

@@ -21,9 +21,10 @@ using Integer = mpz_class;
 bool parse_rational(std::string_view text, Rational& out, std::string& why,
                     long max_exponent = 4000);
 
-/// Exact textual form: an integer, a terminating decimal when the value has
-/// one of at most `max_digits` digits, otherwise `p/q`.
-std::string to_exact_string(const Rational& q, std::size_t max_digits = 80);
+/// Exact textual form: a terminating decimal when the value has one of at
+/// most `max_digits` fractional digits (plain, or `d.ddde-X` when long),
+/// otherwise `p/q`. parse_rational reads it back exactly.
+std::string to_exact_string(const Rational& q, std::size_t max_digits = 100000);
 
 /// Decimal string with `digits` significant digits, rounded toward -inf
 /// (`down` = true) or +inf; the result is an exact rational bound of q.

@@ -1,0 +1,143 @@
+// Exact numbers and instance parsing (INTERFACE.md "Instance").
+#include <ponyx/error.hpp>
+#include <ponyx/io.hpp>
+
+#include <gtest/gtest.h>
+
+namespace ponyx {
+namespace {
+
+Rational parsed(const std::string& s) {
+  Rational r;
+  std::string why;
+  EXPECT_TRUE(parse_rational(s, r, why)) << s << ": " << why;
+  return r;
+}
+
+TEST(Number, ExactDecimalAndFractions) {
+  EXPECT_EQ(parsed("0.1"), Rational(1, 10));  // not the double nearest 0.1
+  EXPECT_EQ(parsed("-12.5e-3"), Rational(-1, 80));
+  EXPECT_EQ(parsed("1E2"), 100);
+  EXPECT_EQ(parsed("+3"), 3);
+  EXPECT_EQ(parsed("6/4"), Rational(3, 2));
+  EXPECT_EQ(parsed("-1/3"), Rational(-1, 3));
+  EXPECT_EQ(parsed("1e-30") * Rational(Integer("1000000000000000000000000000000")), 1);
+  Rational forty(Integer("1234567890123456789012345678901234567890"),
+                 Integer("10000000000000000000000000000000000000000"));
+  forty.canonicalize();
+  EXPECT_EQ(parsed("0.1234567890123456789012345678901234567890"), forty);
+}
+
+TEST(Number, Rejects) {
+  for (const char* s : {"", "NaN", "nan", "Infinity", "-Infinity", "inf", "0x10", "1.", ".5",
+                        "1.2.3", "1e", "1e+", "1/0", "1/-2", "a/b", " 1", "1 ", "--1", "1e99999",
+                        "1/2/3", "1,5"}) {
+    Rational r;
+    std::string why;
+    EXPECT_FALSE(parse_rational(s, r, why)) << "accepted '" << s << "'";
+    EXPECT_FALSE(why.empty());
+  }
+}
+
+TEST(Number, Printing) {
+  EXPECT_EQ(to_exact_string(Rational(1, 8)), "0.125");
+  EXPECT_EQ(to_exact_string(Rational(-5, 2)), "-2.5");
+  EXPECT_EQ(to_exact_string(Rational(1, 3)), "1/3");
+  EXPECT_EQ(to_exact_string(Rational(7)), "7");
+  // Directed rounding gives true bounds.
+  Rational third(1, 3);
+  Rational lo = parsed(to_directed_decimal(third, 5, true));
+  Rational hi = parsed(to_directed_decimal(third, 5, false));
+  EXPECT_LT(lo, third);
+  EXPECT_GT(hi, third);
+  EXPECT_EQ(lo, Rational(33333, 100000));
+  Rational neg = -third;
+  EXPECT_LT(parsed(to_directed_decimal(neg, 3, true)), neg);
+  EXPECT_GT(parsed(to_directed_decimal(neg, 3, false)), neg);
+  EXPECT_EQ(to_nearest_double(Rational(1, 10)), 0.1);
+}
+
+TEST(Instance, ParsesInterfaceExample) {
+  Instance in = parse_instance(R"({
+    "source": [0, 0], "destination": [1, 0],
+    "robots": [{"id": "slow", "position": [0, 0], "speed": "1/3"},
+               {"id": "fast", "position": ["1.5", -2], "speed": 1}]})");
+  ASSERT_EQ(in.robots.size(), 2u);
+  EXPECT_EQ(in.robots[0].speed, Rational(1, 3));
+  EXPECT_EQ(in.robots[1].position.x, Rational(3, 2));
+  EXPECT_EQ(in.robots[1].position.y, -2);
+  EXPECT_EQ(in.robots[1].id, "fast");
+}
+
+TEST(Instance, DefaultIdsAndExactLiterals) {
+  Instance in = parse_instance(
+      R"({"source":[0.1,1e-9],"destination":[123456789012345678901234567890,0],)"
+      R"("robots":[{"position":[0,0],"speed":2},{"position":[1,1],"speed":0.3}]})");
+  EXPECT_EQ(in.robots[0].id, "r0");
+  EXPECT_EQ(in.robots[1].id, "r1");
+  EXPECT_EQ(in.source.x, Rational(1, 10));
+  EXPECT_EQ(in.source.y, Rational(1, 1000000000));
+  EXPECT_EQ(in.destination.x, Rational(Integer("123456789012345678901234567890")));
+  EXPECT_EQ(in.robots[1].speed, Rational(3, 10));
+}
+
+// Every malformed input is an Input_error whose message names the field.
+TEST(Instance, MalformedInputsNameTheField) {
+  const std::string ok_robot = R"({"position":[0,0],"speed":1})";
+  struct Bad {
+    std::string json, expect;
+  };
+  std::vector<Bad> bad = {
+      {"", "malformed JSON"},
+      {"{", "malformed JSON"},
+      {"[]", "expected a JSON object"},
+      {R"({"source":[0,0],"destination":[1,0],"robots":[)" + ok_robot + "]} trailing", "malformed JSON"},
+      {R"({"destination":[1,0],"robots":[)" + ok_robot + "]}", "source: missing"},
+      {R"({"source":[0,0],"robots":[)" + ok_robot + "]}", "destination: missing"},
+      {R"({"source":[0,0],"destination":[1,0]})", "robots: missing"},
+      {R"({"source":[0,0],"destination":[1,0],"robots":[]})", "robots: at least one"},
+      {R"({"source":[0,0],"destination":[1,0],"robots":{}})", "robots: expected an array"},
+      {R"({"source":[0,0,0],"destination":[1,0],"robots":[)" + ok_robot + "]}", "source: expected [x, y]"},
+      {R"({"source":[0],"destination":[1,0],"robots":[)" + ok_robot + "]}", "source: expected [x, y]"},
+      {R"({"source":"0,0","destination":[1,0],"robots":[)" + ok_robot + "]}", "source: expected [x, y]"},
+      {R"({"source":[NaN,0],"destination":[1,0],"robots":[)" + ok_robot + "]}", "malformed JSON"},
+      {R"({"source":["NaN",0],"destination":[1,0],"robots":[)" + ok_robot + "]}", "source[0]"},
+      {R"({"source":[0,"Infinity"],"destination":[1,0],"robots":[)" + ok_robot + "]}", "source[1]"},
+      {R"({"source":[0,null],"destination":[1,0],"robots":[)" + ok_robot + "]}", "source[1]: expected a number"},
+      {R"({"source":[0,true],"destination":[1,0],"robots":[)" + ok_robot + "]}", "source[1]"},
+      {R"({"source":[0,0],"destination":[1,"1/0"],"robots":[)" + ok_robot + "]}", "destination[1]: zero denominator"},
+      // A number literal beyond the double range is refused by the JSON
+      // lexer (write it as a string to keep it exact): the message quotes it.
+      {R"({"source":[0,0],"destination":[1e99999,0],"robots":[)" + ok_robot + "]}", "number overflow parsing '1e99999'"},
+      {R"({"source":[0,0],"destination":["1e99999",0],"robots":[)" + ok_robot + "]}", "destination[0]: "},
+      {R"({"source":[0,0],"destination":[1,0],"robots":[{"position":[0,0]}]})", "robots[0].speed: missing"},
+      {R"({"source":[0,0],"destination":[1,0],"robots":[{"speed":1}]})", "robots[0].position: missing"},
+      {R"({"source":[0,0],"destination":[1,0],"robots":[)" + ok_robot + R"(,{"position":[0,0],"speed":0}]})", "robots[1].speed: must be positive"},
+      {R"({"source":[0,0],"destination":[1,0],"robots":[{"position":[0,0],"speed":-2}]})", "robots[0].speed: must be positive"},
+      {R"({"source":[0,0],"destination":[1,0],"robots":[{"position":[0,0],"speed":"fast"}]})", "robots[0].speed"},
+      {R"({"source":[0,0],"destination":[1,0],"robots":[{"position":[0,0],"speed":1,"sped":2}]})", "robots[0].sped: unknown field"},
+      {R"({"source":[0,0],"destination":[1,0],"robots":[)" + ok_robot + R"(],"robot":[]})", "robot: unknown field"},
+      {R"({"source":[0,0],"source":[1,1],"destination":[1,0],"robots":[)" + ok_robot + "]}", "source: duplicate field"},
+      {R"({"source":[0,0],"destination":[1,0],"robots":[{"id":"a","position":[0,0],"speed":1},{"id":"a","position":[0,0],"speed":1}]})", "robots[1].id: duplicate id"},
+      {R"({"source":[0,0],"destination":[1,0],"robots":[{"id":7,"position":[0,0],"speed":1}]})", "robots[0].id: expected a string"},
+      {R"({"source":[0,0],"destination":[1,0],"robots":[3]})", "robots[0]: expected an object"},
+      {std::string(100, '[') + std::string(100, ']'), "nested deeper"},
+  };
+  for (const Bad& b : bad) {
+    try {
+      parse_instance(b.json);
+      ADD_FAILURE() << "accepted: " << b.json;
+    } catch (const Input_error& e) {
+      EXPECT_NE(std::string(e.what()).find(b.expect), std::string::npos)
+          << "message '" << e.what() << "' lacks '" << b.expect << "'";
+    }
+  }
+}
+
+TEST(Instance, HugeNestingIsAnErrorNotACrash) {
+  std::string deep(1000000, '[');
+  EXPECT_THROW(parse_instance(deep), Input_error);
+}
+
+}  // namespace
+}  // namespace ponyx

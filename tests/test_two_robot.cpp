@@ -1,0 +1,279 @@
+// The two-robot solver on reference instances, every case of MATH.md §2 and
+// the degenerate configurations. Reference values come from the paper
+// (Example 4.2), MATH.md §6 (an independent high-precision solver) and the
+// MPFR brute force of tests/reference.hpp.
+#include "reference.hpp"
+
+#include <ponyx/io.hpp>
+#include <ponyx/solve.hpp>
+#include <ponyx/two_robot.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace ponyx::test {
+namespace {
+
+Rational q(const char* s) {
+  Rational r;
+  std::string why;
+  EXPECT_TRUE(parse_rational(s, r, why)) << why;
+  return r;
+}
+
+Instance two(Point_2 S, Point_2 D, Point_2 p0, Rational v0, Point_2 p1, Rational v1) {
+  return {S, D, {{"r0", p0, v0}, {"r1", p1, v1}}};
+}
+
+Point_2 P(const char* x, const char* y) { return {q(x), q(y)}; }
+
+// T and the handover agree with the MPFR reference of tests/reference.hpp.
+void expect_matches_reference(const Instance& in, const Result& r) {
+  Two_robot_configuration c = make_two_robot_configuration(in);
+  Reference ref = reference_two_robot(c.S, c.D, c.L, c.K, c.slow_speed, c.fast_speed);
+  Real tol = 1e-40 * (1 + ref.T);
+  EXPECT_LE(R(r.delivery_time.lower) - tol, ref.T);
+  EXPECT_GE(R(r.delivery_time.upper) + tol, ref.T);
+  EXPECT_TRUE(r.delivery_time.relative_width_at_most(64) || r.delivery_time.exact);
+}
+
+TEST(TwoRobot, PaperExample42) {
+  // Paper Example 4.2 / MATH.md §5 with sqrt 2 to 30 digits:
+  // T = 3 - sqrt 2, handover (sqrt 2 - 1, 0) at time 1, up to the input rounding.
+  const char* sqrt2 = "1.414213562373095048801688724209698";
+  Instance in = two(P("0", "0"), P("1", "0"), P("0", "0"),
+                    q("0.414213562373095048801688724209698"), P(sqrt2, "0"), 1);
+  Solve_options o;
+  o.bits = 200;
+  Result r = solve(in, Method::two_robot, o);
+  EXPECT_EQ(r.case_label, "tangent");  // KD misses the disk: the fast robot passes D
+  EXPECT_EQ(r.chain, (std::vector<std::string>{"r0", "r1"}));
+  Real T = 3 - sqrt(Real(2));
+  EXPECT_LT(abs(R(r.delivery_time.lower) - T), 1e-29);
+  EXPECT_LT(abs(R(r.delivery_time.upper) - T), 1e-29);
+  ASSERT_EQ(r.handovers.size(), 1u);
+  EXPECT_LT(abs(R(r.handovers[0].x.lower) - (sqrt(Real(2)) - 1)), 1e-29);
+  EXPECT_TRUE(r.handovers[0].y.exact);
+  EXPECT_EQ(r.handovers[0].y.lower, 0);
+  // Here the handover time is exactly 1: s+ = u_s, t = s/u_s (proved: the
+  // simplest rational of the isolating interval is a root).
+  EXPECT_TRUE(r.handovers[0].time.exact);
+  EXPECT_EQ(r.handovers[0].time.lower, 1);
+  expect_matches_reference(in, r);
+}
+
+TEST(TwoRobot, MathSection6Oval) {
+  // MATH.md §6: case 3b on the oval, T = 6.720201407408..., M = (1.1509733, 0.5744729).
+  Instance in = two(P("0", "0"), P("10", "0"), P("-1", "0"), 1, P("0", "5"), 2);
+  Result r = solve(in, Method::two_robot);
+  EXPECT_EQ(r.case_label, "tangent");
+  EXPECT_NEAR(r.delivery_time.value, 6.720201407408, 1e-12);
+  EXPECT_NEAR(r.handovers[0].x.value, 1.1509733, 1e-7);
+  EXPECT_NEAR(r.handovers[0].y.value, 0.5744729, 1e-7);
+  ASSERT_TRUE(r.parameter.has_value());
+  ASSERT_TRUE(r.parameter->algebraic.has_value());
+  EXPECT_LE(r.parameter->algebraic->coefficients.size(), 25u);  // degree <= 24
+  expect_matches_reference(in, r);
+}
+
+TEST(TwoRobot, EveryCase) {
+  struct Case {
+    const char* name;
+    Instance in;
+  };
+  std::vector<Case> cases = {
+      // item 1: the fast robot is at S already
+      {"fast-solo", two(P("0", "0"), P("5", "0"), P("1", "1"), 1, P("0", "0"), 3)},
+      // item 2: the fast robot is far away
+      {"slow-solo", two(P("0", "0"), P("1", "0"), P("0", "0"), 1, P("100", "100"), 2)},
+      // item 3a, a = 0: K beyond D, KD crosses the Apollonius disk
+      {"straight", two(P("0", "0"), P("-3", "0.5"), P("0", "0"), 1, P("4", "0"), 3)},
+      // item 3a, a > 0
+      {"straight", two(P("0", "0"), P("-3", "0.5"), P("0.2", "0.1"), 1, P("4", "0"), 3)},
+      // item 3b, a = 0
+      {"tangent", two(P("0", "0"), P("3", "4"), P("0", "0"), 1, P("4", "-1"), 2)},
+      // item 3b, a > 0
+      {"tangent", two(P("0", "0"), P("3", "4"), P("-0.5", "0.25"), 1, P("4", "-1"), 2)},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    Result r = solve(c.in, Method::two_robot);
+    EXPECT_EQ(r.case_label, c.name);
+    expect_matches_reference(c.in, r);
+    Two_robot_configuration cfg = make_two_robot_configuration(c.in);
+    EXPECT_EQ(to_string(classify(cfg)), std::string(c.name));
+  }
+}
+
+TEST(TwoRobot, Degenerate) {
+  // S = D: time 0, nobody moves.
+  {
+    Result r = solve(two(P("1", "1"), P("1", "1"), P("5", "5"), 1, P("2", "2"), 2), Method::two_robot);
+    EXPECT_EQ(r.case_label, "source-is-destination");
+    EXPECT_TRUE(r.delivery_time.exact);
+    EXPECT_EQ(r.delivery_time.lower, 0);
+    EXPECT_TRUE(r.chain.empty());
+  }
+  // Equal speeds: the robot nearer to S carries alone: T = (|pS| + |SD|)/u.
+  {
+    Instance in = two(P("0", "0"), P("4", "0"), P("3", "4"), 2, P("0", "-1"), 2);
+    Result r = solve(in, Method::two_robot);
+    EXPECT_EQ(r.chain, (std::vector<std::string>{"r1"}));
+    EXPECT_TRUE(r.delivery_time.exact);
+    EXPECT_EQ(r.delivery_time.lower, Rational(5, 2));
+    EXPECT_EQ(r.notes, (std::vector<std::string>{"equal_speeds"}));
+  }
+  // Both robots at one point: the fast one reaches S first.
+  {
+    Instance in = two(P("0", "0"), P("4", "3"), P("1", "1"), 1, P("1", "1"), 2);
+    EXPECT_EQ(solve(in, Method::two_robot).case_label, "fast-solo");
+  }
+  std::vector<Instance> more = {
+      // fast robot at D
+      two(P("0", "0"), P("4", "3"), P("-1", "0"), 1, P("4", "3"), 3),
+      // slow robot at D
+      two(P("0", "0"), P("4", "3"), P("4", "3"), 1, P("9", "-2"), 3),
+      // slow robot at S, fast robot at D
+      two(P("0", "0"), P("4", "3"), P("0", "0"), 1, P("4", "3"), q("3/2")),
+      // D on line SK beyond S, a = 0 and a > 0 (KD passes S: straight)
+      two(P("0", "0"), P("-6", "0"), P("0", "0"), 1, P("3", "0"), 2),
+      two(P("0", "0"), P("-6", "0"), P("0.5", "0"), 1, P("3", "0"), 2),
+      // D on line SK beyond K, a > 0 off the line
+      two(P("0", "0"), P("6", "0"), P("0", "0.5"), 1, P("3", "0"), 2),
+      // D on line SK between S and K
+      two(P("0", "0"), P("1", "0"), P("0", "-0.3"), 1, P("3", "0"), 2),
+      // v close to 1
+      two(P("0", "0"), P("10", "1"), P("0", "0"), 1, P("-3", "5"), q("1.000000001")),
+      two(P("0", "0"), P("10", "1"), P("0.1", "0"), 1, P("-3", "5"), q("1.000000001")),
+      // tiny and huge scales, and a large offset with small differences
+      two(P("0", "0"), P("10e-9", "0"), P("-1e-9", "0"), 1, P("0", "5e-9"), 2),
+      two(P("0", "0"), P("10e9", "0"), P("-1e9", "0"), 1, P("0", "5e9"), 2),
+      two(P("1e9", "1e9"), P("1000000010", "1e9"), P("999999999", "1e9"), 1,
+          P("1e9", "1000000005"), 2),
+  };
+  for (std::size_t i = 0; i < more.size(); ++i) {
+    SCOPED_TRACE("degenerate instance " + std::to_string(i));
+    Result r = solve(more[i], Method::two_robot);
+    expect_matches_reference(more[i], r);
+  }
+  // D on line SK: KD through S is straight; otherwise the optimum is the
+  // oval's vertex on the line (F is symmetric about SK; the reported y is an
+  // exact 0, not an enclosure around it).
+  EXPECT_EQ(solve(more[3], Method::two_robot).case_label, "straight");
+  for (std::size_t i : {5u, 6u}) {
+    Result r = solve(more[i], Method::two_robot);
+    EXPECT_EQ(r.case_label, "tangent");
+    EXPECT_TRUE(r.handovers[0].y.exact);
+    EXPECT_EQ(r.handovers[0].y.lower, 0);
+    EXPECT_TRUE(r.notes.empty());  // no mirror pair: the optimum is on the line
+  }
+}
+
+TEST(TwoRobot, ScaleAndTranslationInvariance) {
+  // T(lambda * I) = lambda * T(I) and T(I + t) = T(I): the enclosures must overlap.
+  Result base = solve(two(P("0", "0"), P("10", "0"), P("-1", "0"), 1, P("0", "5"), 2), Method::two_robot);
+  for (const char* lam : {"1e-9", "1e9"}) {
+    Rational l = q(lam);
+    Instance in = two(P("0", "0"), {10 * l, 0}, {-l, 0}, 1, {0, 5 * l}, 2);
+    Result r = solve(in, Method::two_robot);
+    EXPECT_LE(r.delivery_time.lower, base.delivery_time.upper * l);
+    EXPECT_GE(r.delivery_time.upper, base.delivery_time.lower * l);
+    EXPECT_TRUE(r.delivery_time.relative_width_at_most(64));
+  }
+  Rational t = q("123456789.123456789");
+  Instance shifted = two({t, t}, {t + 10, t}, {t - 1, t}, 1, {t, t + 5}, 2);
+  Result r = solve(shifted, Method::two_robot);
+  EXPECT_LE(r.delivery_time.lower, base.delivery_time.upper);
+  EXPECT_GE(r.delivery_time.upper, base.delivery_time.lower);
+  EXPECT_LE(r.handovers[0].x.lower, base.handovers[0].x.upper + t);
+  EXPECT_GE(r.handovers[0].x.upper, base.handovers[0].x.lower + t);
+}
+
+TEST(TwoRobot, BitsOption) {
+  Instance in = two(P("0", "0"), P("10", "0"), P("-1", "0"), 1, P("0", "5"), 2);
+  for (int bits : {8, 64, 200, 1000}) {
+    Solve_options o;
+    o.bits = bits;
+    Result r = solve(in, Method::two_robot, o);
+    EXPECT_TRUE(r.delivery_time.relative_width_at_most(bits));
+    EXPECT_TRUE(r.handovers[0].x.relative_width_at_most(bits));
+    EXPECT_TRUE(r.handovers[0].time.relative_width_at_most(bits));
+  }
+}
+
+TEST(Predicates, ApolloniusCircle) {
+  // Lemma 2.2: |PK|² − v²|PS|² = (1 − v²)(|PC|² − R²) for every P (check at rational points).
+  Point_2 S = P("0.5", "-1"), K = P("3", "2.25");
+  Rational v = q("7/3");
+  Apollonius_circle_2 c = apollonius_circle(S, K, v);
+  for (Point_2 X : {P("0", "0"), P("1", "7"), P("-3.5", "2"), P("100", "-0.001")}) {
+    Rational lhs = squared_distance(X, K) - v * v * squared_distance(X, S);
+    Rational rhs = (1 - v * v) * (squared_distance(X, c.center) - c.squared_radius);
+    EXPECT_EQ(lhs, rhs);
+  }
+}
+
+TEST(Predicates, ArrivalAndRegionF) {
+  Two_robot_configuration c{P("0", "0"), P("10", "0"), P("0", "0"), P("3", "0"), 1, 2, "s", "f"};
+  // M = (1, 0): |KM| = 2 = v |SM|: an exact tie, decided exactly.
+  EXPECT_EQ(compare_arrival(c, P("1", "0")), 0);
+  EXPECT_LT(compare_arrival(c, P("0.5", "0")), 0);  // the message arrives first
+  EXPECT_GT(compare_arrival(c, P("2", "0")), 0);
+  EXPECT_TRUE(has_on_region_F(c, c.S));
+  EXPECT_FALSE(has_on_region_F(c, c.K));
+  EXPECT_FALSE(has_on_region_F(c, c.D));
+}
+
+TEST(Predicates, CaseBoundaryExactVersusDouble) {
+  // |KS| = 3 |LS| exactly (K = 3 L) and v = 3: the fast robot reaches S exactly
+  // when the slow one does, so MATH.md §2 item 1 (<=) applies: fast-solo.
+  Two_robot_configuration c{P("0", "0"), P("5", "5"), P("0.2", "0.7"), P("0.6", "2.1"), 1, 3, "s", "f"};
+  EXPECT_TRUE(fast_solo_is_optimal(c));
+  EXPECT_EQ(classify(c), Two_robot_case::fast_solo);
+  // Plain double arithmetic gets this boundary wrong.
+  volatile double lx = 0.2, ly = 0.7, kx = 0.6, ky = 2.1, v = 3;
+  bool double_says_fast_solo = std::sqrt(kx * kx + ky * ky) / v <= std::sqrt(lx * lx + ly * ly);
+  EXPECT_FALSE(double_says_fast_solo);
+  // Just inside the other side, exactly: K moved by 1e-30.
+  Two_robot_configuration d = c;
+  d.K.y += q("1e-30");
+  EXPECT_FALSE(fast_solo_is_optimal(d));
+}
+
+TEST(Predicates, SegmentTangentToDisk) {
+  // a = 0, S = 0, K = (4, 0), v = 5/3: Apollonius circle C = (-9/4, 0),
+  // R = 15/4 (Lemma 2.2); the tangent from K touches it at (0, 3) (sin beta =
+  // 1/v = 3/5, cos beta = 4/5, tangent length 5). D = (-4, 6) lies on it.
+  Two_robot_configuration c{P("0", "0"), P("-4", "6"), P("0", "0"), P("4", "0"), 1, q("5/3"), "s", "f"};
+  Apollonius_circle_2 circle = apollonius_circle(c.S, c.K, c.v());
+  EXPECT_EQ(circle.center, P("-9/4", "0"));
+  EXPECT_EQ(circle.squared_radius, q("225/16"));
+  EXPECT_EQ(compare_arrival(c, P("0", "3")), 0);  // the tangency point: an exact tie
+  EXPECT_TRUE(segment_KD_meets_region_F(c));      // touches F in one point: 3a
+  Result r = solve_two_robot(c);
+  EXPECT_EQ(r.case_label, "straight");
+  EXPECT_EQ(r.delivery_time.lower, 6);  // |KD| / u_f = 10 / (5/3)
+  EXPECT_TRUE(r.delivery_time.exact);
+  ASSERT_EQ(r.handovers.size(), 1u);
+  EXPECT_TRUE(r.handovers[0].x.exact);
+  EXPECT_TRUE(r.handovers[0].y.exact);
+  EXPECT_EQ(r.handovers[0].x.lower, 0);
+  EXPECT_EQ(r.handovers[0].y.lower, 3);
+  // D moved by 1e-25 away from the circle: KD misses F, case 3b, T > 6;
+  // moved towards it: two crossings, 3a, T = |KD'| / u_f.
+  Two_robot_configuration miss = c, cross = c;
+  miss.D.y += q("1e-25");
+  cross.D.y -= q("1e-25");
+  EXPECT_FALSE(segment_KD_meets_region_F(miss));
+  EXPECT_EQ(classify(miss), Two_robot_case::tangent);
+  EXPECT_TRUE(segment_KD_meets_region_F(cross));
+  EXPECT_EQ(classify(cross), Two_robot_case::straight);
+  Result rm = solve_two_robot(miss);
+  Reference ref = reference_two_robot(miss.S, miss.D, miss.L, miss.K, miss.slow_speed, miss.fast_speed);
+  EXPECT_LE(R(rm.delivery_time.lower) - 1e-40, ref.T);
+  EXPECT_GE(R(rm.delivery_time.upper) + 1e-40, ref.T);
+}
+
+}  // namespace
+}  // namespace ponyx::test
