@@ -12,3 +12,17 @@ endfunction()
 ponyx_test(test_random_reference test_random_reference.cpp)
 ponyx_test(test_two_robot test_two_robot.cpp)
 ponyx_test(test_io test_io.cpp)
+
+ponyx_test(test_cli test_cli.cpp)
+target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+target_compile_definitions(test_cli PRIVATE
+  PONYX_CLI="$<TARGET_FILE:ponyx_cli>"
+  PONYX_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  PONYX_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+add_dependencies(test_cli ponyx_cli)
+
+add_test(NAME consumer_find_package
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/consumer)
+set_tests_properties(consumer_find_package PROPERTIES LABELS unit TIMEOUT 300)

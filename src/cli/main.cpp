@@ -41,6 +41,15 @@ int main(int argc, char** argv) {
   solve->add_option("--bits", bits, "Relative width of every enclosure <= 2^-BITS")
       ->capture_default_str();
 
+  auto is_command = [&app](const std::string& name) {
+    for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+      if (sub->check_name(name)) return true;
+    return false;
+  };
+  if (argc > 1 && argv[1][0] != '-' && !is_command(argv[1])) {
+    std::cerr << "ponyx: error: unknown command '" << argv[1] << "' (try ponyx --help)\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,123 @@
+// The ponyx command line on the bundled data and on every kind of bad input
+// (INTERFACE.md: exit 0 success, 2 bad input or usage with a message on stderr).
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+namespace {
+
+struct Cli_run {
+  int status;
+  std::string out, err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path);
+  return std::string(std::istreambuf_iterator<char>(f), {});
+}
+
+Cli_run run(const std::string& args, const std::string& stdin_text = "") {
+  static int counter = 0;
+  std::string base = std::string(PONYX_TEST_TMP) + "/cli" + std::to_string(counter++);
+  std::ofstream(base + ".in") << stdin_text;
+  std::string cmd = std::string(PONYX_CLI) + " " + args + " <" + base + ".in >" + base +
+                    ".out 2>" + base + ".err";
+  int raw = std::system(cmd.c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(base + ".out"), slurp(base + ".err")};
+}
+
+std::string data(const std::string& name) { return std::string(PONYX_DATA_DIR) + "/" + name; }
+
+TEST(Cli, SolvesBundledExample) {
+  Cli_run r = run("solve " + data("instances/example-4-2.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["method"], "two-robot");
+  EXPECT_EQ(j["certified"], true);
+  EXPECT_EQ(j["case"], "tangent");
+  EXPECT_NEAR(j["delivery_time"]["value"].get<double>(), 3 - std::sqrt(2.0), 1e-15);
+  EXPECT_EQ(j["chain"], nlohmann::json::array({"slow", "fast"}));
+  EXPECT_NEAR(j["handovers"][0]["point"]["x"]["value"].get<double>(), std::sqrt(2.0) - 1, 1e-15);
+}
+
+// Every bundled instance with an expected result in data/expected agrees
+// with it: same case, same chain, and overlapping enclosures.
+TEST(Cli, BundledInstancesMatchExpected) {
+  for (const char* name : {"example-4-2", "math-6-oval", "fast-solo", "slow-solo", "straight-tangency",
+                           "single-robot", "source-is-destination"}) {
+    SCOPED_TRACE(name);
+    Cli_run r = run("solve " + data(std::string("instances/") + name + ".json"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    auto got = nlohmann::json::parse(r.out);
+    auto want = nlohmann::json::parse(slurp(data(std::string("expected/") + name + ".json")));
+    EXPECT_EQ(got["case"], want["case"]);
+    EXPECT_EQ(got["chain"], want["chain"]);
+    EXPECT_EQ(got["delivery_time"]["lower"], want["delivery_time"]["lower"]);
+    EXPECT_EQ(got["delivery_time"]["upper"], want["delivery_time"]["upper"]);
+  }
+}
+
+TEST(Cli, StdinBitsAndMethods) {
+  std::string in = slurp(data("instances/math-6-oval.json"));
+  Cli_run r = run("solve - --bits 200 --method two-robot", in);
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_GT(j["delivery_time"]["lower"].get<std::string>().size(), 60u);
+  Cli_run a = run("solve - --method auto", in);
+  EXPECT_EQ(a.status, 0);
+}
+
+TEST(Cli, BadInputExitsTwoWithAMessage) {
+  const std::string robots = R"("robots":[{"position":[0,0],"speed":1},{"position":[1,1],"speed":2}])";
+  struct Bad {
+    std::string args, input, expect;
+  };
+  std::vector<Bad> bad = {
+      {"solve -", "{not json", "malformed JSON"},
+      {"solve -", "", "malformed JSON"},
+      {"solve -", R"({"source":[0,0],"destination":[1,0],)" + robots + "} x", "malformed JSON"},
+      {"solve -", R"({"source":[NaN,0],"destination":[1,0],)" + robots + "}", "malformed JSON"},
+      {"solve -", R"({"source":["NaN",0],"destination":[1,0],)" + robots + "}", "source[0]"},
+      {"solve -", R"({"source":[0,0],"destination":["Infinity",0],)" + robots + "}", "destination[0]"},
+      {"solve -", R"({"source":[0,0],"destination":[1,0],"robots":[{"position":[0,0],"speed":-1}]})", "robots[0].speed: must be positive"},
+      {"solve -", R"({"source":[0,0],"destination":[1,0],"robots":[{"position":[0,0],"speed":0}]})", "robots[0].speed: must be positive"},
+      {"solve -", R"({"source":[0,0],"destination":[1,0],"robots":[{"position":[0,0]}]})", "robots[0].speed: missing"},
+      {"solve -", R"({"source":[0,0],)" + robots + "}", "destination: missing"},
+      {"solve -", R"({"source":[0,0,1],"destination":[1,0],)" + robots + "}", "source: expected [x, y]"},
+      {"solve -", std::string(5000, '[') + std::string(5000, ']'), "nested deeper"},
+      {"solve -", R"({"source":[0,0],"destination":["1e99999",0],)" + robots + "}", "exponent"},
+      {"solve /nonexistent/file.json", "", "cannot open"},
+      {"solve - --method teleport", "{}", "unknown method"},
+      {"solve - --bits 0", R"({"source":[0,0],"destination":[1,0],)" + robots + "}", "--bits"},
+      {"solve - --bits 1000000000", R"({"source":[0,0],"destination":[1,0],)" + robots + "}", "--bits"},
+      {"solve - --bits many", "{}", "bits"},
+      {"solve - --method two-robot",
+       R"({"source":[0,0],"destination":[1,0],"robots":[{"position":[0,0],"speed":1}]})", "exactly 2 robots"},
+      {"", "", "subcommand"},
+      {"frobnicate", "", "frobnicate"},
+      {"solve", "", "FILE"},
+  };
+  for (const Bad& b : bad) {
+    SCOPED_TRACE(b.args + " <<< " + b.input.substr(0, 80));
+    Cli_run r = run(b.args, b.input);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find(b.expect), std::string::npos) << "stderr: " << r.err;
+    EXPECT_TRUE(r.out.empty());
+  }
+}
+
+TEST(Cli, HelpAndVersionExitZero) {
+  EXPECT_EQ(run("--help").status, 0);
+  EXPECT_EQ(run("solve --help").status, 0);
+  Cli_run v = run("--version");
+  EXPECT_EQ(v.status, 0);
+  EXPECT_NE(v.out.find("ponyx"), std::string::npos);
+}
+
+}  // namespace
