@@ -30,6 +30,11 @@ set(PONYX_WARN_FLAGS -Wall -Wextra -Wpedantic)
 if(PONYX_WERROR)
   list(APPEND PONYX_WARN_FLAGS -Werror)
 endif()
+# GCC 12 reports a false -Wuse-after-free inside CGAL/Handle_with_policy.h
+# (reference counting seen through inlining); it is not in ponyx's code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12)
+  set(PONYX_CGAL_WARN_FLAGS -Wno-use-after-free)
+endif()
 
 # --- the library -----------------------------------------------------------
 # CGAL, CORE, MPFI stay private: the public headers need only GMP's C++ types.
@@ -49,7 +54,7 @@ target_link_libraries(ponyx
   PUBLIC gmpxx gmp
   PRIVATE CGAL::CGAL CGAL::CGAL_Core nlohmann_json::nlohmann_json ${MPFI_LIBRARY} mpfr)
 target_compile_definitions(ponyx PRIVATE CGAL_USE_MPFI)
-target_compile_options(ponyx PRIVATE ${PONYX_FP_FLAGS} ${PONYX_WARN_FLAGS})
+target_compile_options(ponyx PRIVATE ${PONYX_FP_FLAGS} ${PONYX_WARN_FLAGS} ${PONYX_CGAL_WARN_FLAGS})
 set_target_properties(ponyx PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 # --- the command-line tool (thin: parse, call the library, print) ----------

@@ -59,15 +59,23 @@ TEST(RandomReference, EnclosuresContainIndependentValues) {
     // 12 significant digits (in fact ~19): the printed value agrees.
     EXPECT_NEAR(r.delivery_time.value, static_cast<double>(ref.T), 1e-12 * static_cast<double>(ref.T));
     // Case labels are consistent with the independent values.
-    if (r.case_label == "fast-solo") EXPECT_LT(abs(ref.T - ref.T_fast), 1e-40);
-    if (r.case_label == "slow-solo") EXPECT_LT(abs(ref.T - ref.T_slow), 1e-40);
+    if (r.case_label == "fast-solo") {
+      EXPECT_LT(abs(ref.T - ref.T_fast), 1e-40);
+    }
+    if (r.case_label == "slow-solo") {
+      EXPECT_LT(abs(ref.T - ref.T_slow), 1e-40);
+    }
     if (r.case_label == "straight" || r.case_label == "tangent") {
       ASSERT_TRUE(ref.T_hand.has_value());
       EXPECT_LT(ref.T, ref.T_fast);
       EXPECT_LT(ref.T, ref.T_slow);
       Real kd = sqrt(R(squared_distance(c.K, c.D))) / R(c.fast_speed);
-      if (r.case_label == "straight") EXPECT_LT(abs(ref.T - kd), 1e-40);
-      if (r.case_label == "tangent") EXPECT_GT(ref.T, kd);
+      if (r.case_label == "straight") {
+        EXPECT_LT(abs(ref.T - kd), 1e-40);
+      }
+      if (r.case_label == "tangent") {
+        EXPECT_GT(ref.T, kd);
+      }
       ASSERT_EQ(r.handovers.size(), 1u);
       const Handover& h = r.handovers[0];
       // The handover point is a meeting point: both arrive at h.time.
