@@ -111,19 +111,78 @@ bool vanishes_at(const Polynomial_1& P, const Rational& x) {
   return acc == 0;
 }
 
-std::size_t roots_in(const std::vector<Algebraic_real_1>& roots, const Rational& lo,
-                     const Rational& hi) {
-  auto cmp = AK().compare_1_object();
-  std::size_t n = 0;
-  for (const auto& r : roots)
-    if (cmp(r, to_bound(lo)) != CGAL::SMALLER && cmp(r, to_bound(hi)) != CGAL::LARGER) ++n;
-  return n;
+// Evaluates P at a rational exactly.
+Rational evaluate(const Polynomial_1& P, const Rational& x) {
+  Rational acc = 0;
+  for (int i = P.degree(); i >= 0; --i) acc = acc * x + Rational(Integer(P[i].mpz()));
+  return acc;
 }
+
+}  // namespace
+
+int descartes_variations(const Polynomial_1& P, const Rational& lo, const Rational& hi) {
+  // x = (lo + hi w) / (1 + w) maps w in (0, inf) onto (lo, hi). With
+  // lo = p1/q1, hi = p2/q2, L(w) = p1 q2 + p2 q1 w, M(w) = q1 q2 (1 + w):
+  // H(w) = sum_j c_j L^j M^(n-j) (Horner: H <- H L + c_i M^(n-i)), whose
+  // sign variations bound the roots in (lo, hi) (Descartes' rule of signs).
+  const int n = P.degree();
+  const Integer p1 = lo.get_num(), q1 = lo.get_den(), p2 = hi.get_num(), q2 = hi.get_den();
+  const Integer L0 = p1 * q2, L1 = p2 * q1, M0 = q1 * q2;
+  std::vector<Integer> H{Integer(P[n].mpz())};
+  std::vector<Integer> Mp{1};  // M^(n-i)
+  for (int i = n - 1; i >= 0; --i) {
+    std::vector<Integer> next(H.size() + 1, Integer(0));
+    for (std::size_t k = 0; k < H.size(); ++k) {
+      next[k] += H[k] * L0;
+      next[k + 1] += H[k] * L1;
+    }
+    std::vector<Integer> nm(Mp.size() + 1, Integer(0));
+    for (std::size_t k = 0; k < Mp.size(); ++k) {
+      nm[k] += Mp[k] * M0;
+      nm[k + 1] += Mp[k] * M0;
+    }
+    Mp = std::move(nm);
+    const Integer ci(P[i].mpz());
+    for (std::size_t k = 0; k < Mp.size(); ++k) next[k] += ci * Mp[k];
+    H = std::move(next);
+  }
+  int variations = 0, last = 0;
+  for (const Integer& h : H) {
+    int sg = sgn(h);
+    if (sg == 0) continue;
+    if (last != 0 && sg != last) ++variations;
+    last = sg;
+  }
+  return variations;
+}
+
+Isolation isolates_one_root(const Polynomial_1& P, const Rational& lo, const Rational& hi) {
+  if (lo == hi) return evaluate(P, lo) == 0 ? Isolation::one : Isolation::none;
+  if (evaluate(P, lo) == 0 || evaluate(P, hi) == 0) return Isolation::unknown;
+  int v = descartes_variations(P, lo, hi);
+  return v == 0 ? Isolation::none : v == 1 ? Isolation::one : Isolation::unknown;
+}
+
+Polynomial_1 eliminate(const Polynomial_1& P, const Polynomial_2& Q) {
+  std::vector<Polynomial_1> pc;
+  for (int i = 0; i <= P.degree(); ++i) pc.emplace_back(P[i]);
+  Polynomial_2 P2(pc.begin(), pc.end());
+  Polynomial_1 R = CGAL::Polynomial_traits_d<Polynomial_2>::Resultant()(P2, Q);
+  if (R.is_zero()) return R;
+  R = CGAL::Polynomial_traits_d<Polynomial_1>::Make_square_free()(R);
+  return R;
+}
+
+namespace {
 }  // namespace
 
 Certified_number certify(const Enclosure_fn& enclose, int bits, const Polynomial_1* P) {
-  std::vector<Algebraic_real_1> roots;
-  if (P) roots = real_roots(*P);
+  if (P && P->is_zero()) P = nullptr;  // no usable relation: enclosure only
+  Polynomial_1 square_free;
+  if (P) {  // Descartes counts multiple roots with multiplicity
+    square_free = CGAL::Polynomial_traits_d<Polynomial_1>::Make_square_free()(*P);
+    P = &square_free;
+  }
   const mpfr_prec_t cap = static_cast<mpfr_prec_t>(16 * (bits + 64));
   Certified_number best;
   bool have = false;
@@ -136,10 +195,10 @@ Certified_number certify(const Enclosure_fn& enclose, int bits, const Polynomial
       if (!P) {
         if (tight) return best;
       } else {
-        std::size_t n = roots_in(roots, best.lower, best.upper);
-        if (n == 0)
+        Isolation n = isolates_one_root(*P, best.lower, best.upper);
+        if (n == Isolation::none)
           throw Internal_error("enclosure holds no root of the defining polynomial");
-        if (n == 1) {
+        if (n == Isolation::one) {
           // A rational root is reported exactly when the simplest rational of
           // the isolating interval is a root (a proof: P(r) = 0, r isolated).
           // This also settles values that are exactly 0.

@@ -108,6 +108,16 @@ Oval_point oval_point(const Frame& f, const Interval& s, bool on_axis, int side,
   return {s, alpha, beta, x, y, fv, fv / o(f.uf), as / o(f.us)};
 }
 
+std::optional<Rational> exact_sqrt(const Rational& x) {
+  if (mpz_perfect_square_p(x.get_num().get_mpz_t()) == 0 ||
+      mpz_perfect_square_p(x.get_den().get_mpz_t()) == 0)
+    return std::nullopt;
+  Integer n, d;
+  mpz_sqrt(n.get_mpz_t(), x.get_num().get_mpz_t());
+  mpz_sqrt(d.get_mpz_t(), x.get_den().get_mpz_t());
+  return Rational(n, d);
+}
+
 // Polynomials over Q(a), a² = A: coefficient r + i·a.
 struct Qa {
   Rational r, i;
@@ -116,6 +126,10 @@ using Poly_qa = std::vector<Qa>;
 
 struct Qa_algebra {
   Rational A;
+  /// a itself when it is rational (A a perfect square): then Q(a) = Q and
+  /// no norm is needed (it would square every polynomial's degree).
+  std::optional<Rational> a = exact_sqrt(A);
+  Rational fold(const Qa& t) const { return t.r + t.i * *a; }
   Poly_qa add(const Poly_qa& x, const Poly_qa& y, int sy = 1) const {
     Poly_qa z(std::max(x.size(), y.size()), Qa{0, 0});
     for (std::size_t k = 0; k < x.size(); ++k) { z[k].r += x[k].r; z[k].i += x[k].i; }
@@ -145,36 +159,105 @@ struct Qa_algebra {
   }
 };
 
+// The oval's polynomials in s over Q(a) (MATH.md §2.2): α, α', β² = B and
+// G = s² − 2αp + W (so that |MD|² = G − 2βq).
+struct Oval_polynomials {
+  Poly_qa alpha, dalpha, B, G;
+  explicit Oval_polynomials(const Frame& f) {
+    Qa_algebra Q{f.A};
+    auto c = [](const Rational& r, const Rational& i = 0) { return Qa{r, i}; };
+    alpha = {c((f.k2 - f.v2 * f.A) / (2 * f.k2)), c(0, -f.v2 / f.k2), c((1 - f.v2) / (2 * f.k2))};
+    dalpha = {alpha[1], c(2 * alpha[2].r)};
+    B = Q.sub(Poly_qa{c(0), c(0), c(1 / f.k2)}, Q.mul(alpha, alpha));
+    G = Q.sub(Poly_qa{c(f.W), c(0), c(1)}, Q.scale(alpha, 2 * f.p));
+  }
+};
+
 // MATH.md §2.2: f'(s) = 0 for f = v(a + s) + |MD(s)|. With U = s − α'p,
-// V = q(s/k² − αα'), G = s² − 2αp + W (|MD|² = G − 2βq) the condition
-// Uβ − V = −v|MD|β squares to X + βY = 0, X = BU² + V² − v²BG,
-// Y = 2v²qB − 2UV, B = β²; hence X² − BY² = 0 (degree 12 over Q(a)), and
-// times its conjugate a → −a, degree 24 over Q. Its roots contain every
-// critical point of f on the boundary of F (and spurious ones, harmless:
-// each root in (s+, s−) is a feasible meeting point).
+// V = q(s/k² − αα') the condition Uβ − V = −v|MD|β squares to X + βY = 0,
+// X = BU² + V² − v²BG, Y = 2v²qB − 2UV; hence X² − BY² = 0 (degree 12 over
+// Q(a)), and times its conjugate a → −a, degree 24 over Q. Its roots contain
+// every critical point of f on the boundary of F (and spurious ones,
+// harmless: each root in (s+, s−) is a feasible meeting point).
 Poly_qa critical_polynomial_qa(const Frame& f) {
   Qa_algebra Q{f.A};
-  auto c = [](const Rational& r, const Rational& i = 0) { return Qa{r, i}; };
-  Poly_qa alpha{c((f.k2 - f.v2 * f.A) / (2 * f.k2)), c(0, -f.v2 / f.k2),
-                c((1 - f.v2) / (2 * f.k2))};
-  Poly_qa dalpha{alpha[1], c(2 * alpha[2].r)};
-  Poly_qa B = Q.sub(Poly_qa{c(0), c(0), c(1 / f.k2)}, Q.mul(alpha, alpha));
-  Poly_qa U = Q.sub(Poly_qa{c(0), c(1)}, Q.scale(dalpha, f.p));
-  Poly_qa V = Q.scale(Q.sub(Poly_qa{c(0), c(1 / f.k2)}, Q.mul(alpha, dalpha)), f.q);
-  Poly_qa G = Q.sub(Poly_qa{c(f.W), c(0), c(1)}, Q.scale(alpha, 2 * f.p));
-  Poly_qa X = Q.sub(Q.add(Q.mul(B, Q.mul(U, U)), Q.mul(V, V)), Q.scale(Q.mul(B, G), f.v2));
-  Poly_qa Y = Q.sub(Q.scale(B, 2 * f.v2 * f.q), Q.scale(Q.mul(U, V), 2));
-  return Q.sub(Q.mul(X, X), Q.mul(B, Q.mul(Y, Y)));
+  const Oval_polynomials o(f);
+  auto c = [](const Rational& r) { return Qa{r, 0}; };
+  Poly_qa U = Q.sub(Poly_qa{c(0), c(1)}, Q.scale(o.dalpha, f.p));
+  Poly_qa V = Q.scale(Q.sub(Poly_qa{c(0), c(1 / f.k2)}, Q.mul(o.alpha, o.dalpha)), f.q);
+  Poly_qa X = Q.sub(Q.add(Q.mul(o.B, Q.mul(U, U)), Q.mul(V, V)), Q.scale(Q.mul(o.B, o.G), f.v2));
+  Poly_qa Y = Q.sub(Q.scale(o.B, 2 * f.v2 * f.q), Q.scale(Q.mul(U, V), 2));
+  return Q.sub(Q.mul(X, X), Q.mul(o.B, Q.mul(Y, Y)));
 }
+
+// Bivariate polynomials over Q(a) in (X, s): entry j is the coefficient of
+// X^j, a polynomial in s. Used to write the relation between an output value
+// X and the parameter s, then to eliminate s (internal::eliminate).
+using Bi_qa = std::vector<Poly_qa>;
+
+struct Bi_algebra {
+  Qa_algebra Q;
+  Bi_qa add(const Bi_qa& x, const Bi_qa& y, int sy = 1) const {
+    Bi_qa z(std::max(x.size(), y.size()));
+    for (std::size_t j = 0; j < z.size(); ++j) {
+      Poly_qa xj = j < x.size() ? x[j] : Poly_qa{}, yj = j < y.size() ? y[j] : Poly_qa{};
+      z[j] = Q.add(xj, yj, sy);
+    }
+    return z;
+  }
+  Bi_qa sub(const Bi_qa& x, const Bi_qa& y) const { return add(x, y, -1); }
+  Bi_qa mul(const Bi_qa& x, const Bi_qa& y) const {
+    Bi_qa z(x.size() + y.size() - 1);
+    for (std::size_t i = 0; i < x.size(); ++i)
+      for (std::size_t j = 0; j < y.size(); ++j) z[i + j] = Q.add(z[i + j], Q.mul(x[i], y[j]));
+    return z;
+  }
+  Bi_qa constant(const Poly_qa& p) const { return {p}; }
+  Bi_qa linear_X(const Rational& c, const Poly_qa& p) const {  // c X + p(s)
+    return {p, Poly_qa{Qa{c, 0}}};
+  }
+  // Norm over Q(a) (times the conjugate), then the integer bivariate polynomial.
+  internal::Polynomial_2 to_integer(Bi_qa x) const {
+    if (Q.a) {
+      for (Poly_qa& p : x)
+        for (Qa& t : p) t = Qa{Q.fold(t), 0};
+    } else {
+      Bi_qa cx = x;
+      for (Poly_qa& p : cx) p = Q.conj(p);
+      x = mul(x, cx);
+    }
+    Integer l = 1;
+    for (const Poly_qa& p : x)
+      for (const Qa& t : p) {
+        if (t.i != 0) throw Internal_error("norm is not rational");
+        mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), t.r.get_den().get_mpz_t());
+      }
+    std::size_t ns = 0;
+    for (const Poly_qa& p : x) ns = std::max(ns, p.size());
+    std::vector<internal::Polynomial_1> outer;  // by power of s
+    for (std::size_t j = 0; j < ns; ++j) {
+      std::vector<CGAL::Gmpz> inner;  // by power of X
+      for (const Poly_qa& p : x) {
+        Rational c = j < p.size() ? p[j].r * l : Rational(0);
+        inner.emplace_back(c.get_num().get_mpz_t());  // c is an integer now
+      }
+      outer.emplace_back(inner.begin(), inner.end());
+    }
+    return internal::Polynomial_2(outer.begin(), outer.end());
+  }
+};
 
 internal::Rational_polynomial critical_polynomial(const Frame& f) {
   Qa_algebra Q{f.A};
   Poly_qa P = critical_polynomial_qa(f);
-  if (f.A != 0) P = Q.mul(P, Q.conj(P));
   internal::Rational_polynomial R;
+  if (Q.a) {  // a rational (a = 0 included): evaluate in Q
+    for (const Qa& t : P) R.push_back(Q.fold(t));
+    return R;
+  }
+  P = Q.mul(P, Q.conj(P));  // the norm from Q(a) to Q
   for (const Qa& t : P) {
-    // a = 0: the i-parts are multiplied by a and vanish.
-    if (f.A != 0 && t.i != 0) throw Internal_error("conjugate product is not rational");
+    if (t.i != 0) throw Internal_error("conjugate product is not rational");
     R.push_back(t.r);
   }
   return R;
@@ -194,18 +277,9 @@ Interval axis_s(const Frame& f, const Rational& m, mpfr_prec_t prec) {
 
 // ---- helpers for results -------------------------------------------------
 // (√p + √q)/c, with its defining polynomial (c²x² − p − q)² − 4pq.
-std::optional<Rational> exact_sqrt(const Rational& x) {
-  if (mpz_perfect_square_p(x.get_num().get_mpz_t()) == 0 ||
-      mpz_perfect_square_p(x.get_den().get_mpz_t()) == 0)
-    return std::nullopt;
-  Integer n, d;
-  mpz_sqrt(n.get_mpz_t(), x.get_num().get_mpz_t());
-  mpz_sqrt(d.get_mpz_t(), x.get_den().get_mpz_t());
-  return Rational(n, d);
-}
 
 Certified_number certify_root_sum(const Rational& p, const Rational& q, const Rational& c,
-                                  int bits) {
+                                  int bits, bool describe) {
   auto rp = exact_sqrt(p), rq = exact_sqrt(q);
   if (rp && rq) return Certified_number::from_rational((*rp + *rq) / c);
   Rational c2 = c * c;
@@ -217,7 +291,7 @@ Certified_number certify_root_sum(const Rational& p, const Rational& q, const Ra
         Interval_ops o{prec};
         return (o.sqrt(o(p)) + o.sqrt(o(q))) / o(c);
       },
-      bits, &I);
+      bits, describe ? &I : nullptr);
 }
 
 Result base_result(const Two_robot_configuration& c, Two_robot_case k) {
@@ -293,6 +367,7 @@ Result solve_two_robot(const Instance& instance, const Solve_options& options) {
 
 Result solve_two_robot(const Two_robot_configuration& c, const Solve_options& options) {
   const int bits = options.bits;
+  const bool describe_all = options.algebraic == Algebraic_output::all;
   const Frame f(c);
   const Two_robot_case k = classify(c);
   Result r = base_result(c, k);
@@ -304,16 +379,16 @@ Result solve_two_robot(const Two_robot_configuration& c, const Solve_options& op
       return r;
     case Two_robot_case::fast_solo:  // T = (|KS| + |SD|) / u_f
       r.chain = {c.fast_id};
-      r.delivery_time = certify_root_sum(f.k2, f.W, f.uf, bits);
+      r.delivery_time = certify_root_sum(f.k2, f.W, f.uf, bits, describe_all);
       return r;
     case Two_robot_case::slow_solo:  // T = (|LS| + |SD|) / u_s
       r.chain = {c.slow_id};
-      r.delivery_time = certify_root_sum(f.A, f.W, f.us, bits);
+      r.delivery_time = certify_root_sum(f.A, f.W, f.us, bits, describe_all);
       return r;
     case Two_robot_case::straight: {
       // T = |KD| / u_f; handover at M = K + λ (D − K), time λ|KD|/u_f.
       r.chain = {c.slow_id, c.fast_id};
-      r.delivery_time = certify_root_sum(f.d2, 0, f.uf, bits);
+      r.delivery_time = certify_root_sum(f.d2, 0, f.uf, bits, describe_all);
       const int root_sign = *straight_root(f);
       auto lambda_at = [&](mpfr_prec_t prec) {
         return straight_lambda(f, Interval_ops{prec}, root_sign);
@@ -325,7 +400,8 @@ Result solve_two_robot(const Two_robot_configuration& c, const Solve_options& op
                                        2 * c1 * c2, c2 * c2};
       auto Il = internal::to_integer_polynomial(Pl);
       r.parameter_name = "lambda";
-      r.parameter = internal::certify(lambda_at, bits, &Il);
+      r.parameter = internal::certify(lambda_at, bits,
+                                      options.algebraic != Algebraic_output::none ? &Il : nullptr);
       Handover h;
       h.from = c.slow_id;
       h.to = c.fast_id;
@@ -339,16 +415,23 @@ Result solve_two_robot(const Two_robot_configuration& c, const Solve_options& op
               Interval_ops o{prec};
               return o(K0) + lambda_at(prec) * o(dh);
             },
-            bits, &Px);
+            bits, describe_all ? &Px : nullptr);
       };
       h.x = coord(f.K.x, f.hx);
       h.y = coord(f.K.y, f.hy);
+      // t = λ |KD| / u_f: (u_f t)² − |KD|² λ² = 0, λ eliminated.
+      internal::Polynomial_1 Pt;
+      if (describe_all) {
+        Bi_algebra BA{Qa_algebra{0}};
+        Bi_qa rel{Poly_qa{Qa{0, 0}, Qa{0, 0}, Qa{-f.d2, 0}}, Poly_qa{}, Poly_qa{Qa{f.uf * f.uf, 0}}};
+        Pt = internal::eliminate(Il, BA.to_integer(rel));
+      }
       h.time = internal::certify(
           [&](mpfr_prec_t prec) {
             Interval_ops o{prec};
             return lambda_at(prec) * o.sqrt(o(f.d2)) / o(f.uf);
           },
-          bits);
+          bits, describe_all ? &Pt : nullptr);
       r.handovers.push_back(h);
       return r;
     }
@@ -414,6 +497,52 @@ Result solve_two_robot(const Two_robot_configuration& c, const Solve_options& op
   auto at = [&](mpfr_prec_t p) {
     return oval_point(f, internal::enclosure(win.s, p), win.on_axis, win.side, p);
   };
+  r.parameter_name = "s";
+  r.parameter = internal::certify([&](mpfr_prec_t p) { return internal::enclosure(win.s, p); },
+                                  bits, options.algebraic != Algebraic_output::none ? &win.poly : nullptr);
+  Handover h;
+  h.from = c.slow_id;
+  h.to = c.fast_id;
+  // Algebraic descriptions: each output X is tied to s by a relation
+  // Q(X, s) = 0 over Q(a) (from M = S + αe + βe⊥, β² = B, |MD|² = G − 2βq),
+  // normed over Q(a); eliminating s against s's polynomial gives X's.
+  internal::Polynomial_1 Px, Py, PT, Pt;
+  if (describe_all) {
+    Qa_algebra Q{f.A};
+    Bi_algebra BA{Q};
+    const Oval_polynomials op(f);
+    auto cq = [](const Rational& x) { return Poly_qa{Qa{x, 0}}; };
+    const Poly_qa a_plus_s{Qa{0, 1}, Qa{1, 0}};
+    auto coordinate = [&](const Rational& S0, const Rational& e_along, const Rational& e_across) {
+      // X − S0 − α e_along = ∓β e_across, squared unless β = 0.
+      Bi_qa base = BA.linear_X(1, Q.add(cq(-S0), Q.scale(op.alpha, -e_along)));
+      Bi_qa rel = win.on_axis ? base
+                              : BA.sub(BA.mul(base, base),
+                                       BA.constant(Q.scale(op.B, e_across * e_across)));
+      return internal::eliminate(win.poly, BA.to_integer(rel));
+    };
+    Px = coordinate(f.S.x, f.ex, f.ey);
+    Py = coordinate(f.S.y, f.ey, f.ex);
+    // T = (v(a + s) + |MD|)/u_f. On the axis |MD|² = G. At a critical point
+    // (the winner, when separated) Uβ − V = −v|MD|β gives |MD| = V/(vβ) − U/v,
+    // so (u_f T − v(a + s) + U/v)² v² B = V²: degree 2 in T, not 4.
+    Bi_qa relT;
+    if (win.on_axis) {
+      Bi_qa u = BA.linear_X(f.uf, Q.scale(a_plus_s, -f.v));
+      relT = BA.sub(BA.mul(u, u), BA.constant(op.G));
+    } else if (separated) {
+      Poly_qa U = Q.sub(Poly_qa{Qa{0, 0}, Qa{1, 0}}, Q.scale(op.dalpha, f.p));
+      Poly_qa V = Q.scale(Q.sub(Poly_qa{Qa{0, 0}, Qa{1 / f.k2, 0}}, Q.mul(op.alpha, op.dalpha)), f.q);
+      Bi_qa u = BA.linear_X(f.uf, Q.add(Q.scale(a_plus_s, -f.v), Q.scale(U, 1 / f.v)));
+      relT = BA.sub(BA.mul(BA.mul(u, u), BA.constant(Q.scale(op.B, f.v2))),
+                    BA.constant(Q.mul(V, V)));
+    }
+    if (!relT.empty()) PT = internal::eliminate(win.poly, BA.to_integer(relT));
+    // t: u_s t − (a + s) = 0.
+    Pt = internal::eliminate(win.poly,
+                             BA.to_integer(BA.linear_X(f.us, Q.scale(a_plus_s, -1))));
+  }
+  auto described = [&](const internal::Polynomial_1& P) { return describe_all ? &P : nullptr; };
   r.delivery_time = internal::certify(
       [&](mpfr_prec_t p) {
         // interval minimum over all candidates: contains the optimum for sure
@@ -424,27 +553,10 @@ Result solve_two_robot(const Two_robot_configuration& c, const Solve_options& op
                                   cands[i].side, p).T);
         return m;
       },
-      bits);
-  r.parameter_name = "s";
-  r.parameter = internal::certify([&](mpfr_prec_t p) { return internal::enclosure(win.s, p); },
-                                  bits, &win.poly);
-  Handover h;
-  h.from = c.slow_id;
-  h.to = c.fast_id;
-  h.x = internal::certify([&](mpfr_prec_t p) { return at(p).x; }, bits);
-  h.y = internal::certify([&](mpfr_prec_t p) { return at(p).y; }, bits);
-  if (f.A == 0) {  // t = s / u_s: a root of P(u_s t)
-    auto Pt = internal::to_integer_polynomial(internal::compose_linear(
-        [&] {
-          internal::Rational_polynomial R;
-          for (int i = 0; i <= win.poly.degree(); ++i) R.emplace_back(Integer(win.poly[i].mpz()));
-          return R;
-        }(),
-        f.us, 0));
-    h.time = internal::certify([&](mpfr_prec_t p) { return at(p).t; }, bits, &Pt);
-  } else {
-    h.time = internal::certify([&](mpfr_prec_t p) { return at(p).t; }, bits);
-  }
+      bits, described(PT));
+  h.x = internal::certify([&](mpfr_prec_t p) { return at(p).x; }, bits, described(Px));
+  h.y = internal::certify([&](mpfr_prec_t p) { return at(p).y; }, bits, described(Py));
+  h.time = internal::certify([&](mpfr_prec_t p) { return at(p).t; }, bits, described(Pt));
   r.handovers.push_back(h);
   return r;
 }

@@ -43,6 +43,24 @@ void expect_encloses(const Certified_number& c, const Real& x, const char* what)
   EXPECT_GE(R(c.upper) + tol, x) << what;
 }
 
+// An algebraic description is checked independently of the solver's own
+// Descartes test: P changes sign between the ends of the isolating interval
+// (so it has a root there), and that interval lies within the enclosure.
+int described = 0;
+void expect_valid_description(const Certified_number& c, const char* what) {
+  if (!c.algebraic) return;
+  ++described;
+  const auto& a = *c.algebraic;
+  auto eval = [&](const Rational& x) {
+    Rational acc = 0;
+    for (auto it = a.coefficients.rbegin(); it != a.coefficients.rend(); ++it) acc = acc * x + Rational(*it);
+    return acc;
+  };
+  EXPECT_LT(sgn(eval(a.lower)) * sgn(eval(a.upper)), 0) << what;
+  EXPECT_LE(c.lower, a.lower) << what;
+  EXPECT_GE(c.upper, a.upper) << what;
+}
+
 TEST(RandomReference, EnclosuresContainIndependentValues) {
   std::mt19937_64 g(20261213);
   std::map<std::string, int> seen;
@@ -51,7 +69,16 @@ TEST(RandomReference, EnclosuresContainIndependentValues) {
   for (int i = 0; i < n; ++i) {
     Two_robot_configuration c = random_configuration(g, i % 2 == 0);
     SCOPED_TRACE("instance " + std::to_string(i));
-    Result r = solve_two_robot(c);
+    Solve_options options;  // every 8th with all polynomials (resultants: slower)
+    options.algebraic = i % 8 == 0 ? Algebraic_output::all : Algebraic_output::parameter;
+    Result r = solve_two_robot(c, options);
+    expect_valid_description(r.delivery_time, "T");
+    if (r.parameter) expect_valid_description(*r.parameter, "parameter");
+    for (const Handover& h : r.handovers) {
+      expect_valid_description(h.time, "t");
+      expect_valid_description(h.x, "x");
+      expect_valid_description(h.y, "y");
+    }
     Reference ref = reference_two_robot(c.S, c.D, c.L, c.K, c.slow_speed, c.fast_speed, 2048);
     seen[r.case_label + (c.L == c.S ? " a=0" : " a>0")]++;
     expect_encloses(r.delivery_time, ref.T, "delivery time");
@@ -96,6 +123,8 @@ TEST(RandomReference, EnclosuresContainIndependentValues) {
   }
   for (auto& [k, v] : seen) std::cout << "  " << k << ": " << v << "\n";
   std::cout << "  handover points checked against the reference: " << points_checked << "\n";
+  std::cout << "  algebraic descriptions checked: " << described << "\n";
+  EXPECT_GT(described, 400);
   for (const char* k : {"fast-solo a>0", "slow-solo a=0", "slow-solo a>0", "straight a=0",
                         "straight a>0", "tangent a=0", "tangent a>0"})
     EXPECT_GT(seen[k], 0) << "no random instance of case " << k;

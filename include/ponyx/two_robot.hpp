@@ -59,8 +59,16 @@ Two_robot_case classify(const Two_robot_configuration& c);
 
 // ---- the solver ------------------------------------------------------------
 
+/// Which values get their defining integer polynomial and isolating interval.
+enum class Algebraic_output {
+  none,       ///< enclosures only (fastest)
+  parameter,  ///< the parameter s or lambda the handover is computed from
+  all         ///< every value: times and coordinates too (resultants; large)
+};
+
 struct Solve_options {
   int bits = 64;  ///< relative width of every enclosure <= 2^-bits
+  Algebraic_output algebraic = Algebraic_output::all;
 };
 
 /// Certified optimal delivery with two robots (every case of MATH.md §2).

@@ -34,11 +34,16 @@ int main(int argc, char** argv) {
 
   std::string file, method = "auto";
   int bits = 64;
+  std::string algebraic = "all";
   CLI::App* solve = app.add_subcommand("solve", "Solve one JSON instance; print the JSON result");
   solve->add_option("FILE", file, "Instance file (JSON), or - for standard input")->required();
   solve->add_option("--method", method, "auto | two-robot | exact | grid | online")
       ->capture_default_str();
   solve->add_option("--bits", bits, "Relative width of every enclosure <= 2^-BITS")
+      ->capture_default_str();
+  solve->add_option("--algebraic", algebraic,
+                    "Defining polynomials for: all values, the parameter only, or none")
+      ->check(CLI::IsMember({"all", "parameter", "none"}))
       ->capture_default_str();
 
   auto is_command = [&app](const std::string& name) {
@@ -69,6 +74,9 @@ int main(int argc, char** argv) {
       ponyx::Instance instance = ponyx::parse_instance(read_input(file));
       ponyx::Solve_options options;
       options.bits = bits;
+      options.algebraic = algebraic == "none"        ? ponyx::Algebraic_output::none
+                          : algebraic == "parameter" ? ponyx::Algebraic_output::parameter
+                                                     : ponyx::Algebraic_output::all;
       ponyx::Result r = ponyx::solve(instance, m, options);
       std::cout << ponyx::to_json(r) << '\n';
     }

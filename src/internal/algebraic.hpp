@@ -11,6 +11,8 @@
 
 #include <CGAL/Algebraic_kernel_d_1.h>
 #include <CGAL/Gmpz.h>
+#include <CGAL/Polynomial.h>
+#include <CGAL/Polynomial_traits_d.h>
 
 #include <functional>
 #include <vector>
@@ -21,6 +23,8 @@ using AK = CGAL::Algebraic_kernel_d_1<CGAL::Gmpz>;
 using Polynomial_1 = AK::Polynomial_1;
 using Algebraic_real_1 = AK::Algebraic_real_1;
 using Bound = AK::Bound;
+/// Bivariate integer polynomial: outer variable s (the parameter), inner x.
+using Polynomial_2 = CGAL::Polynomial<Polynomial_1>;
 
 /// Polynomial with rational coefficients, ascending powers.
 using Rational_polynomial = std::vector<Rational>;
@@ -37,6 +41,17 @@ std::vector<Integer> coefficients(const Polynomial_1& P);
 
 /// All real roots of P (P != 0), increasing.
 std::vector<Algebraic_real_1> real_roots(const Polynomial_1& P);
+
+/// Sign variations of P on (lo, hi) after the Moebius map onto (0, inf): an
+/// upper bound on the number of roots there with the same parity; 0 or 1 is exact.
+int descartes_variations(const Polynomial_1& P, const Rational& lo, const Rational& hi);
+enum class Isolation { none, one, unknown };
+/// Whether [lo, hi] holds no root of P, exactly one (proved), or is undecided.
+Isolation isolates_one_root(const Polynomial_1& P, const Rational& lo, const Rational& hi);
+
+/// Square-free part of Res_s(P(s), Q(x, s)): it vanishes at x whenever
+/// P(s) = 0 and Q(x, s) = 0. Zero when P and Q share a factor.
+Polynomial_1 eliminate(const Polynomial_1& P, const Polynomial_2& Q);
 
 /// Enclosure of a value at working precision `prec` (bits).
 using Enclosure_fn = std::function<Interval(mpfr_prec_t prec)>;
