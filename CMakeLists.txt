@@ -13,6 +13,22 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 option(PONYX_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PONYX_WERROR "Treat warnings as errors" OFF)
 option(BUILD_SHARED_LIBS "Build ponyx as a shared library" ON)
+set(PONYX_SANITIZE "" CACHE STRING
+    "Sanitizers for every target, e.g. address,undefined (scripts/sanitize.sh)")
+option(PONYX_FUZZ "Build the libFuzzer harnesses (clang; scripts/fuzz.sh)" OFF)
+
+if(PONYX_SANITIZE)
+  add_compile_options(-fsanitize=${PONYX_SANITIZE} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${PONYX_SANITIZE})
+endif()
+if(PONYX_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "PONYX_FUZZ needs clang (CXX=clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 include(GNUInstallDirs)
 
@@ -85,4 +101,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ponyxConfig.cmake
 if(PONYX_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(PONYX_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

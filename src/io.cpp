@@ -117,22 +117,23 @@ void check_keys(const Node& obj, const std::string& field, const std::set<std::s
   }
 }
 
-Rational number(const Node* n, const std::string& field) {
+Rational number(const Node* n, const std::string& field, const Number_limits& limits) {
   if (!n) bad(field, "missing");
   if (n->kind != Node::number && n->kind != Node::string)
     bad(field, "expected a number or a numeric string, got " + std::string(kind_name(n->kind)));
   Rational q;
   std::string why;
-  if (!parse_rational(n->text, q, why)) bad(field, why);
+  if (!parse_rational(n->text, q, why, limits)) bad(field, why);
   return q;
 }
 
-Point_2 point(const Node* n, const std::string& field) {
+Point_2 point(const Node* n, const std::string& field, const Number_limits& limits) {
   if (!n) bad(field, "missing");
   if (n->kind != Node::array) bad(field, "expected [x, y], got " + std::string(kind_name(n->kind)));
   if (n->items.size() != 2)
     bad(field, "expected [x, y] (2 coordinates), got " + std::to_string(n->items.size()));
-  return {number(n->items[0].get(), field + "[0]"), number(n->items[1].get(), field + "[1]")};
+  return {number(n->items[0].get(), field + "[0]", limits),
+          number(n->items[1].get(), field + "[1]", limits)};
 }
 
 }  // namespace
@@ -150,8 +151,8 @@ Instance parse_instance(std::string_view text, const Parse_limits& limits) {
   check_keys(root, "", {"source", "destination", "robots", "name", "comment", "meta"});
 
   Instance in;
-  in.source = point(member(root, "source"), "source");
-  in.destination = point(member(root, "destination"), "destination");
+  in.source = point(member(root, "source"), "source", limits.numbers);
+  in.destination = point(member(root, "destination"), "destination", limits.numbers);
   const Node* robots = member(root, "robots");
   if (!robots) bad("robots", "missing");
   if (robots->kind != Node::array)
@@ -174,8 +175,8 @@ Instance parse_instance(std::string_view text, const Parse_limits& limits) {
       robot.id = "r" + std::to_string(i);
     }
     if (!ids.insert(robot.id).second) bad(field + ".id", "duplicate id '" + robot.id + "'");
-    robot.position = point(member(r, "position"), field + ".position");
-    robot.speed = number(member(r, "speed"), field + ".speed");
+    robot.position = point(member(r, "position"), field + ".position", limits.numbers);
+    robot.speed = number(member(r, "speed"), field + ".speed", limits.numbers);
     if (robot.speed <= 0)
       bad(field + ".speed", "must be positive, got " + to_exact_string(robot.speed));
     in.robots.push_back(std::move(robot));

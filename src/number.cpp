@@ -35,13 +35,14 @@ bool parse_integer(std::string_view s, Integer& out) {
 }  // namespace
 
 bool parse_rational(std::string_view text, Rational& out, std::string& why,
-                    long max_exponent) {
+                    const Number_limits& limits) {
+  const long max_exponent = limits.max_exponent;
   if (text.empty()) {
     why = "empty number";
     return false;
   }
-  if (text.size() > 100000) {
-    why = "number literal longer than 100000 characters";
+  if (text.size() > limits.max_chars) {
+    why = "number literal longer than " + std::to_string(limits.max_chars) + " characters";
     return false;
   }
   if (auto slash = text.find('/'); slash != std::string_view::npos) {

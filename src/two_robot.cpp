@@ -67,6 +67,7 @@ auto straight_lambda(const Frame& f, const Ops& o, int root_sign) {
 // The smallest valid λ (root_sign of that root), if segment KD meets F.
 std::optional<int> straight_root(const Frame& f) {
   if (f.d2 == 0) return std::nullopt;  // K = D: the segment is K, not in F
+  if (f.v2 <= 1) return std::nullopt;  // no case 3 without a faster robot
   Expr_ops o;
   Expr a = o.sqrt(o(f.A)), d = o.sqrt(o(f.d2));
   Expr c1 = Expr(-2) * (o(f.v) * a * d + o(f.v2 * f.eh));
@@ -307,18 +308,28 @@ Result base_result(const Two_robot_configuration& c, Two_robot_case k) {
 
 // ===========================================================================
 
+namespace {
+// The solver's convention: slow_speed <= fast_speed, and with equal speeds
+// the "fast" robot is the one nearer to S (so MATH.md §2 item 1 applies).
+Two_robot_configuration normalized(Two_robot_configuration c) {
+  if (c.slow_speed > c.fast_speed ||
+      (c.slow_speed == c.fast_speed && squared_distance(c.L, c.S) < squared_distance(c.K, c.S))) {
+    std::swap(c.L, c.K);
+    std::swap(c.slow_speed, c.fast_speed);
+    std::swap(c.slow_id, c.fast_id);
+  }
+  return c;
+}
+}  // namespace
+
 Two_robot_configuration make_two_robot_configuration(const Instance& in) {
   if (in.robots.size() != 2)
     throw Unsupported_error("method two-robot needs exactly 2 robots, the instance has " +
                             std::to_string(in.robots.size()));
-  const Robot* slow = &in.robots[0];
-  const Robot* fast = &in.robots[1];
-  if (slow->speed > fast->speed ||
-      (slow->speed == fast->speed &&
-       squared_distance(slow->position, in.source) < squared_distance(fast->position, in.source)))
-    std::swap(slow, fast);
-  return {in.source,   in.destination, slow->position, fast->position,
-          slow->speed, fast->speed,    slow->id,       fast->id};
+  const Robot& r0 = in.robots[0];
+  const Robot& r1 = in.robots[1];
+  return normalized({in.source, in.destination, r0.position, r1.position, r0.speed, r1.speed,
+                     r0.id, r1.id});
 }
 
 Apollonius_circle_2 apollonius_circle(const Point_2& S, const Point_2& K, const Rational& v) {
@@ -354,7 +365,8 @@ bool segment_KD_meets_region_F(const Two_robot_configuration& c) {
   return straight_root(Frame(c)).has_value();
 }
 
-Two_robot_case classify(const Two_robot_configuration& c) {
+Two_robot_case classify(const Two_robot_configuration& given) {
+  const Two_robot_configuration c = normalized(given);
   if (c.S == c.D) return Two_robot_case::source_is_destination;
   if (fast_solo_is_optimal(c)) return Two_robot_case::fast_solo;
   if (slow_solo_is_optimal(c)) return Two_robot_case::slow_solo;
@@ -365,7 +377,10 @@ Result solve_two_robot(const Instance& instance, const Solve_options& options) {
   return solve_two_robot(make_two_robot_configuration(instance), options);
 }
 
-Result solve_two_robot(const Two_robot_configuration& c, const Solve_options& options) {
+Result solve_two_robot(const Two_robot_configuration& given, const Solve_options& options) {
+  if (given.slow_speed <= 0 || given.fast_speed <= 0)
+    throw Input_error("two-robot: speeds must be positive");
+  const Two_robot_configuration c = normalized(given);
   const int bits = options.bits;
   const bool describe_all = options.algebraic == Algebraic_output::all;
   const Frame f(c);

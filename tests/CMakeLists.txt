@@ -1,19 +1,20 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-function(ponyx_test name)
+function(ponyx_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE ponyx::ponyx GTest::gtest GTest::gtest_main mpfr gmp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${PONYX_WARN_FLAGS})
-  gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-ponyx_test(test_random_reference test_random_reference.cpp)
-ponyx_test(test_two_robot test_two_robot.cpp)
-ponyx_test(test_io test_io.cpp)
+ponyx_test(test_random_reference validation test_random_reference.cpp)
+ponyx_test(test_two_robot unit test_two_robot.cpp)
+ponyx_test(test_io unit test_io.cpp)
+ponyx_test(test_torture torture test_torture.cpp)
 
-ponyx_test(test_cli test_cli.cpp)
+ponyx_test(test_cli unit test_cli.cpp)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 target_compile_definitions(test_cli PRIVATE

@@ -14,6 +14,7 @@ struct Parse_limits {
   std::size_t max_bytes = std::size_t(1) << 30;  ///< 1 GiB of JSON text
   std::size_t max_depth = 32;
   std::size_t max_robots = 10000000;
+  Number_limits numbers;
 };
 
 /// Parses an instance. A number's value is the exact rational of its literal

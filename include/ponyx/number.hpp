@@ -13,13 +13,19 @@ using Rational = mpq_class;
 /// Exact integer (GMP).
 using Integer = mpz_class;
 
+/// Limits that keep a single number of reasonable size (absurd sizes are
+/// input errors, not hours of arithmetic).
+struct Number_limits {
+  std::size_t max_chars = 1000;  ///< length of the literal text
+  long max_exponent = 1000;      ///< |decimal exponent|
+};
+
 /// Parses the exact value of a decimal literal (`-12.5e-3`, the JSON number
 /// grammar, leading `+` allowed in strings) or a fraction `p/q`.
 /// Returns false and sets `why` when the text is not such a number (NaN,
-/// Infinity, hex, empty, trailing garbage, zero denominator, or an exponent
-/// beyond +-`max_exponent`, which would make an absurdly large integer).
+/// Infinity, hex, empty, trailing garbage, zero denominator) or exceeds the limits.
 bool parse_rational(std::string_view text, Rational& out, std::string& why,
-                    long max_exponent = 4000);
+                    const Number_limits& limits = {});
 
 /// Exact textual form: a terminating decimal when the value has one of at
 /// most `max_digits` fractional digits (plain, or `d.ddde-X` when long),

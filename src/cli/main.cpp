@@ -6,12 +6,66 @@
 
 #include <CLI/CLI.hpp>
 
+#include <gmp.h>
+#include <sys/resource.h>
+#include <sys/time.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <iterator>
 #include <sstream>
 
 namespace {
+
+// ---- resource limits: clear errors instead of hangs, crashes or OOM kills ----
+bool memory_limited = false;
+
+[[noreturn]] void out_of_memory() {
+  const char* msg = memory_limited ? "ponyx: error: out of memory (--max-memory exceeded)\n"
+                                   : "ponyx: internal error: out of memory\n";
+  ssize_t ignored = write(2, msg, std::strlen(msg));
+  (void)ignored;
+  _exit(memory_limited ? 2 : 1);
+}
+// GMP aborts when an allocation fails; these report it and exit instead.
+void* gmp_alloc(std::size_t n) {
+  void* p = std::malloc(n);
+  if (!p) out_of_memory();
+  return p;
+}
+void* gmp_realloc(void* p, std::size_t, std::size_t n) {
+  void* q = std::realloc(p, n);
+  if (!q) out_of_memory();
+  return q;
+}
+void gmp_free(void* p, std::size_t) { std::free(p); }
+
+void on_timeout(int) {
+  const char msg[] = "ponyx: error: time limit exceeded (--timeout)\n";
+  ssize_t ignored = write(2, msg, sizeof msg - 1);
+  (void)ignored;
+  _exit(2);
+}
+
+void apply_limits(double timeout_seconds, std::size_t max_memory_mib) {
+  if (timeout_seconds > 0) {
+    std::signal(SIGALRM, on_timeout);
+    itimerval t{};
+    t.it_value.tv_sec = static_cast<time_t>(timeout_seconds);
+    t.it_value.tv_usec = static_cast<suseconds_t>((timeout_seconds - t.it_value.tv_sec) * 1e6);
+    setitimer(ITIMER_REAL, &t, nullptr);
+  }
+  if (max_memory_mib > 0) {
+    rlimit r{};
+    r.rlim_cur = r.rlim_max = static_cast<rlim_t>(max_memory_mib) << 20;
+    if (setrlimit(RLIMIT_AS, &r) != 0) throw ponyx::Input_error("--max-memory: cannot set the limit");
+    memory_limited = true;
+  }
+}
 
 std::string read_input(const std::string& path) {
   std::ostringstream ss;
@@ -28,6 +82,7 @@ std::string read_input(const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  mp_set_memory_functions(gmp_alloc, gmp_realloc, gmp_free);
   CLI::App app{"ponyx: certified optimal message delivery by robots with different speeds"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "ponyx 0.1.0");
@@ -41,6 +96,13 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   solve->add_option("--bits", bits, "Relative width of every enclosure <= 2^-BITS")
       ->capture_default_str();
+  double timeout = 0;
+  std::size_t max_memory = 0;
+  for (CLI::App* sub : {solve}) {
+    sub->add_option("--timeout", timeout, "Give up after SECONDS (exit 2); 0: no limit")
+        ->check(CLI::Range(0.0, 1e7));
+    sub->add_option("--max-memory", max_memory, "Give up beyond MIB of memory (exit 2); 0: no limit");
+  }
   solve->add_option("--algebraic", algebraic,
                     "Defining polynomials for: all values, the parameter only, or none")
       ->check(CLI::IsMember({"all", "parameter", "none"}))
@@ -69,6 +131,7 @@ int main(int argc, char** argv) {
   }
 
   try {
+    apply_limits(timeout, max_memory);
     if (solve->parsed()) {
       ponyx::Method m = ponyx::parse_method(method);
       ponyx::Instance instance = ponyx::parse_instance(read_input(file));
@@ -85,8 +148,7 @@ int main(int argc, char** argv) {
     std::cerr << "ponyx: error: " << e.what() << '\n';
     return 2;
   } catch (const std::bad_alloc&) {
-    std::cerr << "ponyx: internal error: out of memory\n";
-    return 1;
+    out_of_memory();
   } catch (const std::exception& e) {
     std::cerr << "ponyx: internal error: " << e.what() << '\n';
     return 1;

@@ -1,0 +1,6 @@
+# libFuzzer harnesses (built with -DPONYX_FUZZ=ON and clang; run by scripts/fuzz.sh).
+foreach(name fuzz_parse fuzz_solve)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ponyx::ponyx)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+endforeach()
