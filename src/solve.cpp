@@ -44,8 +44,8 @@ Result solve_single(const Instance& in, const Solve_options& options) {
 
 Result solve(const Instance& in, Method method, const Solve_options& options) {
   validate(in);
-  if (options.bits < 1 || options.bits > 100000)
-    throw Input_error("--bits: must be between 1 and 100000");
+  if (options.bits < 1 || options.bits > 10000)
+    throw Input_error("--bits: must be between 1 and 10000");
   switch (method) {
     case Method::automatic:
       if (in.robots.size() == 1) return solve_single(in, options);

@@ -382,7 +382,7 @@ Result solve_two_robot(const Two_robot_configuration& given, const Solve_options
     throw Input_error("two-robot: speeds must be positive");
   const Two_robot_configuration c = normalized(given);
   const int bits = options.bits;
-  const bool describe_all = options.algebraic == Algebraic_output::all;
+  bool describe_all = options.algebraic == Algebraic_output::all;
   const Frame f(c);
   const Two_robot_case k = classify(c);
   Result r = base_result(c, k);
@@ -522,6 +522,15 @@ Result solve_two_robot(const Two_robot_configuration& given, const Solve_options
   // Q(X, s) = 0 over Q(a) (from M = S + αe + βe⊥, β² = B, |MD|² = G − 2βq),
   // normed over Q(a); eliminating s against s's polynomial gives X's.
   internal::Polynomial_1 Px, Py, PT, Pt;
+  // Resultant cost grows with the size of s's polynomial: past a budget
+  // (about 12000 decimal digits in all) the descriptions are skipped, noted.
+  std::size_t poly_bits = 0;
+  for (int i = 0; i <= win.poly.degree(); ++i)
+    poly_bits += mpz_sizeinbase(win.poly[i].mpz(), 2);
+  if (describe_all && poly_bits > 40000) {
+    describe_all = false;
+    r.notes.push_back("algebraic_descriptions_skipped_too_large");
+  }
   if (describe_all) {
     Qa_algebra Q{f.A};
     Bi_algebra BA{Q};

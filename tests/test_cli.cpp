@@ -95,7 +95,7 @@ TEST(Cli, BadInputExitsTwoWithAMessage) {
       {"solve /nonexistent/file.json", "", "cannot open"},
       {"solve - --method teleport", "{}", "unknown method"},
       {"solve - --bits 0", R"({"source":[0,0],"destination":[1,0],)" + robots + "}", "--bits"},
-      {"solve - --bits 1000000000", R"({"source":[0,0],"destination":[1,0],)" + robots + "}", "--bits"},
+      {"solve - --bits 10001", R"({"source":[0,0],"destination":[1,0],)" + robots + "}", "--bits"},
       {"solve - --bits many", "{}", "bits"},
       {"solve - --method two-robot",
        R"({"source":[0,0],"destination":[1,0],"robots":[{"position":[0,0],"speed":1}]})", "exactly 2 robots"},
@@ -110,6 +110,38 @@ TEST(Cli, BadInputExitsTwoWithAMessage) {
     EXPECT_NE(r.err.find(b.expect), std::string::npos) << "stderr: " << r.err;
     EXPECT_TRUE(r.out.empty());
   }
+}
+
+TEST(Cli, ResourceLimitsAreCleanErrors) {
+  // 10000-bit enclosures take seconds: a tiny --timeout stops the run cleanly.
+  std::string oval = slurp(data("instances/math-6-oval.json"));
+  Cli_run t = run("solve - --bits 10000 --algebraic none --timeout 0.2", oval);
+  EXPECT_EQ(t.status, 2);
+  EXPECT_NE(t.err.find("time limit exceeded"), std::string::npos) << t.err;
+  // 300000 robots do not fit in 64 MiB: a clean error, not a crash.
+  std::string many = R"({"source":[0,0],"destination":[1,0],"robots":[)";
+  for (int i = 0; i < 300000; ++i) many += std::string(i ? "," : "") + R"({"position":[1,2],"speed":"1/3"})";
+  many += "]}";
+  Cli_run m = run("solve - --max-memory 64", many);
+  EXPECT_EQ(m.status, 2);
+  EXPECT_NE(m.err.find("out of memory (--max-memory"), std::string::npos) << m.err;
+  EXPECT_EQ(run("solve - --timeout -1", oval).status, 2);
+  EXPECT_EQ(run("solve - --bits 10001", oval).status, 2);
+}
+
+TEST(Cli, AlgebraicOption) {
+  std::string in = slurp(data("instances/math-6-oval.json"));
+  auto all = nlohmann::json::parse(run("solve - --algebraic all", in).out);
+  auto par = nlohmann::json::parse(run("solve - --algebraic parameter", in).out);
+  auto none = nlohmann::json::parse(run("solve - --algebraic none", in).out);
+  EXPECT_TRUE(all["delivery_time"].contains("algebraic"));
+  EXPECT_TRUE(all["handovers"][0]["point"]["x"].contains("algebraic"));
+  EXPECT_FALSE(par["delivery_time"].contains("algebraic"));
+  EXPECT_TRUE(par["parameter"]["value"].contains("algebraic"));
+  EXPECT_FALSE(none["parameter"]["value"].contains("algebraic"));
+  // The enclosures do not depend on the option.
+  EXPECT_EQ(all["delivery_time"]["lower"], none["delivery_time"]["lower"]);
+  EXPECT_EQ(run("solve - --algebraic some", in).status, 2);
 }
 
 TEST(Cli, HelpAndVersionExitZero) {
