@@ -60,6 +60,7 @@ add_library(ponyx
   src/certified.cpp
   src/algebraic.cpp
   src/two_robot.cpp
+  src/online.cpp
   src/solve.cpp)
 add_library(ponyx::ponyx ALIAS ponyx)
 target_include_directories(ponyx PUBLIC

@@ -1,4 +1,5 @@
 #include <ponyx/error.hpp>
+#include <ponyx/online.hpp>
 #include <ponyx/solve.hpp>
 
 #include <set>
@@ -55,9 +56,10 @@ Result solve(const Instance& in, Method method, const Solve_options& options) {
           "solver, which is not available yet");
     case Method::two_robot:
       return solve_two_robot(in, options);
+    case Method::online:
+      return solve_online(in, options);
     case Method::exact:
     case Method::grid:
-    case Method::online:
       throw Unsupported_error("method not available yet in this version of ponyx");
   }
   throw Internal_error("unknown method");

@@ -8,6 +8,7 @@
 #include <ponyx/two_robot.hpp>
 
 #include "internal/algebraic.hpp"
+#include "internal/exact.hpp"
 #include "internal/frame.hpp"
 #include "internal/interval.hpp"
 
@@ -277,24 +278,6 @@ Interval axis_s(const Frame& f, const Rational& m, mpfr_prec_t prec) {
 }
 
 // ---- helpers for results -------------------------------------------------
-// (√p + √q)/c, with its defining polynomial (c²x² − p − q)² − 4pq.
-
-Certified_number certify_root_sum(const Rational& p, const Rational& q, const Rational& c,
-                                  int bits, bool describe) {
-  auto rp = exact_sqrt(p), rq = exact_sqrt(q);
-  if (rp && rq) return Certified_number::from_rational((*rp + *rq) / c);
-  Rational c2 = c * c;
-  internal::Rational_polynomial P{(p + q) * (p + q) - 4 * p * q, 0, -2 * c2 * (p + q), 0,
-                                  c2 * c2};
-  auto I = internal::to_integer_polynomial(P);
-  return internal::certify(
-      [&](mpfr_prec_t prec) {
-        Interval_ops o{prec};
-        return (o.sqrt(o(p)) + o.sqrt(o(q))) / o(c);
-      },
-      bits, describe ? &I : nullptr);
-}
-
 Result base_result(const Two_robot_configuration& c, Two_robot_case k) {
   Result r;
   r.method = "two-robot";
@@ -307,6 +290,37 @@ Result base_result(const Two_robot_configuration& c, Two_robot_case k) {
 }  // namespace
 
 // ===========================================================================
+
+namespace internal {
+
+// (√p + √q)/c, with its defining polynomial (c²x² − p − q)² − 4pq.
+
+Certified_number certify_root_sum(const Rational& p, const Rational& q, const Rational& c,
+                                  int bits, bool describe) {
+  auto rp = exact_sqrt(p), rq = exact_sqrt(q);
+  if (rp && rq) return Certified_number::from_rational((*rp + *rq) / c);
+  Rational c2 = c * c;
+  internal::Rational_polynomial P{(p + q) * (p + q) - 4 * p * q, 0, -2 * c2 * (p + q), 0,
+                                  c2 * c2};
+  auto I = to_integer_polynomial(P);
+  return certify(
+      [&](mpfr_prec_t prec) {
+        Interval_ops o{prec};
+        return (o.sqrt(o(p)) + o.sqrt(o(q))) / o(c);
+      },
+      bits, describe ? &I : nullptr);
+}
+
+int compare_root_sums(const Rational& p1, const Rational& q1, const Rational& c1,
+                      const Rational& p2, const Rational& q2, const Rational& c2) {
+  Expr_ops o;
+  Expr d = (o.sqrt(o(p1)) + o.sqrt(o(q1))) / o(c1) - (o.sqrt(o(p2)) + o.sqrt(o(q2))) / o(c2);
+  return expr_sign(d);
+}
+
+}  // namespace internal
+
+using internal::certify_root_sum;
 
 namespace {
 // The solver's convention: slow_speed <= fast_speed, and with equal speeds

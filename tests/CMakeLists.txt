@@ -13,6 +13,7 @@ ponyx_test(test_random_reference validation test_random_reference.cpp)
 ponyx_test(test_two_robot unit test_two_robot.cpp)
 ponyx_test(test_io unit test_io.cpp)
 ponyx_test(test_torture torture test_torture.cpp)
+ponyx_test(test_online unit test_online.cpp)
 
 ponyx_test(test_cli unit test_cli.cpp)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
