@@ -28,3 +28,6 @@ add_test(NAME consumer_find_package
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/consumer)
 set_tests_properties(consumer_find_package PROPERTIES LABELS unit TIMEOUT 300)
+
+ponyx_test(test_batch unit test_batch.cpp)
+target_link_libraries(test_batch PRIVATE nlohmann_json::nlohmann_json)

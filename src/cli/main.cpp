@@ -1,5 +1,6 @@
 // ponyx: the command-line tool. Thin: parse arguments, call the library, print.
 // Exit status (INTERFACE.md): 0 success, 2 bad input or usage, 1 internal failure.
+#include <ponyx/batch.hpp>
 #include <ponyx/error.hpp>
 #include <ponyx/io.hpp>
 #include <ponyx/solve.hpp>
@@ -87,18 +88,21 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "ponyx 0.1.0");
 
-  std::string file, method = "auto";
+  std::string file, method = "auto", algebraic = "all", shard = "0/1";
   int bits = 64;
-  std::string algebraic = "all";
-  CLI::App* solve = app.add_subcommand("solve", "Solve one JSON instance; print the JSON result");
-  solve->add_option("FILE", file, "Instance file (JSON), or - for standard input")->required();
-  solve->add_option("--method", method, "auto | two-robot | exact | grid | online")
-      ->capture_default_str();
-  solve->add_option("--bits", bits, "Relative width of every enclosure <= 2^-BITS")
-      ->capture_default_str();
   double timeout = 0;
   std::size_t max_memory = 0;
-  for (CLI::App* sub : {solve}) {
+  unsigned threads = 0;
+  bool progress = false;
+  CLI::App* solve = app.add_subcommand("solve", "Solve one JSON instance; print the JSON result");
+  solve->add_option("FILE", file, "Instance file (JSON), or - for standard input")->required();
+  CLI::App* batch = app.add_subcommand(
+      "batch", "Solve JSON Lines from standard input; one result line per input line, in order");
+  for (CLI::App* sub : {solve, batch}) {
+    sub->add_option("--method", method, "auto | two-robot | online | exact | grid")
+        ->capture_default_str();
+    sub->add_option("--bits", bits, "Relative width of every enclosure <= 2^-BITS (1..10000)")
+        ->capture_default_str();
     sub->add_option("--timeout", timeout, "Give up after SECONDS (exit 2); 0: no limit")
         ->check(CLI::Range(0.0, 1e7));
     sub->add_option("--max-memory", max_memory, "Give up beyond MIB of memory (exit 2); 0: no limit");
@@ -107,6 +111,14 @@ int main(int argc, char** argv) {
                     "Defining polynomials for: all values, the parameter only, or none")
       ->check(CLI::IsMember({"all", "parameter", "none"}))
       ->capture_default_str();
+  std::string batch_algebraic = "none";
+  batch->add_option("--algebraic", batch_algebraic, "all | parameter | none")
+      ->check(CLI::IsMember({"all", "parameter", "none"}))
+      ->capture_default_str();
+  batch->add_option("--threads", threads, "Worker threads (0: all cores)")->capture_default_str();
+  batch->add_option("--shard", shard, "Process only lines L with (L-1) % N == I, as I/N")
+      ->capture_default_str();
+  batch->add_flag("--progress", progress, "Progress on stderr (default when stderr is a terminal)");
 
   auto is_command = [&app](const std::string& name) {
     for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
@@ -132,16 +144,37 @@ int main(int argc, char** argv) {
 
   try {
     apply_limits(timeout, max_memory);
+    ponyx::Method m = ponyx::parse_method(method);
+    auto level = [](const std::string& a) {
+      return a == "none"        ? ponyx::Algebraic_output::none
+             : a == "parameter" ? ponyx::Algebraic_output::parameter
+                                : ponyx::Algebraic_output::all;
+    };
+    if (bits < 1 || bits > 10000) throw ponyx::Input_error("--bits: must be between 1 and 10000");
     if (solve->parsed()) {
-      ponyx::Method m = ponyx::parse_method(method);
       ponyx::Instance instance = ponyx::parse_instance(read_input(file));
       ponyx::Solve_options options;
       options.bits = bits;
-      options.algebraic = algebraic == "none"        ? ponyx::Algebraic_output::none
-                          : algebraic == "parameter" ? ponyx::Algebraic_output::parameter
-                                                     : ponyx::Algebraic_output::all;
+      options.algebraic = level(algebraic);
       ponyx::Result r = ponyx::solve(instance, m, options);
       std::cout << ponyx::to_json(r) << '\n';
+    } else if (batch->parsed()) {
+      ponyx::Batch_options options;
+      options.method = m;
+      options.solve.bits = bits;
+      options.solve.algebraic = level(batch_algebraic);
+      options.threads = threads;
+      options.progress = progress || isatty(2);
+      auto slash = shard.find('/');
+      try {
+        if (slash == std::string::npos) throw std::invalid_argument(shard);
+        options.shard_index = std::stoul(shard.substr(0, slash));
+        options.shard_count = std::stoul(shard.substr(slash + 1));
+      } catch (const std::exception&) {
+        throw ponyx::Input_error("--shard: expected I/N, got '" + shard + "'");
+      }
+      std::ios::sync_with_stdio(false);
+      ponyx::run_batch(std::cin, std::cout, options);
     }
     return 0;
   } catch (const ponyx::Input_error& e) {

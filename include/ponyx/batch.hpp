@@ -1,0 +1,39 @@
+// Batch mode (INTERFACE.md `ponyx batch`): JSON Lines in, one result line per
+// input line out, in input order, on every core, in bounded memory.
+#ifndef PONYX_BATCH_HPP
+#define PONYX_BATCH_HPP
+
+#include <ponyx/io.hpp>
+#include <ponyx/solve.hpp>
+
+#include <cstddef>
+#include <iosfwd>
+
+namespace ponyx {
+
+struct Batch_options {
+  Method method = Method::automatic;
+  Solve_options solve{64, Algebraic_output::none};  ///< polynomials on request only
+  unsigned threads = 0;         ///< 0: all cores
+  std::size_t shard_index = 0;  ///< process lines with (line - 1) % shard_count == shard_index
+  std::size_t shard_count = 1;
+  std::size_t chunk_lines = 0;  ///< lines read ahead (0: 1024 per thread); bounds memory
+  bool progress = false;        ///< a progress line on stderr
+  Parse_limits limits;
+};
+
+struct Batch_stats {
+  std::size_t lines = 0;   ///< lines read (all shards)
+  std::size_t solved = 0;  ///< result lines written
+  std::size_t errors = 0;  ///< error lines written
+};
+
+/// Reads instances, one JSON object a line, from `in`; writes to `out` one
+/// compact result object a line with an added "line" field (1-based input
+/// line number), or {"line": N, "error": "..."} for a line that fails
+/// (malformed, unsupported, internal failure); the run goes on.
+Batch_stats run_batch(std::istream& in, std::ostream& out, const Batch_options& options);
+
+}  // namespace ponyx
+
+#endif

@@ -1,0 +1,98 @@
+#include <ponyx/batch.hpp>
+#include <ponyx/error.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <istream>
+#include <ostream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace ponyx {
+
+namespace {
+
+std::string error_line(std::size_t line, const std::string& message) {
+  nlohmann::json j;
+  j["line"] = line;
+  j["error"] = message;
+  return j.dump();
+}
+
+struct Line_result {
+  std::string json;
+  bool ok = false;
+};
+
+Line_result solve_line(const std::string& text, std::size_t line, const Batch_options& o) {
+  try {
+    if (text.find_first_not_of(" \t\r") == std::string::npos) return {error_line(line, "empty line")};
+    Result r = solve(parse_instance(text, o.limits), o.method, o.solve);
+    std::string json = to_json(r, -1);
+    return {"{\"line\":" + std::to_string(line) + "," + json.substr(1), true};  // {"line":N, ...}
+  } catch (const Input_error& e) {
+    return {error_line(line, e.what())};
+  } catch (const std::bad_alloc&) {
+    return {error_line(line, "internal error: out of memory")};
+  } catch (const std::exception& e) {
+    return {error_line(line, std::string("internal error: ") + e.what())};
+  }
+}
+
+}  // namespace
+
+Batch_stats run_batch(std::istream& in, std::ostream& out, const Batch_options& o) {
+  if (o.shard_count == 0 || o.shard_index >= o.shard_count)
+    throw Input_error("--shard: expected I/N with 0 <= I < N");
+  const unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t chunk = o.chunk_lines ? o.chunk_lines : 1024 * static_cast<std::size_t>(threads);
+  Batch_stats stats;
+  const auto start = std::chrono::steady_clock::now();
+
+  std::vector<std::string> texts;
+  std::vector<std::size_t> numbers;
+  std::vector<Line_result> results;
+  std::string text;
+  bool more = true;
+  while (more) {
+    texts.clear();
+    numbers.clear();
+    while (texts.size() < chunk && (more = static_cast<bool>(std::getline(in, text)))) {
+      ++stats.lines;
+      if ((stats.lines - 1) % o.shard_count != o.shard_index) continue;
+      texts.push_back(std::move(text));
+      numbers.push_back(stats.lines);
+    }
+    results.assign(texts.size(), Line_result{});
+    std::atomic<std::size_t> next{0};
+    auto work = [&] {
+      for (std::size_t i; (i = next.fetch_add(1)) < texts.size();)
+        results[i] = solve_line(texts[i], numbers[i], o);
+    };
+    if (threads == 1 || texts.size() < 2) {
+      work();
+    } else {
+      std::vector<std::thread> pool;
+      for (unsigned t = 0; t < threads; ++t) pool.emplace_back(work);
+      for (std::thread& t : pool) t.join();
+    }
+    for (const Line_result& r : results) {
+      out << r.json << '\n';
+      ++(r.ok ? stats.solved : stats.errors);
+    }
+    out.flush();
+    if (o.progress) {
+      double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::fprintf(stderr, "\rponyx batch: %zu lines, %zu results, %zu errors, %.0f lines/s   ",
+                   stats.lines, stats.solved, stats.errors, s > 0 ? stats.lines / s : 0.0);
+    }
+  }
+  if (o.progress) std::fprintf(stderr, "\n");
+  return stats;
+}
+
+}  // namespace ponyx
