@@ -37,6 +37,7 @@ find_package(CGAL 5.5 REQUIRED COMPONENTS Core)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(NLopt REQUIRED)
 find_path(MPFI_INCLUDE_DIR mpfi.h REQUIRED)
 find_library(MPFI_LIBRARY mpfi REQUIRED)
 
@@ -63,6 +64,7 @@ add_library(ponyx
   src/two_robot.cpp
   src/online.cpp
   src/batch.cpp
+  src/ratio.cpp
   src/solve.cpp)
 add_library(ponyx::ponyx ALIAS ponyx)
 target_include_directories(ponyx PUBLIC
@@ -72,7 +74,7 @@ target_include_directories(ponyx PRIVATE ${MPFI_INCLUDE_DIR} src)
 target_link_libraries(ponyx
   PUBLIC gmpxx gmp
   PRIVATE CGAL::CGAL CGAL::CGAL_Core nlohmann_json::nlohmann_json ${MPFI_LIBRARY} mpfr
-          Threads::Threads)
+          Threads::Threads NLopt::nlopt)
 target_compile_definitions(ponyx PRIVATE CGAL_USE_MPFI)
 target_compile_options(ponyx PRIVATE ${PONYX_FP_FLAGS} ${PONYX_WARN_FLAGS} ${PONYX_CGAL_WARN_FLAGS})
 set_target_properties(ponyx PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)

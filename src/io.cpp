@@ -1,8 +1,10 @@
 #include <ponyx/error.hpp>
 #include <ponyx/io.hpp>
+#include <ponyx/ratio.hpp>
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <map>
 #include <memory>
 #include <set>
@@ -201,7 +203,38 @@ json to_json(const Certified_number& c) {
 }
 }  // namespace
 
-std::string to_json(const Result& r, int indent) {
+namespace {
+json result_json(const Result& r);
+}
+
+std::string to_json(const Result& r, int indent) { return result_json(r).dump(indent); }
+
+namespace {
+json instance_json(const Instance& in) {
+  auto pt = [](const Point_2& p) { return json::array({to_exact_string(p.x), to_exact_string(p.y)}); };
+  json robots = json::array();
+  for (const Robot& r : in.robots)
+    robots.push_back({{"id", r.id}, {"position", pt(r.position)}, {"speed", to_exact_string(r.speed)}});
+  return {{"source", pt(in.source)}, {"destination", pt(in.destination)}, {"robots", robots}};
+}
+json ratio_json(const Ratio_result& r) {
+  return {{"ratio", to_json(r.ratio)}, {"online", result_json(r.online)},
+          {"optimum", result_json(r.optimum)}};
+}
+}  // namespace
+
+std::string to_json(const Instance& in, int indent) { return instance_json(in).dump(indent); }
+std::string to_json(const Ratio_result& r, int indent) { return ratio_json(r).dump(indent); }
+std::string to_json(const Worst_case_result& w, int indent) {
+  json j = ratio_json(w.ratio);
+  j["instance"] = instance_json(w.instance);
+  j["evaluations"] = w.evaluations;
+  j["two_robot_supremum"] = {{"value", (5 + 4 * std::sqrt(2.0)) / 7}, {"formula", "(5 + 4 sqrt 2) / 7"}};
+  return j.dump(indent);
+}
+
+namespace {
+json result_json(const Result& r) {
   json j;
   j["method"] = r.method;
   j["certified"] = r.certified;
@@ -216,7 +249,8 @@ std::string to_json(const Result& r, int indent) {
   if (r.parameter)
     j["parameter"] = {{"name", r.parameter_name}, {"value", to_json(*r.parameter)}};
   if (!r.notes.empty()) j["notes"] = r.notes;
-  return j.dump(indent);
+  return j;
 }
+}  // namespace
 
 }  // namespace ponyx

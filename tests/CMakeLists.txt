@@ -14,20 +14,28 @@ ponyx_test(test_two_robot unit test_two_robot.cpp)
 ponyx_test(test_io unit test_io.cpp)
 ponyx_test(test_torture torture test_torture.cpp)
 ponyx_test(test_online unit test_online.cpp)
+ponyx_test(test_ratio unit test_ratio.cpp)
 
 ponyx_test(test_cli unit test_cli.cpp)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+if(PONYX_SANITIZE)
+  target_compile_definitions(test_cli PRIVATE PONYX_UNDER_SANITIZER=1)
+endif()
 target_compile_definitions(test_cli PRIVATE
   PONYX_CLI="$<TARGET_FILE:ponyx_cli>"
   PONYX_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   PONYX_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 add_dependencies(test_cli ponyx_cli)
 
+# A consumer built without the sanitizer runtime cannot load a sanitized
+# library: the packaging test runs in the normal build only.
+if(NOT PONYX_SANITIZE)
 add_test(NAME consumer_find_package
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/consumer)
 set_tests_properties(consumer_find_package PROPERTIES LABELS unit TIMEOUT 300)
+endif()
 
 ponyx_test(test_batch unit test_batch.cpp)
 target_link_libraries(test_batch PRIVATE nlohmann_json::nlohmann_json)

@@ -118,6 +118,7 @@ TEST(Cli, ResourceLimitsAreCleanErrors) {
   Cli_run t = run("solve - --bits 10000 --algebraic none --timeout 0.2", oval);
   EXPECT_EQ(t.status, 2);
   EXPECT_NE(t.err.find("time limit exceeded"), std::string::npos) << t.err;
+#ifndef PONYX_UNDER_SANITIZER  // ASan needs terabytes of address space: no RLIMIT_AS
   // 300000 robots do not fit in 64 MiB: a clean error, not a crash.
   std::string many = R"({"source":[0,0],"destination":[1,0],"robots":[)";
   for (int i = 0; i < 300000; ++i) many += std::string(i ? "," : "") + R"({"position":[1,2],"speed":"1/3"})";
@@ -125,6 +126,7 @@ TEST(Cli, ResourceLimitsAreCleanErrors) {
   Cli_run m = run("solve - --max-memory 64", many);
   EXPECT_EQ(m.status, 2);
   EXPECT_NE(m.err.find("out of memory (--max-memory"), std::string::npos) << m.err;
+#endif
   EXPECT_EQ(run("solve - --timeout -1", oval).status, 2);
   EXPECT_EQ(run("solve - --bits 10001", oval).status, 2);
 }
@@ -142,6 +144,21 @@ TEST(Cli, AlgebraicOption) {
   // The enclosures do not depend on the option.
   EXPECT_EQ(all["delivery_time"]["lower"], none["delivery_time"]["lower"]);
   EXPECT_EQ(run("solve - --algebraic some", in).status, 2);
+}
+
+TEST(Cli, RatioAndWorstCase) {
+  Cli_run r = run("ratio " + data("instances/example-4-2.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["ratio"]["value"].get<double>(), (5 + 4 * std::sqrt(2.0)) / 7, 1e-15);
+  EXPECT_EQ(j["optimum"]["case"], "tangent");
+  Cli_run w = run("worst-case --trials 1 --evaluations 10 --seed 5");
+  ASSERT_EQ(w.status, 0) << w.err;
+  auto k = nlohmann::json::parse(w.out);
+  EXPECT_TRUE(k.contains("instance"));
+  EXPECT_LE(k["ratio"]["value"].get<double>(), (5 + 4 * std::sqrt(2.0)) / 7 + 1e-12);
+  EXPECT_EQ(run("worst-case --robots 3").status, 2);
+  EXPECT_EQ(run("ratio " + data("instances/source-is-destination.json")).status, 2);
 }
 
 TEST(Cli, HelpAndVersionExitZero) {

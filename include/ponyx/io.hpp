@@ -25,6 +25,16 @@ Instance parse_instance(std::string_view json, const Parse_limits& limits = {});
 /// The INTERFACE.md result object, as compact (indent < 0) or indented JSON.
 std::string to_json(const Result& result, int indent = 2);
 
+/// An instance as INTERFACE.md JSON, numbers as exact strings (parse_instance
+/// reads it back to the same rationals).
+std::string to_json(const Instance& instance, int indent = 2);
+
+struct Ratio_result;
+struct Worst_case_result;
+/// `ponyx ratio` / `ponyx worst-case` output objects.
+std::string to_json(const Ratio_result& ratio, int indent = 2);
+std::string to_json(const Worst_case_result& worst, int indent = 2);
+
 }  // namespace ponyx
 
 #endif

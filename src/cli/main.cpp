@@ -2,6 +2,7 @@
 // Exit status (INTERFACE.md): 0 success, 2 bad input or usage, 1 internal failure.
 #include <ponyx/batch.hpp>
 #include <ponyx/error.hpp>
+#include <ponyx/ratio.hpp>
 #include <ponyx/io.hpp>
 #include <ponyx/solve.hpp>
 
@@ -119,6 +120,22 @@ int main(int argc, char** argv) {
   batch->add_option("--shard", shard, "Process only lines L with (L-1) % N == I, as I/N")
       ->capture_default_str();
   batch->add_flag("--progress", progress, "Progress on stderr (default when stderr is a terminal)");
+  CLI::App* ratio = app.add_subcommand("ratio", "Certified competitive ratio T_online / T_opt");
+  ratio->add_option("FILE", file, "Instance file (JSON), or - for standard input")->required();
+  ratio->add_option("--bits", bits, "Relative width of the enclosures <= 2^-BITS")->capture_default_str();
+  ponyx::Worst_case_options wc;
+  CLI::App* worst = app.add_subcommand(
+      "worst-case", "Search instances for the largest ratio T_online / T_opt (random restarts + BOBYQA)");
+  worst->add_option("--robots", wc.robots, "Number of robots (2 for now)")->capture_default_str();
+  worst->add_option("--trials", wc.trials, "Random restarts")->capture_default_str();
+  worst->add_option("--seed", wc.seed, "Random seed")->capture_default_str();
+  worst->add_option("--evaluations", wc.evaluations, "Objective evaluations per restart")
+      ->capture_default_str();
+  for (CLI::App* sub : {ratio, worst}) {
+    sub->add_option("--timeout", timeout, "Give up after SECONDS (exit 2); 0: no limit")
+        ->check(CLI::Range(0.0, 1e7));
+    sub->add_option("--max-memory", max_memory, "Give up beyond MIB of memory (exit 2); 0: no limit");
+  }
 
   auto is_command = [&app](const std::string& name) {
     for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
@@ -158,6 +175,14 @@ int main(int argc, char** argv) {
       options.algebraic = level(algebraic);
       ponyx::Result r = ponyx::solve(instance, m, options);
       std::cout << ponyx::to_json(r) << '\n';
+    } else if (ratio->parsed()) {
+      ponyx::Solve_options options;
+      options.bits = bits;
+      options.algebraic = ponyx::Algebraic_output::none;
+      std::cout << ponyx::to_json(ponyx::competitive_ratio(ponyx::parse_instance(read_input(file)), options))
+                << '\n';
+    } else if (worst->parsed()) {
+      std::cout << ponyx::to_json(ponyx::worst_case_search(wc)) << '\n';
     } else if (batch->parsed()) {
       ponyx::Batch_options options;
       options.method = m;

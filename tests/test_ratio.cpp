@@ -1,0 +1,70 @@
+// Competitive ratios (MATH.md §5, paper Theorem 4.1) and the worst-case search.
+#include "reference.hpp"
+
+#include <ponyx/error.hpp>
+#include <ponyx/ratio.hpp>
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace ponyx::test {
+namespace {
+
+const Real sup = (5 + 4 * sqrt(Real(2))) / 7;  // Theorem 4.1
+
+TEST(Ratio, Example42AttainsTheSupremum) {
+  Rational r2;
+  std::string why;
+  ASSERT_TRUE(parse_rational("1.414213562373095048801688724209698", r2, why));
+  Instance in{{0, 0}, {1, 0}, {{"slow", {0, 0}, r2 - 1}, {"fast", {r2, 0}, 1}}};
+  Ratio_result r = competitive_ratio(in);
+  EXPECT_LT(abs(R(r.ratio.lower) - sup), 1e-18);  // up to the rounding of sqrt 2 in the input
+  EXPECT_LT(abs(R(r.ratio.upper) - sup), 1e-18);
+  EXPECT_TRUE(r.ratio.relative_width_at_most(64));
+}
+
+TEST(Ratio, Theorem41NeverExceededOnRandomInstances) {
+  std::mt19937_64 g(41);
+  auto rnd = [&](long lo, long hi) {
+    Rational x(lo + static_cast<long>(g() % static_cast<unsigned long>(hi - lo + 1)), 100);
+    x.canonicalize();
+    return x;
+  };
+  Real worst = 0;
+  for (int i = 0; i < 300; ++i) {
+    Point_2 S{rnd(-300, 300), rnd(-300, 300)};
+    Point_2 L = i % 2 ? S : Point_2{rnd(-300, 300), rnd(-300, 300)};
+    Instance in{S, {rnd(-300, 300), rnd(-300, 300)},
+                {{"a", L, rnd(10, 200)}, {"b", {rnd(-300, 300), rnd(-300, 300)}, rnd(10, 600)}}};
+    if (in.source == in.destination) continue;
+    Ratio_result r = competitive_ratio(in, {64, Algebraic_output::none});
+    EXPECT_LE(R(r.ratio.lower), sup);   // a certified violation would show here
+    EXPECT_GE(R(r.ratio.upper), Real(1));  // online is never better than optimal
+    if (R(r.ratio.lower) > worst) worst = R(r.ratio.lower);
+  }
+  std::cout << "  worst random ratio: " << static_cast<double>(worst) << "\n";
+}
+
+TEST(Ratio, WorstCaseSearchApproachesButNeverExceeds) {
+  Worst_case_options o;
+  o.trials = 2;
+  o.evaluations = 80;
+  o.seed = 3;
+  Worst_case_result w = worst_case_search(o);
+  EXPECT_LE(R(w.ratio.ratio.lower), sup);
+  EXPECT_GT(w.ratio.ratio.value, 1.45);
+  // The reported instance reproduces its ratio.
+  Ratio_result again = competitive_ratio(w.instance);
+  EXPECT_EQ(again.ratio.lower, w.ratio.ratio.lower);
+  o.robots = 3;
+  EXPECT_THROW(worst_case_search(o), Input_error);
+}
+
+TEST(Ratio, UndefinedWhenSourceIsDestination) {
+  Instance in{{1, 1}, {1, 1}, {{"a", {0, 0}, 1}, {"b", {2, 2}, 2}}};
+  EXPECT_THROW(competitive_ratio(in), Input_error);
+}
+
+}  // namespace
+}  // namespace ponyx::test
