@@ -65,6 +65,8 @@ add_library(ponyx
   src/online.cpp
   src/batch.cpp
   src/ratio.cpp
+  src/float_solvers.cpp
+  src/validate.cpp
   src/solve.cpp)
 add_library(ponyx::ponyx ALIAS ponyx)
 target_include_directories(ponyx PUBLIC

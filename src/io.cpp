@@ -1,5 +1,6 @@
 #include <ponyx/error.hpp>
 #include <ponyx/io.hpp>
+#include <ponyx/float_solvers.hpp>
 #include <ponyx/ratio.hpp>
 
 #include <nlohmann/json.hpp>
@@ -224,6 +225,19 @@ json ratio_json(const Ratio_result& r) {
 }  // namespace
 
 std::string to_json(const Instance& in, int indent) { return instance_json(in).dump(indent); }
+std::string to_json(const Float_result& f, const std::string& method, int indent) {
+  json j{{"method", method}, {"certified", false}, {"ok", f.ok}};
+  if (!f.ok) {
+    j["failure"] = f.failure;
+    return j.dump(indent);
+  }
+  j["case"] = f.case_label;
+  j["delivery_time"] = {{"value", f.T}};
+  if (f.has_handover)
+    j["handovers"] = json::array({{{"time", {{"value", f.t}}},
+                                   {"point", {{"x", {{"value", f.x}}}, {"y", {{"value", f.y}}}}}}});
+  return j.dump(indent);
+}
 std::string to_json(const Ratio_result& r, int indent) { return ratio_json(r).dump(indent); }
 std::string to_json(const Worst_case_result& w, int indent) {
   json j = ratio_json(w.ratio);

@@ -39,3 +39,8 @@ endif()
 
 ponyx_test(test_batch unit test_batch.cpp)
 target_link_libraries(test_batch PRIVATE nlohmann_json::nlohmann_json)
+
+ponyx_test(test_validate validation test_validate.cpp)
+target_link_libraries(test_validate PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(test_validate PRIVATE PONYX_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
+                                                 PONYX_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -29,6 +29,10 @@ std::string to_json(const Result& result, int indent = 2);
 /// reads it back to the same rationals).
 std::string to_json(const Instance& instance, int indent = 2);
 
+struct Float_result;
+/// A float baseline's answer: `"certified": false`, plain doubles only.
+std::string to_json(const Float_result& result, const std::string& method, int indent = 2);
+
 struct Ratio_result;
 struct Worst_case_result;
 /// `ponyx ratio` / `ponyx worst-case` output objects.

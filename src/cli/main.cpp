@@ -2,7 +2,9 @@
 // Exit status (INTERFACE.md): 0 success, 2 bad input or usage, 1 internal failure.
 #include <ponyx/batch.hpp>
 #include <ponyx/error.hpp>
+#include <ponyx/float_solvers.hpp>
 #include <ponyx/ratio.hpp>
+#include <ponyx/validate.hpp>
 #include <ponyx/io.hpp>
 #include <ponyx/solve.hpp>
 
@@ -100,7 +102,8 @@ int main(int argc, char** argv) {
   CLI::App* batch = app.add_subcommand(
       "batch", "Solve JSON Lines from standard input; one result line per input line, in order");
   for (CLI::App* sub : {solve, batch}) {
-    sub->add_option("--method", method, "auto | two-robot | online | exact | grid")
+    sub->add_option("--method", method,
+                    "auto | two-robot | online | exact | grid | float-closed-form | float-sampling | float-nlopt")
         ->capture_default_str();
     sub->add_option("--bits", bits, "Relative width of every enclosure <= 2^-BITS (1..10000)")
         ->capture_default_str();
@@ -131,7 +134,28 @@ int main(int argc, char** argv) {
   worst->add_option("--seed", wc.seed, "Random seed")->capture_default_str();
   worst->add_option("--evaluations", wc.evaluations, "Objective evaluations per restart")
       ->capture_default_str();
-  for (CLI::App* sub : {ratio, worst}) {
+  std::string solver, instances_file, family = "uniform", output = "validation-report";
+  std::size_t random_count = 0;
+  std::uint64_t seed = 1;
+  CLI::App* validate = app.add_subcommand(
+      "validate", "Compare a float-... solver with the certified engine; write a report");
+  validate->add_option("--solver", solver, "float-closed-form | float-sampling | float-nlopt")->required();
+  auto* files = validate->add_option("--instances", instances_file, "JSON Lines file of instances");
+  auto* randoms = validate->add_option("--random", random_count, "Number of generated instances");
+  files->excludes(randoms);
+  validate->add_option("--seed", seed, "Seed of the generated instances")->capture_default_str();
+  validate->add_option("--family", family,
+                       "uniform | fast-solo-boundary | slow-solo-boundary | tangency | v-near-1 | "
+                       "v-large | large-offset | tiny-scale | near-coincident | near-line")
+      ->capture_default_str();
+  validate->add_option("--output", output, "Report prefix: PREFIX.json, PREFIX.md, PREFIX.svg")
+      ->capture_default_str();
+  CLI::App* generate = app.add_subcommand(
+      "generate", "Print generated two-robot instances of a validation family as JSON Lines");
+  generate->add_option("--family", family, "Family (see validate --help)")->capture_default_str();
+  generate->add_option("--random", random_count, "Number of instances")->required();
+  generate->add_option("--seed", seed, "Seed")->capture_default_str();
+  for (CLI::App* sub : {ratio, worst, validate, generate}) {
     sub->add_option("--timeout", timeout, "Give up after SECONDS (exit 2); 0: no limit")
         ->check(CLI::Range(0.0, 1e7));
     sub->add_option("--max-memory", max_memory, "Give up beyond MIB of memory (exit 2); 0: no limit");
@@ -161,14 +185,50 @@ int main(int argc, char** argv) {
 
   try {
     apply_limits(timeout, max_memory);
-    ponyx::Method m = ponyx::parse_method(method);
+    const bool float_method = method.rfind("float-", 0) == 0;
+    ponyx::Method m = float_method ? ponyx::Method::automatic : ponyx::parse_method(method);
     auto level = [](const std::string& a) {
       return a == "none"        ? ponyx::Algebraic_output::none
              : a == "parameter" ? ponyx::Algebraic_output::parameter
                                 : ponyx::Algebraic_output::all;
     };
     if (bits < 1 || bits > 10000) throw ponyx::Input_error("--bits: must be between 1 and 10000");
-    if (solve->parsed()) {
+    if (solve->parsed() && float_method) {
+      ponyx::Instance instance = ponyx::parse_instance(read_input(file));
+      std::cout << ponyx::to_json(ponyx::solve_float(method, instance), method) << '\n';
+    } else if (generate->parsed()) {
+      if (random_count > 10000000) throw ponyx::Input_error("--random: at most 10^7");
+      for (const ponyx::Instance& in : ponyx::make_family(family, random_count, seed))
+        std::cout << ponyx::to_json(in, -1) << '\n';
+    } else if (validate->parsed()) {
+      std::vector<ponyx::Instance> instances;
+      std::string source;
+      if (!instances_file.empty()) {
+        std::istringstream lines(read_input(instances_file));
+        std::size_t n = 0;
+        for (std::string line; std::getline(lines, line);) {
+          ++n;
+          if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+          try {
+            instances.push_back(ponyx::parse_instance(line));
+          } catch (const ponyx::Input_error& e) {
+            throw ponyx::Input_error(instances_file + ":" + std::to_string(n) + ": " + e.what());
+          }
+        }
+        source = instances_file;
+      } else {
+        if (random_count == 0 || random_count > 10000000)
+          throw ponyx::Input_error("validate: give --instances FILE or --random N (1..10^7)");
+        instances = ponyx::make_family(family, random_count, seed);
+        source = "family " + family + ", seed " + std::to_string(seed);
+      }
+      ponyx::Validation_report rep = ponyx::validate(instances, solver, source);
+      ponyx::write_report(rep, output);
+      const auto& s = rep.summary;
+      std::cout << "validate: " << s.instances << " instances, " << s.failures << " failures, "
+                << s.case_mismatches << " wrong cases, max relative error " << s.max_rel_error
+                << "; report in " << output << ".{json,md,svg}\n";
+    } else if (solve->parsed()) {
       ponyx::Instance instance = ponyx::parse_instance(read_input(file));
       ponyx::Solve_options options;
       options.bits = bits;
