@@ -11,6 +11,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(PONYX_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(PONYX_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
 option(PONYX_WERROR "Treat warnings as errors" OFF)
 option(BUILD_SHARED_LIBS "Build ponyx as a shared library" ON)
 set(PONYX_SANITIZE "" CACHE STRING
@@ -109,6 +110,9 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ponyxConfig.cmake
 if(PONYX_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(PONYX_BUILD_BENCH)
+  add_subdirectory(bench)
 endif()
 if(PONYX_FUZZ)
   add_subdirectory(tests/fuzz)

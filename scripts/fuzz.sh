@@ -13,7 +13,7 @@ for p in "${packages[@]}"; do
 done
 bash scripts/setup.sh >/dev/null  # the other dependencies
 CXX=clang++-14 CC=clang-14 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DPONYX_FUZZ=ON -DPONYX_BUILD_TESTS=OFF >/dev/null
+  -DPONYX_FUZZ=ON -DPONYX_BUILD_TESTS=OFF -DPONYX_BUILD_BENCH=OFF >/dev/null
 cmake --build build-fuzz -j "$(nproc)" --target fuzz_parse fuzz_solve
 mkdir -p build-fuzz/artifacts
 status=0

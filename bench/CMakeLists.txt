@@ -1,0 +1,4 @@
+# Benchmarks (Google Benchmark): built by default, never run by the tests.
+find_package(benchmark REQUIRED)
+add_executable(bench_two_robot bench_two_robot.cpp)
+target_link_libraries(bench_two_robot PRIVATE ponyx::ponyx benchmark::benchmark)
