@@ -68,6 +68,7 @@ add_library(ponyx
   src/ratio.cpp
   src/float_solvers.cpp
   src/validate.cpp
+  src/svg.cpp
   src/solve.cpp)
 add_library(ponyx::ponyx ALIAS ponyx)
 target_include_directories(ponyx PUBLIC

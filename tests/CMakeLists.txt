@@ -44,3 +44,7 @@ ponyx_test(test_validate validation test_validate.cpp)
 target_link_libraries(test_validate PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(test_validate PRIVATE PONYX_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
                                                  PONYX_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+
+find_package(tinyxml2 REQUIRED)
+ponyx_test(test_svg unit test_svg.cpp)
+target_link_libraries(test_svg PRIVATE tinyxml2::tinyxml2)

@@ -161,6 +161,16 @@ TEST(Cli, RatioAndWorstCase) {
   EXPECT_EQ(run("ratio " + data("instances/source-is-destination.json")).status, 2);
 }
 
+TEST(Cli, SvgOutput) {
+  std::string out = std::string(PONYX_TEST_TMP) + "/oval.svg";
+  Cli_run r = run("solve " + data("instances/math-6-oval.json") + " --svg " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::string svg = slurp(out);
+  EXPECT_NE(svg.find("class=\"boundary-F\""), std::string::npos);
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+  EXPECT_EQ(run("solve " + data("instances/math-6-oval.json") + " --svg /nonexistent/dir/x.svg").status, 2);
+}
+
 TEST(Cli, HelpAndVersionExitZero) {
   EXPECT_EQ(run("--help").status, 0);
   EXPECT_EQ(run("solve --help").status, 0);

@@ -4,6 +4,7 @@
 #include <ponyx/error.hpp>
 #include <ponyx/float_solvers.hpp>
 #include <ponyx/ratio.hpp>
+#include <ponyx/svg.hpp>
 #include <ponyx/validate.hpp>
 #include <ponyx/io.hpp>
 #include <ponyx/solve.hpp>
@@ -99,6 +100,8 @@ int main(int argc, char** argv) {
   bool progress = false;
   CLI::App* solve = app.add_subcommand("solve", "Solve one JSON instance; print the JSON result");
   solve->add_option("FILE", file, "Instance file (JSON), or - for standard input")->required();
+  std::string svg_out;
+  solve->add_option("--svg", svg_out, "Also draw the solution into OUT.svg");
   CLI::App* batch = app.add_subcommand(
       "batch", "Solve JSON Lines from standard input; one result line per input line, in order");
   for (CLI::App* sub : {solve, batch}) {
@@ -234,6 +237,11 @@ int main(int argc, char** argv) {
       options.bits = bits;
       options.algebraic = level(algebraic);
       ponyx::Result r = ponyx::solve(instance, m, options);
+      if (!svg_out.empty()) {
+        std::ofstream svg(svg_out);
+        if (!(svg << ponyx::render_svg(instance, r)))
+          throw ponyx::Input_error("--svg: cannot write '" + svg_out + "'");
+      }
       std::cout << ponyx::to_json(r) << '\n';
     } else if (ratio->parsed()) {
       ponyx::Solve_options options;

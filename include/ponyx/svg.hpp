@@ -1,0 +1,25 @@
+// SVG pictures of an instance and its solution (issue 7). Drawing only: the
+// geometry is sampled in double; the numbers in the caption are the
+// certified ones.
+#ifndef PONYX_SVG_HPP
+#define PONYX_SVG_HPP
+
+#include <ponyx/instance.hpp>
+#include <ponyx/result.hpp>
+
+#include <string>
+
+namespace ponyx {
+
+/// S, D, the robots (labelled with id and speed), for two robots the boundary
+/// of F (Apollonius circle or Cartesian oval) and, in the tangent case, the
+/// ellipse with foci K and D through the handover point; the trajectories with
+/// arrows, the handover point with its time, a legend and a caption with the
+/// delivery time and the case. Elements carry classes (`source`,
+/// `destination`, `robot`, `boundary-F`, `ellipse`, `trajectory`,
+/// `handover`) and the handover point `data-x`/`data-y` attributes.
+std::string render_svg(const Instance& instance, const Result& result);
+
+}  // namespace ponyx
+
+#endif

@@ -1,0 +1,74 @@
+// SVG pictures: well-formed (tinyxml2), the expected elements per case, and
+// the handover point drawn where its coordinates say.
+#include <ponyx/solve.hpp>
+#include <ponyx/svg.hpp>
+
+#include <gtest/gtest.h>
+#include <tinyxml2.h>
+
+#include <functional>
+#include <map>
+
+namespace ponyx {
+namespace {
+
+std::map<std::string, std::vector<const tinyxml2::XMLElement*>> by_class(const tinyxml2::XMLDocument& doc) {
+  std::map<std::string, std::vector<const tinyxml2::XMLElement*>> out;
+  std::function<void(const tinyxml2::XMLElement*)> walk = [&](const tinyxml2::XMLElement* e) {
+    for (; e; e = e->NextSiblingElement()) {
+      if (const char* c = e->Attribute("class")) out[c].push_back(e);
+      walk(e->FirstChildElement());
+    }
+  };
+  walk(doc.RootElement());
+  return out;
+}
+
+TEST(Svg, TangentCaseOnTheOval) {
+  Instance in{{0, 0}, {10, 0}, {{"slow", {-1, 0}, 1}, {"fast", {0, 5}, 2}}};  // MATH.md §6
+  Result r = solve(in, Method::two_robot, {64, Algebraic_output::none});
+  std::string svg = render_svg(in, r);
+  tinyxml2::XMLDocument doc;
+  ASSERT_EQ(doc.Parse(svg.c_str()), tinyxml2::XML_SUCCESS) << doc.ErrorStr();
+  EXPECT_STREQ(doc.RootElement()->Name(), "svg");
+  auto cls = by_class(doc);
+  for (const char* c : {"source", "destination", "robot", "boundary-F", "ellipse", "trajectory", "handover", "caption"})
+    EXPECT_FALSE(cls[c].empty()) << c;
+  EXPECT_EQ(cls["robot"].size(), 2u);
+  EXPECT_EQ(cls["trajectory"].size(), 2u);
+  // World -> picture is x' = X0 + s x, y' = Y0 - s y: S = (0,0), D = (10,0) give X0, Y0, s.
+  const auto* S = cls["source"][0];
+  const auto* D = cls["destination"][0];
+  double X0 = S->DoubleAttribute("cx"), Y0 = S->DoubleAttribute("cy");
+  double s = (D->DoubleAttribute("cx") - X0) / 10;
+  EXPECT_NEAR(D->DoubleAttribute("cy"), Y0, 1e-9);
+  const auto* M = cls["handover"][0];
+  double mx = M->DoubleAttribute("data-x"), my = M->DoubleAttribute("data-y");
+  EXPECT_NEAR(mx, r.handovers[0].x.value, 1e-12);
+  EXPECT_NEAR(M->DoubleAttribute("cx"), X0 + s * mx, 1e-6);
+  EXPECT_NEAR(M->DoubleAttribute("cy"), Y0 - s * my, 1e-6);
+  // The fast robot at (0, 5) too.
+  bool found = false;
+  for (const auto* e : cls["robot"])
+    if (std::abs(e->DoubleAttribute("cx") - X0) < 1e-6 && std::abs(e->DoubleAttribute("cy") - (Y0 - 5 * s)) < 1e-6)
+      found = true;
+  EXPECT_TRUE(found);
+}
+
+TEST(Svg, SoloAndOnlineAreDrawnToo) {
+  Instance in{{0, 0}, {5, 0}, {{"slow", {1, 1}, 1}, {"fast", {0.5, 0}, 3}}};
+  for (Method m : {Method::two_robot, Method::online}) {
+    Result r = solve(in, m, {64, Algebraic_output::none});
+    tinyxml2::XMLDocument doc;
+    ASSERT_EQ(doc.Parse(render_svg(in, r).c_str()), tinyxml2::XML_SUCCESS);
+    auto cls = by_class(doc);
+    EXPECT_TRUE(cls["handover"].empty());
+    EXPECT_EQ(cls["trajectory"].size(), 1u);
+  }
+  // Deterministic output.
+  Result r = solve(in, Method::two_robot);
+  EXPECT_EQ(render_svg(in, r), render_svg(in, r));
+}
+
+}  // namespace
+}  // namespace ponyx
