@@ -8,6 +8,10 @@
 #define PONYX_TESTS_REFERENCE_HPP
 
 #include <ponyx/instance.hpp>
+#include <ponyx/number.hpp>
+
+#include <stdexcept>
+#include <string>
 
 #include <boost/multiprecision/mpfr.hpp>
 
@@ -18,6 +22,14 @@ namespace ponyx::test {
 
 using Real = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<120>,
                                          boost::multiprecision::et_off>;
+
+/// The exact rational of a decimal or p/q literal (test helper).
+inline Rational q(const char* s) {
+  Rational r;
+  std::string why;
+  if (!parse_rational(s, r, why)) throw std::invalid_argument(why);
+  return r;
+}
 
 inline Real R(const Rational& q) {
   Real n(q.get_num().get_str()), d(q.get_den().get_str());

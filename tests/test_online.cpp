@@ -11,13 +11,6 @@
 namespace ponyx::test {
 namespace {
 
-Rational q(const char* s) {
-  Rational r;
-  std::string why;
-  EXPECT_TRUE(parse_rational(s, r, why)) << why;
-  return r;
-}
-
 TEST(Online, PaperExample42AndItsRatio) {
   // MATH.md §5: T_on = 1 + √2, T_opt = 3 − √2, ratio (5 + 4√2)/7.
   Rational r2 = q("1.414213562373095048801688724209698");

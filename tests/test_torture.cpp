@@ -16,12 +16,6 @@
 namespace ponyx::test {
 namespace {
 
-Rational q(const char* s) {
-  Rational r;
-  std::string why;
-  EXPECT_TRUE(parse_rational(s, r, why)) << why;
-  return r;
-}
 Point_2 P(const char* x, const char* y) { return {q(x), q(y)}; }
 Two_robot_configuration cfg(Point_2 S, Point_2 D, Point_2 L, Rational us, Point_2 K, Rational uf) {
   return {S, D, L, K, us, uf, "slow", "fast"};

@@ -15,13 +15,6 @@
 namespace ponyx::test {
 namespace {
 
-Rational q(const char* s) {
-  Rational r;
-  std::string why;
-  EXPECT_TRUE(parse_rational(s, r, why)) << why;
-  return r;
-}
-
 Instance two(Point_2 S, Point_2 D, Point_2 p0, Rational v0, Point_2 p1, Rational v1) {
   return {S, D, {{"r0", p0, v0}, {"r1", p1, v1}}};
 }
