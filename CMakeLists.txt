@@ -69,6 +69,7 @@ add_library(ponyx
   src/float_solvers.cpp
   src/validate.cpp
   src/svg.cpp
+  src/paper_claims.cpp
   src/solve.cpp)
 add_library(ponyx::ponyx ALIAS ponyx)
 target_include_directories(ponyx PUBLIC

@@ -15,6 +15,7 @@ ponyx_test(test_io unit test_io.cpp)
 ponyx_test(test_torture torture test_torture.cpp)
 ponyx_test(test_online unit test_online.cpp)
 ponyx_test(test_ratio unit test_ratio.cpp)
+ponyx_test(test_paper_claims validation test_paper_claims.cpp)
 
 ponyx_test(test_cli unit test_cli.cpp)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)

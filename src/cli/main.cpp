@@ -3,6 +3,7 @@
 #include <ponyx/batch.hpp>
 #include <ponyx/error.hpp>
 #include <ponyx/float_solvers.hpp>
+#include <ponyx/paper_claims.hpp>
 #include <ponyx/ratio.hpp>
 #include <ponyx/svg.hpp>
 #include <ponyx/validate.hpp>
@@ -158,7 +159,14 @@ int main(int argc, char** argv) {
   generate->add_option("--family", family, "Family (see validate --help)")->capture_default_str();
   generate->add_option("--random", random_count, "Number of instances")->required();
   generate->add_option("--seed", seed, "Seed")->capture_default_str();
-  for (CLI::App* sub : {ratio, worst, validate, generate}) {
+  ponyx::Paper_claims_options pc;
+  std::string claims_out = "validation/paper-claims.md";
+  CLI::App* claims = app.add_subcommand("paper-claims", "Recompute the paper's numeric claims; write a Markdown report");
+  claims->add_option("--random", pc.random_two_robot, "Random two-robot instances for Theorem 4.1")->capture_default_str();
+  claims->add_option("--random-n", pc.random_n_robot, "Random instances per n for Theorem 4.3")->capture_default_str();
+  claims->add_option("--seed", pc.seed, "Seed")->capture_default_str();
+  claims->add_option("--output", claims_out, "Report file")->capture_default_str();
+  for (CLI::App* sub : {ratio, worst, validate, generate, claims}) {
     sub->add_option("--timeout", timeout, "Give up after SECONDS (exit 2); 0: no limit")
         ->check(CLI::Range(0.0, 1e7));
     sub->add_option("--max-memory", max_memory, "Give up beyond MIB of memory (exit 2); 0: no limit");
@@ -199,6 +207,11 @@ int main(int argc, char** argv) {
     if (solve->parsed() && float_method) {
       ponyx::Instance instance = ponyx::parse_instance(read_input(file));
       std::cout << ponyx::to_json(ponyx::solve_float(method, instance), method) << '\n';
+    } else if (claims->parsed()) {
+      std::string md = ponyx::paper_claims_markdown(ponyx::check_paper_claims(pc), pc);
+      std::ofstream f(claims_out);
+      if (!(f << md)) throw ponyx::Input_error("--output: cannot write '" + claims_out + "'");
+      std::cout << md;
     } else if (generate->parsed()) {
       if (random_count > 10000000) throw ponyx::Input_error("--random: at most 10^7");
       for (const ponyx::Instance& in : ponyx::make_family(family, random_count, seed))

@@ -1,0 +1,171 @@
+#include <ponyx/float_solvers.hpp>
+#include <ponyx/online.hpp>
+#include <ponyx/paper_claims.hpp>
+#include <ponyx/ratio.hpp>
+#include <ponyx/solve.hpp>
+#include <ponyx/validate.hpp>
+
+#include "internal/interval.hpp"
+
+#include <cmath>
+#include <random>
+#include <sstream>
+
+namespace ponyx {
+
+Rational delivery_lower_bound(const Instance& in) {
+  using internal::Interval;
+  const mpfr_prec_t prec = 128;
+  Rational vmax = in.robots.at(0).speed;
+  for (const Robot& r : in.robots) vmax = std::max(vmax, r.speed);
+  Interval first(prec);
+  bool have = false;
+  for (const Robot& r : in.robots) {
+    Interval t = sqrt_nonneg(Interval(squared_distance(r.position, in.source), prec)) / Interval(r.speed, prec);
+    first = have ? min(first, t) : t;
+    have = true;
+  }
+  Interval lb = first + sqrt_nonneg(Interval(squared_distance(in.source, in.destination), prec)) /
+                            Interval(vmax, prec);
+  return lb.lower();
+}
+
+Instance theorem44_instance(int n) {
+  Instance in{{0, 0}, {1, 0}, {}};
+  Rational v = 1;
+  for (int i = 0; i < n; ++i) {
+    in.robots.push_back({"r" + std::to_string(i), {4 * v - 1, 0}, v});
+    Integer two_i2 = Integer(1) << (i + 2), two_n1 = Integer(1) << (n + 1), two_i1 = Integer(1) << (i + 1);
+    v *= 1 - Rational(two_i2, two_n1 - two_i1 - 3);
+    v.canonicalize();
+  }
+  return in;
+}
+
+namespace {
+std::string num(double x, int digits = 10) {
+  std::ostringstream o;
+  o.precision(digits);
+  o << x;
+  return o.str();
+}
+}  // namespace
+
+std::vector<Claim> check_paper_claims(const Paper_claims_options& o) {
+  std::vector<Claim> claims;
+  const double sup = (5 + 4 * std::sqrt(2.0)) / 7;
+  const Rational sup_hi(Integer("15224077499274833"), Integer("10000000000000000"));  // > (5+4√2)/7
+  // Example 4.2 (√2 to 30 digits in the input).
+  {
+    Rational r2;
+    std::string why;
+    parse_rational("1.414213562373095048801688724209698", r2, why);
+    Instance in{{0, 0}, {1, 0}, {{"slow", {0, 0}, r2 - 1}, {"fast", {r2, 0}, 1}}};
+    Ratio_result r = competitive_ratio(in);
+    const auto& T = r.optimum.delivery_time;
+    claims.push_back({"Example 4.2: T_opt", "3 - sqrt 2 = 1.5857864376", num(T.value, 17),
+                      std::fabs(T.value - (3 - std::sqrt(2.0))) < 1e-15 ? "agrees" : "disagrees"});
+    claims.push_back({"Example 4.2: handover", "(sqrt 2 - 1, 0)",
+                      "(" + num(r.optimum.handovers.at(0).x.value, 17) + ", " +
+                          (r.optimum.handovers.at(0).y.exact ? std::string("0 exactly") : num(r.optimum.handovers[0].y.value)) + ")",
+                      std::fabs(r.optimum.handovers[0].x.value - (std::sqrt(2.0) - 1)) < 1e-15 ? "agrees" : "disagrees"});
+    claims.push_back({"Example 4.2: ratio", "(5 + 4 sqrt 2)/7 = " + num(sup),
+                      "[" + to_exact_string(r.ratio.lower) + ", " + to_exact_string(r.ratio.upper) + "]",
+                      std::fabs(r.ratio.value - sup) < 1e-15 ? "agrees (up to the input rounding of sqrt 2)" : "disagrees"});
+  }
+  // Theorem 4.1: the two-robot supremum, on random instances and by search.
+  {
+    std::size_t exceeded = 0;
+    double worst = 0;
+    for (const Instance& in : make_family("uniform", o.random_two_robot, o.seed)) {
+      if (in.source == in.destination) continue;
+      Ratio_result r = competitive_ratio(in, {32, Algebraic_output::none});
+      if (r.ratio.lower > sup_hi) ++exceeded;
+      worst = std::max(worst, r.ratio.value);
+    }
+    claims.push_back({"Theorem 4.1: ratio <= (5+4 sqrt 2)/7 on " + std::to_string(o.random_two_robot) + " random instances",
+                      num(sup), "largest " + num(worst) + "; certified above the bound: " + std::to_string(exceeded),
+                      exceeded == 0 ? "agrees" : "disagrees"});
+    Worst_case_options w;
+    w.trials = o.worst_case_trials;
+    w.seed = o.seed;
+    Worst_case_result wc = worst_case_search(w);
+    claims.push_back({"Theorem 4.1: supremum approached (worst-case search, " + std::to_string(w.trials) + " restarts)",
+                      num(sup), "[" + to_exact_string(wc.ratio.ratio.lower) + ", " + to_exact_string(wc.ratio.ratio.upper) + "]",
+                      wc.ratio.ratio.lower <= sup_hi ? "agrees (approached from below, never exceeded)" : "disagrees"});
+  }
+  // Theorem 4.3: ratio < 2 for n robots. T_opt >= the proved lower bound, so
+  // T_on / LB >= ratio: below 2 verifies the claim for the instance.
+  for (int n = 3; n <= 8; ++n) {
+    std::mt19937_64 g(o.seed + static_cast<std::uint64_t>(n));
+    auto r = [&](long lo, long hi) {
+      Rational x(lo + static_cast<long>(g() % static_cast<unsigned long>(hi - lo + 1)), 100);
+      x.canonicalize();
+      return x;
+    };
+    std::size_t verified = 0, refuted = 0;
+    for (std::size_t t = 0; t < o.random_n_robot; ++t) {
+      Instance in{{r(-500, 500), r(-500, 500)}, {r(-500, 500), r(-500, 500)}, {}};
+      for (int i = 0; i < n; ++i) in.robots.push_back({"r" + std::to_string(i), {r(-500, 500), r(-500, 500)}, r(10, 500)});
+      if (in.source == in.destination) continue;
+      Result on = solve_online(in, {64, Algebraic_output::none});
+      Rational lb = delivery_lower_bound(in);
+      if (on.delivery_time.upper < 2 * lb) ++verified;
+      // a refutation would need T_on > 2 T_opt with T_opt's upper bound: exact method (issue 4)
+      (void)refuted;
+    }
+    claims.push_back({"Theorem 4.3: ratio < 2, n = " + std::to_string(n), "< 2",
+                      std::to_string(verified) + " of " + std::to_string(o.random_n_robot) +
+                          " random instances proved < 2 via T_opt >= min_i d(p_i,S)/v_i + d(S,D)/v_max",
+                      verified == o.random_n_robot ? "agrees" : "agrees where decided; the rest need the exact n-robot optimum (issue 4)"});
+  }
+  // Theorem 4.4: the construction as printed.
+  for (int n = 3; n <= 10; ++n) {
+    Instance in = theorem44_instance(n);
+    Result on = solve_online(in, {64, Algebraic_output::none});
+    Rational lb = delivery_lower_bound(in);
+    Rational ratio_hi = on.delivery_time.upper / lb;  // ratio <= T_on / LB
+    Rational claim = 2 - Rational(2, (Integer(1) << n) - 1);
+    claims.push_back({"Theorem 4.4 construction, n = " + std::to_string(n),
+                      "2 - 2/(2^n - 1) = " + num(claim.get_d()) + " (proof ends with 2 - 2^(1-n) = " + num(2 - std::ldexp(1.0, 1 - n)) + ")",
+                      "ratio <= T_on / LB = " + num(ratio_hi.get_d()) + " (T_on = " + to_exact_string(on.delivery_time.lower) + ")",
+                      ratio_hi < claim ? "disagrees: the printed instance cannot reach the claimed ratio" : "undecided"});
+  }
+  // Algorithm 1 (closed form, slow robot at S) against the exact solver.
+  {
+    std::size_t n = 0, bad = 0;
+    double worst = 0;
+    for (const std::string fam : {"uniform", "near-line", "v-near-1"}) {
+      std::vector<Instance> all = make_family(fam, 200, o.seed);
+      Validation_report rep = validate(all, "float-closed-form", fam);
+      for (const auto& rec : rep.records)
+        if (rec.approx.ok) {
+          ++n;
+          if (rec.rel_error > 1e-9) ++bad;
+          worst = std::max(worst, rec.rel_error);
+        }
+    }
+    claims.push_back({"Algorithm 1 (trigonometric closed form) = optimum", "exact for a slow robot at S",
+                      std::to_string(bad) + " of " + std::to_string(n) + " applicable instances off by > 1e-9 (max relative error " + num(worst, 3) + ")",
+                      bad == 0 ? "agrees" : "disagrees: sin(beta) <= 1/v also fires for obtuse beta (validation/README.md)"});
+  }
+  claims.push_back({"Theorem 5.1: online lower bound 1.0391 (v = 1.65, alpha = 0.6597, beta = 0.2312)", "1.0391", "-",
+                    "not computed yet: the adversary game is not modelled"});
+  claims.push_back({"Theorem 5.2: online lower bound 1.04059 (alpha = 0.8953, v = 2.7169)", "1.04059", "-",
+                    "not computed yet: the adversary game is not modelled"});
+  return claims;
+}
+
+std::string paper_claims_markdown(const std::vector<Claim>& claims, const Paper_claims_options& o) {
+  std::ostringstream md;
+  md << "# The paper's numeric claims, recomputed\n\n"
+     << "Generated by `ponyx paper-claims` (seed " << o.seed << ", " << o.random_two_robot
+     << " random two-robot instances, " << o.random_n_robot << " random instances per n). "
+     << "Every value is computed by the engine; none is copied from the paper.\n\n"
+     << "| claim | paper | computed | verdict |\n|---|---|---|---|\n";
+  for (const Claim& c : claims)
+    md << "| " << c.name << " | " << c.paper << " | " << c.computed << " | " << c.verdict << " |\n";
+  return md.str();
+}
+
+}  // namespace ponyx

@@ -1,0 +1,51 @@
+// The paper-claims report (issue 5): computed verdicts, checked.
+#include <ponyx/online.hpp>
+#include <ponyx/paper_claims.hpp>
+
+#include <gtest/gtest.h>
+
+namespace ponyx {
+namespace {
+
+TEST(PaperClaims, Theorem44ConstructionAsPrinted) {
+  for (int n = 3; n <= 10; ++n) {
+    Instance in = theorem44_instance(n);
+    ASSERT_EQ(in.robots.size(), static_cast<std::size_t>(n));
+    EXPECT_EQ(in.robots[0].speed, 1);                    // v_0 = 1, r_0 the fastest
+    for (const Robot& r : in.robots) {
+      EXPECT_GE(r.position.x, -1);                        // all in [-1, 3], on line SD
+      EXPECT_LE(r.position.x, 3);
+      EXPECT_EQ(r.position.x, 4 * r.speed - 1);
+    }
+    // r_0 alone: (|p_0 S| + 1)/v_0 = 4, the paper's T_on.
+    EXPECT_EQ(solve_online(in).delivery_time.lower, 4);
+    // The lower bound on T_opt keeps the ratio below the claim.
+    Rational claim = 2 - Rational(2, (Integer(1) << n) - 1);
+    EXPECT_LT(Rational(4) / delivery_lower_bound(in), claim) << "n = " << n;
+  }
+}
+
+TEST(PaperClaims, ReportVerdicts) {
+  Paper_claims_options o;
+  o.random_two_robot = 40;
+  o.random_n_robot = 10;
+  o.worst_case_trials = 1;
+  std::vector<Claim> claims = check_paper_claims(o);
+  auto verdict = [&](const std::string& prefix) {
+    for (const Claim& c : claims)
+      if (c.name.rfind(prefix, 0) == 0) return c.verdict;
+    return std::string("missing");
+  };
+  EXPECT_EQ(verdict("Example 4.2: T_opt"), "agrees");
+  EXPECT_EQ(verdict("Example 4.2: handover"), "agrees");
+  EXPECT_EQ(verdict("Example 4.2: ratio").rfind("agrees", 0), 0u);
+  EXPECT_EQ(verdict("Theorem 4.1: ratio"), "agrees");
+  EXPECT_EQ(verdict("Theorem 4.4 construction, n = 5").rfind("disagrees", 0), 0u);
+  EXPECT_EQ(verdict("Algorithm 1").rfind("disagrees", 0), 0u);
+  EXPECT_EQ(verdict("Theorem 5.1").rfind("not computed yet", 0), 0u);
+  std::string md = paper_claims_markdown(claims, o);
+  EXPECT_NE(md.find("| Theorem 4.4 construction, n = 10 |"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ponyx
