@@ -66,25 +66,43 @@ auto straight_lambda(const Frame& f, const Ops& o, int root_sign) {
 }
 
 // The smallest valid λ (root_sign of that root), if segment KD meets F.
+// The discriminant's sign is exact (CORE::Expr over square roots of
+// rationals). The roots themselves are never handed to CORE::sqrt: near a
+// tangency its floating-point filter would see a "possible negative sqrt"
+// and CORE then writes a diagnostics file into the working directory (and
+// exits if it cannot). Instead each root is tested by interval arithmetic at
+// rising precision; in case 3 none of the tests can be a tie (λ = 0 would put
+// K in F, λ = 1 D in F, λ|KD| = va would mean |KS| = va, i.e. case 1), so the
+// refinement ends.
 std::optional<int> straight_root(const Frame& f) {
   if (f.d2 == 0) return std::nullopt;  // K = D: the segment is K, not in F
   if (f.v2 <= 1) return std::nullopt;  // no case 3 without a faster robot
-  Expr_ops o;
-  Expr a = o.sqrt(o(f.A)), d = o.sqrt(o(f.d2));
-  Expr c1 = Expr(-2) * (o(f.v) * a * d + o(f.v2 * f.eh));
-  Expr disc = c1 * c1 - Expr(4) * o(f.d2 * (1 - f.v2)) * o(f.v2 * (f.A - f.k2));
+  Expr_ops eo;
+  Expr c1 = Expr(-2) * (eo(f.v) * eo.sqrt(eo(f.A)) * eo.sqrt(eo(f.d2)) + eo(f.v2 * f.eh));
+  Expr disc = c1 * c1 - Expr(4) * eo(f.d2 * (1 - f.v2)) * eo(f.v2 * (f.A - f.k2));
   if (expr_sign(disc) < 0) return std::nullopt;
-  std::optional<int> best;
-  std::optional<Expr> best_lambda;
-  for (int s : {+1, -1}) {
-    Expr lam = straight_lambda(f, o, s);
-    bool valid = expr_sign(lam) >= 0 && lam <= Expr(1) && lam * d >= o(f.v) * a;
-    if (valid && (!best_lambda || lam < *best_lambda)) {
-      best = s;
-      best_lambda = lam;
+  for (mpfr_prec_t prec = 64; prec <= (1 << 16); prec *= 2) {
+    Interval_ops o{prec};
+    const Interval zero = o(Rational(0)), one = o(Rational(1));
+    const Interval va = o(f.v) * o.sqrt(o(f.A)), d = o.sqrt(o(f.d2));
+    bool decided = true;
+    std::optional<int> valid_root;
+    // c2 < 0, so the root with +sqrt is the smaller one: test it first.
+    for (int s : {+1, -1}) {
+      Interval lam = straight_lambda(f, o, s);
+      Interval lam_d = lam * d;
+      if (certainly_less(lam, zero) || certainly_less(one, lam) || certainly_less(lam_d, va))
+        continue;  // invalid for sure
+      if (certainly_less(zero, lam) && certainly_less(lam, one) && certainly_less(va, lam_d)) {
+        valid_root = s;  // valid for sure
+        break;
+      }
+      decided = false;
+      break;
     }
+    if (decided) return valid_root;
   }
-  return best;
+  throw Internal_error("segment KD versus F: undecided at 65536 bits");
 }
 
 // ---- §2.2: the boundary of F, parametrised by s = |SM| ---------------------

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <filesystem>
 
 namespace ponyx::test {
 namespace {
@@ -55,6 +56,7 @@ TEST(Torture, SlowSoloBoundary) {
 }
 
 TEST(Torture, StraightTangentBoundary) {
+  std::filesystem::remove("Core_Diagnostics");
   // KD tangent to the Apollonius circle at (0, 3) (see test_two_robot.cpp).
   auto c = cfg(P("0", "0"), P("-4", "6"), P("0", "0"), 1, P("4", "0"), q("5/3"));
   EXPECT_EQ(solve_checked(c).case_label, "straight");
@@ -63,6 +65,9 @@ TEST(Torture, StraightTangentBoundary) {
   cross.D.y -= q("1e-30");
   EXPECT_EQ(solve_checked(miss).case_label, "tangent");
   EXPECT_EQ(solve_checked(cross).case_label, "straight");
+  // Regression: CORE::sqrt of a near-zero discriminant made CORE append
+  // warnings to ./Core_Diagnostics (and exit(1) where it cannot write).
+  EXPECT_FALSE(std::filesystem::exists("Core_Diagnostics"));
 }
 
 TEST(Torture, CollinearAndCoincident) {
