@@ -64,22 +64,9 @@ Interval enclosure(const Algebraic_real_1& x, mpfr_prec_t prec) {
 }
 
 namespace {
-int decimal_digits_for(int bits) {
-  return static_cast<int>(std::ceil((bits + 6) * 0.30102999566398120)) + 2;
-}
-
 Certified_number from_interval(const Interval& I, int bits) {
-  Rational lo = I.lower(), hi = I.upper();
-  if (lo == hi) return Certified_number::from_rational(lo);
-  Certified_number c;
-  int digits = decimal_digits_for(bits);
-  Rational dlo, dhi;
-  std::string why;
-  parse_rational(to_directed_decimal(lo, digits, true), dlo, why);
-  parse_rational(to_directed_decimal(hi, digits, false), dhi, why);
-  c.lower = dlo;
-  c.upper = dhi;
-  c.value = I.mid_double();
+  Certified_number c = Certified_number::from_bounds(I.lower(), I.upper(), bits);
+  if (!c.exact) c.value = I.mid_double();
   return c;
 }
 

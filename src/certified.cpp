@@ -1,5 +1,7 @@
 #include <ponyx/certified.hpp>
 
+#include <cmath>
+
 namespace ponyx {
 
 Certified_number Certified_number::from_rational(const Rational& q) {
@@ -7,6 +9,17 @@ Certified_number Certified_number::from_rational(const Rational& q) {
   c.lower = c.upper = q;
   c.value = to_nearest_double(q);
   c.exact = true;
+  return c;
+}
+
+Certified_number Certified_number::from_bounds(const Rational& lo, const Rational& hi, int bits) {
+  if (lo == hi) return from_rational(lo);
+  const int digits = static_cast<int>(std::ceil((bits + 6) * 0.30102999566398120)) + 2;
+  Certified_number c;
+  std::string why;
+  parse_rational(to_directed_decimal(lo, digits, true), c.lower, why);
+  parse_rational(to_directed_decimal(hi, digits, false), c.upper, why);
+  c.value = to_nearest_double((lo + hi) / 2);
   return c;
 }
 

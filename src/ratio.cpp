@@ -25,17 +25,7 @@ Ratio_result competitive_ratio(const Instance& in, const Solve_options& options)
   const Certified_number& on = r.online.delivery_time;
   const Certified_number& opt = r.optimum.delivery_time;
   if (opt.lower <= 0) throw Internal_error("ratio: optimum enclosure touches 0");
-  const Rational lo = on.lower / opt.upper, hi = on.upper / opt.lower;
-  if (lo == hi) {
-    r.ratio = Certified_number::from_rational(lo);
-    return r;
-  }
-  // Outward decimal rounding, as for every other enclosure.
-  const int digits = static_cast<int>(std::ceil((options.bits + 6) * 0.30102999566398120)) + 2;
-  std::string why;
-  parse_rational(to_directed_decimal(lo, digits, true), r.ratio.lower, why);
-  parse_rational(to_directed_decimal(hi, digits, false), r.ratio.upper, why);
-  r.ratio.value = to_nearest_double((lo + hi) / 2);
+  r.ratio = Certified_number::from_bounds(on.lower / opt.upper, on.upper / opt.lower, options.bits);
   return r;
 }
 

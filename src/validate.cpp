@@ -126,7 +126,9 @@ std::vector<Instance> make_family(const std::string& family, std::size_t n, std:
 
 Validation_report validate(const std::vector<Instance>& instances, const std::string& solver,
                            const std::string& source) {
-  solve_float(solver, Instance{{0, 0}, {1, 0}, {{"a", {0, 0}, 1}, {"b", {1, 1}, 2}}});  // name check
+  const auto names = float_solver_names();
+  if (std::find(names.begin(), names.end(), solver) == names.end())
+    solve_float(solver, {});  // throws the Input_error that lists the names
   Validation_report rep;
   rep.solver = solver;
   rep.source = source;

@@ -26,6 +26,10 @@ struct Certified_number {
   std::optional<Algebraic_description> algebraic;
 
   static Certified_number from_rational(const Rational& q);
+  /// The enclosure [lo, hi] rounded outward to decimals of enough digits
+  /// for `bits` relative bits (exact when lo == hi); value = nearest double
+  /// of the midpoint.
+  static Certified_number from_bounds(const Rational& lo, const Rational& hi, int bits);
   bool contains(const Rational& q) const { return lower <= q && q <= upper; }
   /// (upper - lower) / min(|lower|, |upper|) <= 2^-bits, or exact; an enclosure
   /// of a value that may be zero is never relatively tight.
