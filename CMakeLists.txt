@@ -64,6 +64,7 @@ add_library(ponyx
   src/certified.cpp
   src/algebraic.cpp
   src/two_robot.cpp
+  src/two_robot_fast.cpp
   src/online.cpp
   src/batch.cpp
   src/ratio.cpp

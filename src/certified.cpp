@@ -16,9 +16,8 @@ Certified_number Certified_number::from_bounds(const Rational& lo, const Rationa
   if (lo == hi) return from_rational(lo);
   const int digits = static_cast<int>(std::ceil((bits + 6) * 0.30102999566398120)) + 2;
   Certified_number c;
-  std::string why;
-  parse_rational(to_directed_decimal(lo, digits, true), c.lower, why);
-  parse_rational(to_directed_decimal(hi, digits, false), c.upper, why);
+  c.lower = round_to_decimal(lo, digits, true);
+  c.upper = round_to_decimal(hi, digits, false);
   c.value = to_nearest_double((lo + hi) / 2);
   return c;
 }

@@ -159,8 +159,9 @@ std::string to_exact_string(const Rational& q, std::size_t max_digits) {
   return (neg ? "-" : "") + out;
 }
 
-std::string to_directed_decimal(const Rational& q, int digits, bool down) {
-  if (q == 0) return "0";
+namespace {
+// q rounded down (or up) to `digits` significant decimal digits: n · 10^-shift.
+void directed_digits(const Rational& q, int digits, bool down, Integer& n, long& shift) {
   if (digits < 1) digits = 1;
   // Find e with 10^(e-1) <= |q| < 10^e, then scale to an integer of `digits` digits.
   Rational a = abs(q);
@@ -172,17 +173,32 @@ std::string to_directed_decimal(const Rational& q, int digits, bool down) {
   };
   while (a >= p10(e)) ++e;
   while (a < p10(e - 1)) --e;
-  long shift = digits - e;  // a * 10^shift has `digits` integer digits
+  shift = digits - e;  // a * 10^shift has `digits` integer digits
   Rational scaled = q * p10(shift);
-  Integer n;
   // floor or ceil of scaled
   if (down)
     mpz_fdiv_q(n.get_mpz_t(), scaled.get_num().get_mpz_t(), scaled.get_den().get_mpz_t());
   else
     mpz_cdiv_q(n.get_mpz_t(), scaled.get_num().get_mpz_t(), scaled.get_den().get_mpz_t());
+}
+}  // namespace
+
+Rational round_to_decimal(const Rational& q, int digits, bool down) {
+  if (q == 0) return q;
+  Integer n;
+  long shift = 0;
+  directed_digits(q, digits, down, n, shift);
   Rational r = shift >= 0 ? Rational(n, pow10(static_cast<unsigned long>(shift)))
                           : Rational(n * pow10(static_cast<unsigned long>(-shift)));
   r.canonicalize();
+  return r;
+}
+
+std::string to_directed_decimal(const Rational& q, int digits, bool down) {
+  if (q == 0) return "0";
+  Integer n;
+  long shift = 0;
+  directed_digits(q, digits, down, n, shift);
   // Render as plain decimal or with an exponent when that is much shorter.
   bool neg = n < 0;
   if (neg) n = -n;

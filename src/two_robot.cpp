@@ -11,10 +11,13 @@
 #include "internal/exact.hpp"
 #include "internal/frame.hpp"
 #include "internal/interval.hpp"
+#include "internal/two_robot_fast.hpp"
+#include "internal/two_robot_formulas.hpp"
 
 #include <CGAL/CORE_Expr.h>
 
 #include <algorithm>
+#include <map>
 #include <optional>
 
 namespace ponyx {
@@ -37,6 +40,12 @@ const char* to_string(Two_robot_case c) {
 
 namespace {
 
+// Exact (CORE or algebraic-kernel) decisions taken because a double-interval
+// filter could not decide, and the filter's interval evaluations, in this
+// thread: read by solve_two_robot for its statistics (issue 8).
+thread_local std::size_t exact_fallbacks = 0;
+thread_local std::size_t filter_evaluations = 0;
+
 // ---- number-type adaptors: one formula, three evaluations ----------------
 // Expr_ops decides exactly; Interval_ops encloses at a given precision.
 struct Expr_ops {
@@ -47,23 +56,10 @@ struct Interval_ops {
   mpfr_prec_t prec;
   Interval operator()(const Rational& q) const { return Interval(q, prec); }
   Interval sqrt(const Interval& x) const { return sqrt_nonneg(x); }  // x >= 0 proved
+  bool less(const Interval& x, const Interval& y) const { return certainly_less(x, y); }
 };
 
 int expr_sign(const Expr& x) { return x.sign(); }
-
-// ---- §2 item 3a: where segment KD enters F ---------------------------------
-// M(λ) = K + λ (D − K). |KM| = v (a + |SM|) with λ d ≥ v a, squared:
-//   d²(1 − v²) λ² − 2 (v a d + v² e·h) λ + v² (a² − k²) = 0.
-template <class Ops>
-auto straight_lambda(const Frame& f, const Ops& o, int root_sign) {
-  auto d = o.sqrt(o(f.d2));
-  auto a = o.sqrt(o(f.A));
-  auto c2 = o(f.d2 * (1 - f.v2));
-  auto c1 = o(Rational(-2)) * (o(f.v) * a * d + o(f.v2 * f.eh));
-  auto c0 = o(f.v2 * (f.A - f.k2));
-  auto r = o.sqrt(c1 * c1 - o(Rational(4)) * c2 * c0);
-  return (-c1 + (root_sign > 0 ? r : -r)) / (o(Rational(2)) * c2);
-}
 
 // The smallest valid λ (root_sign of that root), if segment KD meets F.
 // The discriminant's sign is exact (CORE::Expr over square roots of
@@ -77,31 +73,13 @@ auto straight_lambda(const Frame& f, const Ops& o, int root_sign) {
 std::optional<int> straight_root(const Frame& f) {
   if (f.d2 == 0) return std::nullopt;  // K = D: the segment is K, not in F
   if (f.v2 <= 1) return std::nullopt;  // no case 3 without a faster robot
+  auto root = [](int sign) { return sign ? std::optional<int>(sign) : std::nullopt; };
+  if (auto decided = internal::filtered_straight_root(f)) return root(*decided);
+  ++exact_fallbacks;
   Expr_ops eo;
-  Expr c1 = Expr(-2) * (eo(f.v) * eo.sqrt(eo(f.A)) * eo.sqrt(eo(f.d2)) + eo(f.v2 * f.eh));
-  Expr disc = c1 * c1 - Expr(4) * eo(f.d2 * (1 - f.v2)) * eo(f.v2 * (f.A - f.k2));
-  if (expr_sign(disc) < 0) return std::nullopt;
-  for (mpfr_prec_t prec = 64; prec <= (1 << 16); prec *= 2) {
-    Interval_ops o{prec};
-    const Interval zero = o(Rational(0)), one = o(Rational(1));
-    const Interval va = o(f.v) * o.sqrt(o(f.A)), d = o.sqrt(o(f.d2));
-    bool decided = true;
-    std::optional<int> valid_root;
-    // c2 < 0, so the root with +sqrt is the smaller one: test it first.
-    for (int s : {+1, -1}) {
-      Interval lam = straight_lambda(f, o, s);
-      Interval lam_d = lam * d;
-      if (certainly_less(lam, zero) || certainly_less(one, lam) || certainly_less(lam_d, va))
-        continue;  // invalid for sure
-      if (certainly_less(zero, lam) && certainly_less(lam, one) && certainly_less(va, lam_d)) {
-        valid_root = s;  // valid for sure
-        break;
-      }
-      decided = false;
-      break;
-    }
-    if (decided) return valid_root;
-  }
+  if (expr_sign(internal::straight_discriminant(f, eo)) < 0) return std::nullopt;
+  for (mpfr_prec_t prec = 64; prec <= (1 << 16); prec *= 2)
+    if (auto decided = internal::decide_straight_root(f, Interval_ops{prec})) return root(*decided);
   throw Internal_error("segment KD versus F: undecided at 65536 bits");
 }
 
@@ -382,16 +360,27 @@ bool has_on_region_F(const Two_robot_configuration& c, const Point_2& M) {
   return compare_arrival(c, M) <= 0;
 }
 
-bool fast_solo_is_optimal(const Two_robot_configuration& c) {
-  Frame f(c);
-  return f.k2 <= f.v2 * f.A;  // |KS|² <= v² |LS|²
-}
+namespace {
+bool fast_solo(const Frame& f) { return f.k2 <= f.v2 * f.A; }  // |KS|² <= v² |LS|²
 
-bool slow_solo_is_optimal(const Two_robot_configuration& c) {
-  Frame f(c);
+bool slow_solo(const Frame& f) {
+  if (auto decided = internal::filtered_slow_solo(f)) return *decided;
+  ++exact_fallbacks;
   Expr_ops o;
   return o.sqrt(o(f.d2)) >= o(f.v) * (o.sqrt(o(f.A)) + o.sqrt(o(f.W)));
 }
+
+Two_robot_case classify_normalized(const Two_robot_configuration& c, const Frame& f) {
+  if (c.S == c.D) return Two_robot_case::source_is_destination;
+  if (fast_solo(f)) return Two_robot_case::fast_solo;
+  if (slow_solo(f)) return Two_robot_case::slow_solo;
+  return straight_root(f) ? Two_robot_case::straight : Two_robot_case::tangent;
+}
+}  // namespace
+
+bool fast_solo_is_optimal(const Two_robot_configuration& c) { return fast_solo(Frame(c)); }
+
+bool slow_solo_is_optimal(const Two_robot_configuration& c) { return slow_solo(Frame(c)); }
 
 bool segment_KD_meets_region_F(const Two_robot_configuration& c) {
   return straight_root(Frame(c)).has_value();
@@ -399,24 +388,37 @@ bool segment_KD_meets_region_F(const Two_robot_configuration& c) {
 
 Two_robot_case classify(const Two_robot_configuration& given) {
   const Two_robot_configuration c = normalized(given);
-  if (c.S == c.D) return Two_robot_case::source_is_destination;
-  if (fast_solo_is_optimal(c)) return Two_robot_case::fast_solo;
-  if (slow_solo_is_optimal(c)) return Two_robot_case::slow_solo;
-  return segment_KD_meets_region_F(c) ? Two_robot_case::straight : Two_robot_case::tangent;
+  return classify_normalized(c, Frame(c));
 }
 
 Result solve_two_robot(const Instance& instance, const Solve_options& options) {
   return solve_two_robot(make_two_robot_configuration(instance), options);
 }
 
+namespace {
+Result solve_normalized(const Two_robot_configuration& c, const Solve_options& options);
+}
+
 Result solve_two_robot(const Two_robot_configuration& given, const Solve_options& options) {
   if (given.slow_speed <= 0 || given.fast_speed <= 0)
     throw Input_error("two-robot: speeds must be positive");
-  const Two_robot_configuration c = normalized(given);
+  const std::size_t fallbacks = exact_fallbacks, evaluations = filter_evaluations;
+  Result r = solve_normalized(normalized(given), options);
+  if (options.statistics) {
+    r.statistics.emplace_back("exact_fallbacks", exact_fallbacks - fallbacks);
+    r.statistics.emplace_back("filter_evaluations", filter_evaluations - evaluations);
+  }
+  return r;
+}
+
+namespace {
+Result solve_normalized(const Two_robot_configuration& c, const Solve_options& options) {
+  if (c.slow_speed <= 0 || c.fast_speed <= 0)
+    throw Input_error("two-robot: speeds must be positive");
   const int bits = options.bits;
   bool describe_all = options.algebraic == Algebraic_output::all;
   const Frame f(c);
-  const Two_robot_case k = classify(c);
+  const Two_robot_case k = classify_normalized(c, f);
   Result r = base_result(c, k);
 
   switch (k) {
@@ -438,7 +440,7 @@ Result solve_two_robot(const Two_robot_configuration& given, const Solve_options
       r.delivery_time = certify_root_sum(f.d2, 0, f.uf, bits, describe_all);
       const int root_sign = *straight_root(f);
       auto lambda_at = [&](mpfr_prec_t prec) {
-        return straight_lambda(f, Interval_ops{prec}, root_sign);
+        return internal::straight_lambda(f, Interval_ops{prec}, root_sign);
       };
       // λ is a root of (c2 λ² − 2v² e·h λ + c0)² − 4 d² v² a² λ².
       Rational c2 = f.d2 * (1 - f.v2), c1 = -2 * f.v2 * f.eh, c0 = f.v2 * (f.A - f.k2);
@@ -489,6 +491,38 @@ Result solve_two_robot(const Two_robot_configuration& given, const Solve_options
   // ---- §2 item 3b: minimise f = |KM| + |MD| over the boundary of F --------
   r.chain = {c.slow_id, c.fast_id};
   const int side = f.q >= 0 ? +1 : -1;  // D's side of line SK (reflection argument)
+
+  // Filtered path (enclosures only): s* proved in double intervals, then
+  // refined by interval Newton at the precision certify() asks for.
+  if (options.algebraic == Algebraic_output::none && f.q != 0) {
+    std::size_t evaluations = 0;
+    const auto iso = internal::isolate_tangent_minimiser(f, side, &evaluations);
+    filter_evaluations += evaluations;
+    if (iso) {
+      std::map<mpfr_prec_t, Oval_point> memo;
+      auto at = [&](mpfr_prec_t p) -> const Oval_point& {
+        auto it = memo.find(p);
+        if (it == memo.end())
+          it = memo.emplace(p, oval_point(f, internal::refine_tangent_minimiser(f, side, *iso, p),
+                                          false, side, p))
+                   .first;
+        return it->second;
+      };
+      r.parameter_name = "s";
+      r.parameter = internal::certify([&](mpfr_prec_t p) { return at(p).s; }, bits, nullptr);
+      // s* is the unique global minimiser of f on the arc, so T = f(s*)/u_f.
+      r.delivery_time = internal::certify([&](mpfr_prec_t p) { return at(p).T; }, bits, nullptr);
+      Handover h;
+      h.from = c.slow_id;
+      h.to = c.fast_id;
+      h.x = internal::certify([&](mpfr_prec_t p) { return at(p).x; }, bits, nullptr);
+      h.y = internal::certify([&](mpfr_prec_t p) { return at(p).y; }, bits, nullptr);
+      h.time = internal::certify([&](mpfr_prec_t p) { return at(p).t; }, bits, nullptr);
+      r.handovers.push_back(h);
+      return r;
+    }
+  }
+  ++exact_fallbacks;
   using internal::Algebraic_real_1;
   auto cmp = internal::AK().compare_1_object();
 
@@ -616,5 +650,7 @@ Result solve_two_robot(const Two_robot_configuration& given, const Solve_options
   r.handovers.push_back(h);
   return r;
 }
+
+}  // namespace
 
 }  // namespace ponyx

@@ -113,9 +113,10 @@ TEST(Cli, BadInputExitsTwoWithAMessage) {
 }
 
 TEST(Cli, ResourceLimitsAreCleanErrors) {
-  // 10000-bit enclosures take seconds: a tiny --timeout stops the run cleanly.
+  // 10000-bit enclosures by the exact kernel take seconds: a tiny --timeout
+  // stops the run cleanly.
   std::string oval = slurp(data("instances/math-6-oval.json"));
-  Cli_run t = run("solve - --bits 10000 --algebraic none --timeout 0.2", oval);
+  Cli_run t = run("solve - --bits 10000 --algebraic parameter --timeout 0.2", oval);
   EXPECT_EQ(t.status, 2);
   EXPECT_NE(t.err.find("time limit exceeded"), std::string::npos) << t.err;
 #ifndef PONYX_UNDER_SANITIZER  // ASan needs terabytes of address space: no RLIMIT_AS

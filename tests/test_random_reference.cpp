@@ -130,5 +130,42 @@ TEST(RandomReference, EnclosuresContainIndependentValues) {
     EXPECT_GT(seen[k], 0) << "no random instance of case " << k;
 }
 
+// The filtered fast path (enclosures only: Algebraic_output::none, issue 8)
+// against the same independent reference: interval Newton on f' and the
+// branch and bound share no code with the exact path's polynomials.
+TEST(RandomReference, FastPathEnclosuresContainIndependentValues) {
+  std::mt19937_64 g(20261214);
+  int tangent = 0, fast = 0, points_checked = 0;
+  const int n = 300;
+  for (int i = 0; i < n; ++i) {
+    Two_robot_configuration c = random_configuration(g, i % 2 == 0);
+    SCOPED_TRACE("instance " + std::to_string(i));
+    Solve_options options{64, Algebraic_output::none};
+    options.statistics = true;
+    Result r = solve_two_robot(c, options);
+    Reference ref = reference_two_robot(c.S, c.D, c.L, c.K, c.slow_speed, c.fast_speed, 2048);
+    expect_encloses(r.delivery_time, ref.T, "delivery time");
+    EXPECT_TRUE(r.delivery_time.relative_width_at_most(64));
+    if (r.case_label != "tangent") continue;
+    ++tangent;
+    std::size_t fallbacks = 1;
+    for (const auto& [name, count] : r.statistics)
+      if (name == "exact_fallbacks") fallbacks = count;
+    if (fallbacks == 0) ++fast;
+    ASSERT_EQ(r.handovers.size(), 1u);
+    for (const Certified_number* x : {&r.handovers[0].x, &r.handovers[0].y, &r.handovers[0].time})
+      EXPECT_TRUE(x->relative_width_at_most(64) || abs(R(x->lower)) < 1e-15);
+    if (ref.second_best_gap > 1e-6) {
+      expect_encloses(r.handovers[0].x, ref.Mx, "handover x");
+      expect_encloses(r.handovers[0].y, ref.My, "handover y");
+      ++points_checked;
+    }
+  }
+  std::cout << "  tangent instances: " << tangent << ", by the fast path: " << fast
+            << ", handover points checked: " << points_checked << "\n";
+  EXPECT_GT(tangent, 100);
+  EXPECT_GE(fast, tangent * 95 / 100);  // on random instances the exact kernel is rare
+}
+
 }  // namespace
 }  // namespace ponyx::test

@@ -7,6 +7,7 @@
 #include <ponyx/io.hpp>
 #include <ponyx/solve.hpp>
 #include <ponyx/two_robot.hpp>
+#include <ponyx/validate.hpp>
 
 #include <gtest/gtest.h>
 
@@ -266,6 +267,103 @@ TEST(Predicates, SegmentTangentToDisk) {
   Reference ref = reference_two_robot(miss.S, miss.D, miss.L, miss.K, miss.slow_speed, miss.fast_speed);
   EXPECT_LE(R(rm.delivery_time.lower) - 1e-40, ref.T);
   EXPECT_GE(R(rm.delivery_time.upper) + 1e-40, ref.T);
+}
+
+// ---- the filtered fast path (issue 8) ----------------------------------
+
+std::size_t statistic(const Result& r, const std::string& name) {
+  for (const auto& [key, count] : r.statistics)
+    if (key == name) return count;
+  ADD_FAILURE() << "no statistic " << name;
+  return 0;
+}
+
+bool overlap(const Certified_number& a, const Certified_number& b) {
+  return a.lower <= b.upper && b.lower <= a.upper;
+}
+
+TEST(FastPath, MathSection6AndBits) {
+  // MATH.md §6 through the fast path (enclosures only), at several widths.
+  Instance in = two(P("0", "0"), P("10", "0"), P("-1", "0"), 1, P("0", "5"), 2);
+  // 4000 bits: more than 1000 decimal digits (the enclosures once went
+  // through the input parser's literal-length limit and came back as 0).
+  for (int bits : {8, 64, 200, 1000, 4000}) {
+    Solve_options o{bits, Algebraic_output::none};
+    o.statistics = true;
+    Result r = solve(in, Method::two_robot, o);
+    EXPECT_EQ(r.case_label, "tangent");
+    EXPECT_EQ(statistic(r, "exact_fallbacks"), 0u) << bits;
+    EXPECT_GT(statistic(r, "filter_evaluations"), 0u);
+    const double tol = bits >= 64 ? 1e-12 : 0.1;  // 8 bits: the value is the enclosure's middle
+    EXPECT_NEAR(r.delivery_time.value, 6.720201407408, tol);
+    EXPECT_NEAR(r.handovers[0].x.value, 1.1509733, std::max(tol, 1e-7));
+    EXPECT_NEAR(r.handovers[0].y.value, 0.5744729, std::max(tol, 1e-7));
+    EXPECT_FALSE(r.parameter->algebraic.has_value());
+    for (const Certified_number* x : {&r.delivery_time, &*r.parameter, &r.handovers[0].x,
+                                      &r.handovers[0].y, &r.handovers[0].time})
+      EXPECT_TRUE(x->relative_width_at_most(bits)) << bits;
+    if (bits >= 64) expect_matches_reference(in, r);
+  }
+}
+
+TEST(Certified, FromBoundsAtThousandsOfDigits) {
+  // 1/3 ± 2^-6000 rounded outward to decimals for 5000 bits (1510 digits).
+  Rational third(1, 3), eps(1);
+  mpq_div_2exp(eps.get_mpq_t(), eps.get_mpq_t(), 6000);
+  Certified_number c = Certified_number::from_bounds(third - eps, third + eps, 5000);
+  EXPECT_LE(c.lower, third - eps);
+  EXPECT_GE(c.upper, third + eps);
+  EXPECT_GT(c.lower, 0);
+  EXPECT_TRUE(c.relative_width_at_most(5000));
+  EXPECT_FALSE(c.relative_width_at_most(5040));  // decimal rounding: not far tighter
+}
+
+TEST(FastPath, AgreesWithTheExactPathOnEveryFamily) {
+  // Both paths are proofs, so their enclosures must intersect; they share
+  // the case predicates' formulas but not the minimiser (polynomial roots
+  // versus interval Newton and branch and bound).
+  std::size_t tangent = 0, fast = 0;
+  for (const std::string& family : validation_families()) {
+    SCOPED_TRACE(family);
+    for (const Instance& in : make_family(family, 24, 99)) {
+      Solve_options o{64, Algebraic_output::none};
+      o.statistics = true;
+      Result a = solve_two_robot(in, o);
+      Result b = solve_two_robot(in, {64, Algebraic_output::parameter});
+      EXPECT_EQ(a.case_label, b.case_label);
+      EXPECT_EQ(a.chain, b.chain);
+      EXPECT_TRUE(overlap(a.delivery_time, b.delivery_time));
+      EXPECT_TRUE(a.delivery_time.relative_width_at_most(64) || a.delivery_time.exact);
+      ASSERT_EQ(a.handovers.size(), b.handovers.size());
+      if (a.handovers.empty()) continue;
+      EXPECT_TRUE(overlap(a.handovers[0].x, b.handovers[0].x));
+      EXPECT_TRUE(overlap(a.handovers[0].y, b.handovers[0].y));
+      EXPECT_TRUE(overlap(a.handovers[0].time, b.handovers[0].time));
+      EXPECT_TRUE(overlap(*a.parameter, *b.parameter));
+      if (a.case_label == "tangent") {
+        ++tangent;
+        if (statistic(a, "exact_fallbacks") == 0) ++fast;
+      }
+    }
+  }
+  std::cout << "  tangent: " << tangent << ", by the fast path: " << fast << "\n";
+  EXPECT_GT(fast, tangent / 2);  // the adversarial families fall back more often
+}
+
+TEST(FastPath, DegenerateInputsFallBack) {
+  // D on line SK (q = 0: both sides of the oval tie): the fast path declines.
+  Instance in = two(P("0", "0"), P("-3", "0"), P("1", "0"), 1, P("4", "0"), 3);
+  Solve_options o{64, Algebraic_output::none};
+  o.statistics = true;
+  Result r = solve(in, Method::two_robot, o);
+  Result e = solve(in, Method::two_robot, {64, Algebraic_output::parameter});
+  EXPECT_EQ(r.case_label, e.case_label);
+  EXPECT_TRUE(overlap(r.delivery_time, e.delivery_time));
+  if (r.case_label == "tangent") {
+    EXPECT_GT(statistic(r, "exact_fallbacks"), 0u);
+  }
+  // Without the option there are no statistics (the JSON output is unchanged).
+  EXPECT_TRUE(solve(in, Method::two_robot, {64, Algebraic_output::none}).statistics.empty());
 }
 
 }  // namespace

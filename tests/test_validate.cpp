@@ -21,11 +21,14 @@ TEST(Validate, EngineAgreesWithItselfAcrossMethods) {
   for (const std::string& family : validation_families()) {
     SCOPED_TRACE(family);
     for (const Instance& in : make_family(family, 6, 99)) {
+      // Enclosures only (the filtered fast path where it succeeds) versus
+      // the exact kernel: two proofs, so the enclosures intersect.
       Result a = solve(in, Method::two_robot, {64, Algebraic_output::none});
       Result b = solve(in, Method::automatic, {64, Algebraic_output::parameter});
       EXPECT_EQ(a.case_label, b.case_label);
-      EXPECT_EQ(a.delivery_time.lower, b.delivery_time.lower);
-      EXPECT_EQ(a.delivery_time.upper, b.delivery_time.upper);
+      EXPECT_LE(a.delivery_time.lower, b.delivery_time.upper);
+      EXPECT_LE(b.delivery_time.lower, a.delivery_time.upper);
+      EXPECT_TRUE(a.delivery_time.relative_width_at_most(64) || a.delivery_time.exact);
       // and online never beats the optimum
       Result on = solve(in, Method::online, {64, Algebraic_output::none});
       EXPECT_GE(on.delivery_time.upper, a.delivery_time.lower);

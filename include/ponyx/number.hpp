@@ -35,6 +35,9 @@ std::string to_exact_string(const Rational& q, std::size_t max_digits = 100000);
 /// Decimal string with `digits` significant digits, rounded toward -inf
 /// (`down` = true) or +inf; the result is an exact rational bound of q.
 std::string to_directed_decimal(const Rational& q, int digits, bool down);
+/// The value of to_directed_decimal(q, digits, down) as a rational (no text:
+/// any number of digits).
+Rational round_to_decimal(const Rational& q, int digits, bool down);
 
 /// Nearest double to q (round to nearest, ties to even), exactly.
 double to_nearest_double(const Rational& q);

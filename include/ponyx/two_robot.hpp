@@ -80,6 +80,11 @@ struct Solve_options {
   Rational epsilon_prime = Rational(1, 10);
   int neighbours = 4;
   std::size_t max_grid_nodes = 5000000;
+  /// Add the method's counters to Result::statistics (two-robot:
+  /// `exact_fallbacks`, the decisions the double-interval filters left to the
+  /// exact kernel, and `filter_evaluations`; issue 8). Methods `exact` and
+  /// `grid` always report theirs.
+  bool statistics = false;
 };
 
 /// Certified optimal delivery with two robots (every case of MATH.md §2).

@@ -1,0 +1,56 @@
+// The filtered fast path of the two-robot solver (issue 8).
+//
+// The exact path (src/two_robot.cpp) decides with CORE::Expr and isolates the
+// roots of the degree-12/24 critical polynomial with CGAL's algebraic kernel.
+// Here the same decisions are first tried in double-precision interval
+// arithmetic (CGAL::Interval_nt), and the tangent case's minimiser is proved
+// by interval Newton on f' (second-order forward derivatives) plus a branch
+// and bound that excludes the rest of the arc; whenever a filter cannot
+// decide, the caller falls back to the exact path. Nothing here rounds to
+// nearest in a decision: every accepted answer is a proof.
+#ifndef PONYX_INTERNAL_TWO_ROBOT_FAST_HPP
+#define PONYX_INTERNAL_TWO_ROBOT_FAST_HPP
+
+#include "frame.hpp"
+#include "interval.hpp"
+
+#include <cstddef>
+#include <optional>
+
+namespace ponyx::internal {
+
+/// MATH.md §2 item 2 in double intervals: true/false when decided, nullopt
+/// when the interval filter cannot tell (the caller asks CORE).
+std::optional<bool> filtered_slow_solo(const Frame& f);
+
+/// Sign of the discriminant of MATH.md §2 item 3a's quadratic (where segment
+/// KD crosses |KM| = v(a + |SM|)), when a double-interval filter decides it.
+std::optional<int> filtered_straight_discriminant_sign(const Frame& f);
+
+/// The straight case's root test (which root of the quadratic is the valid
+/// λ, if any) in double intervals: nullopt when undecided, otherwise the
+/// valid root's sign (+1, −1), or 0 when segment KD misses F.
+std::optional<int> filtered_straight_root(const Frame& f);
+
+/// A proof, in double intervals, that f(s) = v(a + s) + |MD(s)| (MATH.md
+/// §2.2, on D's side `side` of line SK) has a unique global minimiser s* on
+/// the arc [s+, s−], that s* lies in [lo, hi], strictly inside the arc, and
+/// that f'' > 0 on [lo, hi] (f' has exactly one zero there, s*).
+struct Tangent_isolation {
+  double lo = 0, hi = 0;
+  std::size_t boxes = 0;  ///< interval evaluations spent by the proof
+};
+
+/// MATH.md §2 item 3b by the filtered path; nullopt when it cannot prove the
+/// minimiser (the caller then uses the exact kernel). Needs v > 1, q != 0.
+std::optional<Tangent_isolation> isolate_tangent_minimiser(const Frame& f, int side,
+                                                           std::size_t* boxes_spent = nullptr);
+
+/// s* enclosed at precision prec: interval Newton on f' (MPFI), started from
+/// the proved enclosure (each step keeps every zero of f', and there is one).
+Interval refine_tangent_minimiser(const Frame& f, int side, const Tangent_isolation& iso,
+                                  mpfr_prec_t prec);
+
+}  // namespace ponyx::internal
+
+#endif

@@ -1,0 +1,57 @@
+// Formulas of MATH.md §2 written once over a number-type adaptor `Ops`, so
+// that the exact predicates (CORE::Expr), the MPFI enclosures and the
+// double-interval filters evaluate the same expression. An adaptor maps a
+// Rational to its type (o(q)), takes square roots (o.sqrt) and, for
+// interval types, decides "certainly less" (o.less).
+#ifndef PONYX_INTERNAL_TWO_ROBOT_FORMULAS_HPP
+#define PONYX_INTERNAL_TWO_ROBOT_FORMULAS_HPP
+
+#include "frame.hpp"
+
+#include <optional>
+
+namespace ponyx::internal {
+
+// ---- §2 item 3a: where segment KD enters F ---------------------------------
+// M(λ) = K + λ (D − K). |KM| = v (a + |SM|) with λ d ≥ v a, squared:
+//   d²(1 − v²) λ² − 2 (v a d + v² e·h) λ + v² (a² − k²) = 0.
+template <class Ops>
+auto straight_c1(const Frame& f, const Ops& o) {
+  return o(Rational(-2)) * (o(f.v) * o.sqrt(o(f.A)) * o.sqrt(o(f.d2)) + o(f.v2 * f.eh));
+}
+template <class Ops>
+auto straight_discriminant(const Frame& f, const Ops& o) {
+  auto c1 = straight_c1(f, o);
+  return c1 * c1 - o(Rational(4)) * o(f.d2 * (1 - f.v2)) * o(f.v2 * (f.A - f.k2));
+}
+template <class Ops>
+auto straight_lambda(const Frame& f, const Ops& o, int root_sign) {
+  auto c2 = o(f.d2 * (1 - f.v2));
+  auto c1 = straight_c1(f, o);
+  auto r = o.sqrt(straight_discriminant(f, o));
+  return (-c1 + (root_sign > 0 ? r : -r)) / (o(Rational(2)) * c2);
+}
+
+/// Which root λ of §2 item 3a's quadratic is valid (0 <= λ <= 1 and
+/// λ|KD| >= va), decided with the enclosures of an interval adaptor; the
+/// discriminant must be known to be >= 0. nullopt: undecided at this
+/// precision; otherwise the valid root's sign (+1 or −1), or 0: none valid.
+template <class Ops>
+std::optional<int> decide_straight_root(const Frame& f, const Ops& o) {
+  const auto zero = o(Rational(0)), one = o(Rational(1));
+  const auto va = o(f.v) * o.sqrt(o(f.A)), d = o.sqrt(o(f.d2));
+  // c2 < 0, so the root with +sqrt is the smaller one: test it first.
+  for (int s : {+1, -1}) {
+    auto lam = straight_lambda(f, o, s);
+    auto lam_d = lam * d;
+    if (o.less(lam, zero) || o.less(one, lam) || o.less(lam_d, va)) continue;  // invalid for sure
+    if (o.less(zero, lam) && o.less(lam, one) && o.less(va, lam_d))
+      return s;           // valid for sure
+    return std::nullopt;  // undecided
+  }
+  return 0;  // neither root is valid
+}
+
+}  // namespace ponyx::internal
+
+#endif

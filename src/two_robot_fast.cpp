@@ -1,0 +1,341 @@
+// The filtered fast path of the two-robot solver: see
+// internal/two_robot_fast.hpp. Double-precision intervals are CGAL's
+// Interval_nt<false>, valid only inside a Protect_FPU_rounding<true> scope
+// (rounding upward); every such scope is local to one function here.
+#include "internal/two_robot_fast.hpp"
+
+#include "internal/two_robot_formulas.hpp"
+
+#include <CGAL/Interval_nt.h>
+#include <CGAL/gmpxx.h>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+namespace ponyx::internal {
+
+namespace {
+
+using I = CGAL::Interval_nt<false>;  // only inside Protect_FPU_rounding<true>
+using Protect = CGAL::Protect_FPU_rounding<true>;
+
+I to_I(const Rational& q) {
+  const std::pair<double, double> p = CGAL::to_interval(q);
+  return I(p.first, p.second);
+}
+I sqrt_nn(const I& x) {  // square root of a quantity known to be >= 0
+  if (!(x.sup() > 0)) return I(0);
+  return CGAL::sqrt(I(std::max(0.0, x.inf()), x.sup()));
+}
+double sqrt_nn(double x) { return std::sqrt(std::max(0.0, x)); }
+Interval sqrt_nn(const Interval& x) { return sqrt_nonneg(x); }
+
+struct I_ops {  // the adaptor of two_robot_formulas.hpp for Interval_nt
+  I operator()(const Rational& q) const { return to_I(q); }
+  I sqrt(const I& x) const { return sqrt_nn(x); }
+  bool less(const I& x, const I& y) const { return x.sup() < y.inf(); }
+};
+
+// ---- second-order forward derivatives ------------------------------------
+// (value, first, second derivative) in one variable; T is double, I or the
+// MPFI Interval. Over an interval argument every component encloses the
+// true function/derivative on the whole interval (natural extension).
+template <class T>
+struct Jet {
+  T v, d, dd;
+};
+template <class T>
+Jet<T> operator+(const Jet<T>& a, const Jet<T>& b) { return {a.v + b.v, a.d + b.d, a.dd + b.dd}; }
+template <class T>
+Jet<T> operator-(const Jet<T>& a, const Jet<T>& b) { return {a.v - b.v, a.d - b.d, a.dd - b.dd}; }
+template <class T>
+Jet<T> operator*(const Jet<T>& a, const Jet<T>& b) {
+  T cross = a.d * b.d;
+  return {a.v * b.v, a.d * b.v + a.v * b.d, a.dd * b.v + (cross + cross) + a.v * b.dd};
+}
+template <class T>
+Jet<T> operator*(const T& c, const Jet<T>& a) { return {c * a.v, c * a.d, c * a.dd}; }
+template <class T>
+Jet<T> shift(const Jet<T>& a, const T& c) { return {a.v + c, a.d, a.dd}; }
+// (√u)' = u'/(2√u), (√u)'' = (u'' − 2 (√u)'²)/(2√u)
+template <class T>
+Jet<T> sqrt_jet(const Jet<T>& a) {
+  T r = sqrt_nn(a.v);
+  T two_r = r + r;
+  T d = a.d / two_r;
+  return {r, d, (a.dd - (d * d + d * d)) / two_r};
+}
+
+// ---- f(s) = v(a + s) + |MD(s)| on the arc (MATH.md §2.2) -----------------
+// α = c0 + c1 s + c2 s² with c0 = (k² − v²a²)/(2k²), c1 = −v²a/k²,
+// c2 = (1 − v²)/(2k²); β = side·√(s²/k² − α²). In the orthonormal frame
+// (e, e⊥)/k, M − S = k(α, β) and D − S = (p, q)/k, so
+// |MD|² = ((αk² − p)² + (βk² − q)²)/k²: a sum of squares, whose enclosure
+// stays tight (and >= 0) where D is close to the oval.
+template <class T>
+struct Oval_f {
+  T zero, one, a, v, c0, c1, c2, k2, inv_k2, p, q;
+
+  template <class Conv, class Sqrt>
+  Oval_f(const Frame& f, int side, Conv conv, Sqrt sq)
+      : zero(conv(Rational(0))), one(conv(Rational(1))), a(sq(conv(f.A))), v(conv(f.v)),
+        c0(conv((f.k2 - f.v2 * f.A) / (2 * f.k2))), c1(conv(-f.v2 / f.k2) * a),
+        c2(conv((1 - f.v2) / (2 * f.k2))), k2(conv(f.k2)), inv_k2(conv(1 / f.k2)),
+        p(conv(f.p)), q(conv(side * f.q)) {}
+
+  T value(const T& s) const {
+    T s2 = s * s;
+    T alpha = c0 + c1 * s + c2 * s2;
+    T beta = sqrt_nn(s2 * inv_k2 - alpha * alpha);
+    T x = alpha * k2 - p, y = beta * k2 - q;
+    return v * (a + s) + sqrt_nn((x * x + y * y) * inv_k2);
+  }
+  Jet<T> jet(const T& s) const {
+    Jet<T> S{s, one, zero};
+    Jet<T> s2 = S * S;
+    Jet<T> alpha = shift(c1 * S + c2 * s2, c0);
+    Jet<T> beta = sqrt_jet(inv_k2 * s2 - alpha * alpha);
+    Jet<T> x = shift(k2 * alpha, zero - p), y = shift(k2 * beta, zero - q);
+    Jet<T> md = sqrt_jet(inv_k2 * (x * x + y * y));
+    return shift(v * S, v * a) + md;
+  }
+};
+
+Oval_f<double> double_oval(const Frame& f, int side) {
+  return Oval_f<double>(
+      f, side, [](const Rational& q) { return q.get_d(); }, [](double x) { return sqrt_nn(x); });
+}
+Oval_f<I> interval_oval(const Frame& f, int side) {  // inside Protect only
+  return Oval_f<I>(f, side, to_I, [](const I& x) { return sqrt_nn(x); });
+}
+
+// The candidate minimiser in plain double (a guess: it decides nothing).
+// Samples the arc, refines the best bracket by golden section, polishes by
+// Newton on f'.
+std::optional<double> guess_minimiser(const Oval_f<double>& F, double sp, double sm) {
+  constexpr int n = 24;
+  double fbest = F.value(sp);
+  int ibest = 0;
+  for (int i = 1; i <= n; ++i) {
+    const double fs = F.value(sp + (sm - sp) * i / n);
+    if (fs < fbest) { fbest = fs; ibest = i; }
+  }
+  double lo = sp + (sm - sp) * std::max(ibest - 1, 0) / n;
+  double hi = sp + (sm - sp) * std::min(ibest + 1, n) / n;
+  const double g = 0.6180339887498949;
+  double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = F.value(x1), f2 = F.value(x2);
+  for (int i = 0; i < 40; ++i) {
+    if (f1 <= f2) { hi = x2; x2 = x1; f2 = f1; x1 = hi - g * (hi - lo); f1 = F.value(x1); }
+    else { lo = x1; x1 = x2; f1 = f2; x2 = lo + g * (hi - lo); f2 = F.value(x2); }
+  }
+  double s = (lo + hi) / 2;
+  for (int i = 0; i < 6; ++i) {
+    Jet<double> j = F.jet(s);
+    if (!(j.dd > 0)) break;
+    const double next = s - j.d / j.dd;
+    if (!(next > sp && next < sm)) break;
+    if (next == s) break;
+    s = next;
+  }
+  if (!(s > sp && s < sm) || !std::isfinite(s)) return std::nullopt;
+  return s;
+}
+
+double width(const I& x) { return x.sup() - x.inf(); }  // rounded up: an upper bound
+
+// Interval Newton on f' over J (Moore): N = m − f'(m)/f''(J). If f''(J) > 0
+// and N ⊆ J, J holds exactly one zero of f'; every zero of f' in J is in
+// N ∩ J. Returns the final J, or nullopt.
+std::optional<I> newton_isolate(const Oval_f<I>& F, I J, std::size_t& evals) {
+  bool proved = false;
+  for (int it = 0; it < 16; ++it) {
+    I f2 = F.jet(J).dd;
+    evals += 2;
+    if (!(f2.inf() > 0)) return std::nullopt;  // not proved convex on J
+    double m = J.inf() + (J.sup() - J.inf()) / 2;  // any point of J will do
+    m = std::min(std::max(m, J.inf()), J.sup());
+    I N = I(m) - F.jet(I(m)).d / f2;
+    if (N.inf() >= J.inf() && N.sup() <= J.sup()) proved = true;
+    if (N.sup() < J.inf() || N.inf() > J.sup()) return std::nullopt;  // no zero of f' in J
+    I next(std::max(N.inf(), J.inf()), std::min(N.sup(), J.sup()));
+    const bool progress = width(next) < width(J) / 2;
+    J = next;
+    if (proved && !progress) break;
+  }
+  if (!proved) return std::nullopt;
+  return J;
+}
+
+// The largest t (tried downwards from `reach`, by factors of 4) with
+// f'' > 0 on [from, from + dir·t]; 0 if none above `floor`.
+double convex_reach(const Oval_f<I>& F, double from, int dir, double reach, double floor,
+                    std::size_t& evals) {
+  for (double t = reach; t > floor; t /= 4) {
+    // the box's far end, rounded away from `from` (upward mode: −(−x − t))
+    const double end = dir > 0 ? from + t : -(-from + t);
+    ++evals;
+    if (F.jet(dir > 0 ? I(from, end) : I(end, from)).dd.inf() > 0) return t;
+  }
+  return 0;
+}
+
+// Proves f(s) > f(s*) on [from, to] (dir = +1: to > from, right of s*;
+// dir = −1: to < from, left of it), given that f(from) > f(s*) is known and
+// upper >= f(s*) >= lower. Boxes are taken in order away from s*, so the
+// near end of each box is a point already proved; a box is proved when f is
+// monotone away from s* on it (f' > 0 on the right, f' < 0 on the left: f
+// then exceeds its value at the near end), or when f's enclosure (natural
+// and mean-value forms) lies above `upper`. Undecided boxes are halved, up
+// to `budget` evaluations in all. False: not proved (a better point, a near
+// tie, or the budget spent).
+bool sweep_away(const Oval_f<I>& F, double from, double to, int dir, double upper, double lower,
+                std::size_t& budget, std::size_t& evals) {
+  if (dir > 0 ? !(from < to) : !(to < from)) return true;  // J's convex stretch reached the end
+  const double tiny = 1e-13 * std::abs(to - from) + 1e-300;
+  std::vector<std::pair<double, double>> pending;  // (near, far) ends; nearest on top
+  constexpr int parts = 8;
+  for (int i = parts; i-- > 0;) {
+    const double a = i == 0 ? from : from + (to - from) * i / parts;
+    const double b = i + 1 == parts ? to : from + (to - from) * (i + 1) / parts;
+    pending.emplace_back(a, b);
+  }
+  while (!pending.empty()) {
+    const auto [near, far] = pending.back();
+    pending.pop_back();
+    if (budget == 0) return false;
+    --budget;
+    ++evals;
+    const I X = dir > 0 ? I(near, far) : I(far, near);
+    const Jet<I> j = F.jet(X);
+    if (dir > 0 ? j.d.inf() > 0 : j.d.sup() < 0) continue;  // monotone away from s*
+    const double c = X.inf() + (X.sup() - X.inf()) / 2;
+    const I mean_value = F.value(I(c)) + j.d * (X - I(c));
+    const double lo = std::max(j.v.inf(), mean_value.inf());
+    if (lo > upper) continue;                                           // above f(s*)
+    if (std::min(j.v.sup(), mean_value.sup()) < lower) return false;  // a better point
+    if (std::abs(far - near) <= tiny) return false;                     // a near tie
+    const double mid = near + (far - near) / 2;
+    pending.emplace_back(mid, far);
+    pending.emplace_back(near, mid);
+  }
+  return true;
+}
+
+}  // namespace
+
+std::optional<bool> filtered_slow_solo(const Frame& f) {
+  Protect guard;
+  I diff = sqrt_nn(to_I(f.d2)) - to_I(f.v) * (sqrt_nn(to_I(f.A)) + sqrt_nn(to_I(f.W)));
+  if (diff.inf() >= 0) return true;
+  if (diff.sup() < 0) return false;
+  return std::nullopt;
+}
+
+std::optional<int> filtered_straight_discriminant_sign(const Frame& f) {
+  Protect guard;
+  I disc = straight_discriminant(f, I_ops{});
+  if (disc.inf() > 0) return 1;
+  if (disc.sup() < 0) return -1;
+  return std::nullopt;
+}
+
+std::optional<int> filtered_straight_root(const Frame& f) {
+  const std::optional<int> sign = filtered_straight_discriminant_sign(f);
+  if (!sign) return std::nullopt;
+  if (*sign < 0) return 0;  // the line misses F's boundary
+  Protect guard;
+  return decide_straight_root(f, I_ops{});
+}
+
+std::optional<Tangent_isolation> isolate_tangent_minimiser(const Frame& f, int side,
+                                                           std::size_t* boxes_spent) {
+  std::size_t evals = 0;
+  struct Report {  // the evaluations spent, on every exit
+    std::size_t& e;
+    std::size_t* out;
+    ~Report() { if (out) *out = e; }
+  } report{evals, boxes_spent};
+  if (!(f.v2 > 1) || f.q == 0) return std::nullopt;
+
+  // Phase 1, plain double: where the minimiser probably is.
+  const Oval_f<double> Fd = double_oval(f, side);
+  const double kd = std::sqrt(f.k2.get_d()), ad = std::sqrt(f.A.get_d()), vd = f.v.get_d();
+  const double spd = (kd - vd * ad) / (vd + 1), smd = (kd - vd * ad) / (vd - 1);
+  if (!(spd < smd) || !std::isfinite(spd) || !std::isfinite(smd)) return std::nullopt;
+  const std::optional<double> guess = guess_minimiser(Fd, spd, smd);
+  if (!guess) return std::nullopt;
+
+  // Phase 2, double intervals: the proof.
+  Protect guard;
+  const Oval_f<I> F = interval_oval(f, side);
+  const I k = sqrt_nn(to_I(f.k2)), va = to_I(f.v) * F.a;
+  const I sp = (k - va) / (to_I(f.v) + I(1)), sm = (k - va) / (to_I(f.v) - I(1));
+  if (!(sp.sup() < sm.inf())) return std::nullopt;
+  const double range = sm.inf() - sp.sup();
+
+  std::optional<I> J;
+  for (double rel : {1e-10, 1e-7, 1e-4}) {
+    const double delta = std::max(rel * range, 16 * std::abs(*guess) * 2.220446049250313e-16);
+    const double lo = -(-*guess + delta), hi = *guess + delta;  // rounded outward
+    if (!(lo > sp.sup() && hi < sm.inf())) continue;
+    J = newton_isolate(F, I(lo, hi), evals);
+    if (J) break;
+  }
+  if (!J) return std::nullopt;
+  const I fJ = F.value(*J);
+  const double upper = fJ.sup(), lower = fJ.inf();  // f(s*) <= upper
+
+  // f increases right of J while f'' > 0 (f'(J.sup) >= f'(s*) = 0), and
+  // decreases left of it: those stretches need no value bound.
+  const double floor = 4 * width(*J);
+  const double right = convex_reach(F, J->sup(), +1, (sm.inf() - J->sup()) / 2, floor, evals);
+  const double left = convex_reach(F, J->inf(), -1, (J->inf() - sp.sup()) / 2, floor, evals);
+  if (right == 0 || left == 0) return std::nullopt;
+
+  // The rest of the arc, [sp.inf, J.inf − left] and [J.sup + right, sm.sup],
+  // swept away from J (see sweep_away).
+  std::size_t budget = 400;
+  if (!sweep_away(F, -(-J->inf() + left), sp.inf(), -1, upper, lower, budget, evals) ||
+      !sweep_away(F, J->sup() + right, sm.sup(), +1, upper, lower, budget, evals))
+    return std::nullopt;
+  return Tangent_isolation{J->inf(), J->sup(), evals};
+}
+
+Interval refine_tangent_minimiser(const Frame& f, int side, const Tangent_isolation& iso,
+                                  mpfr_prec_t prec) {
+  const Oval_f<Interval> F(
+      f, side, [prec](const Rational& q) { return Interval(q, prec); },
+      [](const Interval& x) { return sqrt_nonneg(x); });
+  Interval J(Rational(iso.lo), Rational(iso.hi), prec);
+  // Relative widths as MPFR numbers (their exponents do not underflow).
+  mpfr_t w, before, m;
+  mpfr_inits2(64, w, before, static_cast<mpfr_ptr>(nullptr));
+  mpfr_init2(m, prec);
+  auto wide = [&] {  // relative width (rounded up; s* > 0) above 2^(6 − prec)?
+    mpfi_diam_rel(w, J.get());
+    return mpfr_cmp_ui_2exp(w, 1, 6 - static_cast<mpfr_exp_t>(prec)) > 0;
+  };
+  for (int it = 0; it < 64 && wide(); ++it) {
+    mpfr_set(before, w, MPFR_RNDU);
+    mpfi_mid(m, J.get());
+    Interval M(prec);
+    mpfi_set_fr(M.get(), m);
+    Interval N = M - F.jet(M).d / F.jet(J).dd;
+    Interval next(prec);
+    mpfi_intersect(next.get(), J.get(), N.get());
+    if (mpfi_is_empty(next.get())) {
+      mpfr_clears(w, before, m, static_cast<mpfr_ptr>(nullptr));
+      throw Internal_error("interval Newton lost the proved minimiser");
+    }
+    J = next;
+    mpfi_diam_rel(w, J.get());
+    mpfr_div_2ui(before, before, 1, MPFR_RNDD);
+    if (!(mpfr_cmp(w, before) < 0)) break;  // no longer halving: the precision's limit
+  }
+  mpfr_clears(w, before, m, static_cast<mpfr_ptr>(nullptr));
+  return J;
+}
+
+}  // namespace ponyx::internal
