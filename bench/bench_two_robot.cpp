@@ -1,11 +1,15 @@
 // Google Benchmark: the certified two-robot solver against the plain double
 // solver (float-sampling) on the same random instances (fixed seed; a = 0
-// and a > 0; all cases). Run: ./build/bench/bench_two_robot
+// and a > 0; all cases), with the exact-fallback rate and the ratio of
+// median times. Run: ./build/bench/bench_two_robot
 #include <ponyx/float_solvers.hpp>
 #include <ponyx/solve.hpp>
 #include <ponyx/validate.hpp>
 
 #include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
 
 namespace {
 
@@ -24,7 +28,21 @@ void run_certified(benchmark::State& state, ponyx::Algebraic_output level) {
   state.SetItemsProcessed(state.iterations());
 }
 
-void BM_TwoRobotCertified(benchmark::State& state) { run_certified(state, ponyx::Algebraic_output::none); }
+void BM_TwoRobotCertified(benchmark::State& state) {
+  run_certified(state, ponyx::Algebraic_output::none);
+  // The exact-kernel fallback rate over the 10^4 instances (issue 8's goal: < 0.1 %).
+  static const double rate = [] {
+    std::size_t with_fallback = 0;
+    for (const ponyx::Instance& in : instances()) {
+      ponyx::Solve_options o{64, ponyx::Algebraic_output::none};
+      o.statistics = true;
+      for (const auto& [name, count] : ponyx::solve(in, ponyx::Method::two_robot, o).statistics)
+        if (name == "exact_fallbacks" && count > 0) ++with_fallback;
+    }
+    return static_cast<double>(with_fallback) / static_cast<double>(instances().size());
+  }();
+  state.counters["fallback_rate"] = rate;
+}
 void BM_TwoRobotCertifiedWithParameter(benchmark::State& state) {
   run_certified(state, ponyx::Algebraic_output::parameter);
 }
@@ -47,8 +65,44 @@ void BM_Online(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
+// Issue 8's ratio is of medians per instance: each instance timed alone
+// (certified, enclosures only, then the double solver), once.
+void BM_TwoRobotMedianRatio(benchmark::State& state) {
+  using clock = std::chrono::steady_clock;
+  const auto& all = instances();
+  std::vector<double> cert, dbl;
+  for (auto _ : state) {
+    cert.clear();
+    dbl.clear();
+    for (const ponyx::Instance& in : all) {
+      auto t0 = clock::now();
+      ponyx::Result r = ponyx::solve(in, ponyx::Method::two_robot, {64, ponyx::Algebraic_output::none});
+      auto t1 = clock::now();
+      ponyx::Float_result d = ponyx::float_sampling(in);
+      auto t2 = clock::now();
+      benchmark::DoNotOptimize(r.delivery_time.lower);
+      benchmark::DoNotOptimize(d.T);
+      cert.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+      dbl.push_back(std::chrono::duration<double, std::micro>(t2 - t1).count());
+    }
+  }
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  auto p99 = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() * 99 / 100, v.end());
+    return v[v.size() * 99 / 100];
+  };
+  state.counters["certified_median_us"] = median(cert);
+  state.counters["double_median_us"] = median(dbl);
+  state.counters["median_ratio"] = median(cert) / median(dbl);
+  state.counters["certified_p99_us"] = p99(cert);
+}
+
 }  // namespace
 
+BENCHMARK(BM_TwoRobotMedianRatio)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_TwoRobotCertified)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 BENCHMARK(BM_TwoRobotCertifiedWithParameter)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 BENCHMARK(BM_TwoRobotDouble)->Unit(benchmark::kMicrosecond)->MinTime(2.0);

@@ -26,6 +26,7 @@ std::string error_line(std::size_t line, const std::string& message) {
 struct Line_result {
   std::string json;
   bool ok = false;
+  bool exact_fallback = false;
 };
 
 Line_result solve_line(const std::string& text, std::size_t line, const Batch_options& o) {
@@ -33,7 +34,9 @@ Line_result solve_line(const std::string& text, std::size_t line, const Batch_op
     if (text.find_first_not_of(" \t\r") == std::string::npos) return {error_line(line, "empty line")};
     Result r = solve(parse_instance(text, o.limits), o.method, o.solve);
     std::string json = to_json(r, -1);
-    return {"{\"line\":" + std::to_string(line) + "," + json.substr(1), true};  // {"line":N, ...}
+    bool fallback = false;
+    for (const auto& [name, count] : r.statistics) fallback |= name == "exact_fallbacks" && count > 0;
+    return {"{\"line\":" + std::to_string(line) + "," + json.substr(1), true, fallback};  // {"line":N, ...}
   } catch (const Input_error& e) {
     return {error_line(line, e.what())};
   } catch (const std::bad_alloc&) {
@@ -83,6 +86,7 @@ Batch_stats run_batch(std::istream& in, std::ostream& out, const Batch_options& 
     for (const Line_result& r : results) {
       out << r.json << '\n';
       ++(r.ok ? stats.solved : stats.errors);
+      stats.exact_fallbacks += r.exact_fallback;
     }
     out.flush();
     if (o.progress) {

@@ -439,17 +439,23 @@ Result solve_normalized(const Two_robot_configuration& c, const Solve_options& o
       r.chain = {c.slow_id, c.fast_id};
       r.delivery_time = certify_root_sum(f.d2, 0, f.uf, bits, describe_all);
       const int root_sign = *straight_root(f);
-      auto lambda_at = [&](mpfr_prec_t prec) {
-        return internal::straight_lambda(f, Interval_ops{prec}, root_sign);
+      std::map<mpfr_prec_t, Interval> lambda_memo;  // λ, x, y, t ask the same precisions
+      auto lambda_at = [&](mpfr_prec_t prec) -> const Interval& {
+        auto it = lambda_memo.find(prec);
+        if (it == lambda_memo.end())
+          it = lambda_memo.emplace(prec, internal::straight_lambda(f, Interval_ops{prec}, root_sign))
+                   .first;
+        return it->second;
       };
       // λ is a root of (c2 λ² − 2v² e·h λ + c0)² − 4 d² v² a² λ².
       Rational c2 = f.d2 * (1 - f.v2), c1 = -2 * f.v2 * f.eh, c0 = f.v2 * (f.A - f.k2);
       internal::Rational_polynomial Pl{c0 * c0, 2 * c0 * c1,
                                        c1 * c1 + 2 * c0 * c2 - 4 * f.d2 * f.v2 * f.A,
                                        2 * c1 * c2, c2 * c2};
-      auto Il = internal::to_integer_polynomial(Pl);
+      internal::Polynomial_1 Il;
+      if (options.algebraic != Algebraic_output::none) Il = internal::to_integer_polynomial(Pl);
       r.parameter_name = "lambda";
-      r.parameter = internal::certify(lambda_at, bits,
+      r.parameter = internal::certify([&](mpfr_prec_t prec) { return lambda_at(prec); }, bits,
                                       options.algebraic != Algebraic_output::none ? &Il : nullptr);
       Handover h;
       h.from = c.slow_id;
@@ -457,8 +463,9 @@ Result solve_normalized(const Two_robot_configuration& c, const Solve_options& o
       auto coord = [&](const Rational& K0, const Rational& dh) {
         if (dh == 0) return Certified_number::from_rational(K0);
         // x = K0 + λ dh, so λ = (x − K0)/dh: P_λ((x − K0)/dh).
-        auto Px = internal::to_integer_polynomial(
-            internal::compose_linear(Pl, 1 / dh, -K0 / dh));
+        internal::Polynomial_1 Px;
+        if (describe_all)
+          Px = internal::to_integer_polynomial(internal::compose_linear(Pl, 1 / dh, -K0 / dh));
         return internal::certify(
             [&](mpfr_prec_t prec) {
               Interval_ops o{prec};

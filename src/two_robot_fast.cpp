@@ -101,6 +101,15 @@ struct Oval_f {
     Jet<T> md = sqrt_jet(inv_k2 * (x * x + y * y));
     return shift(v * S, v * a) + md;
   }
+  // f'(s) alone: with x = αk² − p, y = βk² − q, f' = v + (xα' + yβ')/|MD|.
+  T slope(const T& s) const {
+    T s2 = s * s;
+    T alpha = c0 + c1 * s + c2 * s2, dalpha = c1 + (c2 + c2) * s;
+    T beta = sqrt_nn(s2 * inv_k2 - alpha * alpha);
+    T dbeta = (s * inv_k2 - alpha * dalpha) / beta;  // B'/(2β)
+    T x = alpha * k2 - p, y = beta * k2 - q;
+    return v + (x * dalpha + y * dbeta) / sqrt_nn((x * x + y * y) * inv_k2);
+  }
 };
 
 Oval_f<double> double_oval(const Frame& f, int side) {
@@ -148,15 +157,16 @@ double width(const I& x) { return x.sup() - x.inf(); }  // rounded up: an upper 
 // Interval Newton on f' over J (Moore): N = m − f'(m)/f''(J). If f''(J) > 0
 // and N ⊆ J, J holds exactly one zero of f'; every zero of f' in J is in
 // N ∩ J. Returns the final J, or nullopt.
-std::optional<I> newton_isolate(const Oval_f<I>& F, I J, std::size_t& evals) {
+std::optional<std::pair<I, I>> newton_isolate(const Oval_f<I>& F, I J, std::size_t& evals) {
   bool proved = false;
+  I f2(0);
   for (int it = 0; it < 16; ++it) {
-    I f2 = F.jet(J).dd;
+    f2 = F.jet(J).dd;
     evals += 2;
     if (!(f2.inf() > 0)) return std::nullopt;  // not proved convex on J
     double m = J.inf() + (J.sup() - J.inf()) / 2;  // any point of J will do
     m = std::min(std::max(m, J.inf()), J.sup());
-    I N = I(m) - F.jet(I(m)).d / f2;
+    I N = I(m) - F.slope(I(m)) / f2;
     if (N.inf() >= J.inf() && N.sup() <= J.sup()) proved = true;
     if (N.sup() < J.inf() || N.inf() > J.sup()) return std::nullopt;  // no zero of f' in J
     I next(std::max(N.inf(), J.inf()), std::min(N.sup(), J.sup()));
@@ -165,7 +175,7 @@ std::optional<I> newton_isolate(const Oval_f<I>& F, I J, std::size_t& evals) {
     if (proved && !progress) break;
   }
   if (!proved) return std::nullopt;
-  return J;
+  return std::make_pair(J, f2);  // f2 encloses f'' on J (on a superset of it)
 }
 
 // The largest t (tried downwards from `reach`, by factors of 4) with
@@ -275,13 +285,16 @@ std::optional<Tangent_isolation> isolate_tangent_minimiser(const Frame& f, int s
   if (!(sp.sup() < sm.inf())) return std::nullopt;
   const double range = sm.inf() - sp.sup();
 
-  std::optional<I> J;
+  std::optional<I> J, f2;
   for (double rel : {1e-10, 1e-7, 1e-4}) {
     const double delta = std::max(rel * range, 16 * std::abs(*guess) * 2.220446049250313e-16);
     const double lo = -(-*guess + delta), hi = *guess + delta;  // rounded outward
     if (!(lo > sp.sup() && hi < sm.inf())) continue;
-    J = newton_isolate(F, I(lo, hi), evals);
-    if (J) break;
+    if (auto found = newton_isolate(F, I(lo, hi), evals)) {
+      J = found->first;
+      f2 = found->second;
+      break;
+    }
   }
   if (!J) return std::nullopt;
   const I fJ = F.value(*J);
@@ -300,7 +313,7 @@ std::optional<Tangent_isolation> isolate_tangent_minimiser(const Frame& f, int s
   if (!sweep_away(F, -(-J->inf() + left), sp.inf(), -1, upper, lower, budget, evals) ||
       !sweep_away(F, J->sup() + right, sm.sup(), +1, upper, lower, budget, evals))
     return std::nullopt;
-  return Tangent_isolation{J->inf(), J->sup(), evals};
+  return Tangent_isolation{J->inf(), J->sup(), f2->inf(), f2->sup(), evals};
 }
 
 Interval refine_tangent_minimiser(const Frame& f, int side, const Tangent_isolation& iso,
@@ -317,12 +330,17 @@ Interval refine_tangent_minimiser(const Frame& f, int side, const Tangent_isolat
     mpfi_diam_rel(w, J.get());
     return mpfr_cmp_ui_2exp(w, 1, 6 - static_cast<mpfr_exp_t>(prec)) > 0;
   };
+  // f'' on J: for two steps the double-interval enclosure from the proof
+  // (each step then gains its relative width, ~2^-50, for one cheap f'),
+  // then f'' over the current J at this precision (quadratic convergence).
+  Interval f2(Rational(iso.f2_lo), Rational(iso.f2_hi), prec);
+  bool fresh = false;
   for (int it = 0; it < 64 && wide(); ++it) {
     mpfr_set(before, w, MPFR_RNDU);
     mpfi_mid(m, J.get());
     Interval M(prec);
     mpfi_set_fr(M.get(), m);
-    Interval N = M - F.jet(M).d / F.jet(J).dd;
+    Interval N = M - F.slope(M) / f2;
     Interval next(prec);
     mpfi_intersect(next.get(), J.get(), N.get());
     if (mpfi_is_empty(next.get())) {
@@ -332,7 +350,11 @@ Interval refine_tangent_minimiser(const Frame& f, int side, const Tangent_isolat
     J = next;
     mpfi_diam_rel(w, J.get());
     mpfr_div_2ui(before, before, 1, MPFR_RNDD);
-    if (!(mpfr_cmp(w, before) < 0)) break;  // no longer halving: the precision's limit
+    if (fresh && !(mpfr_cmp(w, before) < 0)) break;  // no longer halving: the precision's limit
+    if (it >= 1) {  // from the third step on, quadratic steps
+      f2 = F.jet(J).dd;
+      fresh = true;
+    }
   }
   mpfr_clears(w, before, m, static_cast<mpfr_ptr>(nullptr));
   return J;

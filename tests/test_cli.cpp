@@ -142,9 +142,34 @@ TEST(Cli, AlgebraicOption) {
   EXPECT_FALSE(par["delivery_time"].contains("algebraic"));
   EXPECT_TRUE(par["parameter"]["value"].contains("algebraic"));
   EXPECT_FALSE(none["parameter"]["value"].contains("algebraic"));
-  // The enclosures do not depend on the option.
+  // The enclosures come from different proofs (none: the filtered fast
+  // path; otherwise the exact kernel), so they intersect; both round outward
+  // from far tighter intervals, so here they print the same digits.
   EXPECT_EQ(all["delivery_time"]["lower"], none["delivery_time"]["lower"]);
+  EXPECT_EQ(all["delivery_time"]["upper"], none["delivery_time"]["upper"]);
   EXPECT_EQ(run("solve - --algebraic some", in).status, 2);
+}
+
+TEST(Cli, StatsOption) {
+  std::string in = slurp(data("instances/math-6-oval.json"));
+  auto plain = nlohmann::json::parse(run("solve - --algebraic none", in).out);
+  EXPECT_FALSE(plain.contains("statistics"));  // unchanged output without --stats
+  Cli_run r = run("solve - --algebraic none --stats", in);
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["statistics"]["exact_fallbacks"], 0);
+  EXPECT_GT(j["statistics"]["filter_evaluations"], 0);
+  // The exact kernel (polynomials requested) is counted as a fallback.
+  auto exact = nlohmann::json::parse(run("solve - --algebraic parameter --stats", in).out);
+  EXPECT_GT(exact["statistics"]["exact_fallbacks"], 0);
+  // batch: statistics per line and a summary on stderr.
+  std::string lines;
+  for (int i = 0; i < 3; ++i) lines += nlohmann::json::parse(in).dump() + "\n";
+  Cli_run b = run("batch --stats --threads 2", lines);
+  ASSERT_EQ(b.status, 0) << b.err;
+  EXPECT_NE(b.err.find("3 lines, 3 results, 0 errors, 0 results with an exact fallback"),
+            std::string::npos) << b.err;
+  EXPECT_NE(b.out.find("\"exact_fallbacks\":0"), std::string::npos);
 }
 
 TEST(Cli, RatioAndWorstCase) {

@@ -26,6 +26,9 @@ struct Batch_stats {
   std::size_t lines = 0;   ///< lines read (all shards)
   std::size_t solved = 0;  ///< result lines written
   std::size_t errors = 0;  ///< error lines written
+  /// Results whose statistics report exact_fallbacks > 0 (only counted when
+  /// Solve_options::statistics is set).
+  std::size_t exact_fallbacks = 0;
 };
 
 /// Reads instances, one JSON object a line, from `in`; writes to `out` one

@@ -81,9 +81,11 @@ struct Solve_options {
   int neighbours = 4;
   std::size_t max_grid_nodes = 5000000;
   /// Add the method's counters to Result::statistics (two-robot:
-  /// `exact_fallbacks`, the decisions the double-interval filters left to the
-  /// exact kernel, and `filter_evaluations`; issue 8). Methods `exact` and
-  /// `grid` always report theirs.
+  /// `exact_fallbacks`, the decisions taken by the exact kernel, CORE or
+  /// CGAL's algebraic kernel, because a double-interval filter could not
+  /// decide or polynomials were requested; `filter_evaluations`, interval
+  /// evaluations of the tangent case's proof). Methods `exact` and `grid`
+  /// always report theirs.
   bool statistics = false;
 };
 

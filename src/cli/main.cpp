@@ -19,6 +19,7 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -104,6 +105,7 @@ int main(int argc, char** argv) {
   std::string epsilon = "1/10";
   int neighbours = 4;
   bool progress = false;
+  bool stats = false;
   CLI::App* solve = app.add_subcommand("solve", "Solve one JSON instance; print the JSON result");
   solve->add_option("FILE", file, "Instance file (JSON), or - for standard input")->required();
   std::string svg_out;
@@ -149,6 +151,10 @@ int main(int argc, char** argv) {
   batch->add_option("--shard", shard, "Process only lines L with (L-1) % N == I, as I/N")
       ->capture_default_str();
   batch->add_flag("--progress", progress, "Progress on stderr (default when stderr is a terminal)");
+  for (CLI::App* sub : {solve, batch})
+    sub->add_flag("--stats", stats,
+                  "Add each method's counters to the result (two-robot: exact_fallbacks, "
+                  "filter_evaluations); batch: a summary line on stderr");
   CLI::App* ratio = app.add_subcommand("ratio", "Certified competitive ratio T_online / T_opt");
   ratio->add_option("FILE", file, "Instance file (JSON), or - for standard input")->required();
   ratio->add_option("--bits", bits, "Relative width of the enclosures <= 2^-BITS")->capture_default_str();
@@ -307,6 +313,7 @@ int main(int argc, char** argv) {
       ponyx::Solve_options options;
       options.bits = bits;
       options.algebraic = level(algebraic);
+      options.statistics = stats;
       set_method_options(options);
       ponyx::Result r = ponyx::solve(instance, m, options);
       if (!svg_out.empty()) {
@@ -328,6 +335,7 @@ int main(int argc, char** argv) {
       options.method = m;
       options.solve.bits = bits;
       options.solve.algebraic = level(batch_algebraic);
+      options.solve.statistics = stats;
       set_method_options(options.solve);
       options.threads = threads;
       options.progress = progress || isatty(2);
@@ -340,7 +348,14 @@ int main(int argc, char** argv) {
         throw ponyx::Input_error("--shard: expected I/N, got '" + shard + "'");
       }
       std::ios::sync_with_stdio(false);
-      ponyx::run_batch(std::cin, std::cout, options);
+      const auto start = std::chrono::steady_clock::now();
+      ponyx::Batch_stats st = ponyx::run_batch(std::cin, std::cout, options);
+      if (stats) {
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::cerr << "ponyx batch: " << st.lines << " lines, " << st.solved << " results, " << st.errors
+                  << " errors, " << st.exact_fallbacks << " results with an exact fallback, "
+                  << (s > 0 ? static_cast<double>(st.lines) / s : 0.0) << " lines/s\n";
+      }
     }
     return 0;
   } catch (const ponyx::Input_error& e) {

@@ -38,6 +38,7 @@ std::optional<int> filtered_straight_root(const Frame& f);
 /// that f'' > 0 on [lo, hi] (f' has exactly one zero there, s*).
 struct Tangent_isolation {
   double lo = 0, hi = 0;
+  double f2_lo = 0, f2_hi = 0;  ///< encloses f'' on [lo, hi] (and is > 0)
   std::size_t boxes = 0;  ///< interval evaluations spent by the proof
 };
 
