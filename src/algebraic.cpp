@@ -1,5 +1,7 @@
 #include "internal/algebraic.hpp"
 
+#include <cstring>
+
 #include <algorithm>
 #include <cmath>
 
@@ -56,6 +58,29 @@ std::vector<Algebraic_real_1> real_roots(const Polynomial_1& P) {
   return out;
 }
 
+// An MPFR number rounded down (or up) to `digits` significant decimals, as a
+// rational: the value of round_to_decimal(x as a rational, digits, down),
+// without the exact rational (mpfr_get_str rounds in the given direction).
+Rational decimal_bound(mpfr_srcptr x, int digits, bool down) {
+  if (mpfr_zero_p(x)) return Rational(0);
+  mpfr_exp_t e = 0;
+  char* text = mpfr_get_str(nullptr, &e, 10, static_cast<std::size_t>(std::max(digits, 2)), x,
+                            down ? MPFR_RNDD : MPFR_RNDU);
+  if (!text) throw Internal_error("mpfr_get_str failed");
+  Integer m;
+  const int bad = mpz_set_str(m.get_mpz_t(), text, 10);
+  const long n = static_cast<long>(std::strlen(text)) - (text[0] == '-' ? 1 : 0);
+  mpfr_free_str(text);
+  if (bad != 0) throw Internal_error("mpfr_get_str gave no digits");
+  // x ≈ 0.DIGITS × 10^e = m × 10^(e − n)
+  const long k = static_cast<long>(e) - n;
+  Integer p;
+  mpz_ui_pow_ui(p.get_mpz_t(), 10, static_cast<unsigned long>(k >= 0 ? k : -k));
+  Rational r = k >= 0 ? Rational(m * p) : Rational(m, p);
+  r.canonicalize();
+  return r;
+}
+
 Interval enclosure(const Algebraic_real_1& x, mpfr_prec_t prec) {
   auto bounds = AK().approximate_absolute_1_object()(x, static_cast<int>(prec));
   // Absolute width 2^-prec; enough for relative precision as long as |x| is
@@ -65,8 +90,15 @@ Interval enclosure(const Algebraic_real_1& x, mpfr_prec_t prec) {
 
 namespace {
 Certified_number from_interval(const Interval& I, int bits) {
-  Certified_number c = Certified_number::from_bounds(I.lower(), I.upper(), bits);
-  if (!c.exact) c.value = I.mid_double();
+  mpfi_srcptr v = I.get();
+  if (!mpfr_number_p(&v->left) || !mpfr_number_p(&v->right))
+    throw Internal_error("interval end is not a finite number");
+  if (mpfr_equal_p(&v->left, &v->right)) return Certified_number::from_rational(I.lower());
+  const int digits = decimal_digits_for_bits(bits);  // as Certified_number::from_bounds
+  Certified_number c;
+  c.lower = decimal_bound(&v->left, digits, true);
+  c.upper = decimal_bound(&v->right, digits, false);
+  c.value = I.mid_double();
   return c;
 }
 
@@ -159,9 +191,6 @@ Polynomial_1 eliminate(const Polynomial_1& P, const Polynomial_2& Q) {
   R = CGAL::Polynomial_traits_d<Polynomial_1>::Make_square_free()(R);
   return R;
 }
-
-namespace {
-}  // namespace
 
 Certified_number certify(const Enclosure_fn& enclose, int bits, const Polynomial_1* P) {
   if (P && P->is_zero()) P = nullptr;  // no usable relation: enclosure only

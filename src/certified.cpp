@@ -14,7 +14,7 @@ Certified_number Certified_number::from_rational(const Rational& q) {
 
 Certified_number Certified_number::from_bounds(const Rational& lo, const Rational& hi, int bits) {
   if (lo == hi) return from_rational(lo);
-  const int digits = static_cast<int>(std::ceil((bits + 6) * 0.30102999566398120)) + 2;
+  const int digits = decimal_digits_for_bits(bits);
   Certified_number c;
   c.lower = round_to_decimal(lo, digits, true);
   c.upper = round_to_decimal(hi, digits, false);

@@ -3,6 +3,7 @@
 #include <mpfr.h>
 
 #include <cctype>
+#include <cmath>
 
 namespace ponyx {
 
@@ -182,6 +183,10 @@ void directed_digits(const Rational& q, int digits, bool down, Integer& n, long&
     mpz_cdiv_q(n.get_mpz_t(), scaled.get_num().get_mpz_t(), scaled.get_den().get_mpz_t());
 }
 }  // namespace
+
+int decimal_digits_for_bits(int bits) {
+  return static_cast<int>(std::ceil((bits + 6) * 0.30102999566398120)) + 2;
+}
 
 Rational round_to_decimal(const Rational& q, int digits, bool down) {
   if (q == 0) return q;

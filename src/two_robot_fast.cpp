@@ -79,11 +79,10 @@ struct Oval_f {
   T zero, one, a, v, c0, c1, c2, k2, inv_k2, p, q;
 
   template <class Conv, class Sqrt>
-  Oval_f(const Frame& f, int side, Conv conv, Sqrt sq)
+  Oval_f(const Frame& f, const Oval_rationals& r, int side, Conv conv, Sqrt sq)
       : zero(conv(Rational(0))), one(conv(Rational(1))), a(sq(conv(f.A))), v(conv(f.v)),
-        c0(conv((f.k2 - f.v2 * f.A) / (2 * f.k2))), c1(conv(-f.v2 / f.k2) * a),
-        c2(conv((1 - f.v2) / (2 * f.k2))), k2(conv(f.k2)), inv_k2(conv(1 / f.k2)),
-        p(conv(f.p)), q(conv(side * f.q)) {}
+        c0(conv(r.c0)), c1(conv(r.c1_over_a) * a), c2(conv(r.c2)), k2(conv(f.k2)),
+        inv_k2(conv(r.inv_k2)), p(conv(f.p)), q(conv(side * f.q)) {}
 
   T value(const T& s) const {
     T s2 = s * s;
@@ -112,12 +111,12 @@ struct Oval_f {
   }
 };
 
-Oval_f<double> double_oval(const Frame& f, int side) {
+Oval_f<double> double_oval(const Frame& f, const Oval_rationals& r, int side) {
   return Oval_f<double>(
-      f, side, [](const Rational& q) { return q.get_d(); }, [](double x) { return sqrt_nn(x); });
+      f, r, side, [](const Rational& q) { return q.get_d(); }, [](double x) { return sqrt_nn(x); });
 }
-Oval_f<I> interval_oval(const Frame& f, int side) {  // inside Protect only
-  return Oval_f<I>(f, side, to_I, [](const I& x) { return sqrt_nn(x); });
+Oval_f<I> interval_oval(const Frame& f, const Oval_rationals& r, int side) {  // inside Protect only
+  return Oval_f<I>(f, r, side, to_I, [](const I& x) { return sqrt_nn(x); });
 }
 
 // The candidate minimiser in plain double (a guess: it decides nothing).
@@ -270,7 +269,9 @@ std::optional<Tangent_isolation> isolate_tangent_minimiser(const Frame& f, int s
   if (!(f.v2 > 1) || f.q == 0) return std::nullopt;
 
   // Phase 1, plain double: where the minimiser probably is.
-  const Oval_f<double> Fd = double_oval(f, side);
+  Oval_rationals coefficients{(f.k2 - f.v2 * f.A) / (2 * f.k2), -f.v2 / f.k2,
+                              (1 - f.v2) / (2 * f.k2), 1 / f.k2};
+  const Oval_f<double> Fd = double_oval(f, coefficients, side);
   const double kd = std::sqrt(f.k2.get_d()), ad = std::sqrt(f.A.get_d()), vd = f.v.get_d();
   const double spd = (kd - vd * ad) / (vd + 1), smd = (kd - vd * ad) / (vd - 1);
   if (!(spd < smd) || !std::isfinite(spd) || !std::isfinite(smd)) return std::nullopt;
@@ -279,7 +280,7 @@ std::optional<Tangent_isolation> isolate_tangent_minimiser(const Frame& f, int s
 
   // Phase 2, double intervals: the proof.
   Protect guard;
-  const Oval_f<I> F = interval_oval(f, side);
+  const Oval_f<I> F = interval_oval(f, coefficients, side);
   const I k = sqrt_nn(to_I(f.k2)), va = to_I(f.v) * F.a;
   const I sp = (k - va) / (to_I(f.v) + I(1)), sm = (k - va) / (to_I(f.v) - I(1));
   if (!(sp.sup() < sm.inf())) return std::nullopt;
@@ -313,13 +314,13 @@ std::optional<Tangent_isolation> isolate_tangent_minimiser(const Frame& f, int s
   if (!sweep_away(F, -(-J->inf() + left), sp.inf(), -1, upper, lower, budget, evals) ||
       !sweep_away(F, J->sup() + right, sm.sup(), +1, upper, lower, budget, evals))
     return std::nullopt;
-  return Tangent_isolation{J->inf(), J->sup(), f2->inf(), f2->sup(), evals};
+  return Tangent_isolation{J->inf(), J->sup(), f2->inf(), f2->sup(), evals, std::move(coefficients)};
 }
 
 Interval refine_tangent_minimiser(const Frame& f, int side, const Tangent_isolation& iso,
                                   mpfr_prec_t prec) {
   const Oval_f<Interval> F(
-      f, side, [prec](const Rational& q) { return Interval(q, prec); },
+      f, iso.coefficients, side, [prec](const Rational& q) { return Interval(q, prec); },
       [](const Interval& x) { return sqrt_nonneg(x); });
   Interval J(Rational(iso.lo), Rational(iso.hi), prec);
   // Relative widths as MPFR numbers (their exponents do not underflow).

@@ -35,6 +35,9 @@ std::string to_exact_string(const Rational& q, std::size_t max_digits = 100000);
 /// Decimal string with `digits` significant digits, rounded toward -inf
 /// (`down` = true) or +inf; the result is an exact rational bound of q.
 std::string to_directed_decimal(const Rational& q, int digits, bool down);
+/// Significant decimal digits with which certified enclosures of relative
+/// width 2^-bits are printed (rounded outward): ceil((bits + 6) log10 2) + 2.
+int decimal_digits_for_bits(int bits);
 /// The value of to_directed_decimal(q, digits, down) as a rational (no text:
 /// any number of digits).
 Rational round_to_decimal(const Rational& q, int digits, bool down);

@@ -32,6 +32,11 @@ std::optional<int> filtered_straight_discriminant_sign(const Frame& f);
 /// valid root's sign (+1, −1), or 0 when segment KD misses F.
 std::optional<int> filtered_straight_root(const Frame& f);
 
+/// α(s) = c0 + (c1_over_a · a) s + c2 s² and 1/k² (MATH.md §2.2), exact.
+struct Oval_rationals {
+  Rational c0, c1_over_a, c2, inv_k2;
+};
+
 /// A proof, in double intervals, that f(s) = v(a + s) + |MD(s)| (MATH.md
 /// §2.2, on D's side `side` of line SK) has a unique global minimiser s* on
 /// the arc [s+, s−], that s* lies in [lo, hi], strictly inside the arc, and
@@ -40,6 +45,7 @@ struct Tangent_isolation {
   double lo = 0, hi = 0;
   double f2_lo = 0, f2_hi = 0;  ///< encloses f'' on [lo, hi] (and is > 0)
   std::size_t boxes = 0;  ///< interval evaluations spent by the proof
+  Oval_rationals coefficients;
 };
 
 /// MATH.md §2 item 3b by the filtered path; nullopt when it cannot prove the
