@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -23,8 +24,11 @@ std::string slurp(const std::string& path) {
 }
 
 Cli_run run(const std::string& args, const std::string& stdin_text = "") {
+  // ctest runs each test in its own process, in parallel: the file names
+  // carry the process id.
   static int counter = 0;
-  std::string base = std::string(PONYX_TEST_TMP) + "/cli" + std::to_string(counter++);
+  std::string base = std::string(PONYX_TEST_TMP) + "/cli" + std::to_string(getpid()) + "-" +
+                     std::to_string(counter++);
   std::ofstream(base + ".in") << stdin_text;
   std::string cmd = std::string(PONYX_CLI) + " " + args + " <" + base + ".in >" + base +
                     ".out 2>" + base + ".err";
