@@ -506,13 +506,10 @@ Result solve_normalized(const Two_robot_configuration& c, const Solve_options& o
     const auto iso = internal::isolate_tangent_minimiser(f, side, &evaluations);
     filter_evaluations += evaluations;
     if (iso) {
-      std::map<mpfr_prec_t, Oval_point> memo;
-      auto at = [&](mpfr_prec_t p) -> const Oval_point& {
+      std::map<mpfr_prec_t, internal::Tangent_point> memo;
+      auto at = [&](mpfr_prec_t p) -> const internal::Tangent_point& {
         auto it = memo.find(p);
-        if (it == memo.end())
-          it = memo.emplace(p, oval_point(f, internal::refine_tangent_minimiser(f, side, *iso, p),
-                                          false, side, p))
-                   .first;
+        if (it == memo.end()) it = memo.emplace(p, internal::tangent_point(f, side, *iso, p)).first;
         return it->second;
       };
       r.parameter_name = "s";

@@ -317,11 +317,14 @@ std::optional<Tangent_isolation> isolate_tangent_minimiser(const Frame& f, int s
   return Tangent_isolation{J->inf(), J->sup(), f2->inf(), f2->sup(), evals, std::move(coefficients)};
 }
 
-Interval refine_tangent_minimiser(const Frame& f, int side, const Tangent_isolation& iso,
-                                  mpfr_prec_t prec) {
-  const Oval_f<Interval> F(
-      f, iso.coefficients, side, [prec](const Rational& q) { return Interval(q, prec); },
+namespace {
+Oval_f<Interval> mpfi_oval(const Frame& f, const Oval_rationals& r, int side, mpfr_prec_t prec) {
+  return Oval_f<Interval>(
+      f, r, side, [prec](const Rational& q) { return Interval(q, prec); },
       [](const Interval& x) { return sqrt_nonneg(x); });
+}
+
+Interval refine(const Oval_f<Interval>& F, const Tangent_isolation& iso, mpfr_prec_t prec) {
   Interval J(Rational(iso.lo), Rational(iso.hi), prec);
   // Relative widths as MPFR numbers (their exponents do not underflow).
   mpfr_t w, before, m;
@@ -359,6 +362,30 @@ Interval refine_tangent_minimiser(const Frame& f, int side, const Tangent_isolat
   }
   mpfr_clears(w, before, m, static_cast<mpfr_ptr>(nullptr));
   return J;
+}
+}  // namespace
+
+Interval refine_tangent_minimiser(const Frame& f, int side, const Tangent_isolation& iso,
+                                  mpfr_prec_t prec) {
+  return refine(mpfi_oval(f, iso.coefficients, side, prec), iso, prec);
+}
+
+Tangent_point tangent_point(const Frame& f, int side, const Tangent_isolation& iso,
+                            mpfr_prec_t prec) {
+  const Oval_f<Interval> F = mpfi_oval(f, iso.coefficients, side, prec);
+  Interval s = refine(F, iso, prec);
+  auto c = [prec](const Rational& q) { return Interval(q, prec); };
+  // M = S + α e + β e⊥ with β = side·√(s²/k² − α²) (MATH.md §2.2)
+  Interval s2 = s * s;
+  Interval alpha = F.c0 + F.c1 * s + F.c2 * s2;
+  Interval beta = sqrt_nonneg(s2 * F.inv_k2 - alpha * alpha);
+  if (side < 0) beta = -beta;
+  Interval ex = c(f.ex), ey = c(f.ey);
+  Interval x = c(f.S.x) + alpha * ex - beta * ey;
+  Interval y = c(f.S.y) + alpha * ey + beta * ex;
+  Interval T = F.value(s) / c(f.uf);
+  Interval t = (F.a + s) / c(f.us);
+  return {s, x, y, T, t};
 }
 
 }  // namespace ponyx::internal

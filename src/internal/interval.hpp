@@ -17,28 +17,31 @@ namespace ponyx::internal {
 
 class Interval {
  public:
-  explicit Interval(mpfr_prec_t prec) { mpfi_init2(v_, prec); }
+  explicit Interval(mpfr_prec_t prec) { init(prec); }
   Interval(const Rational& q, mpfr_prec_t prec) {
-    mpfi_init2(v_, prec);
+    init(prec);
     mpfi_set_q(v_, q.get_mpq_t());
   }
   /// The hull of [lo, hi] (rounded outward).
   Interval(const Rational& lo, const Rational& hi, mpfr_prec_t prec) {
-    mpfi_init2(v_, prec);
+    init(prec);
     mpfi_interv_q(v_, lo.get_mpq_t(), hi.get_mpq_t());
   }
   Interval(const Interval& o) {
-    mpfi_init2(v_, mpfi_get_prec(o.v_));
+    init(o.precision());
     mpfi_set(v_, o.v_);
   }
   Interval& operator=(const Interval& o) {
     if (this != &o) {
-      mpfi_set_prec(v_, mpfi_get_prec(o.v_));
+      if (precision() != o.precision()) {
+        release();
+        init(o.precision());
+      }
       mpfi_set(v_, o.v_);
     }
     return *this;
   }
-  ~Interval() { mpfi_clear(v_); }
+  ~Interval() { release(); }
 
   mpfr_prec_t precision() const { return mpfi_get_prec(v_); }
   mpfi_srcptr get() const { return v_; }
@@ -131,7 +134,28 @@ class Interval {
       mpq_div_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<mp_bitcnt_t>(-e));
     return q;
   }
+  // Small-buffer storage: up to inline_bits of precision the two ends'
+  // significands live in the object (MPFR's custom interface), so the
+  // temporaries of an expression cost no heap allocation; beyond, MPFI's own.
+  static constexpr std::size_t inline_limbs = 4;
+  static constexpr mpfr_prec_t inline_bits = inline_limbs * GMP_NUMB_BITS;
+  void init(mpfr_prec_t prec) {
+    inline_ = prec <= inline_bits;
+    if (!inline_) {
+      mpfi_init2(v_, prec);
+      return;
+    }
+    mpfr_custom_init(limbs_[0], prec);
+    mpfr_custom_init_set(&v_->left, MPFR_NAN_KIND, 0, prec, limbs_[0]);
+    mpfr_custom_init(limbs_[1], prec);
+    mpfr_custom_init_set(&v_->right, MPFR_NAN_KIND, 0, prec, limbs_[1]);
+  }
+  void release() {
+    if (!inline_) mpfi_clear(v_);
+  }
   mpfi_t v_;
+  mp_limb_t limbs_[2][inline_limbs];
+  bool inline_ = false;
 };
 
 }  // namespace ponyx::internal

@@ -58,6 +58,14 @@ std::optional<Tangent_isolation> isolate_tangent_minimiser(const Frame& f, int s
 Interval refine_tangent_minimiser(const Frame& f, int side, const Tangent_isolation& iso,
                                   mpfr_prec_t prec);
 
+/// The handover of the tangent case at precision prec: s* (refined as
+/// above), M(s*) = (x, y), T = f(s*)/u_f and the meeting time t = (a + s*)/u_s.
+struct Tangent_point {
+  Interval s, x, y, T, t;
+};
+Tangent_point tangent_point(const Frame& f, int side, const Tangent_isolation& iso,
+                            mpfr_prec_t prec);
+
 }  // namespace ponyx::internal
 
 #endif

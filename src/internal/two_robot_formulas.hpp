@@ -15,18 +15,24 @@ namespace ponyx::internal {
 // ---- §2 item 3a: where segment KD enters F ---------------------------------
 // M(λ) = K + λ (D − K). |KM| = v (a + |SM|) with λ d ≥ v a, squared:
 //   d²(1 − v²) λ² − 2 (v a d + v² e·h) λ + v² (a² − k²) = 0.
+// Only the frame's rationals are converted; the arithmetic is the number
+// type's (exact for CORE::Expr, outward-rounded for intervals).
 template <class Ops>
 auto straight_c1(const Frame& f, const Ops& o) {
-  return o(Rational(-2)) * (o(f.v) * o.sqrt(o(f.A)) * o.sqrt(o(f.d2)) + o(f.v2 * f.eh));
+  return o(Rational(-2)) * (o(f.v) * o.sqrt(o(f.A)) * o.sqrt(o(f.d2)) + o(f.v2) * o(f.eh));
+}
+template <class Ops>
+auto straight_c2(const Frame& f, const Ops& o) {
+  return o(f.d2) * (o(Rational(1)) - o(f.v2));
 }
 template <class Ops>
 auto straight_discriminant(const Frame& f, const Ops& o) {
   auto c1 = straight_c1(f, o);
-  return c1 * c1 - o(Rational(4)) * o(f.d2 * (1 - f.v2)) * o(f.v2 * (f.A - f.k2));
+  return c1 * c1 - o(Rational(4)) * straight_c2(f, o) * (o(f.v2) * (o(f.A) - o(f.k2)));
 }
 template <class Ops>
 auto straight_lambda(const Frame& f, const Ops& o, int root_sign) {
-  auto c2 = o(f.d2 * (1 - f.v2));
+  auto c2 = straight_c2(f, o);
   auto c1 = straight_c1(f, o);
   auto r = o.sqrt(straight_discriminant(f, o));
   return (-c1 + (root_sign > 0 ? r : -r)) / (o(Rational(2)) * c2);
