@@ -1,5 +1,5 @@
 // Google Benchmark: the certified two-robot solver against the plain double
-// solver (float-sampling) on the same random instances (fixed seed; a = 0
+// solvers (float-sampling, and float-newton, the lean one) on the same random instances (fixed seed; a = 0
 // and a > 0; all cases), with the exact-fallback rate and the ratio of
 // median times. Run: ./build/bench/bench_two_robot
 #include <ponyx/float_solvers.hpp>
@@ -55,6 +55,15 @@ void BM_TwoRobotDouble(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
+void BM_TwoRobotDoubleNewton(benchmark::State& state) {
+  const auto& all = instances();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    ponyx::Float_result r = ponyx::float_newton(all[i++ % all.size()]);
+    benchmark::DoNotOptimize(r.T);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
 void BM_Online(benchmark::State& state) {
   const auto& all = instances();
   std::size_t i = 0;
@@ -70,20 +79,25 @@ void BM_Online(benchmark::State& state) {
 void BM_TwoRobotMedianRatio(benchmark::State& state) {
   using clock = std::chrono::steady_clock;
   const auto& all = instances();
-  std::vector<double> cert, dbl;
+  std::vector<double> cert, dbl, lean;
   for (auto _ : state) {
     cert.clear();
     dbl.clear();
+    lean.clear();
     for (const ponyx::Instance& in : all) {
       auto t0 = clock::now();
       ponyx::Result r = ponyx::solve(in, ponyx::Method::two_robot, {64, ponyx::Algebraic_output::none});
       auto t1 = clock::now();
       ponyx::Float_result d = ponyx::float_sampling(in);
       auto t2 = clock::now();
+      ponyx::Float_result n = ponyx::float_newton(in);
+      auto t3 = clock::now();
       benchmark::DoNotOptimize(r.delivery_time.lower);
       benchmark::DoNotOptimize(d.T);
+      benchmark::DoNotOptimize(n.T);
       cert.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
       dbl.push_back(std::chrono::duration<double, std::micro>(t2 - t1).count());
+      lean.push_back(std::chrono::duration<double, std::micro>(t3 - t2).count());
     }
   }
   auto median = [](std::vector<double> v) {
@@ -97,6 +111,8 @@ void BM_TwoRobotMedianRatio(benchmark::State& state) {
   state.counters["certified_median_us"] = median(cert);
   state.counters["double_median_us"] = median(dbl);
   state.counters["median_ratio"] = median(cert) / median(dbl);
+  state.counters["newton_median_us"] = median(lean);
+  state.counters["median_ratio_newton"] = median(cert) / median(lean);
   state.counters["certified_p99_us"] = p99(cert);
 }
 
@@ -106,5 +122,6 @@ BENCHMARK(BM_TwoRobotMedianRatio)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_TwoRobotCertified)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 BENCHMARK(BM_TwoRobotCertifiedWithParameter)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 BENCHMARK(BM_TwoRobotDouble)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+BENCHMARK(BM_TwoRobotDoubleNewton)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 BENCHMARK(BM_Online)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 BENCHMARK_MAIN();

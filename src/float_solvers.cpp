@@ -1,6 +1,8 @@
 #include <ponyx/error.hpp>
 #include <ponyx/float_solvers.hpp>
 
+#include "internal/two_robot_fast.hpp"
+
 #include <nlopt.hpp>
 
 #include <cmath>
@@ -193,16 +195,59 @@ Float_result float_nlopt(const Instance& in) {
   return r;
 }
 
+Float_result float_newton(const Instance& in) {
+  Float_two f(in);
+  Float_result r;
+  if (solo(f, r)) return r;
+  const double v = f.uf / f.us, a = norm(f.L - f.S);
+  const V2 e = f.K - f.S, w = f.D - f.S, h = f.D - f.K;
+  const double k2 = e.x * e.x + e.y * e.y, d = norm(h);
+  // MATH.md §2 item 3a: the least λ in [0, 1] with λ d >= v a solving
+  // d²(1 − v²) λ² − 2 (v a d + v² e·h) λ + v² (a² − k²) = 0.
+  const double c2 = d * d * (1 - v * v), c1 = -2 * (v * a * d + v * v * (e.x * h.x + e.y * h.y)),
+               c0 = v * v * (a * a - k2), disc = c1 * c1 - 4 * c2 * c0;
+  if (disc >= 0 && c2 != 0) {
+    for (double sign : {1.0, -1.0}) {
+      const double lam = (-c1 + sign * std::sqrt(disc)) / (2 * c2);
+      if (lam >= 0 && lam <= 1 && lam * d >= v * a) {
+        r = {true, "", "straight", d / f.uf};
+        r.has_handover = true;
+        const V2 M = f.K + lam * h;
+        r.x = M.x;
+        r.y = M.y;
+        r.t = lam * d / f.uf;
+        return r;
+      }
+    }
+  }
+  // §2 item 3b: the fast path's minimiser estimate (internal/two_robot_fast.hpp).
+  const double p = e.x * w.x + e.y * w.y, q = e.x * w.y - e.y * w.x;
+  const auto m = internal::double_tangent_minimiser(a, v, k2, p, std::fabs(q));
+  if (!m) {
+    r.failure = "no minimiser found on the boundary of F";
+    return r;
+  }
+  const double side = q < 0 ? -1 : 1;
+  const V2 M = f.S + m->alpha * e + (side * m->beta) * V2{-e.y, e.x};
+  r = {true, "", "tangent", m->f / f.uf};
+  r.has_handover = true;
+  r.x = M.x;
+  r.y = M.y;
+  r.t = (a + m->s) / f.us;
+  return r;
+}
+
 std::vector<std::string> float_solver_names() {
-  return {"float-closed-form", "float-sampling", "float-nlopt"};
+  return {"float-closed-form", "float-sampling", "float-nlopt", "float-newton"};
 }
 
 Float_result solve_float(const std::string& name, const Instance& in) {
   if (name == "float-closed-form") return float_closed_form(in);
   if (name == "float-sampling") return float_sampling(in);
   if (name == "float-nlopt") return float_nlopt(in);
+  if (name == "float-newton") return float_newton(in);
   throw Input_error("unknown float solver '" + name +
-                    "' (expected float-closed-form, float-sampling or float-nlopt)");
+                    "' (expected float-closed-form, float-sampling, float-nlopt or float-newton)");
 }
 
 }  // namespace ponyx

@@ -84,6 +84,12 @@ struct Oval_f {
         c0(conv(r.c0)), c1(conv(r.c1_over_a) * a), c2(conv(r.c2)), k2(conv(f.k2)),
         inv_k2(conv(r.inv_k2)), p(conv(f.p)), q(conv(side * f.q)) {}
 
+  /// In plain double from the frame's lengths (the float-newton baseline).
+  Oval_f(double a_, double v_, double k2_, double p_, double q_)
+      : zero(0), one(1), a(a_), v(v_), c0((k2_ - v_ * v_ * a_ * a_) / (2 * k2_)),
+        c1(-v_ * v_ * a_ / k2_), c2((1 - v_ * v_) / (2 * k2_)), k2(k2_), inv_k2(1 / k2_), p(p_),
+        q(q_) {}
+
   T value(const T& s) const {
     T s2 = s * s;
     T alpha = c0 + c1 * s + c2 * s2;
@@ -233,6 +239,19 @@ bool sweep_away(const Oval_f<I>& F, double from, double to, int dir, double uppe
 }
 
 }  // namespace
+
+std::optional<Double_oval_point> double_tangent_minimiser(double a, double v, double k2, double p,
+                                                          double q) {
+  if (!(v > 1) || !(k2 > 0)) return std::nullopt;
+  const Oval_f<double> F(a, v, k2, p, q);
+  const double k = std::sqrt(k2), sp = (k - v * a) / (v + 1), sm = (k - v * a) / (v - 1);
+  if (!(sp < sm)) return std::nullopt;
+  const std::optional<double> s = guess_minimiser(F, sp, sm);
+  if (!s) return std::nullopt;
+  const double alpha = F.c0 + F.c1 * *s + F.c2 * *s * *s;
+  const double beta = sqrt_nn(*s * *s * F.inv_k2 - alpha * alpha);
+  return Double_oval_point{*s, alpha, beta, F.value(*s)};
+}
 
 std::optional<bool> filtered_slow_solo(const Frame& f) {
   Protect guard;

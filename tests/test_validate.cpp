@@ -83,6 +83,11 @@ TEST(Validate, AdversarialFamiliesMakeDoublesErr) {
   Validation_report d = validate(make_family("uniform", 20, 1), "float-sampling", "uniform");
   EXPECT_LT(d.summary.max_rel_error, 1e-12);
   EXPECT_EQ(d.summary.case_mismatches, 0u);
+  // float-newton, the lean baseline of bench/, is as good on uniform instances.
+  Validation_report e = validate(make_family("uniform", 200, 2), "float-newton", "uniform");
+  EXPECT_EQ(e.summary.failures, 0u);
+  EXPECT_EQ(e.summary.case_mismatches, 0u);
+  EXPECT_LT(e.summary.max_rel_error, 1e-12);
 }
 
 TEST(Validate, StoredCertifiedResultsReproduce) {

@@ -34,6 +34,12 @@ Float_result float_sampling(const Instance& instance, int samples = 720);
 /// (Nelder–Mead, NLopt) against both solos, in double.
 Float_result float_nlopt(const Instance& instance);
 
+/// float-newton: the lean double solver (the speed anchor of bench/): the
+/// case tests of MATH.md §2 in double, the straight case's quadratic, and
+/// for the tangent case the certified fast path's first phase (24 samples of
+/// f(s) on the oval, golden section, Newton on f') without its proof.
+Float_result float_newton(const Instance& instance);
+
 /// The names above, for --method / --solver.
 std::vector<std::string> float_solver_names();
 Float_result solve_float(const std::string& name, const Instance& instance);

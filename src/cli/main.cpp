@@ -119,7 +119,7 @@ int main(int argc, char** argv) {
       "batch", "Solve JSON Lines from standard input; one result line per input line, in order");
   for (CLI::App* sub : {solve, batch, plot}) {
     sub->add_option("--method", method,
-                    "auto | two-robot | online | exact | grid | float-closed-form | float-sampling | float-nlopt")
+                    "auto | two-robot | online | exact | grid | float-closed-form | float-sampling | float-nlopt | float-newton")
         ->capture_default_str();
     sub->add_option("--bits", bits, "Relative width of every enclosure <= 2^-BITS (1..10000)")
         ->capture_default_str();
@@ -171,7 +171,7 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   CLI::App* validate = app.add_subcommand(
       "validate", "Compare a float-... solver with the certified engine; write a report");
-  validate->add_option("--solver", solver, "float-closed-form | float-sampling | float-nlopt")->required();
+  validate->add_option("--solver", solver, "float-closed-form | float-sampling | float-nlopt | float-newton")->required();
   auto* files = validate->add_option("--instances", instances_file, "JSON Lines file of instances");
   auto* randoms = validate->add_option("--random", random_count, "Number of generated instances");
   files->excludes(randoms);

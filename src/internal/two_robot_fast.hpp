@@ -19,6 +19,16 @@
 
 namespace ponyx::internal {
 
+/// The fast path's first phase alone, in plain double (no proof; the
+/// float-newton baseline): with a = |LS|, v = u_f/u_s > 1, k² = |SK|²,
+/// p = e·w, q = |e⊥·w| (D's side), the estimated minimiser s of
+/// f(s) = v(a + s) + |MD(s)|, M = S + α e + β e⊥ (β >= 0 on D's side) and f.
+struct Double_oval_point {
+  double s, alpha, beta, f;
+};
+std::optional<Double_oval_point> double_tangent_minimiser(double a, double v, double k2, double p,
+                                                          double q);
+
 /// MATH.md §2 item 2 in double intervals: true/false when decided, nullopt
 /// when the interval filter cannot tell (the caller asks CORE).
 std::optional<bool> filtered_slow_solo(const Frame& f);
