@@ -56,34 +56,28 @@ Batch_stats run_batch(std::istream& in, std::ostream& out, const Batch_options& 
   Batch_stats stats;
   const auto start = std::chrono::steady_clock::now();
 
-  std::vector<std::string> texts;
-  std::vector<std::size_t> numbers;
-  std::vector<Line_result> results;
-  std::string text;
+  // Three chunks in flight at most: the main thread writes the previous
+  // chunk's results and reads the next chunk while the workers solve the
+  // current one, then joins them in solving it (bounded memory, input order).
+  struct Chunk {
+    std::vector<std::string> texts;
+    std::vector<std::size_t> numbers;
+    std::vector<Line_result> results;
+  };
   bool more = true;
-  while (more) {
-    texts.clear();
-    numbers.clear();
-    while (texts.size() < chunk && (more = static_cast<bool>(std::getline(in, text)))) {
+  auto read = [&](Chunk& c) {
+    c.texts.clear();
+    c.numbers.clear();
+    std::string text;
+    while (more && c.texts.size() < chunk && (more = static_cast<bool>(std::getline(in, text)))) {
       ++stats.lines;
       if ((stats.lines - 1) % o.shard_count != o.shard_index) continue;
-      texts.push_back(std::move(text));
-      numbers.push_back(stats.lines);
+      c.texts.push_back(std::move(text));
+      c.numbers.push_back(stats.lines);
     }
-    results.assign(texts.size(), Line_result{});
-    std::atomic<std::size_t> next{0};
-    auto work = [&] {
-      for (std::size_t i; (i = next.fetch_add(1)) < texts.size();)
-        results[i] = solve_line(texts[i], numbers[i], o);
-    };
-    if (threads == 1 || texts.size() < 2) {
-      work();
-    } else {
-      std::vector<std::thread> pool;
-      for (unsigned t = 0; t < threads; ++t) pool.emplace_back(work);
-      for (std::thread& t : pool) t.join();
-    }
-    for (const Line_result& r : results) {
+  };
+  auto write = [&](const Chunk& c) {
+    for (const Line_result& r : c.results) {
       out << r.json << '\n';
       ++(r.ok ? stats.solved : stats.errors);
       stats.exact_fallbacks += r.exact_fallback;
@@ -94,7 +88,28 @@ Batch_stats run_batch(std::istream& in, std::ostream& out, const Batch_options& 
       std::fprintf(stderr, "\rponyx batch: %zu lines, %zu results, %zu errors, %.0f lines/s   ",
                    stats.lines, stats.solved, stats.errors, s > 0 ? stats.lines / s : 0.0);
     }
+  };
+  Chunk previous, current, next;
+  read(current);
+  while (!current.texts.empty()) {
+    current.results.assign(current.texts.size(), Line_result{});
+    std::atomic<std::size_t> index{0};
+    auto work = [&] {
+      for (std::size_t i; (i = index.fetch_add(1)) < current.texts.size();)
+        current.results[i] = solve_line(current.texts[i], current.numbers[i], o);
+    };
+    std::vector<std::thread> pool;
+    if (threads > 1)
+      for (unsigned t = 0; t < threads; ++t) pool.emplace_back(work);
+    write(previous);  // overlapped with the workers
+    read(next);
+    work();  // the main thread helps (alone when threads == 1)
+    for (std::thread& t : pool) t.join();
+    previous = std::move(current);
+    current = std::move(next);
+    next = Chunk{};
   }
+  write(previous);
   if (o.progress) std::fprintf(stderr, "\n");
   return stats;
 }

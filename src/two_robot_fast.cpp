@@ -172,6 +172,7 @@ std::optional<std::pair<I, I>> newton_isolate(const Oval_f<I>& F, I J, std::size
     double m = J.inf() + (J.sup() - J.inf()) / 2;  // any point of J will do
     m = std::min(std::max(m, J.inf()), J.sup());
     I N = I(m) - F.slope(I(m)) / f2;
+    if (!(N.inf() <= N.sup())) break;  // NaN (an undefined operation): keep the last J
     if (N.inf() >= J.inf() && N.sup() <= J.sup()) proved = true;
     if (N.sup() < J.inf() || N.inf() > J.sup()) return std::nullopt;  // no zero of f' in J
     I next(std::max(N.inf(), J.inf()), std::min(N.sup(), J.sup()));
@@ -180,6 +181,8 @@ std::optional<std::pair<I, I>> newton_isolate(const Oval_f<I>& F, I J, std::size
     if (proved && !progress) break;
   }
   if (!proved) return std::nullopt;
+  for (double x : {J.inf(), J.sup(), f2.inf(), f2.sup()})  // handed to exact rationals later
+    if (!std::isfinite(x)) return std::nullopt;
   return std::make_pair(J, f2);  // f2 encloses f'' on J (on a superset of it)
 }
 
@@ -225,7 +228,7 @@ bool sweep_away(const Oval_f<I>& F, double from, double to, int dir, double uppe
     const I X = dir > 0 ? I(near, far) : I(far, near);
     const Jet<I> j = F.jet(X);
     if (dir > 0 ? j.d.inf() > 0 : j.d.sup() < 0) continue;  // monotone away from s*
-    const double c = X.inf() + (X.sup() - X.inf()) / 2;
+    const double c = std::min(std::max(X.inf() + (X.sup() - X.inf()) / 2, X.inf()), X.sup());
     const I mean_value = F.value(I(c)) + j.d * (X - I(c));
     const double lo = std::max(j.v.inf(), mean_value.inf());
     if (lo > upper) continue;                                           // above f(s*)
