@@ -30,6 +30,13 @@ I sqrt_nn(const I& x) {  // square root of a quantity known to be >= 0
   return CGAL::sqrt(I(std::max(0.0, x.inf()), x.sup()));
 }
 double sqrt_nn(double x) { return std::sqrt(std::max(0.0, x)); }
+// Two enclosures of one quantity: their intersection (or, if they were
+// disjoint, which cannot happen with sound enclosures, nothing is claimed).
+I intersect(const I& x, const I& y) {
+  const double lo = std::max(x.inf(), y.inf()), hi = std::min(x.sup(), y.sup());
+  if (!(lo <= hi)) return I::largest();
+  return I(lo, hi);
+}
 Interval sqrt_nn(const Interval& x) { return sqrt_nonneg(x); }
 
 struct I_ops {  // the adaptor of two_robot_formulas.hpp for Interval_nt
@@ -76,19 +83,19 @@ Jet<T> sqrt_jet(const Jet<T>& a) {
 // stays tight (and >= 0) where D is close to the oval.
 template <class T>
 struct Oval_f {
-  T zero, one, a, v, c0, c1, c2, k2, inv_k2, p, q;
+  T zero, one, a, v, c0, c1, c2, k2, inv_k2, p, q, sd;  // sd = |SD|
 
   template <class Conv, class Sqrt>
   Oval_f(const Frame& f, const Oval_rationals& r, int side, Conv conv, Sqrt sq)
       : zero(conv(Rational(0))), one(conv(Rational(1))), a(sq(conv(f.A))), v(conv(f.v)),
         c0(conv(r.c0)), c1(conv(r.c1_over_a) * a), c2(conv(r.c2)), k2(conv(f.k2)),
-        inv_k2(conv(r.inv_k2)), p(conv(f.p)), q(conv(side * f.q)) {}
+        inv_k2(conv(r.inv_k2)), p(conv(f.p)), q(conv(side * f.q)), sd(sq(conv(f.W))) {}
 
   /// In plain double from the frame's lengths (the float-newton baseline).
   Oval_f(double a_, double v_, double k2_, double p_, double q_)
       : zero(0), one(1), a(a_), v(v_), c0((k2_ - v_ * v_ * a_ * a_) / (2 * k2_)),
         c1(-v_ * v_ * a_ / k2_), c2((1 - v_ * v_) / (2 * k2_)), k2(k2_), inv_k2(1 / k2_), p(p_),
-        q(q_) {}
+        q(q_), sd(std::sqrt((p_ * p_ + q_ * q_) / k2_)) {}
 
   T value(const T& s) const {
     T s2 = s * s;
@@ -96,6 +103,20 @@ struct Oval_f {
     T beta = sqrt_nn(s2 * inv_k2 - alpha * alpha);
     T x = alpha * k2 - p, y = beta * k2 - q;
     return v * (a + s) + sqrt_nn((x * x + y * y) * inv_k2);
+  }
+  // f(s) − v·a − |SD|, from two forms whose enclosures are intersected:
+  // v s + (|MD| − |SD|), tight where D is near the oval (|MD| as a sum of
+  // squares), and v s + (|MD|² − |SD|²)/(|MD| + |SD|) with
+  // |MD|² − |SD|² = s² − 2αp − 2βq, tight where the whole arc is tiny (near
+  // the fast-solo boundary f varies by far less than f itself).
+  T excess(const T& s) const {
+    T s2 = s * s;
+    T alpha = c0 + c1 * s + c2 * s2;
+    T beta = sqrt_nn(s2 * inv_k2 - alpha * alpha);
+    T x = alpha * k2 - p, y = beta * k2 - q;
+    T md = sqrt_nn((x * x + y * y) * inv_k2);
+    T vs = v * s;
+    return intersect(vs + (md - sd), vs + (s2 - (alpha * p + beta * q) - (alpha * p + beta * q)) / (md + sd));
   }
   Jet<T> jet(const T& s) const {
     Jet<T> S{s, one, zero};
@@ -129,28 +150,38 @@ Oval_f<I> interval_oval(const Frame& f, const Oval_rationals& r, int side) {  //
 // Samples the arc, refines the best bracket by golden section, polishes by
 // Newton on f'.
 std::optional<double> guess_minimiser(const Oval_f<double>& F, double sp, double sm) {
-  constexpr int n = 24;
-  double fbest = F.value(sp);
-  int ibest = 0;
-  for (int i = 1; i <= n; ++i) {
-    const double fs = F.value(sp + (sm - sp) * i / n);
-    if (fs < fbest) { fbest = fs; ibest = i; }
+  // Samples: 24 uniform, and 12 geometric towards each end (v ≈ 1 makes the
+  // arc far longer than the distance from s+ to the minimiser).
+  double xs[24 + 2 * 12 + 1];
+  int n = 0;
+  for (int i = 0; i <= 24; ++i) xs[n++] = sp + (sm - sp) * i / 24;
+  for (int j = 1; j <= 12; ++j) {
+    const double h = (sm - sp) / 24 * std::ldexp(1.0, -2 * j);
+    xs[n++] = sp + h;
+    xs[n++] = sm - h;
   }
-  double lo = sp + (sm - sp) * std::max(ibest - 1, 0) / n;
-  double hi = sp + (sm - sp) * std::min(ibest + 1, n) / n;
+  std::sort(xs, xs + n);
+  int ibest = 0;
+  double fbest = F.value(xs[0]);
+  for (int i = 1; i < n; ++i)
+    if (const double fs = F.value(xs[i]); fs < fbest) { fbest = fs; ibest = i; }
+  double lo = xs[std::max(ibest - 1, 0)], hi = xs[std::min(ibest + 1, n - 1)];
   const double g = 0.6180339887498949;
   double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = F.value(x1), f2 = F.value(x2);
-  for (int i = 0; i < 40; ++i) {
+  for (int i = 0; i < 60 && hi - lo > 1e-9 * (std::abs(lo) + std::abs(hi)); ++i) {
     if (f1 <= f2) { hi = x2; x2 = x1; f2 = f1; x1 = hi - g * (hi - lo); f1 = F.value(x1); }
     else { lo = x1; x1 = x2; f1 = f2; x2 = lo + g * (hi - lo); f2 = F.value(x2); }
   }
+  // Newton on f', each step halved until it stays inside the arc (near an
+  // axis point f' has a square-root singularity and full steps overshoot).
   double s = (lo + hi) / 2;
-  for (int i = 0; i < 6; ++i) {
-    Jet<double> j = F.jet(s);
-    if (!(j.dd > 0)) break;
-    const double next = s - j.d / j.dd;
-    if (!(next > sp && next < sm)) break;
-    if (next == s) break;
+  for (int i = 0; i < 40; ++i) {
+    const Jet<double> j = F.jet(s);
+    if (!(j.dd > 0) || !std::isfinite(j.d)) break;
+    double step = j.d / j.dd;
+    for (int h = 0; h < 60 && !(s - step > sp && s - step < sm); ++h) step /= 2;
+    const double next = s - step;
+    if (!(next > sp && next < sm) || next == s) break;
     s = next;
   }
   if (!(s > sp && s < sm) || !std::isfinite(s)) return std::nullopt;
@@ -201,11 +232,12 @@ double convex_reach(const Oval_f<I>& F, double from, int dir, double reach, doub
 
 // Proves f(s) > f(s*) on [from, to] (dir = +1: to > from, right of s*;
 // dir = −1: to < from, left of it), given that f(from) > f(s*) is known and
-// upper >= f(s*) >= lower. Boxes are taken in order away from s*, so the
-// near end of each box is a point already proved; a box is proved when f is
-// monotone away from s* on it (f' > 0 on the right, f' < 0 on the left: f
-// then exceeds its value at the near end), or when f's enclosure (natural
-// and mean-value forms) lies above `upper`. Undecided boxes are halved, up
+// upper >= h(s*) >= lower for h = f − va − |SD| (Oval_f::excess; a constant
+// shift of f). Boxes are taken in order away from s*, so the near end of each
+// box is a point already proved; a box is proved when f is monotone away from
+// s* on it (f' > 0 on the right, f' < 0 on the left: f then exceeds its value
+// at the near end), or when h's enclosure (natural and mean-value forms,
+// intersected) lies above `upper`. Undecided boxes are halved, up
 // to `budget` evaluations in all. False: not proved (a better point, a near
 // tie, or the budget spent).
 bool sweep_away(const Oval_f<I>& F, double from, double to, int dir, double upper, double lower,
@@ -232,8 +264,8 @@ bool sweep_away(const Oval_f<I>& F, double from, double to, int dir, double uppe
     const I mean_value = F.value(I(c)) + j.d * (X - I(c));
     const double lo = std::max(j.v.inf(), mean_value.inf());
     if (lo > upper) continue;                                           // above f(s*)
-    if (std::min(j.v.sup(), mean_value.sup()) < lower) return false;  // a better point
-    if (std::abs(far - near) <= tiny) return false;                     // a near tie
+    if (std::min(j.v.sup(), mean_value.sup()) < lower) return false;
+    if (std::abs(far - near) <= tiny) return false;
     const double mid = near + (far - near) / 2;
     pending.emplace_back(mid, far);
     pending.emplace_back(near, mid);
@@ -294,8 +326,13 @@ std::optional<Tangent_isolation> isolate_tangent_minimiser(const Frame& f, int s
   Oval_rationals coefficients{(f.k2 - f.v2 * f.A) / (2 * f.k2), -f.v2 / f.k2,
                               (1 - f.v2) / (2 * f.k2), 1 / f.k2};
   const Oval_f<double> Fd = double_oval(f, coefficients, side);
+  // s± = (k − va)/(v ± 1) = (k² − v²a²)/((k + va)(v ± 1)): numerator and v ± 1
+  // exact rationals, so neither k ≈ va (near the fast-solo boundary) nor
+  // v ≈ 1 cancels digits.
+  const Rational gap = f.k2 - f.v2 * f.A, v_plus = f.v + 1, v_minus = f.v - 1;
   const double kd = std::sqrt(f.k2.get_d()), ad = std::sqrt(f.A.get_d()), vd = f.v.get_d();
-  const double spd = (kd - vd * ad) / (vd + 1), smd = (kd - vd * ad) / (vd - 1);
+  const double spd = gap.get_d() / ((kd + vd * ad) * v_plus.get_d());
+  const double smd = gap.get_d() / ((kd + vd * ad) * v_minus.get_d());
   if (!(spd < smd) || !std::isfinite(spd) || !std::isfinite(smd)) return std::nullopt;
   const std::optional<double> guess = guess_minimiser(Fd, spd, smd);
   if (!guess) return std::nullopt;
@@ -303,14 +340,17 @@ std::optional<Tangent_isolation> isolate_tangent_minimiser(const Frame& f, int s
   // Phase 2, double intervals: the proof.
   Protect guard;
   const Oval_f<I> F = interval_oval(f, coefficients, side);
-  const I k = sqrt_nn(to_I(f.k2)), va = to_I(f.v) * F.a;
-  const I sp = (k - va) / (to_I(f.v) + I(1)), sm = (k - va) / (to_I(f.v) - I(1));
+  const I k_plus_va = sqrt_nn(to_I(f.k2)) + to_I(f.v) * F.a;
+  const I sp = to_I(gap) / (k_plus_va * to_I(v_plus)), sm = to_I(gap) / (k_plus_va * to_I(v_minus));
   if (!(sp.sup() < sm.inf())) return std::nullopt;
   const double range = sm.inf() - sp.sup();
 
   std::optional<I> J, f2;
+  // Starting widths relative to the smaller of the arc and s* itself (v ≈ 1
+  // makes the arc far longer than s*).
+  const double scale = std::min(range, std::abs(*guess));
   for (double rel : {1e-10, 1e-7, 1e-4}) {
-    const double delta = std::max(rel * range, 16 * std::abs(*guess) * 2.220446049250313e-16);
+    const double delta = std::max(rel * scale, 16 * std::abs(*guess) * 2.220446049250313e-16);
     const double lo = -(-*guess + delta), hi = *guess + delta;  // rounded outward
     if (!(lo > sp.sup() && hi < sm.inf())) continue;
     if (auto found = newton_isolate(F, I(lo, hi), evals)) {
@@ -320,8 +360,8 @@ std::optional<Tangent_isolation> isolate_tangent_minimiser(const Frame& f, int s
     }
   }
   if (!J) return std::nullopt;
-  const I fJ = F.value(*J);
-  const double upper = fJ.sup(), lower = fJ.inf();  // f(s*) <= upper
+  const I fJ = F.excess(*J);  // f − va − |SD| (Oval_f::excess), the sweep's currency
+  const double upper = fJ.sup(), lower = fJ.inf();  // f(s*) − va − |SD| <= upper
 
   // f increases right of J while f'' > 0 (f'(J.sup) >= f'(s*) = 0), and
   // decreases left of it: those stretches need no value bound.
