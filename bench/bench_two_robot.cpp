@@ -118,10 +118,10 @@ void BM_TwoRobotMedianRatio(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_TwoRobotMedianRatio)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_TwoRobotCertified)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 BENCHMARK(BM_TwoRobotCertifiedWithParameter)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 BENCHMARK(BM_TwoRobotDouble)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 BENCHMARK(BM_TwoRobotDoubleNewton)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 BENCHMARK(BM_Online)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+BENCHMARK(BM_TwoRobotMedianRatio)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_MAIN();

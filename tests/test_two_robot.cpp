@@ -325,6 +325,7 @@ TEST(FastPath, AgreesWithTheExactPathOnEveryFamily) {
   std::size_t tangent = 0, fast = 0;
   for (const std::string& family : validation_families()) {
     SCOPED_TRACE(family);
+    std::size_t family_fallbacks = 0;
     for (const Instance& in : make_family(family, 24, 99)) {
       Solve_options o{64, Algebraic_output::none};
       o.statistics = true;
@@ -343,11 +344,17 @@ TEST(FastPath, AgreesWithTheExactPathOnEveryFamily) {
       if (a.case_label == "tangent") {
         ++tangent;
         if (statistic(a, "exact_fallbacks") == 0) ++fast;
+        else ++family_fallbacks;
       }
+    }
+    // Degenerate by construction: a kink (D on the boundary of F), a quartic
+    // minimum (KD tangent to F), an axis point (D near line SK).
+    if (family != "slow-solo-boundary" && family != "tangency" && family != "near-line") {
+      EXPECT_LE(family_fallbacks, 1u);
     }
   }
   std::cout << "  tangent: " << tangent << ", by the fast path: " << fast << "\n";
-  EXPECT_GT(fast, tangent / 2);  // the adversarial families fall back more often
+  EXPECT_GT(fast, tangent / 2);
 }
 
 TEST(FastPath, DegenerateInputsFallBack) {
