@@ -30,6 +30,7 @@ I sqrt_nn(const I& x) {  // square root of a quantity known to be >= 0
   return CGAL::sqrt(I(std::max(0.0, x.inf()), x.sup()));
 }
 double sqrt_nn(double x) { return std::sqrt(std::max(0.0, x)); }
+Interval sqrt_nn(const Interval& x) { return sqrt_nonneg(x); }
 // Two enclosures of one quantity: their intersection (or, if they were
 // disjoint, which cannot happen with sound enclosures, nothing is claimed).
 I intersect(const I& x, const I& y) {
@@ -37,7 +38,6 @@ I intersect(const I& x, const I& y) {
   if (!(lo <= hi)) return I::largest();
   return I(lo, hi);
 }
-Interval sqrt_nn(const Interval& x) { return sqrt_nonneg(x); }
 
 struct I_ops {  // the adaptor of two_robot_formulas.hpp for Interval_nt
   I operator()(const Rational& q) const { return to_I(q); }
@@ -115,8 +115,8 @@ struct Oval_f {
     T beta = sqrt_nn(s2 * inv_k2 - alpha * alpha);
     T x = alpha * k2 - p, y = beta * k2 - q;
     T md = sqrt_nn((x * x + y * y) * inv_k2);
-    T vs = v * s;
-    return intersect(vs + (md - sd), vs + (s2 - (alpha * p + beta * q) - (alpha * p + beta * q)) / (md + sd));
+    T vs = v * s, apbq = alpha * p + beta * q;
+    return intersect(vs + (md - sd), vs + (s2 - (apbq + apbq)) / (md + sd));
   }
   Jet<T> jet(const T& s) const {
     Jet<T> S{s, one, zero};
@@ -261,11 +261,11 @@ bool sweep_away(const Oval_f<I>& F, double from, double to, int dir, double uppe
     const Jet<I> j = F.jet(X);
     if (dir > 0 ? j.d.inf() > 0 : j.d.sup() < 0) continue;  // monotone away from s*
     const double c = std::min(std::max(X.inf() + (X.sup() - X.inf()) / 2, X.inf()), X.sup());
-    const I mean_value = F.value(I(c)) + j.d * (X - I(c));
-    const double lo = std::max(j.v.inf(), mean_value.inf());
-    if (lo > upper) continue;                                           // above f(s*)
-    if (std::min(j.v.sup(), mean_value.sup()) < lower) return false;
-    if (std::abs(far - near) <= tiny) return false;
+    // h on X, natural and mean-value forms intersected (h' = f')
+    const I h = intersect(F.excess(X), F.excess(I(c)) + j.d * (X - I(c)));
+    if (h.inf() > upper) continue;                   // above the minimum
+    if (h.sup() < lower) return false;               // a better point: a wrong guess
+    if (std::abs(far - near) <= tiny) return false;  // a near tie: the exact kernel decides
     const double mid = near + (far - near) / 2;
     pending.emplace_back(mid, far);
     pending.emplace_back(near, mid);
@@ -313,7 +313,8 @@ std::optional<int> filtered_straight_root(const Frame& f) {
 }
 
 std::optional<Tangent_isolation> isolate_tangent_minimiser(const Frame& f, int side,
-                                                           std::size_t* boxes_spent) {
+                                                           std::size_t* boxes_spent,
+                                                           std::optional<double> start) {
   std::size_t evals = 0;
   struct Report {  // the evaluations spent, on every exit
     std::size_t& e;
@@ -334,7 +335,7 @@ std::optional<Tangent_isolation> isolate_tangent_minimiser(const Frame& f, int s
   const double spd = gap.get_d() / ((kd + vd * ad) * v_plus.get_d());
   const double smd = gap.get_d() / ((kd + vd * ad) * v_minus.get_d());
   if (!(spd < smd) || !std::isfinite(spd) || !std::isfinite(smd)) return std::nullopt;
-  const std::optional<double> guess = guess_minimiser(Fd, spd, smd);
+  const std::optional<double> guess = start ? start : guess_minimiser(Fd, spd, smd);
   if (!guess) return std::nullopt;
 
   // Phase 2, double intervals: the proof.

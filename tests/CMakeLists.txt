@@ -11,6 +11,10 @@ endfunction()
 
 ponyx_test(test_random_reference validation test_random_reference.cpp)
 ponyx_test(test_two_robot unit test_two_robot.cpp)
+# The fast path's proof called directly (internal header: MPFI, the frame).
+ponyx_test(test_fast_path_internal validation test_fast_path_internal.cpp)
+target_include_directories(test_fast_path_internal PRIVATE ${PROJECT_SOURCE_DIR}/src ${MPFI_INCLUDE_DIR})
+target_link_libraries(test_fast_path_internal PRIVATE ${MPFI_LIBRARY})
 ponyx_test(test_io unit test_io.cpp)
 ponyx_test(test_torture torture test_torture.cpp)
 ponyx_test(test_online unit test_online.cpp)

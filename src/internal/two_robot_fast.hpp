@@ -60,8 +60,11 @@ struct Tangent_isolation {
 
 /// MATH.md §2 item 3b by the filtered path; nullopt when it cannot prove the
 /// minimiser (the caller then uses the exact kernel). Needs v > 1, q != 0.
+/// `start` replaces the plain-double guess (tests: a start in the basin of
+/// a local, not global, minimum must be declined).
 std::optional<Tangent_isolation> isolate_tangent_minimiser(const Frame& f, int side,
-                                                           std::size_t* boxes_spent = nullptr);
+                                                           std::size_t* boxes_spent = nullptr,
+                                                           std::optional<double> start = {});
 
 /// s* enclosed at precision prec: interval Newton on f' (MPFI), started from
 /// the proved enclosure (each step keeps every zero of f', and there is one).

@@ -1,0 +1,136 @@
+// The tangent-case proof of the filtered fast path (src/two_robot_fast.cpp)
+// called directly, on arcs where f(s) = v(a + s) + |MD(s)| has two local
+// minima (D behind S, near line SK: such frames occur in the straight case,
+// where the solver itself never asks for this proof, and in 1.2 million
+// random tangent-case frames sampled in double none had two). Whenever the
+// proof answers, its claim (the unique global minimiser of f on D's half of
+// the oval lies in [lo, hi]) must hold against an independent MPFR brute force
+// (tests/reference.hpp's 120-digit reals): if the sweep accepted a box by
+// comparing the wrong quantities, a guess in the wrong basin would be
+// certified and this test would see it.
+#include "reference.hpp"
+
+#include "internal/two_robot_fast.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+namespace ponyx::test {
+namespace {
+
+struct Arc {
+  double k, dx, dy, v, a;  // S = 0, K = (k, 0), D = (dx, dy), dy > 0, a = |LS|
+};
+
+// f on the arc in double, for the prescreen only.
+double f_double(const Arc& c, double s) {
+  const double k2 = c.k * c.k, p = c.k * c.dx, q = c.k * c.dy;
+  const double al = (k2 + s * s - c.v * c.v * (c.a + s) * (c.a + s)) / (2 * k2);
+  const double be = std::sqrt(std::max(0.0, s * s / k2 - al * al));
+  const double x = al * k2 - p, y = be * k2 - q;
+  return c.v * (c.a + s) + std::sqrt((x * x + y * y) / k2);
+}
+
+// The same in 120-digit reals (MATH.md §2.2, written independently of the solver).
+Real f_real(const Rational& k, const Rational& dx, const Rational& dy, const Rational& v,
+            const Rational& a, const Real& s) {
+  const Real K = R(k), Dx = R(dx), Dy = R(dy), V = R(v), A = R(a);
+  const Real alpha = (K * K + s * s - V * V * (A + s) * (A + s)) / (2 * K * K);
+  Real B = s * s / (K * K) - alpha * alpha;
+  if (B < 0) B = 0;
+  const Real mx = alpha * K, my = sqrt(B) * K;  // M = S + αe + βe⊥, e = (k, 0)
+  return V * (A + s) + sqrt((mx - Dx) * (mx - Dx) + (my - Dy) * (my - Dy));
+}
+
+TEST(FastPathProof, ClaimsHoldWhereTheArcHasTwoLocalMinima) {
+  std::mt19937_64 g(20261214);
+  auto r = [&](long lo, long hi) {
+    Rational x(lo + static_cast<long>(g() % static_cast<unsigned long>(hi - lo + 1)), 1000);
+    x.canonicalize();
+    return x;
+  };
+  int frames = 0, certified = 0, declined = 0, forced_certified = 0, local_declined = 0;
+  for (int it = 0; it < 400000 && frames < 30; ++it) {
+    const Rational k = r(100, 10000), dx = r(-10000, 10000), dy = r(1, 10000), v = r(1010, 8000),
+                   a = it % 2 ? Rational(0) : r(0, 3000);
+    const Arc c{k.get_d(), dx.get_d(), dy.get_d(), v.get_d(), a.get_d()};
+    if (c.k <= c.v * c.a) continue;  // fast solo: no arc
+    const double sp = (c.k - c.v * c.a) / (c.v + 1), sm = (c.k - c.v * c.a) / (c.v - 1);
+    constexpr int n = 3000;
+    std::vector<double> fs(n + 1);
+    for (int i = 0; i <= n; ++i) fs[i] = f_double(c, sp + (sm - sp) * i / n);
+    std::vector<int> minima;
+    for (int i = 1; i < n; ++i)
+      if (fs[i] < fs[i - 1] * (1 - 1e-12) && fs[i] < fs[i + 1] * (1 - 1e-12)) minima.push_back(i);
+    if (minima.size() < 2) continue;
+    // minima apart in value (a near tie is, rightly, left to the exact kernel)
+    double lo_f = fs[minima[0]], hi_f = fs[minima[0]];
+    for (int i : minima) lo_f = std::min(lo_f, fs[i]), hi_f = std::max(hi_f, fs[i]);
+    if (hi_f - lo_f < 1e-4 * lo_f) continue;
+    ++frames;
+    SCOPED_TRACE("frame " + std::to_string(frames));
+
+    Two_robot_configuration conf{{0, 0}, {dx, dy}, {-a, 0}, {k, 0}, 1, v, "slow", "fast"};
+    const internal::Frame f(conf);
+    const auto iso = internal::isolate_tangent_minimiser(f, +1);
+    if (!iso) {
+      ++declined;
+      continue;
+    }
+    ++certified;
+    // Reference: golden section in 120-digit reals around every sampled
+    // local minimum; the least one is the global minimiser.
+    Real best_s = 0, best_f = 0;
+    bool have = false;
+    for (int i : minima) {
+      Real lo = sp + (sm - sp) * (i - 1) / n, hi = sp + (sm - sp) * (i + 1) / n;
+      const Real gr = (sqrt(Real(5)) - 1) / 2;
+      for (int step = 0; step < 300; ++step) {
+        Real x1 = hi - gr * (hi - lo), x2 = lo + gr * (hi - lo);
+        if (f_real(k, dx, dy, v, a, x1) <= f_real(k, dx, dy, v, a, x2)) hi = x2;
+        else lo = x1;
+      }
+      const Real s = (lo + hi) / 2, fv = f_real(k, dx, dy, v, a, s);
+      if (!have || fv < best_f) {
+        best_s = s;
+        best_f = fv;
+        have = true;
+      }
+    }
+    // golden section stops at ~sqrt(eps) of f's flatness: 1e-40 of 120 digits
+    const Real tol = 1e-30 * (1 + abs(best_s));
+    EXPECT_LE(Real(iso->lo) - tol, best_s) << "certified [" << iso->lo << ", " << iso->hi << "]";
+    EXPECT_GE(Real(iso->hi) + tol, best_s) << "certified [" << iso->lo << ", " << iso->hi << "]";
+    // Started at every local minimum (refined in double), the proof either
+    // certifies the global one or declines: never a local one.
+    for (int i : minima) {
+      double lo = sp + (sm - sp) * (i - 1) / n, hi = sp + (sm - sp) * (i + 1) / n;
+      for (int step = 0; step < 100; ++step) {
+        const double x1 = hi - 0.618034 * (hi - lo), x2 = lo + 0.618034 * (hi - lo);
+        if (f_double(c, x1) <= f_double(c, x2)) hi = x2;
+        else lo = x1;
+      }
+      const auto forced = internal::isolate_tangent_minimiser(f, +1, nullptr, (lo + hi) / 2);
+      const bool global = abs(Real((lo + hi) / 2) - best_s) < 1e-6 * (1 + abs(best_s));
+      if (forced) {
+        EXPECT_LE(Real(forced->lo) - tol, best_s) << "a local minimum was certified";
+        EXPECT_GE(Real(forced->hi) + tol, best_s) << "a local minimum was certified";
+        ++forced_certified;
+      } else if (!global) {
+        ++local_declined;
+      }
+    }
+  }
+  std::cout << "  frames with two local minima: " << frames << ", certified: " << certified
+            << ", declined: " << declined << "; started at each local minimum: " << forced_certified
+            << " certified (the global one), " << local_declined << " declined (local ones)\n";
+  EXPECT_GE(frames, 20);
+  EXPECT_GT(certified, 0);
+  EXPECT_GE(local_declined, frames);  // every frame has a local, not global, minimum
+}
+
+}  // namespace
+}  // namespace ponyx::test
