@@ -373,7 +373,7 @@ std::optional<Tangent_isolation> isolate_tangent_minimiser(const Frame& f, int s
 
   // The rest of the arc, [sp.inf, J.inf − left] and [J.sup + right, sm.sup],
   // swept away from J (see sweep_away).
-  std::size_t budget = 400;
+  std::size_t budget = 3000;  // ~1 ms at most, a fifth of the exact kernel's time
   if (!sweep_away(F, -(-J->inf() + left), sp.inf(), -1, upper, lower, budget, evals) ||
       !sweep_away(F, J->sup() + right, sm.sup(), +1, upper, lower, budget, evals))
     return std::nullopt;
