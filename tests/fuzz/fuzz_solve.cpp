@@ -1,7 +1,8 @@
 // libFuzzer: parse, then solve instances of one or two robots whose numbers
 // are of moderate size (huge numbers are the parser fuzzer's business; here
 // they would only make each run slow). Every solve must succeed with sound
-// output: lower <= upper for every number, or throw Input_error.
+// output: lower <= upper for every number, or throw Input_error; the fast
+// path (enclosures only) must agree with the exact kernel.
 #include <ponyx/error.hpp>
 #include <ponyx/io.hpp>
 #include <ponyx/solve.hpp>
@@ -43,6 +44,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       check(h.y);
       if (h.time.lower > r.delivery_time.upper) __builtin_trap();  // handover before delivery
     }
+    // Differential: enclosures only (the filtered fast path) against the
+    // exact kernel above; both are proofs, so they must intersect.
+    options.algebraic = ponyx::Algebraic_output::none;
+    ponyx::Result fast = ponyx::solve(in, ponyx::Method::automatic, options);
+    check(fast.delivery_time);
+    if (fast.case_label != r.case_label) __builtin_trap();
+    if (fast.delivery_time.lower > r.delivery_time.upper ||
+        r.delivery_time.lower > fast.delivery_time.upper)
+      __builtin_trap();
   } catch (const ponyx::Input_error&) {
   }
   return 0;
