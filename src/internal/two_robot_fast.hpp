@@ -4,9 +4,10 @@
 // roots of the degree-12/24 critical polynomial with CGAL's algebraic kernel.
 // Here the same decisions are first tried in double-precision interval
 // arithmetic (CGAL::Interval_nt), and the tangent case's minimiser is proved
-// by interval Newton on f' (second-order forward derivatives) plus a branch
-// and bound that excludes the rest of the arc; whenever a filter cannot
-// decide, the caller falls back to the exact path. Nothing here rounds to
+// by interval Newton on f' (second-order forward derivatives) plus a sweep
+// away from it that excludes the rest of the arc box by box (f monotone away
+// from s* on the box, or above the minimum; undecided boxes are halved);
+// whenever a filter cannot decide, the caller falls back to the exact path. Nothing here rounds to
 // nearest in a decision: every accepted answer is a proof.
 #ifndef PONYX_INTERNAL_TWO_ROBOT_FAST_HPP
 #define PONYX_INTERNAL_TWO_ROBOT_FAST_HPP
