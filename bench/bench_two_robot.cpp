@@ -1,7 +1,8 @@
 // Google Benchmark: the certified two-robot solver against the plain double
-// solvers (float-sampling, and float-newton, the lean one) on the same random instances (fixed seed; a = 0
-// and a > 0; all cases), with the exact-fallback rate and the ratio of
-// median times. Run: ./build/bench/bench_two_robot
+// solvers (float-sampling, and float-newton, the lean one) on the same
+// random instances (fixed seed; a = 0 and a > 0; all cases), with the
+// exact-fallback rate and the ratio of median times.
+// Run: ./build/bench/bench_two_robot
 #include <ponyx/float_solvers.hpp>
 #include <ponyx/solve.hpp>
 #include <ponyx/validate.hpp>
@@ -46,24 +47,19 @@ void BM_TwoRobotCertified(benchmark::State& state) {
 void BM_TwoRobotCertifiedWithParameter(benchmark::State& state) {
   run_certified(state, ponyx::Algebraic_output::parameter);
 }
+void run_double(benchmark::State& state, ponyx::Float_result (*solver)(const ponyx::Instance&)) {
+  const auto& all = instances();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    ponyx::Float_result r = solver(all[i++ % all.size()]);
+    benchmark::DoNotOptimize(r.T);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
 void BM_TwoRobotDouble(benchmark::State& state) {
-  const auto& all = instances();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    ponyx::Float_result r = ponyx::float_sampling(all[i++ % all.size()]);
-    benchmark::DoNotOptimize(r.T);
-  }
-  state.SetItemsProcessed(state.iterations());
+  run_double(state, [](const ponyx::Instance& in) { return ponyx::float_sampling(in); });
 }
-void BM_TwoRobotDoubleNewton(benchmark::State& state) {
-  const auto& all = instances();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    ponyx::Float_result r = ponyx::float_newton(all[i++ % all.size()]);
-    benchmark::DoNotOptimize(r.T);
-  }
-  state.SetItemsProcessed(state.iterations());
-}
+void BM_TwoRobotDoubleNewton(benchmark::State& state) { run_double(state, ponyx::float_newton); }
 void BM_Online(benchmark::State& state) {
   const auto& all = instances();
   std::size_t i = 0;

@@ -16,6 +16,7 @@
 #include <boost/multiprecision/mpfr.hpp>
 
 #include <optional>
+#include <random>
 #include <vector>
 
 namespace ponyx::test {
@@ -29,6 +30,13 @@ inline Rational q(const char* s) {
   std::string why;
   if (!parse_rational(s, r, why)) throw std::invalid_argument(why);
   return r;
+}
+
+/// n / den with n uniform in [lo, hi] (one draw of g), canonical (test helper).
+inline Rational random_rational(std::mt19937_64& g, long lo, long hi, long den) {
+  Rational x(lo + static_cast<long>(g() % static_cast<unsigned long>(hi - lo + 1)), den);
+  x.canonicalize();
+  return x;
 }
 
 inline Real R(const Rational& q) {

@@ -47,11 +47,7 @@ Real f_real(const Rational& k, const Rational& dx, const Rational& dy, const Rat
 
 TEST(FastPathProof, ClaimsHoldWhereTheArcHasTwoLocalMinima) {
   std::mt19937_64 g(20261214);
-  auto r = [&](long lo, long hi) {
-    Rational x(lo + static_cast<long>(g() % static_cast<unsigned long>(hi - lo + 1)), 1000);
-    x.canonicalize();
-    return x;
-  };
+  auto r = [&](long lo, long hi) { return random_rational(g, lo, hi, 1000); };
   int frames = 0, certified = 0, declined = 0, forced_certified = 0, local_declined = 0;
   for (int it = 0; it < 400000 && frames < 30; ++it) {
     const Rational k = r(100, 10000), dx = r(-10000, 10000), dy = r(1, 10000), v = r(1010, 8000),

@@ -31,9 +31,7 @@ TEST(Online, PaperExample42AndItsRatio) {
 
 TEST(Online, AgreesWithDirectEvaluation) {
   std::mt19937_64 g(7);
-  auto rnd = [&](long lo, long hi) {
-    return Rational(lo + static_cast<long>(g() % static_cast<unsigned long>(hi - lo + 1)), 100);
-  };
+  auto rnd = [&](long lo, long hi) { return random_rational(g, lo, hi, 100); };
   for (int t = 0; t < 100; ++t) {
     Instance in{{rnd(-500, 500), rnd(-500, 500)}, {rnd(-500, 500), rnd(-500, 500)}, {}};
     std::size_t n = 1 + g() % 12;

@@ -12,25 +12,18 @@
 namespace ponyx::test {
 namespace {
 
-Rational rnd(std::mt19937_64& g, long lo, long hi, long den) {
-  long n = lo + static_cast<long>(g() % static_cast<unsigned long>(hi - lo + 1));
-  return Rational(n, den);
-}
-
 Two_robot_configuration random_configuration(std::mt19937_64& g, bool at_source) {
   Two_robot_configuration c;
-  c.S = {rnd(g, -5000, 5000, 1000), rnd(g, -5000, 5000, 1000)};
-  c.D = {rnd(g, -5000, 5000, 1000), rnd(g, -5000, 5000, 1000)};
-  c.K = {rnd(g, -5000, 5000, 1000), rnd(g, -5000, 5000, 1000)};
+  c.S = {random_rational(g, -5000, 5000, 1000), random_rational(g, -5000, 5000, 1000)};
+  c.D = {random_rational(g, -5000, 5000, 1000), random_rational(g, -5000, 5000, 1000)};
+  c.K = {random_rational(g, -5000, 5000, 1000), random_rational(g, -5000, 5000, 1000)};
   // a > 0: L near S (at a random scale), so every case occurs with a > 0 too.
   const long scale = 1 + static_cast<long>(g() % 4);
   c.L = at_source ? c.S
-                  : Point_2{c.S.x + rnd(g, -500 * scale, 500 * scale, 1000),
-                            c.S.y + rnd(g, -500 * scale, 500 * scale, 1000)};
-  c.slow_speed = rnd(g, 1, 400, 100);
-  c.fast_speed = c.slow_speed * rnd(g, 1010, 6000, 1000);
-  for (Rational* x : {&c.S.x, &c.S.y, &c.D.x, &c.D.y, &c.K.x, &c.K.y, &c.L.x, &c.L.y, &c.slow_speed, &c.fast_speed})
-    x->canonicalize();
+                  : Point_2{c.S.x + random_rational(g, -500 * scale, 500 * scale, 1000),
+                            c.S.y + random_rational(g, -500 * scale, 500 * scale, 1000)};
+  c.slow_speed = random_rational(g, 1, 400, 100);
+  c.fast_speed = c.slow_speed * random_rational(g, 1010, 6000, 1000);
   c.slow_id = "slow";
   c.fast_id = "fast";
   return c;

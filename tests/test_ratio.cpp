@@ -26,11 +26,7 @@ TEST(Ratio, Example42AttainsTheSupremum) {
 
 TEST(Ratio, Theorem41NeverExceededOnRandomInstances) {
   std::mt19937_64 g(41);
-  auto rnd = [&](long lo, long hi) {
-    Rational x(lo + static_cast<long>(g() % static_cast<unsigned long>(hi - lo + 1)), 100);
-    x.canonicalize();
-    return x;
-  };
+  auto rnd = [&](long lo, long hi) { return random_rational(g, lo, hi, 100); };
   Real worst = 0;
   for (int i = 0; i < 300; ++i) {
     Point_2 S{rnd(-300, 300), rnd(-300, 300)};
