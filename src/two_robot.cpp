@@ -274,6 +274,15 @@ Interval axis_s(const Frame& f, const Rational& m, mpfr_prec_t prec) {
 }
 
 // ---- helpers for results -------------------------------------------------
+// memo[p], computed by make(p) on first use (certify() asks every output at
+// the same precisions).
+template <class T, class Make>
+const T& at_precision(std::map<mpfr_prec_t, T>& memo, mpfr_prec_t p, Make make) {
+  auto it = memo.find(p);
+  if (it == memo.end()) it = memo.emplace(p, make(p)).first;
+  return it->second;
+}
+
 Result base_result(const Two_robot_configuration& c, Two_robot_case k) {
   Result r;
   r.method = "two-robot";
@@ -370,11 +379,17 @@ bool slow_solo(const Frame& f) {
   return o.sqrt(o(f.d2)) >= o(f.v) * (o.sqrt(o(f.A)) + o.sqrt(o(f.W)));
 }
 
-Two_robot_case classify_normalized(const Two_robot_configuration& c, const Frame& f) {
-  if (c.S == c.D) return Two_robot_case::source_is_destination;
-  if (fast_solo(f)) return Two_robot_case::fast_solo;
-  if (slow_solo(f)) return Two_robot_case::slow_solo;
-  return straight_root(f) ? Two_robot_case::straight : Two_robot_case::tangent;
+// The case, and in case 3a the sign of the valid root λ (decided once).
+struct Classification {
+  Two_robot_case k;
+  int root_sign = 0;
+};
+Classification classify_normalized(const Two_robot_configuration& c, const Frame& f) {
+  if (c.S == c.D) return {Two_robot_case::source_is_destination};
+  if (fast_solo(f)) return {Two_robot_case::fast_solo};
+  if (slow_solo(f)) return {Two_robot_case::slow_solo};
+  if (const std::optional<int> root = straight_root(f)) return {Two_robot_case::straight, *root};
+  return {Two_robot_case::tangent};
 }
 }  // namespace
 
@@ -388,7 +403,7 @@ bool segment_KD_meets_region_F(const Two_robot_configuration& c) {
 
 Two_robot_case classify(const Two_robot_configuration& given) {
   const Two_robot_configuration c = normalized(given);
-  return classify_normalized(c, Frame(c));
+  return classify_normalized(c, Frame(c)).k;
 }
 
 Result solve_two_robot(const Instance& instance, const Solve_options& options) {
@@ -413,12 +428,11 @@ Result solve_two_robot(const Two_robot_configuration& given, const Solve_options
 
 namespace {
 Result solve_normalized(const Two_robot_configuration& c, const Solve_options& options) {
-  if (c.slow_speed <= 0 || c.fast_speed <= 0)
-    throw Input_error("two-robot: speeds must be positive");
   const int bits = options.bits;
   bool describe_all = options.algebraic == Algebraic_output::all;
   const Frame f(c);
-  const Two_robot_case k = classify_normalized(c, f);
+  const Classification cl = classify_normalized(c, f);
+  const Two_robot_case k = cl.k;
   Result r = base_result(c, k);
 
   switch (k) {
@@ -438,14 +452,11 @@ Result solve_normalized(const Two_robot_configuration& c, const Solve_options& o
       // T = |KD| / u_f; handover at M = K + λ (D − K), time λ|KD|/u_f.
       r.chain = {c.slow_id, c.fast_id};
       r.delivery_time = certify_root_sum(f.d2, 0, f.uf, bits, describe_all);
-      const int root_sign = *straight_root(f);
       std::map<mpfr_prec_t, Interval> lambda_memo;  // λ, x, y, t ask the same precisions
       auto lambda_at = [&](mpfr_prec_t prec) -> const Interval& {
-        auto it = lambda_memo.find(prec);
-        if (it == lambda_memo.end())
-          it = lambda_memo.emplace(prec, internal::straight_lambda(f, Interval_ops{prec}, root_sign))
-                   .first;
-        return it->second;
+        return at_precision(lambda_memo, prec, [&](mpfr_prec_t p) {
+          return internal::straight_lambda(f, Interval_ops{p}, cl.root_sign);
+        });
       };
       // λ is a root of (c2 λ² − 2v² e·h λ + c0)² − 4 d² v² a² λ².
       Rational c2 = f.d2 * (1 - f.v2), c1 = -2 * f.v2 * f.eh, c0 = f.v2 * (f.A - f.k2);
@@ -506,11 +517,11 @@ Result solve_normalized(const Two_robot_configuration& c, const Solve_options& o
     const auto iso = internal::isolate_tangent_minimiser(f, side, &evaluations);
     filter_evaluations += evaluations;
     if (iso) {
-      std::map<mpfr_prec_t, internal::Tangent_point> memo;
+      std::map<mpfr_prec_t, internal::Tangent_point> memo;  // shared by the five outputs
       auto at = [&](mpfr_prec_t p) -> const internal::Tangent_point& {
-        auto it = memo.find(p);
-        if (it == memo.end()) it = memo.emplace(p, internal::tangent_point(f, side, *iso, p)).first;
-        return it->second;
+        return at_precision(memo, p, [&](mpfr_prec_t q) {
+          return internal::tangent_point(f, side, *iso, q);
+        });
       };
       r.parameter_name = "s";
       r.parameter = internal::certify([&](mpfr_prec_t p) { return at(p).s; }, bits, nullptr);

@@ -296,6 +296,8 @@ std::optional<bool> filtered_slow_solo(const Frame& f) {
   return std::nullopt;
 }
 
+namespace {
+// Sign of the discriminant of §2 item 3a's quadratic, when the filter decides it.
 std::optional<int> filtered_straight_discriminant_sign(const Frame& f) {
   Protect guard;
   I disc = straight_discriminant(f, I_ops{});
@@ -303,6 +305,7 @@ std::optional<int> filtered_straight_discriminant_sign(const Frame& f) {
   if (disc.sup() < 0) return -1;
   return std::nullopt;
 }
+}  // namespace
 
 std::optional<int> filtered_straight_root(const Frame& f) {
   const std::optional<int> sign = filtered_straight_discriminant_sign(f);
@@ -377,7 +380,7 @@ std::optional<Tangent_isolation> isolate_tangent_minimiser(const Frame& f, int s
   if (!sweep_away(F, -(-J->inf() + left), sp.inf(), -1, upper, lower, budget, evals) ||
       !sweep_away(F, J->sup() + right, sm.sup(), +1, upper, lower, budget, evals))
     return std::nullopt;
-  return Tangent_isolation{J->inf(), J->sup(), f2->inf(), f2->sup(), evals, std::move(coefficients)};
+  return Tangent_isolation{J->inf(), J->sup(), f2->inf(), f2->sup(), std::move(coefficients)};
 }
 
 namespace {
@@ -427,11 +430,6 @@ Interval refine(const Oval_f<Interval>& F, const Tangent_isolation& iso, mpfr_pr
   return J;
 }
 }  // namespace
-
-Interval refine_tangent_minimiser(const Frame& f, int side, const Tangent_isolation& iso,
-                                  mpfr_prec_t prec) {
-  return refine(mpfi_oval(f, iso.coefficients, side, prec), iso, prec);
-}
 
 Tangent_point tangent_point(const Frame& f, int side, const Tangent_isolation& iso,
                             mpfr_prec_t prec) {

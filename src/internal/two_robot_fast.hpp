@@ -34,10 +34,6 @@ std::optional<Double_oval_point> double_tangent_minimiser(double a, double v, do
 /// when the interval filter cannot tell (the caller asks CORE).
 std::optional<bool> filtered_slow_solo(const Frame& f);
 
-/// Sign of the discriminant of MATH.md §2 item 3a's quadratic (where segment
-/// KD crosses |KM| = v(a + |SM|)), when a double-interval filter decides it.
-std::optional<int> filtered_straight_discriminant_sign(const Frame& f);
-
 /// The straight case's root test (which root of the quadratic is the valid
 /// λ, if any) in double intervals: nullopt when undecided, otherwise the
 /// valid root's sign (+1, −1), or 0 when segment KD misses F.
@@ -55,7 +51,6 @@ struct Oval_rationals {
 struct Tangent_isolation {
   double lo = 0, hi = 0;
   double f2_lo = 0, f2_hi = 0;  ///< encloses f'' on [lo, hi] (and is > 0)
-  std::size_t boxes = 0;  ///< interval evaluations spent by the proof
   Oval_rationals coefficients;
 };
 
@@ -67,13 +62,10 @@ std::optional<Tangent_isolation> isolate_tangent_minimiser(const Frame& f, int s
                                                            std::size_t* boxes_spent = nullptr,
                                                            std::optional<double> start = {});
 
-/// s* enclosed at precision prec: interval Newton on f' (MPFI), started from
-/// the proved enclosure (each step keeps every zero of f', and there is one).
-Interval refine_tangent_minimiser(const Frame& f, int side, const Tangent_isolation& iso,
-                                  mpfr_prec_t prec);
-
-/// The handover of the tangent case at precision prec: s* (refined as
-/// above), M(s*) = (x, y), T = f(s*)/u_f and the meeting time t = (a + s*)/u_s.
+/// The handover of the tangent case at precision prec: s* (refined by
+/// interval Newton on f' in MPFI, from the proved enclosure: each step keeps
+/// every zero of f', and there is one), M(s*) = (x, y), T = f(s*)/u_f and
+/// the meeting time t = (a + s*)/u_s.
 struct Tangent_point {
   Interval s, x, y, T, t;
 };
