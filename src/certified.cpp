@@ -25,11 +25,23 @@ Certified_number Certified_number::from_bounds(const Rational& lo, const Rationa
 bool Certified_number::relative_width_at_most(int bits) const {
   if (lower == upper) return true;
   if (lower <= 0 && upper >= 0) return false;
-  Rational width = upper - lower;
-  Rational m = lower > 0 ? lower : -upper;  // min(|lower|, |upper|)
-  Rational scale = m;
-  mpq_div_2exp(scale.get_mpq_t(), scale.get_mpq_t(), static_cast<mp_bitcnt_t>(bits));
-  return width <= scale;
+  // With lower = ln/ld, upper = un/ud (ld, ud > 0) and m = min(|lower|, |upper|):
+  // (un ld − ln ud) 2^bits <= ln ud (m = lower > 0) or −un ld (m = −upper > 0),
+  // both sides multiplied by ld ud: integers only, no gcd.
+  const mpz_srcptr ln = lower.get_num().get_mpz_t(), ld = lower.get_den().get_mpz_t();
+  const mpz_srcptr un = upper.get_num().get_mpz_t(), ud = upper.get_den().get_mpz_t();
+  Integer width, t, bound;
+  mpz_mul(width.get_mpz_t(), un, ld);
+  mpz_mul(t.get_mpz_t(), ln, ud);
+  width -= t;
+  mpz_mul_2exp(width.get_mpz_t(), width.get_mpz_t(), static_cast<mp_bitcnt_t>(bits));
+  if (lower > 0) {
+    bound = t;
+  } else {
+    mpz_mul(bound.get_mpz_t(), un, ld);
+    mpz_neg(bound.get_mpz_t(), bound.get_mpz_t());
+  }
+  return width <= bound;
 }
 
 }  // namespace ponyx

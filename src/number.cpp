@@ -2,8 +2,11 @@
 
 #include <mpfr.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <utility>
 
 namespace ponyx {
 
@@ -19,6 +22,20 @@ Integer pow10(unsigned long e) {
   Integer r;
   mpz_ui_pow_ui(r.get_mpz_t(), 10, e);
   return r;
+}
+
+// The exponent b with d = 5^b, or -1 when d (> 0, odd) is no power of 5.
+// 5^b has floor(b log2 5) + 1 bits, so only two b fit d's size.
+long power_of_five(const Integer& d) {
+  if (d == 1) return 0;
+  const double bits = static_cast<double>(mpz_sizeinbase(d.get_mpz_t(), 2));
+  const long guess = static_cast<long>((bits - 1) / 2.321928094887362);
+  Integer p;
+  for (long b = std::max(0L, guess - 1); b <= guess + 1; ++b) {
+    mpz_ui_pow_ui(p.get_mpz_t(), 5, static_cast<unsigned long>(b));
+    if (p == d) return b;
+  }
+  return -1;
 }
 
 // Integer text with an optional sign.
@@ -113,26 +130,66 @@ bool parse_rational(std::string_view text, Rational& out, std::string& why,
     why = "'" + std::string(text) + "' is not a number";
     return false;
   }
-  Integer mant;
-  mant.set_str(std::string(int_part) + std::string(frac_part), 10);
   exponent -= static_cast<long>(frac_part.size());
-  if (neg) mant = -mant;
-  if (exponent >= 0)
-    out = Rational(mant * pow10(static_cast<unsigned long>(exponent)));
-  else
-    out = Rational(mant, pow10(static_cast<unsigned long>(-exponent)));
-  out.canonicalize();
+  std::uint64_t small = 0;  // the digits, when they fit 19 decimal places
+  if (int_part.size() + frac_part.size() <= 19) {
+    for (char c : int_part) small = small * 10 + static_cast<std::uint64_t>(c - '0');
+    for (char c : frac_part) small = small * 10 + static_cast<std::uint64_t>(c - '0');
+    out = decimal_rational(Integer(static_cast<unsigned long>(small)), exponent);
+  } else {
+    Integer mant;
+    mant.set_str(std::string(int_part) + std::string(frac_part), 10);
+    out = decimal_rational(mant, exponent);
+  }
+  if (neg) out = -out;
   return true;
 }
 
+Rational decimal_rational(Integer n, long exp10) {
+  if (n == 0) return Rational(0);
+  Rational r;
+  if (exp10 >= 0) {
+    n *= pow10(static_cast<unsigned long>(exp10));
+    mpq_set_z(r.get_mpq_t(), n.get_mpz_t());
+    return r;
+  }
+  // n / 10^k with k = -exp10: cancel the factors 2 and 5 that n shares with
+  // 10^k (no gcd needed: they are the only primes of the denominator).
+  const unsigned long k = static_cast<unsigned long>(-exp10);
+  const unsigned long twos = std::min<unsigned long>(mpz_scan1(n.get_mpz_t(), 0), k);
+  mpz_tdiv_q_2exp(n.get_mpz_t(), n.get_mpz_t(), twos);
+  unsigned long fives = 0;
+  while (fives < k && mpz_divisible_ui_p(n.get_mpz_t(), 5)) {
+    mpz_divexact_ui(n.get_mpz_t(), n.get_mpz_t(), 5);
+    ++fives;
+  }
+  Integer d;
+  mpz_ui_pow_ui(d.get_mpz_t(), 5, k - fives);
+  mpz_mul_2exp(d.get_mpz_t(), d.get_mpz_t(), k - twos);
+  mpz_swap(mpq_numref(r.get_mpq_t()), n.get_mpz_t());
+  mpz_swap(mpq_denref(r.get_mpq_t()), d.get_mpz_t());
+  return r;  // canonical: n and d are coprime, d > 0
+}
+
 std::string to_exact_string(const Rational& q, std::size_t max_digits) {
-  // Terminating decimal iff the denominator is 2^a 5^b: q = n / 10^scale.
-  Integer d = q.get_den();
-  unsigned long twos = mpz_remove(d.get_mpz_t(), d.get_mpz_t(), Integer(2).get_mpz_t());
-  unsigned long fives = mpz_remove(d.get_mpz_t(), d.get_mpz_t(), Integer(5).get_mpz_t());
+  // Terminating decimal iff the denominator is 2^a 5^b: q = n / 10^scale
+  // with n = num · 2^(scale − a) · 5^(scale − b).
+  const mpz_srcptr den = q.get_den().get_mpz_t();
+  const unsigned long twos = mpz_scan1(den, 0);
+  Integer d;
+  mpz_tdiv_q_2exp(d.get_mpz_t(), den, twos);
+  const long five_power = power_of_five(d);
+  if (five_power < 0) return q.get_str();
+  const unsigned long fives = static_cast<unsigned long>(five_power);
   unsigned long scale = twos > fives ? twos : fives;
-  if (d != 1 || scale > max_digits) return q.get_str();
-  Integer n = q.get_num() * pow10(scale) / q.get_den();  // exact
+  if (scale > max_digits) return q.get_str();
+  Integer n = q.get_num();
+  if (twos < fives) mpz_mul_2exp(n.get_mpz_t(), n.get_mpz_t(), fives - twos);
+  if (fives < twos) {
+    Integer p;
+    mpz_ui_pow_ui(p.get_mpz_t(), 5, twos - fives);
+    n *= p;
+  }
   if (n == 0) return "0";
   bool neg = n < 0;
   if (neg) n = -n;
@@ -193,10 +250,7 @@ Rational round_to_decimal(const Rational& q, int digits, bool down) {
   Integer n;
   long shift = 0;
   directed_digits(q, digits, down, n, shift);
-  Rational r = shift >= 0 ? Rational(n, pow10(static_cast<unsigned long>(shift)))
-                          : Rational(n * pow10(static_cast<unsigned long>(-shift)));
-  r.canonicalize();
-  return r;
+  return decimal_rational(std::move(n), -shift);
 }
 
 std::string to_directed_decimal(const Rational& q, int digits, bool down) {

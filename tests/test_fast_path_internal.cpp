@@ -10,6 +10,7 @@
 // certified and this test would see it.
 #include "reference.hpp"
 
+#include "internal/interval.hpp"
 #include "internal/two_robot_fast.hpp"
 
 #include <gtest/gtest.h>
@@ -126,6 +127,48 @@ TEST(FastPathProof, ClaimsHoldWhereTheArcHasTwoLocalMinima) {
   EXPECT_GE(frames, 20);
   EXPECT_GT(certified, 0);
   EXPECT_GE(local_declined, frames);  // every frame has a local, not global, minimum
+}
+
+// decimal_bound (the fast path's outputs, in integers) against
+// round_to_decimal of the MPFR number's exact rational value (mpfr_get_q:
+// an independent route through rationals) and against mpfr_get_str, which
+// rounds in the given direction itself.
+TEST(DecimalBound, AgreesWithRationalRoundingAndMpfr) {
+  std::mt19937_64 rng(515);
+  mpfr_t x;
+  mpfr_init2(x, 200);
+  Rational exact;
+  for (int i = 0; i < 3000; ++i) {
+    const mpfr_prec_t prec = 2 + static_cast<mpfr_prec_t>(rng() % 199);
+    mpfr_set_prec(x, prec);
+    mpfr_set_ui(x, 1 + rng() % 1000003, MPFR_RNDN);
+    mpfr_div_ui(x, x, 1 + rng() % 999983, MPFR_RNDN);
+    mpfr_mul_2si(x, x, static_cast<long>(rng() % 2001) - 1000, MPFR_RNDN);
+    if (i % 5 == 0) mpfr_set_ui_2exp(x, 1 + rng() % 16, static_cast<long>(rng() % 41) - 20, MPFR_RNDN);
+    if (i % 7 == 0) mpfr_set_ui(x, static_cast<unsigned long>(std::pow(10.0, rng() % 15)), MPFR_RNDN);
+    if (rng() % 2) mpfr_neg(x, x, MPFR_RNDN);
+    mpfr_get_q(exact.get_mpq_t(), x);
+    const int digits = 1 + static_cast<int>(rng() % 40);
+    for (bool down : {true, false}) {
+      const Rational got = internal::decimal_bound(x, digits, down);
+      ASSERT_EQ(got, round_to_decimal(exact, digits, down)) << exact << " " << digits;
+      ASSERT_TRUE(down ? got <= exact : got >= exact);
+      if (digits >= 2) {
+        mpfr_exp_t e = 0;
+        char* text = mpfr_get_str(nullptr, &e, 10, static_cast<std::size_t>(digits), x,
+                                  down ? MPFR_RNDD : MPFR_RNDU);
+        std::string literal = text;
+        mpfr_free_str(text);
+        const bool neg = literal[0] == '-';
+        literal.insert(neg ? 1 : 0, "0.");
+        Rational from_mpfr;
+        std::string why;
+        ASSERT_TRUE(parse_rational(literal + "e" + std::to_string(e), from_mpfr, why));
+        ASSERT_EQ(got, from_mpfr) << literal << "e" << e;
+      }
+    }
+  }
+  mpfr_clear(x);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 namespace ponyx {
 namespace {
 
@@ -55,6 +57,54 @@ TEST(Number, Printing) {
   EXPECT_LT(parsed(to_directed_decimal(neg, 3, true)), neg);
   EXPECT_GT(parsed(to_directed_decimal(neg, 3, false)), neg);
   EXPECT_EQ(to_nearest_double(Rational(1, 10)), 0.1);
+}
+
+// The gcd-free canonical forms (decimal_rational, the short-literal path of
+// parse_rational, to_exact_string's 2^a 5^b test, relative_width_at_most in
+// integers) against GMP's gcd-based canonicalisation and rational arithmetic.
+TEST(Number, GcdFreeFormsAgreeWithGmp) {
+  std::mt19937_64 rng(8080);
+  auto pow10 = [](unsigned long k) { Integer p; mpz_ui_pow_ui(p.get_mpz_t(), 10, k); return p; };
+  for (int i = 0; i < 4000; ++i) {
+    // mantissas with trailing zeros and factors 2, 5 (the cancellations)
+    Integer n(static_cast<unsigned long>(rng() % 1000000007));
+    n *= Integer(static_cast<unsigned long>(1 + rng() % 4)) * pow10(rng() % 4);
+    if (i % 3 == 0) n = n * n * n + 1;
+    if (rng() % 2) n = -n;
+    const long exp10 = static_cast<long>(rng() % 61) - 40;
+    Rational expected = exp10 >= 0 ? Rational(n * pow10(static_cast<unsigned long>(exp10)))
+                                   : Rational(n, pow10(static_cast<unsigned long>(-exp10)));
+    expected.canonicalize();
+    const Rational got = decimal_rational(n, exp10);
+    ASSERT_EQ(got, expected) << n << "e" << exp10;
+    ASSERT_EQ(mpz_cmp(got.get_num().get_mpz_t(), expected.get_num().get_mpz_t()), 0);
+    ASSERT_EQ(mpz_cmp(got.get_den().get_mpz_t(), expected.get_den().get_mpz_t()), 0);
+    // text: the literal n e exp10, parsed; and printed back exactly
+    const std::string literal = n.get_str() + "e" + std::to_string(exp10);
+    ASSERT_EQ(parsed(literal), expected) << literal;
+    ASSERT_EQ(parsed(to_exact_string(expected)), expected) << to_exact_string(expected);
+    // a non-terminating neighbour prints as p/q
+    const Rational third = expected + Rational(1, 3 * (1 + static_cast<long>(rng() % 50)) * 7);
+    ASSERT_EQ(parsed(to_exact_string(third)), third);
+    ASSERT_EQ(to_exact_string(third), third.get_str());
+    // relative width, at the boundary 2^-bits and on both sides of 0
+    if (expected != 0) {
+      const int bits = static_cast<int>(rng() % 80);
+      Rational w = abs(expected);
+      mpq_div_2exp(w.get_mpq_t(), w.get_mpq_t(), static_cast<mp_bitcnt_t>(bits));
+      Certified_number c;
+      for (const Rational& width : {w, Rational(w * Rational(99, 100)), Rational(w * Rational(101, 100))}) {
+        if (expected > 0) { c.lower = expected; c.upper = expected + width; }
+        else { c.upper = expected; c.lower = expected - width; }
+        const bool expect = width <= w;  // (upper − lower) <= min(|lower|, |upper|) 2^-bits
+        ASSERT_EQ(c.relative_width_at_most(bits), expect) << expected << " " << bits;
+      }
+    }
+  }
+  EXPECT_EQ(to_exact_string(Rational(1, 5 * 5 * 5 * 3)), "1/375");
+  EXPECT_EQ(to_exact_string(Rational(3, 2 * 2 * 5 * 5 * 5)), "0.006");
+  EXPECT_EQ(parsed("1234567890123456789"), Rational(Integer("1234567890123456789")));
+  EXPECT_EQ(parsed("-0.00000000000000000001"), Rational(Integer(-1), pow10(20)));
 }
 
 TEST(Instance, ParsesInterfaceExample) {

@@ -27,6 +27,10 @@ struct Number_limits {
 bool parse_rational(std::string_view text, Rational& out, std::string& why,
                     const Number_limits& limits = {});
 
+/// n · 10^exp10 (canonical; the factors 2 and 5 are cancelled directly,
+/// without a gcd).
+Rational decimal_rational(Integer n, long exp10);
+
 /// Exact textual form: a terminating decimal when the value has one of at
 /// most `max_digits` fractional digits (plain, or `d.ddde-X` when long),
 /// otherwise `p/q`. parse_rational reads it back exactly.

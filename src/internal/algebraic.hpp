@@ -56,10 +56,6 @@ Polynomial_1 eliminate(const Polynomial_1& P, const Polynomial_2& Q);
 /// Enclosure of a value at working precision `prec` (bits).
 using Enclosure_fn = std::function<Interval(mpfr_prec_t prec)>;
 
-/// An MPFR number rounded down (or up) to `digits` significant decimals, as
-/// a rational (= round_to_decimal of its exact value; number.hpp).
-Rational decimal_bound(mpfr_srcptr x, int digits, bool down);
-
 /// Turns a provable enclosure function into a Certified_number of relative
 /// width <= 2^-bits, with decimal ends. When `P` is given (a non-zero
 /// polynomial that vanishes at the value), the enclosure is refined until it

@@ -158,6 +158,11 @@ class Interval {
   bool inline_ = false;
 };
 
+/// A finite MPFR number rounded down (or up) to `digits` significant
+/// decimals, as a rational (= round_to_decimal of its exact value;
+/// number.hpp), in integer arithmetic. Defined in algebraic.cpp.
+Rational decimal_bound(mpfr_srcptr x, int digits, bool down);
+
 }  // namespace ponyx::internal
 
 #endif
