@@ -208,7 +208,181 @@ namespace {
 json result_json(const Result& r);
 }
 
-std::string to_json(const Result& r, int indent) { return result_json(r).dump(indent); }
+namespace {
+// ---- the compact form written directly (batch: one line per instance) ----
+// Byte for byte what result_json(r).dump(-1) prints (tests/test_io.cpp checks
+// it on every case): nlohmann::json objects are std::maps, so keys are written
+// in sorted order; numbers through nlohmann's own shortest round-trip
+// formatting; strings that would need escaping (or UTF-8 checks) through
+// nlohmann itself.
+class Compact_writer {
+ public:
+  explicit Compact_writer(std::string& out) : out_(out) {}
+
+  void string(const std::string& s) {
+    for (const char c : s) {
+      const auto u = static_cast<unsigned char>(c);
+      if (u < 0x20 || u >= 0x80 || c == '"' || c == '\\') {
+        out_ += json(s).dump();
+        return;
+      }
+    }
+    out_ += '"';
+    out_ += s;
+    out_ += '"';
+  }
+  void number(double x) {
+    if (!std::isfinite(x)) {
+      out_ += "null";
+      return;
+    }
+    char buffer[64];
+    const char* end = nlohmann::detail::to_chars(buffer, buffer + sizeof buffer, x);
+    out_.append(buffer, static_cast<std::size_t>(end - buffer));
+  }
+  void key(const char* k) {  // keys here are plain ASCII
+    out_ += '"';
+    out_ += k;
+    out_ += "\":";
+  }
+  void strings(const std::vector<std::string>& v) {
+    out_ += '[';
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (i) out_ += ',';
+      string(v[i]);
+    }
+    out_ += ']';
+  }
+  void certified(const Certified_number& c) {  // keys: algebraic, lower, upper, value
+    out_ += '{';
+    if (c.algebraic) {
+      key("algebraic");
+      out_ += '{';
+      key("isolating_interval");
+      out_ += '[';
+      string(to_exact_string(c.algebraic->lower));
+      out_ += ',';
+      string(to_exact_string(c.algebraic->upper));
+      out_ += "],";
+      key("polynomial");
+      out_ += '[';
+      for (std::size_t i = 0; i < c.algebraic->coefficients.size(); ++i) {
+        if (i) out_ += ',';
+        string(c.algebraic->coefficients[i].get_str());
+      }
+      out_ += "]},";
+    }
+    key("lower");
+    string(to_exact_string(c.lower));
+    out_ += ',';
+    key("upper");
+    string(to_exact_string(c.upper));
+    out_ += ',';
+    key("value");
+    number(c.value);
+    out_ += '}';
+  }
+  // Result keys in sorted order: case, certified, chain, delivery_time,
+  // guarantee, handovers, method, notes, parameter, relative_gap, statistics
+  // (trajectories: the DOM path).
+  void result(const Result& r) {
+    out_ += '{';
+    key("case");
+    string(r.case_label);
+    out_ += ',';
+    key("certified");
+    out_ += r.certified ? "true" : "false";
+    out_ += ',';
+    key("chain");
+    strings(r.chain);
+    out_ += ',';
+    key("delivery_time");
+    certified(r.delivery_time);
+    out_ += ',';
+    if (!r.guarantee.empty()) {
+      key("guarantee");
+      string(r.guarantee);
+      out_ += ',';
+    }
+    key("handovers");
+    out_ += '[';
+    for (std::size_t i = 0; i < r.handovers.size(); ++i) {  // keys: from, point, time, to
+      const Handover& h = r.handovers[i];
+      if (i) out_ += ',';
+      out_ += '{';
+      key("from");
+      string(h.from);
+      out_ += ',';
+      key("point");
+      out_ += '{';
+      key("x");
+      certified(h.x);
+      out_ += ',';
+      key("y");
+      certified(h.y);
+      out_ += "},";
+      key("time");
+      certified(h.time);
+      out_ += ',';
+      key("to");
+      string(h.to);
+      out_ += '}';
+    }
+    out_ += "],";
+    key("method");
+    string(r.method);
+    if (!r.notes.empty()) {
+      out_ += ',';
+      key("notes");
+      strings(r.notes);
+    }
+    if (r.parameter) {  // keys: name, value
+      out_ += ',';
+      key("parameter");
+      out_ += '{';
+      key("name");
+      string(r.parameter_name);
+      out_ += ',';
+      key("value");
+      certified(*r.parameter);
+      out_ += '}';
+    }
+    if (r.relative_gap) {
+      out_ += ',';
+      key("relative_gap");
+      number(*r.relative_gap);
+    }
+    if (!r.statistics.empty()) {  // a map: sorted, a repeated name keeps its last count
+      std::map<std::string, std::size_t> st;
+      for (const auto& [name, count] : r.statistics) st[name] = count;
+      out_ += ',';
+      key("statistics");
+      out_ += '{';
+      bool first = true;
+      for (const auto& [name, count] : st) {
+        if (!first) out_ += ',';
+        first = false;
+        string(name);
+        out_ += ':';
+        out_ += std::to_string(count);
+      }
+      out_ += '}';
+    }
+    out_ += '}';
+  }
+
+ private:
+  std::string& out_;
+};
+}  // namespace
+
+std::string to_json(const Result& r, int indent) {
+  if (indent >= 0 || !r.trajectories.empty()) return result_json(r).dump(indent);
+  std::string out;
+  out.reserve(1024);
+  Compact_writer(out).result(r);
+  return out;
+}
 
 namespace {
 json instance_json(const Instance& in) {

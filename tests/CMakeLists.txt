@@ -44,6 +44,7 @@ endif()
 
 ponyx_test(test_batch unit test_batch.cpp)
 target_link_libraries(test_batch PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(test_batch PRIVATE PONYX_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 ponyx_test(test_validate validation test_validate.cpp)
 target_link_libraries(test_validate PRIVATE nlohmann_json::nlohmann_json)

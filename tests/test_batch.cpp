@@ -1,10 +1,14 @@
 // Batch mode: order, error lines, shards, and the same output on 1 and 2 threads.
 #include <ponyx/batch.hpp>
 #include <ponyx/error.hpp>
+#include <ponyx/io.hpp>
+#include <ponyx/solve.hpp>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <fstream>
+#include <random>
 #include <set>
 #include <sstream>
 
@@ -26,6 +30,49 @@ std::vector<nlohmann::json> run(const std::string& input, Batch_options o, Batch
   std::istringstream res(out.str());
   for (std::string l; std::getline(res, l);) lines.push_back(nlohmann::json::parse(l));
   return lines;
+}
+
+// The compact result line is written directly (io.cpp's Compact_writer), not
+// through the JSON DOM: it must be byte for byte what the DOM prints, i.e.
+// what re-parsing the indented form (the DOM path) and dumping it gives. On
+// every case, method and optional field: notes, parameter, algebraic
+// descriptions, relative gap, statistics, guarantee, trajectories, ids that
+// need escaping.
+TEST(Batch, CompactLineIsTheDomsText) {
+  std::vector<std::string> texts;
+  for (const char* name : {"example-4-2", "fast-solo", "math-6-oval", "single-robot", "slow-solo",
+                           "source-is-destination", "straight-tangency"}) {
+    std::ifstream in(std::string(PONYX_DATA_DIR) + "/instances/" + name + ".json");
+    ASSERT_TRUE(in) << name;
+    texts.emplace_back(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  for (int i = 0; i < 40; ++i) texts.push_back(instance(i));
+  texts.push_back(R"({"source":[0,0],"destination":[3,1],"robots":[{"id":"a\"b\\c\u00e9\n","position":[0,1],"speed":1},)"
+                  R"({"id":"x y","position":[2,-1],"speed":"5/2"},{"position":[1,2],"speed":"3.5"}]})");
+  texts.push_back(R"({"source":[0,0],"destination":[1,0],"robots":[{"position":[0,0],"speed":1},{"position":[0,3],"speed":1}]})");
+  std::size_t checked = 0;
+  for (const std::string& text : texts) {
+    const Instance in = parse_instance(text);
+    for (Method m : {Method::automatic, Method::two_robot, Method::exact, Method::grid, Method::online}) {
+      for (Algebraic_output a : {Algebraic_output::none, Algebraic_output::all}) {
+        for (bool stats : {false, true}) {
+          Solve_options o{64, a};
+          o.statistics = stats;
+          Result r;
+          try {
+            r = solve(in, m, o);
+          } catch (const Input_error&) {
+            continue;  // e.g. two-robot on three robots
+          }
+          EXPECT_EQ(to_json(r, -1), nlohmann::json::parse(to_json(r, 2)).dump()) << text;
+          ++checked;
+          if (m == Method::grid) break;  // slow; the options do not change its fields
+        }
+        if (m == Method::grid) break;
+      }
+    }
+  }
+  EXPECT_GT(checked, 300u);
 }
 
 TEST(Batch, OrderErrorsAndThreads) {
