@@ -21,7 +21,16 @@ namespace {
 using I = CGAL::Interval_nt<false>;  // only inside Protect_FPU_rounding<true>
 using Protect = CGAL::Protect_FPU_rounding<true>;
 
+// Encloses q; inside Protect_FPU_rounding<true> only. A numerator and
+// denominator of at most 53 bits are exact doubles, and one upward-rounded
+// interval division encloses their quotient (CGAL::to_interval goes through
+// MPFR, ~40x slower).
 I to_I(const Rational& q) {
+  const mpz_srcptr n = mpq_numref(q.get_mpq_t()), d = mpq_denref(q.get_mpq_t());
+  if (mpz_sizeinbase(n, 2) <= 53 && mpz_sizeinbase(d, 2) <= 53) {
+    const I num(mpz_get_d(n));
+    return mpz_cmp_ui(d, 1) == 0 ? num : num / I(mpz_get_d(d));
+  }
   const std::pair<double, double> p = CGAL::to_interval(q);
   return I(p.first, p.second);
 }

@@ -20,12 +20,24 @@ class Interval {
   explicit Interval(mpfr_prec_t prec) { init(prec); }
   Interval(const Rational& q, mpfr_prec_t prec) {
     init(prec);
-    mpfi_set_q(v_, q.get_mpq_t());
+    set(q);
   }
   /// The hull of [lo, hi] (rounded outward).
   Interval(const Rational& lo, const Rational& hi, mpfr_prec_t prec) {
     init(prec);
     mpfi_interv_q(v_, lo.get_mpq_t(), hi.get_mpq_t());
+  }
+  /// Encloses q (rounded outward). A numerator and denominator of one word
+  /// each (decimal inputs and most of their frame quantities) take one
+  /// outward-rounded division instead of mpfi_set_q's two rational roundings.
+  void set(const Rational& q) {
+    const mpz_srcptr n = mpq_numref(q.get_mpq_t()), d = mpq_denref(q.get_mpq_t());
+    if (mpz_fits_slong_p(n) && mpz_fits_ulong_p(d)) {
+      mpfi_set_si(v_, mpz_get_si(n));
+      if (mpz_cmp_ui(d, 1) != 0) mpfi_div_ui(v_, v_, mpz_get_ui(d));
+    } else {
+      mpfi_set_q(v_, q.get_mpq_t());
+    }
   }
   Interval(const Interval& o) {
     init(o.precision());
