@@ -34,9 +34,16 @@ I to_I(const Rational& q) {
   const std::pair<double, double> p = CGAL::to_interval(q);
   return I(p.first, p.second);
 }
-I sqrt_nn(const I& x) {  // square root of a quantity known to be >= 0
+// Square root of a quantity known to be >= 0, in the upward mode throughout
+// (CGAL::sqrt switches the rounding mode twice): r = √inf rounded up, so
+// inf/r <= √inf, and −((−inf)/r) is inf/r rounded down (-frounding-math keeps
+// the compiler from folding the negations).
+I sqrt_nn(const I& x) {
   if (!(x.sup() > 0)) return I(0);
-  return CGAL::sqrt(I(std::max(0.0, x.inf()), x.sup()));
+  const double hi = std::sqrt(x.sup());
+  const double lo = x.inf();
+  if (!(lo > 0)) return I(0, hi);
+  return I(-(-lo / std::sqrt(lo)), hi);
 }
 double sqrt_nn(double x) { return std::sqrt(std::max(0.0, x)); }
 Interval sqrt_nn(const Interval& x) { return sqrt_nonneg(x); }
