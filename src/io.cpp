@@ -5,7 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <map>
 #include <memory>
 #include <set>
@@ -110,33 +112,46 @@ const Node* member(const Node& obj, const std::string& name) {
   return nullptr;
 }
 
-void check_keys(const Node& obj, const std::string& field, const std::set<std::string>& allowed) {
-  std::set<std::string> seen;
-  for (const auto& m : obj.members) {
-    if (!allowed.count(m.first))
-      bad(field.empty() ? m.first : field + "." + m.first, "unknown field");
-    if (!seen.insert(m.first).second)
-      bad(field.empty() ? m.first : field + "." + m.first, "duplicate field");
+// Members in order of the first offence: an unknown name, or a repeated one
+// (a few members: pairwise, no allocation).
+void check_keys(const Node& obj, const std::string& field,
+                std::initializer_list<std::string_view> allowed) {
+  for (std::size_t i = 0; i < obj.members.size(); ++i) {
+    const std::string& name = obj.members[i].first;
+    if (std::find(allowed.begin(), allowed.end(), name) == allowed.end())
+      bad(field.empty() ? name : field + "." + name, "unknown field");
+    for (std::size_t j = 0; j < i; ++j)
+      if (obj.members[j].first == name) bad(field.empty() ? name : field + "." + name, "duplicate field");
   }
 }
 
-Rational number(const Node* n, const std::string& field, const Number_limits& limits) {
-  if (!n) bad(field, "missing");
+// A value's name in messages, field + a + b, built on errors only.
+struct Name {
+  const std::string& field;
+  const char* a = "";
+  const char* b = "";
+  std::string str() const { return field + a + b; }
+};
+
+Rational number(const Node* n, const Name& name, const Number_limits& limits) {
+  if (!n) bad(name.str(), "missing");
   if (n->kind != Node::number && n->kind != Node::string)
-    bad(field, "expected a number or a numeric string, got " + std::string(kind_name(n->kind)));
+    bad(name.str(), "expected a number or a numeric string, got " + std::string(kind_name(n->kind)));
   Rational q;
   std::string why;
-  if (!parse_rational(n->text, q, why, limits)) bad(field, why);
+  if (!parse_rational(n->text, q, why, limits)) bad(name.str(), why);
   return q;
 }
 
-Point_2 point(const Node* n, const std::string& field, const Number_limits& limits) {
-  if (!n) bad(field, "missing");
-  if (n->kind != Node::array) bad(field, "expected [x, y], got " + std::string(kind_name(n->kind)));
+Point_2 point(const Node* n, const std::string& field, const char* suffix,
+              const Number_limits& limits) {
+  if (!n) bad(field + suffix, "missing");
+  if (n->kind != Node::array)
+    bad(field + suffix, "expected [x, y], got " + std::string(kind_name(n->kind)));
   if (n->items.size() != 2)
-    bad(field, "expected [x, y] (2 coordinates), got " + std::to_string(n->items.size()));
-  return {number(n->items[0].get(), field + "[0]", limits),
-          number(n->items[1].get(), field + "[1]", limits)};
+    bad(field + suffix, "expected [x, y] (2 coordinates), got " + std::to_string(n->items.size()));
+  return {number(n->items[0].get(), Name{field, suffix, "[0]"}, limits),
+          number(n->items[1].get(), Name{field, suffix, "[1]"}, limits)};
 }
 
 }  // namespace
@@ -154,8 +169,8 @@ Instance parse_instance(std::string_view text, const Parse_limits& limits) {
   check_keys(root, "", {"source", "destination", "robots", "name", "comment", "meta"});
 
   Instance in;
-  in.source = point(member(root, "source"), "source", limits.numbers);
-  in.destination = point(member(root, "destination"), "destination", limits.numbers);
+  in.source = point(member(root, "source"), "source", "", limits.numbers);
+  in.destination = point(member(root, "destination"), "destination", "", limits.numbers);
   const Node* robots = member(root, "robots");
   if (!robots) bad("robots", "missing");
   if (robots->kind != Node::array)
@@ -163,7 +178,7 @@ Instance parse_instance(std::string_view text, const Parse_limits& limits) {
   if (robots->items.empty()) bad("robots", "at least one robot is required");
   if (robots->items.size() > limits.max_robots)
     bad("robots", "more than " + std::to_string(limits.max_robots) + " robots");
-  std::set<std::string> ids;
+  std::set<std::string> ids;  // for many robots; a few are compared pairwise
   for (std::size_t i = 0; i < robots->items.size(); ++i) {
     const std::string field = "robots[" + std::to_string(i) + "]";
     const Node& r = *robots->items[i];
@@ -177,9 +192,15 @@ Instance parse_instance(std::string_view text, const Parse_limits& limits) {
     } else {
       robot.id = "r" + std::to_string(i);
     }
-    if (!ids.insert(robot.id).second) bad(field + ".id", "duplicate id '" + robot.id + "'");
-    robot.position = point(member(r, "position"), field + ".position", limits.numbers);
-    robot.speed = number(member(r, "speed"), field + ".speed", limits.numbers);
+    bool repeated = false;
+    if (robots->items.size() <= 16) {
+      for (const Robot& earlier : in.robots) repeated |= earlier.id == robot.id;
+    } else {
+      repeated = !ids.insert(robot.id).second;
+    }
+    if (repeated) bad(field + ".id", "duplicate id '" + robot.id + "'");
+    robot.position = point(member(r, "position"), field, ".position", limits.numbers);
+    robot.speed = number(member(r, "speed"), Name{field, ".speed"}, limits.numbers);
     if (robot.speed <= 0)
       bad(field + ".speed", "must be positive, got " + to_exact_string(robot.speed));
     in.robots.push_back(std::move(robot));
