@@ -4,12 +4,14 @@
 // (rounding upward); every such scope is local to one function here.
 #include "internal/two_robot_fast.hpp"
 
+#include "internal/double_double.hpp"
 #include "internal/two_robot_formulas.hpp"
 
 #include <CGAL/Interval_nt.h>
 #include <CGAL/gmpxx.h>
 
 #include <algorithm>
+#include <cfenv>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -106,6 +108,11 @@ struct Oval_f {
       : zero(conv(Rational(0))), one(conv(Rational(1))), a(sq(conv(f.A))), v(conv(f.v)),
         c0(conv(r.c0)), c1(conv(r.c1_over_a) * a), c2(conv(r.c2)), k2(conv(f.k2)),
         inv_k2(conv(r.inv_k2)), p(conv(f.p)), q(conv(side * f.q)), sd(sq(conv(f.W))) {}
+
+  /// From values already in T.
+  Oval_f(T zero_, T one_, T a_, T v_, T c0_, T c1_, T c2_, T k2_, T inv_k2_, T p_, T q_, T sd_)
+      : zero(zero_), one(one_), a(a_), v(v_), c0(c0_), c1(c1_), c2(c2_), k2(k2_), inv_k2(inv_k2_),
+        p(p_), q(q_), sd(sd_) {}
 
   /// In plain double from the frame's lengths (the float-newton baseline).
   Oval_f(double a_, double v_, double k2_, double p_, double q_)
@@ -445,10 +452,95 @@ Interval refine(const Oval_f<Interval>& F, const Tangent_isolation& iso, mpfr_pr
   mpfr_clears(w, before, m, static_cast<mpfr_ptr>(nullptr));
   return J;
 }
+
+// ---- double-double balls (round to nearest; see double_double.hpp) --------
+using dd::Ball;
+// q as a ball: a quotient of exact doubles when numerator and denominator
+// have at most 53 bits; otherwise poisoned (the MPFI path takes over).
+Ball to_ball(const Rational& q) {
+  const mpz_srcptr n = mpq_numref(q.get_mpq_t()), d = mpq_denref(q.get_mpq_t());
+  if (mpz_sizeinbase(n, 2) > 53 || mpz_sizeinbase(d, 2) > 53) return {0, 0, dd::detail::poison};
+  const Ball num(mpz_get_d(n));
+  return mpz_cmp_ui(d, 1) == 0 ? num : num / Ball(mpz_get_d(d));
+}
+// Outward bounds of a double computed by one or two rounded operations.
+double up(double x) { return x + std::abs(x) * 0x1p-50 + 0x1p-1000; }
+double down(double x) { return x - std::abs(x) * 0x1p-50 - 0x1p-1000; }
+
+// The ball's ends, rounded outward to an MPFI interval of precision prec.
+Interval to_interval(const Ball& b, mpfr_prec_t prec) {
+  Interval I(prec);
+  mpfr_ptr lo = &I.get()->left, hi = &I.get()->right;
+  mpfr_set_d(lo, b.hi, MPFR_RNDD);
+  mpfr_add_d(lo, lo, b.lo, MPFR_RNDD);
+  mpfr_sub_d(lo, lo, b.r, MPFR_RNDD);
+  mpfr_set_d(hi, b.hi, MPFR_RNDU);
+  mpfr_add_d(hi, hi, b.lo, MPFR_RNDU);
+  mpfr_add_d(hi, hi, b.r, MPFR_RNDU);
+  return I;
+}
 }  // namespace
 
+std::optional<Tangent_point> tangent_point_dd(const Frame& f, int side,
+                                              const Tangent_isolation& iso, mpfr_prec_t prec) {
+  if (prec > 96 || std::fegetround() != FE_TONEAREST) return std::nullopt;
+  // f's coefficients from the frame's lengths (MATH.md §2.2): α = c0 + c1 s + c2 s²,
+  // c0 = (k² − v²a²)/(2k²), c1 = −v²a/k², c2 = (1 − v²)/(2k²).
+  const Ball v = to_ball(f.v), A = to_ball(f.A), k2 = to_ball(f.k2), W = to_ball(f.W);
+  const Ball p = to_ball(f.p), q = side > 0 ? to_ball(f.q) : -to_ball(f.q);
+  const Ball a = sqrt_nn(A), v2 = v * v, inv_k2 = Ball(1) / k2;
+  const Ball half_inv_k2 = inv_k2 * Ball(0.5);
+  const Oval_f<Ball> F(Ball(0), Ball(1), a, v, (k2 - v2 * A) * half_inv_k2, -(v2 * a) * inv_k2,
+                       (Ball(1) - v2) * half_inv_k2, k2, inv_k2, p, q, sqrt_nn(W));
+
+  // Mean-value Newton steps from a point c of J = [lo, hi] (where the proof
+  // bounds f'' by [L, U], L > 0): 0 = f'(s*) = f'(c) + f''(ξ)(s* − c) with ξ
+  // in J, so s* − c = −f'(c)/f''(ξ) lies in −[f'(c)]/[L, U].
+  const double L = iso.f2_lo, U = iso.f2_hi;
+  if (!(L > 0) || !(U >= L) || !(iso.lo <= iso.hi)) return std::nullopt;
+  Ball c(iso.lo + (iso.hi - iso.lo) / 2);
+  double rad = up((iso.hi - iso.lo) / 2 + std::abs(c.hi) * 0x1p-52);  // J ⊆ c ± rad
+  for (int it = 0; it < 4 && rad > 0x1p-100 * std::abs(c.hi); ++it) {
+    if (!(iso.lo < c.hi && c.hi < iso.hi)) break;  // c = c.hi + c.lo in J (|c.lo| <= ulp/2)
+    const Ball d1 = F.slope(Ball(c.hi, c.lo, 0));
+    if (!d1.ok()) return std::nullopt;
+    const double e = up(std::abs(d1.hi) * 0x1p-53 + d1.r);  // f'(c) in d1.hi ± e
+    const double plo = down(d1.hi - e), phi = up(d1.hi + e);
+    double dlo = std::numeric_limits<double>::infinity(), dhi = -dlo;
+    for (double num : {plo, phi})
+      for (double den : {L, U}) {
+        const double x = -num / den;
+        dlo = std::min(dlo, down(x));
+        dhi = std::max(dhi, up(x));
+      }
+    const double mid = dlo + (dhi - dlo) / 2;
+    const Ball next = Ball(c.hi, c.lo, 0) + Ball(mid);  // its radius: the centre's rounding
+    const double next_rad = up(std::max(up(dhi - mid), up(mid - dlo)) + next.r);
+    if (!next.ok() || !(next_rad < rad)) break;
+    c = Ball(next.hi, next.lo, 0);
+    rad = next_rad;
+  }
+  const Ball s(c.hi, c.lo, rad);
+  // M = S + α e + β e⊥ with β = side·√(s²/k² − α²) (MATH.md §2.2)
+  const Ball s2 = s * s;
+  const Ball alpha = F.c0 + F.c1 * s + F.c2 * s2;
+  Ball beta = sqrt_nn(s2 * F.inv_k2 - alpha * alpha);
+  if (side < 0) beta = -beta;
+  const Ball ex = to_ball(f.ex), ey = to_ball(f.ey);
+  const Ball x = to_ball(f.S.x) + alpha * ex - beta * ey;
+  const Ball y = to_ball(f.S.y) + alpha * ey + beta * ex;
+  const Ball T = F.value(s) / to_ball(f.uf);
+  const Ball t = (F.a + s) / to_ball(f.us);
+  for (const Ball* b : {&s, &x, &y, &T, &t})
+    if (!b->ok()) return std::nullopt;
+  return Tangent_point{to_interval(s, prec), to_interval(x, prec), to_interval(y, prec),
+                       to_interval(T, prec), to_interval(t, prec)};
+}
+
 Tangent_point tangent_point(const Frame& f, int side, const Tangent_isolation& iso,
-                            mpfr_prec_t prec) {
+                            mpfr_prec_t prec, bool double_double) {
+  if (double_double)
+    if (std::optional<Tangent_point> fast = tangent_point_dd(f, side, iso, prec)) return *fast;
   const Oval_f<Interval> F = mpfi_oval(f, iso.coefficients, side, prec);
   Interval s = refine(F, iso, prec);
   auto c = [prec](const Rational& q) { return Interval(q, prec); };

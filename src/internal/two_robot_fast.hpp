@@ -63,14 +63,23 @@ std::optional<Tangent_isolation> isolate_tangent_minimiser(const Frame& f, int s
                                                            std::optional<double> start = {});
 
 /// The handover of the tangent case at precision prec: s* (refined by
-/// interval Newton on f' in MPFI, from the proved enclosure: each step keeps
-/// every zero of f', and there is one), M(s*) = (x, y), T = f(s*)/u_f and
-/// the meeting time t = (a + s*)/u_s.
+/// interval Newton on f' from the proved enclosure: each step keeps every
+/// zero of f', and there is one), M(s*) = (x, y), T = f(s*)/u_f and the
+/// meeting time t = (a + s*)/u_s.
 struct Tangent_point {
   Interval s, x, y, T, t;
 };
+/// Up to 96 bits the refinement and the outputs are first computed in
+/// double-double balls (internal/double_double.hpp: mean-value Newton steps
+/// with the proof's f'' enclosure); where a ball is poisoned (near underflow,
+/// a square root of a ball around 0, inputs that are no quotients of 53-bit
+/// integers) or too wide, and above 96 bits, in MPFI. `double_double` =
+/// false: MPFI only (tests compare the two).
 Tangent_point tangent_point(const Frame& f, int side, const Tangent_isolation& iso,
-                            mpfr_prec_t prec);
+                            mpfr_prec_t prec, bool double_double = true);
+/// The double-double computation alone; nullopt where it declines.
+std::optional<Tangent_point> tangent_point_dd(const Frame& f, int side,
+                                              const Tangent_isolation& iso, mpfr_prec_t prec);
 
 }  // namespace ponyx::internal
 

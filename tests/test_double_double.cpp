@@ -1,0 +1,202 @@
+// Double-double balls (src/internal/double_double.hpp) against MPFR at 2000
+// bits: every result ball must contain the exact result of the operation at
+// every tested point of its operands' balls (ends, centre, inner points),
+// including cancellation, extreme exponents and the poisoned cases. Then the
+// tangent point in balls against MPFI at 96 and at 600 bits on random frames.
+#include "reference.hpp"
+
+#include "internal/double_double.hpp"
+#include "internal/frame.hpp"
+#include "internal/two_robot_fast.hpp"
+
+#include <gtest/gtest.h>
+#include <mpfr.h>
+
+#include <cmath>
+#include <functional>
+#include <random>
+#include <vector>
+
+namespace ponyx::test {
+namespace {
+
+using internal::dd::Ball;
+
+struct Big {  // an MPFR number at 2000 bits: exact for every sum and product here
+  mpfr_t x;
+  Big() { mpfr_init2(x, 2000); mpfr_set_zero(x, 1); }
+  explicit Big(double d) : Big() { mpfr_set_d(x, d, MPFR_RNDN); }
+  Big(const Big& o) : Big() { mpfr_set(x, o.x, MPFR_RNDN); }
+  Big& operator=(const Big& o) { mpfr_set(x, o.x, MPFR_RNDN); return *this; }
+  ~Big() { mpfr_clear(x); }
+};
+Big centre(const Ball& b) {
+  Big c(b.hi);
+  mpfr_add_d(c.x, c.x, b.lo, MPFR_RNDN);  // exact at 2000 bits
+  return c;
+}
+// centre + t r, t in [-1, 1] (exact: t is a dyadic fraction)
+Big point(const Ball& b, double t) {
+  Big p = centre(b);
+  Big tr(b.r);
+  mpfr_mul_d(tr.x, tr.x, t, MPFR_RNDN);
+  mpfr_add(p.x, p.x, tr.x, MPFR_RNDN);
+  return p;
+}
+// Whether [lo, hi] (the exact value's enclosure at 2000 bits) lies in the ball.
+bool inside(const Ball& b, const Big& lo, const Big& hi) {
+  Big c = centre(b), l = c, u = c;
+  mpfr_sub_d(l.x, c.x, b.r, MPFR_RNDD);
+  mpfr_add_d(u.x, c.x, b.r, MPFR_RNDU);
+  return mpfr_lessequal_p(l.x, lo.x) && mpfr_lessequal_p(hi.x, u.x);
+}
+
+Ball random_ball(std::mt19937_64& g, int max_exp) {
+  std::uniform_real_distribution<double> mant(1, 2);
+  std::uniform_int_distribution<int> ex(-max_exp, max_exp);
+  double hi = std::ldexp(mant(g), ex(g));
+  if (g() % 2) hi = -hi;
+  double lo = g() % 4 == 0 ? 0.0 : hi * 0x1p-53 * std::uniform_real_distribution<double>(-1, 1)(g);
+  const double s = hi + lo;  // normalise (fast two-sum)
+  lo = lo - (s - hi);
+  double r = 0;
+  const int kind = static_cast<int>(g() % 4);
+  if (kind == 1) r = std::abs(s) * std::ldexp(1.0, -40 - static_cast<int>(g() % 70));
+  if (kind == 2) r = std::abs(s) * std::ldexp(1.0, -2 - static_cast<int>(g() % 10));
+  return Ball(s, lo, r);
+}
+
+using Exact = std::function<void(Big&, Big&, const Big&, const Big&)>;  // lo, hi of op(x, y)
+
+// Checks op's ball at 3 x 3 points of the operands' balls; false if poisoned.
+bool check(const Ball& out, const Ball& a, const Ball& b, const Exact& exact, const char* what) {
+  if (!out.ok()) return false;
+  for (double ta : {-1.0, -0.375, 0.0, 0.5, 1.0})
+    for (double tb : {-1.0, 0.0, 0.625, 1.0}) {
+      Big lo, hi;
+      exact(lo, hi, point(a, ta), point(b, tb));
+      EXPECT_TRUE(inside(out, lo, hi)) << what << " a=(" << a.hi << "," << a.lo << "," << a.r
+                                       << ") b=(" << b.hi << "," << b.lo << "," << b.r << ") at "
+                                       << ta << "," << tb;
+    }
+  return true;
+}
+
+const Exact add = [](Big& lo, Big& hi, const Big& x, const Big& y) {
+  mpfr_add(lo.x, x.x, y.x, MPFR_RNDD);
+  mpfr_add(hi.x, x.x, y.x, MPFR_RNDU);
+};
+const Exact sub = [](Big& lo, Big& hi, const Big& x, const Big& y) {
+  mpfr_sub(lo.x, x.x, y.x, MPFR_RNDD);
+  mpfr_sub(hi.x, x.x, y.x, MPFR_RNDU);
+};
+const Exact mul = [](Big& lo, Big& hi, const Big& x, const Big& y) {
+  mpfr_mul(lo.x, x.x, y.x, MPFR_RNDD);
+  mpfr_mul(hi.x, x.x, y.x, MPFR_RNDU);
+};
+const Exact divide = [](Big& lo, Big& hi, const Big& x, const Big& y) {
+  mpfr_div(lo.x, x.x, y.x, MPFR_RNDD);
+  mpfr_div(hi.x, x.x, y.x, MPFR_RNDU);
+};
+const Exact root = [](Big& lo, Big& hi, const Big& x, const Big&) {
+  mpfr_sqrt(lo.x, x.x, MPFR_RNDD);
+  mpfr_sqrt(hi.x, x.x, MPFR_RNDU);
+};
+
+TEST(DoubleDouble, BallsContainTheExactResults) {
+  std::mt19937_64 g(2718);
+  int poisoned = 0, checked = 0;
+  for (int i = 0; i < 20000; ++i) {
+    Ball a = random_ball(g, 60), b = random_ball(g, 60);
+    if (i % 5 == 0) b = Ball(-a.hi, -a.lo * 0.5, b.r * 0x1p-30);  // cancellation in a + b
+    if (i % 7 == 0) b = Ball(a.hi * (1 + 0x1p-40), 0, 0);        // a − b tiny
+    if (i % 11 == 0) a = Ball(std::ldexp(1.0, 870 + static_cast<int>(g() % 60)), 0, 0);
+    if (i % 13 == 0) a = Ball(std::ldexp(1.0, -870 - static_cast<int>(g() % 60)), 0, 0);
+    for (const auto& [out, exact, what] :
+         {std::tuple{a + b, add, "a + b"}, std::tuple{a - b, sub, "a - b"},
+          std::tuple{a * b, mul, "a * b"}, std::tuple{a / b, divide, "a / b"},
+          std::tuple{internal::dd::sqrt(a), root, "sqrt(a)"}}) {
+      // sqrt of a ball reaching below 0, or a quotient by a ball around 0:
+      // must be poisoned (the exact result is undefined somewhere)
+      if (std::string(what) == "sqrt(a)" && !(a.hi - a.r > 0)) {
+        EXPECT_FALSE(out.ok()) << "sqrt of a ball reaching 0 or below";
+        continue;
+      }
+      if (std::string(what) == "a / b" && !(std::abs(b.hi) - b.r > 0)) {
+        EXPECT_FALSE(out.ok()) << "quotient by a ball around 0";
+        continue;
+      }
+      if (check(out, a, b, exact, what)) ++checked;
+      else ++poisoned;
+    }
+  }
+  std::cout << "  ball results checked: " << checked << ", poisoned: " << poisoned << "\n";
+  EXPECT_GT(checked, 80000);
+  EXPECT_LT(poisoned, 15000);  // the extreme exponents only
+}
+
+TEST(DoubleDouble, TightAndPoisoned) {
+  // point operands: about 100 bits
+  const Ball third = Ball(1) / Ball(3), r2 = internal::dd::sqrt(Ball(2));
+  EXPECT_LT(third.r, 0x1p-98);
+  EXPECT_LT(r2.r, 0x1p-97);
+  EXPECT_LT((third * Ball(3) - Ball(1)).r, 0x1p-96);
+  // poison: underflow and overflow ranges, 0 in a divisor, sqrt of a ball at 0; it propagates
+  EXPECT_FALSE((Ball(0x1p-600) * Ball(0x1p-400)).ok());
+  EXPECT_FALSE((Ball(0x1p600) * Ball(0x1p400)).ok());
+  EXPECT_FALSE((Ball(1) / Ball(1e-3, 0, 2e-3)).ok());
+  EXPECT_FALSE(internal::dd::sqrt(Ball(1e-3, 0, 1e-3)).ok());
+  const Ball bad = Ball(1) / Ball(0);
+  EXPECT_FALSE(bad.ok());
+  EXPECT_FALSE((bad + Ball(1)).ok());
+  EXPECT_FALSE((Ball(2) * bad).ok());
+  EXPECT_TRUE(internal::dd::sqrt_nn(Ball(0)).ok());  // exact zero
+  EXPECT_EQ(internal::dd::sqrt_nn(Ball(0)).hi, 0);
+}
+
+// The tangent point in balls (tangent_point_dd) against MPFI: at 600 bits
+// (the reference; its enclosures are ~2^-590 wide and must lie inside the
+// balls' intervals) and at 96 bits (the MPFI path the balls replace: the
+// widths must be comparable).
+TEST(DoubleDouble, TangentPointAgreesWithMpfi) {
+  std::mt19937_64 g(606);
+  int compared = 0, declined = 0;
+  for (int i = 0; i < 3000 && compared < 600; ++i) {
+    auto rq = [&](long lo, long hi) { return random_rational(g, lo, hi, 1000); };
+    Two_robot_configuration c{{rq(-5000, 5000), rq(-5000, 5000)}, {rq(-5000, 5000), rq(-5000, 5000)},
+                              {rq(-5000, 5000), rq(-5000, 5000)}, {rq(-5000, 5000), rq(-5000, 5000)},
+                              rq(1000, 3000), rq(3100, 9000), "slow", "fast"};
+    if (i % 4 == 0) c.fast_speed = c.slow_speed * Rational(1001 + static_cast<long>(g() % 50), 1000);
+    const internal::Frame f(c);
+    if (f.q == 0 || f.W == 0) continue;
+    const int side = f.q > 0 ? +1 : -1;
+    const auto iso = internal::isolate_tangent_minimiser(f, side);
+    if (!iso) continue;
+    const auto fast = internal::tangent_point_dd(f, side, *iso, 96);
+    if (!fast) {
+      ++declined;
+      continue;
+    }
+    ++compared;
+    const internal::Tangent_point ref = internal::tangent_point(f, side, *iso, 600, false);
+    const internal::Tangent_point mp = internal::tangent_point(f, side, *iso, 96, false);
+    const internal::Interval* got[] = {&fast->s, &fast->x, &fast->y, &fast->T, &fast->t};
+    const internal::Interval* exact[] = {&ref.s, &ref.x, &ref.y, &ref.T, &ref.t};
+    const internal::Interval* mpfi[] = {&mp.s, &mp.x, &mp.y, &mp.T, &mp.t};
+    for (int k = 0; k < 5; ++k) {
+      EXPECT_TRUE(mpfr_lessequal_p(&got[k]->get()->left, &exact[k]->get()->left) &&
+                  mpfr_lessequal_p(&exact[k]->get()->right, &got[k]->get()->right))
+          << "output " << k << " of frame " << i;
+      // width: at most 2^16 times MPFI's at the same precision, and below 2^-70 relative
+      const Rational w = got[k]->upper() - got[k]->lower(), wm = mpfi[k]->upper() - mpfi[k]->lower();
+      EXPECT_LE(w, wm * 65536 + abs(exact[k]->lower()) / Rational(Integer(1) << 90)) << k;
+      EXPECT_LE(w, abs(exact[k]->lower()) / Rational(Integer(1) << 70) + Rational(1, Integer(1) << 100)) << k;
+    }
+  }
+  std::cout << "  tangent points compared: " << compared << ", declined by the balls: " << declined << "\n";
+  EXPECT_GE(compared, 300);
+  EXPECT_LE(declined, compared / 20);
+}
+
+}  // namespace
+}  // namespace ponyx::test
