@@ -26,13 +26,18 @@ using Protect = CGAL::Protect_FPU_rounding<true>;
 // Encloses q; inside Protect_FPU_rounding<true> only. A numerator and
 // denominator of at most 53 bits are exact doubles, and one upward-rounded
 // interval division encloses their quotient (CGAL::to_interval goes through
-// MPFR, ~40x slower).
+// MPFR, ~40x slower); longer ones are enclosed first.
+// Longer integers: mpz_get_d truncates toward zero, so z lies between it and
+// its next double away from zero.
+I to_I(mpz_srcptr z) {
+  const double d = mpz_get_d(z);
+  if (mpz_sizeinbase(z, 2) <= 53) return I(d);
+  return d > 0 ? I(d, std::nextafter(d, HUGE_VAL)) : I(std::nextafter(d, -HUGE_VAL), d);
+}
 I to_I(const Rational& q) {
   const mpz_srcptr n = mpq_numref(q.get_mpq_t()), d = mpq_denref(q.get_mpq_t());
-  if (mpz_sizeinbase(n, 2) <= 53 && mpz_sizeinbase(d, 2) <= 53) {
-    const I num(mpz_get_d(n));
-    return mpz_cmp_ui(d, 1) == 0 ? num : num / I(mpz_get_d(d));
-  }
+  if (mpz_sizeinbase(n, 2) <= 1000 && mpz_sizeinbase(d, 2) <= 1000)
+    return mpz_cmp_ui(d, 1) == 0 ? to_I(n) : to_I(n) / to_I(d);
   const std::pair<double, double> p = CGAL::to_interval(q);
   return I(p.first, p.second);
 }
@@ -101,24 +106,28 @@ Jet<T> sqrt_jet(const Jet<T>& a) {
 // stays tight (and >= 0) where D is close to the oval.
 template <class T>
 struct Oval_f {
-  T zero, one, a, v, c0, c1, c2, k2, inv_k2, p, q, sd;  // sd = |SD|
+  T zero, one, a, v, k2, inv_k2, c0, c1, c2, p, q, sd;  // sd = |SD|
 
+  /// From the frame's rationals and the exact differences (no cancellation
+  /// in T): c0 = gap/(2k²), c1 = −v²a/k², c2 = −(v − 1)(v + 1)/(2k²).
   template <class Conv, class Sqrt>
-  Oval_f(const Frame& f, const Oval_rationals& r, int side, Conv conv, Sqrt sq)
+  Oval_f(const Frame& f, const Oval_exact& r, int side, Conv conv, Sqrt sq)
       : zero(conv(Rational(0))), one(conv(Rational(1))), a(sq(conv(f.A))), v(conv(f.v)),
-        c0(conv(r.c0)), c1(conv(r.c1_over_a) * a), c2(conv(r.c2)), k2(conv(f.k2)),
-        inv_k2(conv(r.inv_k2)), p(conv(f.p)), q(conv(side * f.q)), sd(sq(conv(f.W))) {}
+        k2(conv(f.k2)), inv_k2(one / k2), c0(conv(r.gap) * inv_k2 / (one + one)),
+        c1((zero - conv(f.v2) * a) * inv_k2),
+        c2((zero - conv(r.v_minus) * conv(r.v_plus)) * inv_k2 / (one + one)),
+        p(conv(f.p)), q(side > 0 ? conv(f.q) : zero - conv(f.q)), sd(sq(conv(f.W))) {}
 
   /// From values already in T.
-  Oval_f(T zero_, T one_, T a_, T v_, T c0_, T c1_, T c2_, T k2_, T inv_k2_, T p_, T q_, T sd_)
-      : zero(zero_), one(one_), a(a_), v(v_), c0(c0_), c1(c1_), c2(c2_), k2(k2_), inv_k2(inv_k2_),
+  Oval_f(T zero_, T one_, T a_, T v_, T k2_, T inv_k2_, T c0_, T c1_, T c2_, T p_, T q_, T sd_)
+      : zero(zero_), one(one_), a(a_), v(v_), k2(k2_), inv_k2(inv_k2_), c0(c0_), c1(c1_), c2(c2_),
         p(p_), q(q_), sd(sd_) {}
 
   /// In plain double from the frame's lengths (the float-newton baseline).
   Oval_f(double a_, double v_, double k2_, double p_, double q_)
-      : zero(0), one(1), a(a_), v(v_), c0((k2_ - v_ * v_ * a_ * a_) / (2 * k2_)),
-        c1(-v_ * v_ * a_ / k2_), c2((1 - v_ * v_) / (2 * k2_)), k2(k2_), inv_k2(1 / k2_), p(p_),
-        q(q_), sd(std::sqrt((p_ * p_ + q_ * q_) / k2_)) {}
+      : zero(0), one(1), a(a_), v(v_), k2(k2_), inv_k2(1 / k2_),
+        c0((k2_ - v_ * v_ * a_ * a_) / (2 * k2_)), c1(-v_ * v_ * a_ / k2_),
+        c2((1 - v_ * v_) / (2 * k2_)), p(p_), q(q_), sd(std::sqrt((p_ * p_ + q_ * q_) / k2_)) {}
 
   T value(const T& s) const {
     T s2 = s * s;
@@ -161,12 +170,13 @@ struct Oval_f {
   }
 };
 
-Oval_f<double> double_oval(const Frame& f, const Oval_rationals& r, int side) {
+Oval_f<double> double_oval(const Frame& f, const Oval_exact& r, int side) {
   return Oval_f<double>(
       f, r, side, [](const Rational& q) { return q.get_d(); }, [](double x) { return sqrt_nn(x); });
 }
-Oval_f<I> interval_oval(const Frame& f, const Oval_rationals& r, int side) {  // inside Protect only
-  return Oval_f<I>(f, r, side, to_I, [](const I& x) { return sqrt_nn(x); });
+Oval_f<I> interval_oval(const Frame& f, const Oval_exact& r, int side) {  // inside Protect only
+  return Oval_f<I>(
+      f, r, side, [](const Rational& q) { return to_I(q); }, [](const I& x) { return sqrt_nn(x); });
 }
 
 // The candidate minimiser in plain double (a guess: it decides nothing).
@@ -350,13 +360,12 @@ std::optional<Tangent_isolation> isolate_tangent_minimiser(const Frame& f, int s
   if (!(f.v2 > 1) || f.q == 0) return std::nullopt;
 
   // Phase 1, plain double: where the minimiser probably is.
-  Oval_rationals coefficients{(f.k2 - f.v2 * f.A) / (2 * f.k2), -f.v2 / f.k2,
-                              (1 - f.v2) / (2 * f.k2), 1 / f.k2};
-  const Oval_f<double> Fd = double_oval(f, coefficients, side);
   // s± = (k − va)/(v ± 1) = (k² − v²a²)/((k + va)(v ± 1)): numerator and v ± 1
   // exact rationals, so neither k ≈ va (near the fast-solo boundary) nor
-  // v ≈ 1 cancels digits.
-  const Rational gap = f.k2 - f.v2 * f.A, v_plus = f.v + 1, v_minus = f.v - 1;
+  // v ≈ 1 cancels digits (nor do α's coefficients).
+  Oval_exact exact{f.k2 - f.v2 * f.A, f.v - 1, f.v + 1};
+  const Rational &gap = exact.gap, &v_plus = exact.v_plus, &v_minus = exact.v_minus;
+  const Oval_f<double> Fd = double_oval(f, exact, side);
   const double kd = std::sqrt(f.k2.get_d()), ad = std::sqrt(f.A.get_d()), vd = f.v.get_d();
   const double spd = gap.get_d() / ((kd + vd * ad) * v_plus.get_d());
   const double smd = gap.get_d() / ((kd + vd * ad) * v_minus.get_d());
@@ -366,7 +375,7 @@ std::optional<Tangent_isolation> isolate_tangent_minimiser(const Frame& f, int s
 
   // Phase 2, double intervals: the proof.
   Protect guard;
-  const Oval_f<I> F = interval_oval(f, coefficients, side);
+  const Oval_f<I> F = interval_oval(f, exact, side);
   const I k_plus_va = sqrt_nn(to_I(f.k2)) + to_I(f.v) * F.a;
   const I sp = to_I(gap) / (k_plus_va * to_I(v_plus)), sm = to_I(gap) / (k_plus_va * to_I(v_minus));
   if (!(sp.sup() < sm.inf())) return std::nullopt;
@@ -403,11 +412,11 @@ std::optional<Tangent_isolation> isolate_tangent_minimiser(const Frame& f, int s
   if (!sweep_away(F, -(-J->inf() + left), sp.inf(), -1, upper, lower, budget, evals) ||
       !sweep_away(F, J->sup() + right, sm.sup(), +1, upper, lower, budget, evals))
     return std::nullopt;
-  return Tangent_isolation{J->inf(), J->sup(), f2->inf(), f2->sup(), std::move(coefficients)};
+  return Tangent_isolation{J->inf(), J->sup(), f2->inf(), f2->sup(), std::move(exact)};
 }
 
 namespace {
-Oval_f<Interval> mpfi_oval(const Frame& f, const Oval_rationals& r, int side, mpfr_prec_t prec) {
+Oval_f<Interval> mpfi_oval(const Frame& f, const Oval_exact& r, int side, mpfr_prec_t prec) {
   return Oval_f<Interval>(
       f, r, side, [prec](const Rational& q) { return Interval(q, prec); },
       [](const Interval& x) { return sqrt_nonneg(x); });
@@ -490,8 +499,8 @@ std::optional<Tangent_point> tangent_point_dd(const Frame& f, int side,
   const Ball p = to_ball(f.p), q = side > 0 ? to_ball(f.q) : -to_ball(f.q);
   const Ball a = sqrt_nn(A), v2 = v * v, inv_k2 = Ball(1) / k2;
   const Ball half_inv_k2 = inv_k2 * Ball(0.5);
-  const Oval_f<Ball> F(Ball(0), Ball(1), a, v, (k2 - v2 * A) * half_inv_k2, -(v2 * a) * inv_k2,
-                       (Ball(1) - v2) * half_inv_k2, k2, inv_k2, p, q, sqrt_nn(W));
+  const Oval_f<Ball> F(Ball(0), Ball(1), a, v, k2, inv_k2, (k2 - v2 * A) * half_inv_k2,
+                       -(v2 * a) * inv_k2, (Ball(1) - v2) * half_inv_k2, p, q, sqrt_nn(W));
 
   // Mean-value Newton steps from a point c of J = [lo, hi] (where the proof
   // bounds f'' by [L, U], L > 0): 0 = f'(s*) = f'(c) + f''(ξ)(s* − c) with ξ
@@ -500,7 +509,10 @@ std::optional<Tangent_point> tangent_point_dd(const Frame& f, int side,
   if (!(L > 0) || !(U >= L) || !(iso.lo <= iso.hi)) return std::nullopt;
   Ball c(iso.lo + (iso.hi - iso.lo) / 2);
   double rad = up((iso.hi - iso.lo) / 2 + std::abs(c.hi) * 0x1p-52);  // J ⊆ c ± rad
-  for (int it = 0; it < 4 && rad > 0x1p-100 * std::abs(c.hi); ++it) {
+  // Until s is known to 2^(4 − prec) relative (certify() asks 2^-bits of
+  // the outputs at prec = bits + 32), at most 4 steps.
+  const double target = std::ldexp(std::abs(c.hi), 4 - static_cast<int>(prec));
+  for (int it = 0; it < 4 && rad > target; ++it) {
     if (!(iso.lo < c.hi && c.hi < iso.hi)) break;  // c = c.hi + c.lo in J (|c.lo| <= ulp/2)
     const Ball d1 = F.slope(Ball(c.hi, c.lo, 0));
     if (!d1.ok()) return std::nullopt;
@@ -541,7 +553,7 @@ Tangent_point tangent_point(const Frame& f, int side, const Tangent_isolation& i
                             mpfr_prec_t prec, bool double_double) {
   if (double_double)
     if (std::optional<Tangent_point> fast = tangent_point_dd(f, side, iso, prec)) return *fast;
-  const Oval_f<Interval> F = mpfi_oval(f, iso.coefficients, side, prec);
+  const Oval_f<Interval> F = mpfi_oval(f, iso.exact, side, prec);
   Interval s = refine(F, iso, prec);
   auto c = [prec](const Rational& q) { return Interval(q, prec); };
   // M = S + α e + β e⊥ with β = side·√(s²/k² − α²) (MATH.md §2.2)
