@@ -278,7 +278,7 @@ bool sweep_away(const Oval_f<I>& F, double from, double to, int dir, double uppe
   if (dir > 0 ? !(from < to) : !(to < from)) return true;  // J's convex stretch reached the end
   const double tiny = 1e-13 * std::abs(to - from) + 1e-300;
   std::vector<std::pair<double, double>> pending;  // (near, far) ends; nearest on top
-  constexpr int parts = 8;
+  constexpr int parts = 2;
   for (int i = parts; i-- > 0;) {
     const double a = i == 0 ? from : from + (to - from) * i / parts;
     const double b = i + 1 == parts ? to : from + (to - from) * (i + 1) / parts;
