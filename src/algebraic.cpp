@@ -58,44 +58,6 @@ std::vector<Algebraic_real_1> real_roots(const Polynomial_1& P) {
   return out;
 }
 
-// An MPFR number rounded down (or up) to `digits` significant decimals, as a
-// rational: the value of round_to_decimal(x as a rational, digits, down), in
-// integers. x = m 2^e exactly; with sh = digits − E, 10^(E−1) <= |x| < 10^E,
-// the digits are floor or ceil of |x| 10^sh = A / B, where
-// A = m 5^max(sh, 0) 2^max(e + sh, 0) and B = 5^max(−sh, 0) 2^max(−e − sh, 0).
-Rational decimal_bound(mpfr_srcptr x, int digits, bool down) {
-  if (mpfr_zero_p(x)) return Rational(0);
-  if (!mpfr_number_p(x)) throw Internal_error("decimal_bound of a non-finite number");
-  digits = std::max(digits, 1);
-  Integer m;
-  const long e = static_cast<long>(mpfr_get_z_2exp(m.get_mpz_t(), x));
-  const bool negative = m < 0;
-  if (negative) m = -m;
-  // First guess of E from x's binary exponent (2^(ex−1) <= |x| < 2^ex); the
-  // digit count of the floor corrects it.
-  const long ex = static_cast<long>(mpfr_get_exp(x));
-  long E = static_cast<long>(std::floor(static_cast<double>(ex - 1) * 0.30102999566398120)) + 1;
-  Integer A, B, N, R, low, high;
-  mpz_ui_pow_ui(low.get_mpz_t(), 10, static_cast<unsigned long>(digits - 1));
-  high = low * 10;
-  for (int guard = 0;; ++guard) {
-    if (guard > 8) throw Internal_error("decimal_bound: no decimal exponent found");
-    const long sh = digits - E;
-    mpz_ui_pow_ui(A.get_mpz_t(), 5, static_cast<unsigned long>(std::max(sh, 0L)));
-    A *= m;
-    mpz_mul_2exp(A.get_mpz_t(), A.get_mpz_t(), static_cast<mp_bitcnt_t>(std::max(e + sh, 0L)));
-    mpz_ui_pow_ui(B.get_mpz_t(), 5, static_cast<unsigned long>(std::max(-sh, 0L)));
-    mpz_mul_2exp(B.get_mpz_t(), B.get_mpz_t(), static_cast<mp_bitcnt_t>(std::max(-e - sh, 0L)));
-    mpz_tdiv_qr(N.get_mpz_t(), R.get_mpz_t(), A.get_mpz_t(), B.get_mpz_t());  // floor: A, B > 0
-    if (N < low) { --E; continue; }
-    if (N >= high) { ++E; continue; }
-    // |x| rounded toward zero is N; away from zero N + 1 unless exact.
-    if (R != 0 && down == negative) N += 1;
-    if (negative) N = -N;
-    return decimal_rational(std::move(N), -sh);
-  }
-}
-
 Interval enclosure(const Algebraic_real_1& x, mpfr_prec_t prec) {
   auto bounds = AK().approximate_absolute_1_object()(x, static_cast<int>(prec));
   // Absolute width 2^-prec; enough for relative precision as long as |x| is

@@ -1,12 +1,16 @@
 #include <ponyx/number.hpp>
 
+#include "internal/interval.hpp"
+
 #include <mpfr.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 #include <utility>
+#include <vector>
 
 namespace ponyx {
 
@@ -24,17 +28,31 @@ Integer pow10(unsigned long e) {
   return r;
 }
 
+// 5^k and 10^k: for small k computed once per thread (the decimal
+// conversions of every certified output need them), otherwise into
+// `scratch` (distinct scratches for powers used together).
+const Integer& power(unsigned long base, unsigned long k, Integer& scratch) {
+  constexpr unsigned long cached = 160;
+  thread_local std::vector<Integer> fives, tens;
+  std::vector<Integer>& table = base == 5 ? fives : tens;
+  if (table.empty()) {
+    table.resize(cached);
+    table[0] = 1;
+    for (unsigned long i = 1; i < cached; ++i) table[i] = table[i - 1] * base;
+  }
+  if (k < cached) return table[k];
+  mpz_ui_pow_ui(scratch.get_mpz_t(), base, k);
+  return scratch;
+}
+
 // The exponent b with d = 5^b, or -1 when d (> 0, odd) is no power of 5.
 // 5^b has floor(b log2 5) + 1 bits, so only two b fit d's size.
 long power_of_five(const Integer& d) {
   if (d == 1) return 0;
   const double bits = static_cast<double>(mpz_sizeinbase(d.get_mpz_t(), 2));
   const long guess = static_cast<long>((bits - 1) / 2.321928094887362);
-  Integer p;
-  for (long b = std::max(0L, guess - 1); b <= guess + 1; ++b) {
-    mpz_ui_pow_ui(p.get_mpz_t(), 5, static_cast<unsigned long>(b));
-    if (p == d) return b;
-  }
+  for (long b = std::max(0L, guess - 1); b <= guess + 1; ++b)
+    if (Integer p; power(5, static_cast<unsigned long>(b), p) == d) return b;
   return -1;
 }
 
@@ -149,7 +167,8 @@ Rational decimal_rational(Integer n, long exp10) {
   if (n == 0) return Rational(0);
   Rational r;
   if (exp10 >= 0) {
-    n *= pow10(static_cast<unsigned long>(exp10));
+    Integer p;
+    n *= power(10, static_cast<unsigned long>(exp10), p);
     mpq_set_z(r.get_mpq_t(), n.get_mpz_t());
     return r;
   }
@@ -163,9 +182,8 @@ Rational decimal_rational(Integer n, long exp10) {
     mpz_divexact_ui(n.get_mpz_t(), n.get_mpz_t(), 5);
     ++fives;
   }
-  Integer d;
-  mpz_ui_pow_ui(d.get_mpz_t(), 5, k - fives);
-  mpz_mul_2exp(d.get_mpz_t(), d.get_mpz_t(), k - twos);
+  Integer d, p;
+  mpz_mul_2exp(d.get_mpz_t(), power(5, k - fives, p).get_mpz_t(), k - twos);
   mpz_swap(mpq_numref(r.get_mpq_t()), n.get_mpz_t());
   mpz_swap(mpq_denref(r.get_mpq_t()), d.get_mpz_t());
   return r;  // canonical: n and d are coprime, d > 0
@@ -185,11 +203,7 @@ std::string to_exact_string(const Rational& q, std::size_t max_digits) {
   if (scale > max_digits) return q.get_str();
   Integer n = q.get_num();
   if (twos < fives) mpz_mul_2exp(n.get_mpz_t(), n.get_mpz_t(), fives - twos);
-  if (fives < twos) {
-    Integer p;
-    mpz_ui_pow_ui(p.get_mpz_t(), 5, twos - fives);
-    n *= p;
-  }
+  if (Integer p; fives < twos) n *= power(5, twos - fives, p);
   if (n == 0) return "0";
   bool neg = n < 0;
   if (neg) n = -n;
@@ -279,6 +293,48 @@ std::string to_directed_decimal(const Rational& q, int digits, bool down) {
   }
   return (neg ? "-" : "") + body;
 }
+
+namespace internal {
+// An MPFR number rounded down (or up) to `digits` significant decimals, as a
+// rational: the value of round_to_decimal(x as a rational, digits, down), in
+// integers. x = m 2^e exactly; with sh = digits − E, 10^(E−1) <= |x| < 10^E,
+// the digits are floor or ceil of |x| 10^sh = A / B, where
+// A = m 5^max(sh, 0) 2^max(e + sh, 0) and B = 5^max(−sh, 0) 2^max(−e − sh, 0).
+Rational decimal_bound(mpfr_srcptr x, int digits, bool down) {
+  if (mpfr_zero_p(x)) return Rational(0);
+  if (!mpfr_number_p(x)) throw Internal_error("decimal_bound of a non-finite number");
+  digits = std::max(digits, 1);
+  thread_local Integer m;
+  const long e = static_cast<long>(mpfr_get_z_2exp(m.get_mpz_t(), x));
+  const bool negative = m < 0;
+  if (negative) m = -m;
+  // First guess of E from x's binary exponent (2^(ex−1) <= |x| < 2^ex); the
+  // digit count of the floor corrects it.
+  const long ex = static_cast<long>(mpfr_get_exp(x));
+  long E = static_cast<long>(std::floor(static_cast<double>(ex - 1) * 0.30102999566398120)) + 1;
+  thread_local Integer A, B, R;  // scratch: their limbs stay allocated
+  Integer N;
+  Integer low_scratch, high_scratch, p5;
+  const Integer& low = power(10, static_cast<unsigned long>(digits - 1), low_scratch);
+  const Integer& high = power(10, static_cast<unsigned long>(digits), high_scratch);
+  for (int guard = 0;; ++guard) {
+    if (guard > 8) throw Internal_error("decimal_bound: no decimal exponent found");
+    const long sh = digits - E;
+    mpz_mul(A.get_mpz_t(), m.get_mpz_t(), power(5, static_cast<unsigned long>(std::max(sh, 0L)), p5).get_mpz_t());
+    mpz_mul_2exp(A.get_mpz_t(), A.get_mpz_t(), static_cast<mp_bitcnt_t>(std::max(e + sh, 0L)));
+    mpz_mul_2exp(B.get_mpz_t(), power(5, static_cast<unsigned long>(std::max(-sh, 0L)), p5).get_mpz_t(),
+                 static_cast<mp_bitcnt_t>(std::max(-e - sh, 0L)));
+    mpz_tdiv_qr(N.get_mpz_t(), R.get_mpz_t(), A.get_mpz_t(), B.get_mpz_t());  // floor: A, B > 0
+    if (N < low) { --E; continue; }
+    if (N >= high) { ++E; continue; }
+    // |x| rounded toward zero is N; away from zero N + 1 unless exact.
+    if (R != 0 && down == negative) N += 1;
+    if (negative) N = -N;
+    return decimal_rational(std::move(N), -sh);
+  }
+}
+
+}  // namespace internal
 
 double to_nearest_double(const Rational& q) {
   mpfr_t f;

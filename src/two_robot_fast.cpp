@@ -201,7 +201,7 @@ std::optional<double> guess_minimiser(const Oval_f<double>& F, double sp, double
   double lo = xs[std::max(ibest - 1, 0)], hi = xs[std::min(ibest + 1, n - 1)];
   const double g = 0.6180339887498949;
   double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = F.value(x1), f2 = F.value(x2);
-  for (int i = 0; i < 60 && hi - lo > 1e-9 * (std::abs(lo) + std::abs(hi)); ++i) {
+  for (int i = 0; i < 60 && hi - lo > 1e-5 * (std::abs(lo) + std::abs(hi)); ++i) {
     if (f1 <= f2) { hi = x2; x2 = x1; f2 = f1; x1 = hi - g * (hi - lo); f1 = F.value(x1); }
     else { lo = x1; x1 = x2; f1 = f2; x2 = lo + g * (hi - lo); f2 = F.value(x2); }
   }

@@ -148,7 +148,8 @@ TEST(DecimalBound, AgreesWithRationalRoundingAndMpfr) {
     if (i % 7 == 0) mpfr_set_ui(x, static_cast<unsigned long>(std::pow(10.0, rng() % 15)), MPFR_RNDN);
     if (rng() % 2) mpfr_neg(x, x, MPFR_RNDN);
     mpfr_get_q(exact.get_mpq_t(), x);
-    const int digits = 1 + static_cast<int>(rng() % 40);
+    // up to 40 digits, and past the cached powers of 5 and 10 (160)
+    const int digits = i % 10 == 0 ? 150 + static_cast<int>(rng() % 300) : 1 + static_cast<int>(rng() % 40);
     for (bool down : {true, false}) {
       const Rational got = internal::decimal_bound(x, digits, down);
       ASSERT_EQ(got, round_to_decimal(exact, digits, down)) << exact << " " << digits;
