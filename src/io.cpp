@@ -3,6 +3,8 @@
 #include <ponyx/float_solvers.hpp>
 #include <ponyx/ratio.hpp>
 
+#include "internal/parse.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -10,6 +12,7 @@
 #include <initializer_list>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 
 namespace ponyx {
@@ -154,9 +157,156 @@ Point_2 point(const Node* n, const std::string& field, const char* suffix,
           number(n->items[1].get(), Name{field, suffix, "[1]"}, limits)};
 }
 
+// ---- the common case in one pass ------------------------------------------
+// An instance of the plain shape (the keys source, destination, robots; robots
+// with id, position, speed; numbers without exponent, strings without escapes
+// or non-ASCII bytes; no other keys) is read straight into an Instance. On
+// anything else, valid or not, it answers nullopt and the tree parser below
+// decides, with its messages: this path never rejects and never accepts what
+// the tree parser would reject (tests/test_io.cpp and the fuzzer compare them).
+class Plain_reader {
+ public:
+  Plain_reader(std::string_view t, const Parse_limits& l) : t_(t), limits_(l) {}
+
+  std::optional<Instance> read() {
+    if (limits_.max_depth < 4) return std::nullopt;  // the tree parser's depth limit applies
+    Instance in;
+    bool source = false, destination = false, robots = false;
+    if (!expect('{')) return std::nullopt;
+    do {
+      std::string_view key;
+      if (!string(key) || !expect(':')) return std::nullopt;
+      if (key == "source" && !source) {
+        if (!point(in.source)) return std::nullopt;
+        source = true;
+      } else if (key == "destination" && !destination) {
+        if (!point(in.destination)) return std::nullopt;
+        destination = true;
+      } else if (key == "robots" && !robots) {
+        if (!robot_list(in.robots)) return std::nullopt;
+        robots = true;
+      } else {
+        return std::nullopt;
+      }
+    } while (expect(','));
+    if (!expect('}') || !source || !destination || !robots) return std::nullopt;
+    skip_space();
+    if (i_ != t_.size()) return std::nullopt;
+    return in;
+  }
+
+ private:
+  void skip_space() {
+    while (i_ < t_.size() && (t_[i_] == ' ' || t_[i_] == '\t' || t_[i_] == '\n' || t_[i_] == '\r')) ++i_;
+  }
+  bool expect(char c) {
+    skip_space();
+    if (i_ < t_.size() && t_[i_] == c) {
+      ++i_;
+      return true;
+    }
+    return false;
+  }
+  // A string without escapes, control characters or non-ASCII bytes.
+  bool string(std::string_view& out) {
+    if (!expect('"')) return false;
+    const std::size_t start = i_;
+    for (; i_ < t_.size(); ++i_) {
+      const auto c = static_cast<unsigned char>(t_[i_]);
+      if (c == '"') {
+        out = t_.substr(start, i_ - start);
+        ++i_;
+        return true;
+      }
+      if (c == '\\' || c < 0x20 || c >= 0x80) return false;
+    }
+    return false;
+  }
+  // A JSON number without exponent (so within the double range, as the tree
+  // parser's lexer requires), or a string; its exact value.
+  bool number(Rational& out) {
+    skip_space();
+    std::string_view text;
+    if (i_ < t_.size() && t_[i_] == '"') {
+      if (!string(text)) return false;
+    } else {
+      const std::size_t start = i_;
+      if (i_ < t_.size() && t_[i_] == '-') ++i_;
+      if (i_ >= t_.size() || !std::isdigit(static_cast<unsigned char>(t_[i_]))) return false;
+      if (t_[i_] == '0') {
+        ++i_;
+      } else {
+        while (i_ < t_.size() && std::isdigit(static_cast<unsigned char>(t_[i_]))) ++i_;
+      }
+      if (i_ < t_.size() && t_[i_] == '.') {
+        ++i_;
+        const std::size_t frac = i_;
+        while (i_ < t_.size() && std::isdigit(static_cast<unsigned char>(t_[i_]))) ++i_;
+        if (i_ == frac) return false;
+      }
+      if (i_ < t_.size() && (t_[i_] == 'e' || t_[i_] == 'E')) return false;
+      text = t_.substr(start, i_ - start);
+      if (text.size() > 300) return false;
+    }
+    std::string why;
+    return parse_rational(text, out, why, limits_.numbers);
+  }
+  bool point(Point_2& p) {
+    return expect('[') && number(p.x) && expect(',') && number(p.y) && expect(']');
+  }
+  bool robot_list(std::vector<Robot>& robots) {
+    if (!expect('[')) return false;
+    do {
+      if (robots.size() >= limits_.max_robots || robots.size() >= 16) return false;
+      Robot r;
+      bool id = false, position = false, speed = false;
+      if (!expect('{')) return false;
+      do {
+        std::string_view key;
+        if (!string(key) || !expect(':')) return false;
+        if (key == "id" && !id) {
+          std::string_view v;
+          if (!string(v) || v.empty()) return false;
+          r.id = v;
+          id = true;
+        } else if (key == "position" && !position) {
+          if (!point(r.position)) return false;
+          position = true;
+        } else if (key == "speed" && !speed) {
+          if (!number(r.speed) || r.speed <= 0) return false;
+          speed = true;
+        } else {
+          return false;
+        }
+      } while (expect(','));
+      if (!expect('}') || !position || !speed) return false;
+      if (!id) r.id = "r" + std::to_string(robots.size());
+      for (const Robot& earlier : robots)
+        if (earlier.id == r.id) return false;
+      robots.push_back(std::move(r));
+    } while (expect(','));
+    return expect(']');
+  }
+
+  std::string_view t_;
+  const Parse_limits& limits_;
+  std::size_t i_ = 0;
+};
+
 }  // namespace
 
+std::optional<Instance> internal::parse_plain_instance(std::string_view text,
+                                                      const Parse_limits& limits) {
+  if (text.size() > limits.max_bytes) return std::nullopt;
+  return Plain_reader(text, limits).read();
+}
+
 Instance parse_instance(std::string_view text, const Parse_limits& limits) {
+  if (std::optional<Instance> plain = internal::parse_plain_instance(text, limits)) return *plain;
+  return internal::parse_instance_tree(text, limits);
+}
+
+Instance internal::parse_instance_tree(std::string_view text, const Parse_limits& limits) {
   if (text.size() > limits.max_bytes)
     throw Input_error("input: larger than " + std::to_string(limits.max_bytes) + " bytes");
   Tree_builder tb(limits.max_depth);

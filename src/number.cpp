@@ -153,7 +153,22 @@ bool parse_rational(std::string_view text, Rational& out, std::string& why,
   if (int_part.size() + frac_part.size() <= 19) {
     for (char c : int_part) small = small * 10 + static_cast<std::uint64_t>(c - '0');
     for (char c : frac_part) small = small * 10 + static_cast<std::uint64_t>(c - '0');
-    out = decimal_rational(Integer(static_cast<unsigned long>(small)), exponent);
+    if (exponent <= 0 && exponent >= -19) {
+      // small / 10^k in machine words: cancel the common factors 2 and 5
+      const int k = static_cast<int>(-exponent);
+      int twos = 0, fives = 0;
+      while (small != 0 && twos < k && small % 2 == 0) small /= 2, ++twos;
+      while (small != 0 && fives < k && small % 5 == 0) small /= 5, ++fives;
+      std::uint64_t den = 1;  // 2^(k − twos) 5^(k − fives) <= 10^19
+      if (small != 0) {
+        for (int j = twos; j < k; ++j) den *= 2;
+        for (int j = fives; j < k; ++j) den *= 5;
+      }
+      mpz_set_ui(mpq_numref(out.get_mpq_t()), static_cast<unsigned long>(small));
+      mpz_set_ui(mpq_denref(out.get_mpq_t()), static_cast<unsigned long>(den));
+    } else {
+      out = decimal_rational(Integer(static_cast<unsigned long>(small)), exponent);
+    }
   } else {
     Integer mant;
     mant.set_str(std::string(int_part) + std::string(frac_part), 10);

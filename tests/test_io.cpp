@@ -2,6 +2,8 @@
 #include <ponyx/error.hpp>
 #include <ponyx/io.hpp>
 
+#include "internal/parse.hpp"
+
 #include <gtest/gtest.h>
 
 #include <random>
@@ -170,10 +172,13 @@ TEST(Instance, MalformedInputsNameTheField) {
       {R"({"source":[0,0],"source":[1,1],"destination":[1,0],"robots":[)" + ok_robot + "]}", "source: duplicate field"},
       {R"({"source":[0,0],"destination":[1,0],"robots":[{"id":"a","position":[0,0],"speed":1},{"id":"a","position":[0,0],"speed":1}]})", "robots[1].id: duplicate id"},
       {R"({"source":[0,0],"destination":[1,0],"robots":[{"id":7,"position":[0,0],"speed":1}]})", "robots[0].id: expected a string"},
+      // a default id (r1) equal to an explicit one
+      {R"({"source":[0,0],"destination":[1,0],"robots":[{"id":"r1","position":[0,0],"speed":1},{"position":[2,0],"speed":2}]})", "robots[1].id: duplicate id 'r1'"},
       {R"({"source":[0,0],"destination":[1,0],"robots":[3]})", "robots[0]: expected an object"},
       {std::string(100, '[') + std::string(100, ']'), "nested deeper"},
   };
   for (const Bad& b : bad) {
+    EXPECT_FALSE(internal::parse_plain_instance(b.json, {})) << "plain path accepted: " << b.json;
     try {
       parse_instance(b.json);
       ADD_FAILURE() << "accepted: " << b.json;
@@ -182,6 +187,74 @@ TEST(Instance, MalformedInputsNameTheField) {
           << "message '" << e.what() << "' lacks '" << b.expect << "'";
     }
   }
+}
+
+bool same(const Instance& a, const Instance& b) {
+  if (a.source != b.source || a.destination != b.destination || a.robots.size() != b.robots.size())
+    return false;
+  for (std::size_t i = 0; i < a.robots.size(); ++i)
+    if (a.robots[i].id != b.robots[i].id || a.robots[i].position != b.robots[i].position ||
+        a.robots[i].speed != b.robots[i].speed)
+      return false;
+  return true;
+}
+
+// The one-pass reader of the plain shape (io.cpp's Plain_reader) against the
+// tree parser: on valid texts of every form it reads the same instance (or
+// leaves it to the tree parser), and on 60 000 random mutations of them it
+// never returns an instance the tree parser rejects or reads differently.
+TEST(Instance, PlainReaderAgreesWithTheTreeParser) {
+  const std::vector<std::string> valid = {
+      R"({"source":[0,0],"destination":[1,0],"robots":[{"id":"slow","position":[0,0],"speed":"1/3"},{"id":"fast","position":["1.5",-2],"speed":1}]})",
+      R"( { "robots" : [ {"speed": 2.5, "position": [ -0.125 , 3 ] } , {"position":[1,1],"speed":"7"} ] ,
+          "destination" : [ "10" , "-2.75" ], "source": [0.5, -0] } )",
+      R"({"source":["-1/7","2"],"destination":[100,200],"robots":[{"position":[0,1],"speed":"0.001"}]})",
+      R"({"source":[0,0],"destination":[1,0],"robots":[{"id":"a b","position":[12345678901234567890123,0.0000000000000000000001],"speed":3}]})",
+      R"({"source":[0,0],"destination":[1e3,0],"robots":[{"position":[0,0],"speed":1}]})",
+      R"({"source":[0,0],"destination":[1,0],"robots":[{"position":[0,0],"speed":1}],"name":"x"})",
+      R"({"source":[0,0],"destination":[1,0],"robots":[{"id":"é","position":[0,0],"speed":1}]})",
+      R"({"source":[0,0],"destination":[1,0],"robots":[{"id":"r0","position":[0,0],"speed":1},{"position":[2,0],"speed":2}]})",
+  };
+  int plain = 0;
+  for (const std::string& text : valid) {
+    const Instance tree = internal::parse_instance_tree(text, {});
+    if (const auto p = internal::parse_plain_instance(text, {})) {
+      EXPECT_TRUE(same(*p, tree)) << text;
+      ++plain;
+    }
+  }
+  EXPECT_GE(plain, 4);  // the plain forms; exponents, extra keys and escapes go to the tree
+  std::mt19937_64 g(99);
+  const std::string alphabet = "{}[],:\" 0123456789.-+eE/abcdefghijklmnopqrstuvwxyz\\\t\n";
+  int accepted = 0, mutated = 0;
+  for (int i = 0; i < 60000; ++i) {
+    std::string t = valid[g() % valid.size()];
+    for (int m = 1 + static_cast<int>(g() % 3); m-- > 0;) {
+      const std::size_t at = g() % (t.size() + 1);
+      const char c = alphabet[g() % alphabet.size()];
+      switch (g() % 3) {
+        case 0: if (at < t.size()) t.erase(at, 1); break;
+        case 1: t.insert(at, 1, c); break;
+        default: if (at < t.size()) t[at] = c;
+      }
+    }
+    ++mutated;
+    const auto p = internal::parse_plain_instance(t, {});
+    if (!p) continue;
+    ++accepted;
+    try {
+      EXPECT_TRUE(same(*p, internal::parse_instance_tree(t, {}))) << t;
+    } catch (const Input_error& e) {
+      ADD_FAILURE() << "plain path accepted what the tree parser rejects (" << e.what() << "): " << t;
+    }
+  }
+  std::cout << "  mutations: " << mutated << ", read by the plain path: " << accepted << "\n";
+  EXPECT_GT(accepted, 1000);
+  // depth limit below the plain shape's depth: the tree parser decides
+  Parse_limits shallow;
+  shallow.max_depth = 3;
+  EXPECT_FALSE(internal::parse_plain_instance(valid[0], shallow));
+  EXPECT_THROW(parse_instance(valid[0], shallow), Input_error);
 }
 
 TEST(Instance, HugeNestingIsAnErrorNotACrash) {

@@ -1,16 +1,36 @@
 // libFuzzer: the instance parser on arbitrary bytes. It must either return an
 // instance or throw Input_error; anything else (crash, other exception,
-// sanitizer report, hang) is a bug.
+// sanitizer report, hang) is a bug. Differential: whenever the one-pass
+// reader of the plain shape returns an instance, the tree parser must return
+// the same one.
 #include <ponyx/error.hpp>
 #include <ponyx/io.hpp>
+
+#include "internal/parse.hpp"
 
 #include <cstdint>
 #include <string_view>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  if (const auto plain = ponyx::internal::parse_plain_instance(text, {})) {
+    ponyx::Instance tree;
+    try {
+      tree = ponyx::internal::parse_instance_tree(text, {});
+    } catch (const ponyx::Input_error&) {
+      __builtin_trap();  // the plain reader accepted what the tree parser rejects
+    }
+    if (tree.source != plain->source || tree.destination != plain->destination ||
+        tree.robots.size() != plain->robots.size())
+      __builtin_trap();
+    for (std::size_t i = 0; i < tree.robots.size(); ++i)
+      if (tree.robots[i].id != plain->robots[i].id ||
+          tree.robots[i].position != plain->robots[i].position ||
+          tree.robots[i].speed != plain->robots[i].speed)
+        __builtin_trap();
+  }
   try {
-    ponyx::Instance in =
-        ponyx::parse_instance(std::string_view(reinterpret_cast<const char*>(data), size));
+    ponyx::Instance in = ponyx::parse_instance(text);
     if (in.robots.empty()) __builtin_trap();  // the parser promises at least one robot
     for (const ponyx::Robot& r : in.robots)
       if (r.speed <= 0) __builtin_trap();  // ... and positive speeds

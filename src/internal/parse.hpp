@@ -1,0 +1,23 @@
+// The two instance parsers behind parse_instance (io.cpp), apart for tests.
+#ifndef PONYX_INTERNAL_PARSE_HPP
+#define PONYX_INTERNAL_PARSE_HPP
+
+#include <ponyx/io.hpp>
+
+#include <optional>
+#include <string_view>
+
+namespace ponyx::internal {
+
+/// The plain shape in one pass: the instance, or nullopt for anything else
+/// (then parse_instance_tree decides). Never an instance where
+/// parse_instance_tree throws, and the same instance where it returns one.
+std::optional<Instance> parse_plain_instance(std::string_view text, const Parse_limits& limits);
+
+/// The general parser: a JSON tree (nlohmann's SAX parser), then the fields,
+/// with a message naming the field for every rejection.
+Instance parse_instance_tree(std::string_view text, const Parse_limits& limits);
+
+}  // namespace ponyx::internal
+
+#endif
