@@ -20,13 +20,19 @@ Method parse_method(const std::string& name) {
 
 void validate(const Instance& in) {
   if (in.robots.empty()) throw Input_error("robots: at least one robot is required");
-  std::set<std::string> ids;
+  std::set<std::string> ids;  // for many robots; a few are compared pairwise
   for (std::size_t i = 0; i < in.robots.size(); ++i) {
     const Robot& r = in.robots[i];
     if (r.speed <= 0)
       throw Input_error("robots[" + std::to_string(i) + "].speed: must be positive, got " +
                         to_exact_string(r.speed));
-    if (!ids.insert(r.id).second)
+    bool repeated = false;
+    if (in.robots.size() <= 16) {
+      for (std::size_t j = 0; j < i; ++j) repeated |= in.robots[j].id == r.id;
+    } else {
+      repeated = !ids.insert(r.id).second;
+    }
+    if (repeated)
       throw Input_error("robots[" + std::to_string(i) + "].id: duplicate id '" + r.id + "'");
   }
 }

@@ -330,9 +330,12 @@ using internal::certify_root_sum;
 namespace {
 // The solver's convention: slow_speed <= fast_speed, and with equal speeds
 // the "fast" robot is the one nearer to S (so MATH.md §2 item 1 applies).
+bool is_normalized(const Two_robot_configuration& c) {
+  return c.slow_speed < c.fast_speed ||
+         (c.slow_speed == c.fast_speed && squared_distance(c.L, c.S) >= squared_distance(c.K, c.S));
+}
 Two_robot_configuration normalized(Two_robot_configuration c) {
-  if (c.slow_speed > c.fast_speed ||
-      (c.slow_speed == c.fast_speed && squared_distance(c.L, c.S) < squared_distance(c.K, c.S))) {
+  if (!is_normalized(c)) {
     std::swap(c.L, c.K);
     std::swap(c.slow_speed, c.fast_speed);
     std::swap(c.slow_id, c.fast_id);
@@ -418,7 +421,8 @@ Result solve_two_robot(const Two_robot_configuration& given, const Solve_options
   if (given.slow_speed <= 0 || given.fast_speed <= 0)
     throw Input_error("two-robot: speeds must be positive");
   const std::size_t fallbacks = exact_fallbacks, evaluations = filter_evaluations;
-  Result r = solve_normalized(normalized(given), options);
+  Result r = is_normalized(given) ? solve_normalized(given, options)
+                                  : solve_normalized(normalized(given), options);
   if (options.statistics) {
     r.statistics.emplace_back("exact_fallbacks", exact_fallbacks - fallbacks);
     r.statistics.emplace_back("filter_evaluations", filter_evaluations - evaluations);

@@ -10,6 +10,7 @@
 // certified and this test would see it.
 #include "reference.hpp"
 
+#include "internal/frame.hpp"
 #include "internal/interval.hpp"
 #include "internal/two_robot_fast.hpp"
 
@@ -170,6 +171,48 @@ TEST(DecimalBound, AgreesWithRationalRoundingAndMpfr) {
     }
   }
   mpfr_clear(x);
+}
+
+// The frame's integer construction over one denominator against plain
+// rational arithmetic (MATH.md §2.2's definitions), on decimal, fractional
+// and mixed coordinates.
+TEST(Frame, CommonDenominatorMatchesRationalArithmetic) {
+  std::mt19937_64 g(31);
+  for (int i = 0; i < 3000; ++i) {
+    auto coordinate = [&]() -> Rational {
+      switch (g() % 4) {
+        case 0: return random_rational(g, -100000, 100000, 1000);
+        case 1: {
+          Rational x(static_cast<long>(g() % 2001) - 1000, 1 + static_cast<long>(g() % 97));
+          x.canonicalize();
+          return x;
+        }
+        case 2: return Rational(static_cast<long>(g() % 21) - 10);
+        default: {
+          Rational big(Integer(static_cast<unsigned long>(g())) * Integer(static_cast<unsigned long>(g())),
+                       Integer(static_cast<unsigned long>(1 + g() % 1000000007)));
+          big.canonicalize();
+          return g() % 2 ? big : Rational(-big);
+        }
+      }
+    };
+    Two_robot_configuration c{{coordinate(), coordinate()}, {coordinate(), coordinate()},
+                              {coordinate(), coordinate()}, {coordinate(), coordinate()},
+                              Rational(1 + static_cast<long>(g() % 9)),
+                              Rational(10 + static_cast<long>(g() % 9), 7), "slow", "fast"};
+    const internal::Frame f(c);
+    const Rational ex = c.K.x - c.S.x, ey = c.K.y - c.S.y, wx = c.D.x - c.S.x, wy = c.D.y - c.S.y;
+    const Rational hx = c.D.x - c.K.x, hy = c.D.y - c.K.y;
+    const Rational ax = c.L.x - c.S.x, ay = c.L.y - c.S.y;
+    for (const auto& [got, want] :
+         {std::pair<Rational, Rational>{f.ex, ex}, {f.ey, ey}, {f.wx, wx}, {f.wy, wy}, {f.hx, hx},
+          {f.hy, hy}, {f.k2, ex * ex + ey * ey}, {f.A, ax * ax + ay * ay}, {f.W, wx * wx + wy * wy},
+          {f.d2, hx * hx + hy * hy}, {f.p, ex * wx + ey * wy}, {f.q, ex * wy - ey * wx},
+          {f.eh, ex * hx + ey * hy}, {f.v, c.fast_speed / c.slow_speed}}) {
+      ASSERT_EQ(got, want);
+      ASSERT_EQ(mpz_cmp(got.get_den_mpz_t(), want.get_den_mpz_t()), 0);  // canonical
+    }
+  }
 }
 
 }  // namespace
