@@ -50,11 +50,17 @@ thread_local std::size_t filter_evaluations = 0;
 // Expr_ops decides exactly; Interval_ops encloses at a given precision.
 struct Expr_ops {
   Expr operator()(const Rational& q) const { return Expr(CORE::BigRat(q.get_mpq_t())); }
+  Expr integer(long k) const { return Expr(k); }
   Expr sqrt(const Expr& x) const { return CORE::sqrt(x); }
 };
 struct Interval_ops {
   mpfr_prec_t prec;
   Interval operator()(const Rational& q) const { return Interval(q, prec); }
+  Interval integer(long k) const {
+    Interval r(prec);
+    mpfi_set_si(r.get(), k);
+    return r;
+  }
   Interval sqrt(const Interval& x) const { return sqrt_nonneg(x); }  // x >= 0 proved
   bool less(const Interval& x, const Interval& y) const { return certainly_less(x, y); }
 };

@@ -27,15 +27,32 @@ using Protect = CGAL::Protect_FPU_rounding<true>;
 // denominator of at most 53 bits are exact doubles, and one upward-rounded
 // interval division encloses their quotient (CGAL::to_interval goes through
 // MPFR, ~40x slower); longer ones are enclosed first.
+// z as a double when it is an integer of at most 53 bits (one limb: the
+// common case, without mpz_sizeinbase and mpz_get_d).
+bool small_integer(mpz_srcptr z, double& d) {
+  const std::size_t size = mpz_size(z);
+  if (size == 0) {
+    d = 0;
+    return true;
+  }
+  if (size != 1) return false;
+  const mp_limb_t limb = mpz_getlimbn(z, 0);
+  if (limb >> 53) return false;
+  d = mpz_sgn(z) > 0 ? static_cast<double>(limb) : -static_cast<double>(limb);
+  return true;
+}
 // Longer integers: mpz_get_d truncates toward zero, so z lies between it and
 // its next double away from zero.
 I to_I(mpz_srcptr z) {
+  if (double d; small_integer(z, d)) return I(d);
   const double d = mpz_get_d(z);
   if (mpz_sizeinbase(z, 2) <= 53) return I(d);
   return d > 0 ? I(d, std::nextafter(d, HUGE_VAL)) : I(std::nextafter(d, -HUGE_VAL), d);
 }
 I to_I(const Rational& q) {
   const mpz_srcptr n = mpq_numref(q.get_mpq_t()), d = mpq_denref(q.get_mpq_t());
+  double nd, dd;
+  if (small_integer(n, nd) && small_integer(d, dd)) return dd == 1 ? I(nd) : I(nd) / I(dd);
   if (mpz_sizeinbase(n, 2) <= 1000 && mpz_sizeinbase(d, 2) <= 1000)
     return mpz_cmp_ui(d, 1) == 0 ? to_I(n) : to_I(n) / to_I(d);
   const std::pair<double, double> p = CGAL::to_interval(q);
@@ -62,8 +79,20 @@ I intersect(const I& x, const I& y) {
   return I(lo, hi);
 }
 
-struct I_ops {  // the adaptor of two_robot_formulas.hpp for Interval_nt
-  I operator()(const Rational& q) const { return to_I(q); }
+// The adaptor of two_robot_formulas.hpp for Interval_nt. The formulas ask
+// for the same few frame rationals many times: each is converted once
+// (keyed by address; the frame outlives the adaptor).
+struct I_ops {
+  mutable std::pair<const Rational*, I> cache[16];
+  mutable int cached = 0;
+  I operator()(const Rational& q) const {
+    for (int i = 0; i < cached; ++i)
+      if (cache[i].first == &q) return cache[i].second;
+    const I x = to_I(q);
+    if (cached < 16) cache[cached++] = {&q, x};
+    return x;
+  }
+  I integer(long k) const { return I(static_cast<double>(k)); }
   I sqrt(const I& x) const { return sqrt_nn(x); }
   bool less(const I& x, const I& y) const { return x.sup() < y.inf(); }
 };
@@ -329,23 +358,14 @@ std::optional<bool> filtered_slow_solo(const Frame& f) {
   return std::nullopt;
 }
 
-namespace {
-// Sign of the discriminant of §2 item 3a's quadratic, when the filter decides it.
-std::optional<int> filtered_straight_discriminant_sign(const Frame& f) {
-  Protect guard;
-  I disc = straight_discriminant(f, I_ops{});
-  if (disc.inf() > 0) return 1;
-  if (disc.sup() < 0) return -1;
-  return std::nullopt;
-}
-}  // namespace
-
 std::optional<int> filtered_straight_root(const Frame& f) {
-  const std::optional<int> sign = filtered_straight_discriminant_sign(f);
-  if (!sign) return std::nullopt;
-  if (*sign < 0) return 0;  // the line misses F's boundary
   Protect guard;
-  return decide_straight_root(f, I_ops{});
+  const I_ops o;
+  // the sign of the discriminant of §2 item 3a's quadratic
+  const I disc = straight_discriminant(f, o);
+  if (disc.sup() < 0) return 0;  // the line misses F's boundary
+  if (!(disc.inf() > 0)) return std::nullopt;
+  return decide_straight_root(f, o);
 }
 
 std::optional<Tangent_isolation> isolate_tangent_minimiser(const Frame& f, int side,
@@ -467,10 +487,10 @@ using dd::Ball;
 // q as a ball: a quotient of exact doubles when numerator and denominator
 // have at most 53 bits; otherwise poisoned (the MPFI path takes over).
 Ball to_ball(const Rational& q) {
-  const mpz_srcptr n = mpq_numref(q.get_mpq_t()), d = mpq_denref(q.get_mpq_t());
-  if (mpz_sizeinbase(n, 2) > 53 || mpz_sizeinbase(d, 2) > 53) return {0, 0, dd::detail::poison};
-  const Ball num(mpz_get_d(n));
-  return mpz_cmp_ui(d, 1) == 0 ? num : num / Ball(mpz_get_d(d));
+  double n, d;
+  if (!small_integer(mpq_numref(q.get_mpq_t()), n) || !small_integer(mpq_denref(q.get_mpq_t()), d))
+    return {0, 0, dd::detail::poison};
+  return d == 1 ? Ball(n) : Ball(n) / Ball(d);
 }
 // Outward bounds of a double computed by one or two rounded operations.
 double up(double x) { return x + std::abs(x) * 0x1p-50 + 0x1p-1000; }

@@ -2,7 +2,8 @@
 // that the exact predicates (CORE::Expr), the MPFI enclosures and the
 // double-interval filters evaluate the same expression. An adaptor maps a
 // Rational to its type (o(q)), takes square roots (o.sqrt) and, for
-// interval types, decides "certainly less" (o.less).
+// interval types, decides "certainly less" (o.less); o.integer(k) is a small
+// integer constant.
 #ifndef PONYX_INTERNAL_TWO_ROBOT_FORMULAS_HPP
 #define PONYX_INTERNAL_TWO_ROBOT_FORMULAS_HPP
 
@@ -19,23 +20,23 @@ namespace ponyx::internal {
 // type's (exact for CORE::Expr, outward-rounded for intervals).
 template <class Ops>
 auto straight_c1(const Frame& f, const Ops& o) {
-  return o(Rational(-2)) * (o(f.v) * o.sqrt(o(f.A)) * o.sqrt(o(f.d2)) + o(f.v2) * o(f.eh));
+  return o.integer(-2) * (o(f.v) * o.sqrt(o(f.A)) * o.sqrt(o(f.d2)) + o(f.v2) * o(f.eh));
 }
 template <class Ops>
 auto straight_c2(const Frame& f, const Ops& o) {
-  return o(f.d2) * (o(Rational(1)) - o(f.v2));
+  return o(f.d2) * (o.integer(1) - o(f.v2));
 }
 template <class Ops>
 auto straight_discriminant(const Frame& f, const Ops& o) {
   auto c1 = straight_c1(f, o);
-  return c1 * c1 - o(Rational(4)) * straight_c2(f, o) * (o(f.v2) * (o(f.A) - o(f.k2)));
+  return c1 * c1 - o.integer(4) * straight_c2(f, o) * (o(f.v2) * (o(f.A) - o(f.k2)));
 }
 template <class Ops>
 auto straight_lambda(const Frame& f, const Ops& o, int root_sign) {
   auto c2 = straight_c2(f, o);
   auto c1 = straight_c1(f, o);
   auto r = o.sqrt(straight_discriminant(f, o));
-  return (-c1 + (root_sign > 0 ? r : -r)) / (o(Rational(2)) * c2);
+  return (-c1 + (root_sign > 0 ? r : -r)) / (o.integer(2) * c2);
 }
 
 /// Which root λ of §2 item 3a's quadratic is valid (0 <= λ <= 1 and
@@ -44,7 +45,7 @@ auto straight_lambda(const Frame& f, const Ops& o, int root_sign) {
 /// precision; otherwise the valid root's sign (+1 or −1), or 0: none valid.
 template <class Ops>
 std::optional<int> decide_straight_root(const Frame& f, const Ops& o) {
-  const auto zero = o(Rational(0)), one = o(Rational(1));
+  const auto zero = o.integer(0), one = o.integer(1);
   const auto va = o(f.v) * o.sqrt(o(f.A)), d = o.sqrt(o(f.d2));
   // c2 < 0, so the root with +sqrt is the smaller one: test it first.
   for (int s : {+1, -1}) {
