@@ -8,6 +8,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -209,41 +210,56 @@ std::string to_exact_string(const Rational& q, std::size_t max_digits) {
   // with n = num · 2^(scale − a) · 5^(scale − b).
   const mpz_srcptr den = q.get_den().get_mpz_t();
   const unsigned long twos = mpz_scan1(den, 0);
-  Integer d;
+  thread_local Integer d, n;  // scratch: their limbs stay allocated
   mpz_tdiv_q_2exp(d.get_mpz_t(), den, twos);
   const long five_power = power_of_five(d);
   if (five_power < 0) return q.get_str();
   const unsigned long fives = static_cast<unsigned long>(five_power);
   unsigned long scale = twos > fives ? twos : fives;
   if (scale > max_digits) return q.get_str();
-  Integer n = q.get_num();
-  if (twos < fives) mpz_mul_2exp(n.get_mpz_t(), n.get_mpz_t(), fives - twos);
-  if (Integer p; fives < twos) n *= power(5, twos - fives, p);
+  if (twos < fives) mpz_mul_2exp(n.get_mpz_t(), q.get_num_mpz_t(), fives - twos);
+  else if (Integer p; fives < twos) mpz_mul(n.get_mpz_t(), q.get_num_mpz_t(), power(5, twos - fives, p).get_mpz_t());
+  else mpz_set(n.get_mpz_t(), q.get_num_mpz_t());
   if (n == 0) return "0";
-  bool neg = n < 0;
-  if (neg) n = -n;
-  std::string digits = n.get_str();
+  const bool neg = n < 0;
+  // The digits of |n| (mpz_get_str writes at most sizeinbase + 2 bytes).
+  std::string digits(mpz_sizeinbase(n.get_mpz_t(), 10) + 2, '\0');
+  mpz_get_str(digits.data(), 10, n.get_mpz_t());
+  digits.resize(std::strlen(digits.c_str()));
+  if (neg) digits.erase(0, 1);
   long exp10 = -static_cast<long>(scale);  // value = digits * 10^exp10
-  while (digits.size() > 1 && digits.back() == '0') {
-    digits.pop_back();
+  std::size_t size = digits.size();
+  while (size > 1 && digits[size - 1] == '0') {
+    --size;
     ++exp10;
   }
+  digits.resize(size);
   // Plain notation while it stays short, otherwise d.ddd e X (both exact).
-  long point = static_cast<long>(digits.size()) + exp10;  // digits before the point
+  const long point = static_cast<long>(size) + exp10;  // digits before the point
   std::string out;
+  out.reserve(size + 24);
+  if (neg) out += '-';
   if (exp10 >= 0 && point <= 40) {
-    out = digits + std::string(static_cast<std::size_t>(exp10), '0');
+    out += digits;
+    out.append(static_cast<std::size_t>(exp10), '0');
   } else if (exp10 < 0 && point > 0) {
-    out = digits.substr(0, static_cast<std::size_t>(point)) + "." +
-          digits.substr(static_cast<std::size_t>(point));
+    out.append(digits, 0, static_cast<std::size_t>(point));
+    out += '.';
+    out.append(digits, static_cast<std::size_t>(point), std::string::npos);
   } else if (exp10 < 0 && point > -6) {
-    out = "0." + std::string(static_cast<std::size_t>(-point), '0') + digits;
+    out += "0.";
+    out.append(static_cast<std::size_t>(-point), '0');
+    out += digits;
   } else {
-    out = digits.substr(0, 1);
-    if (digits.size() > 1) out += "." + digits.substr(1);
-    out += "e" + std::to_string(point - 1);
+    out += digits[0];
+    if (size > 1) {
+      out += '.';
+      out.append(digits, 1, std::string::npos);
+    }
+    out += 'e';
+    out += std::to_string(point - 1);
   }
-  return (neg ? "-" : "") + out;
+  return out;
 }
 
 namespace {

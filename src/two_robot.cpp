@@ -17,6 +17,7 @@
 #include <CGAL/CORE_Expr.h>
 
 #include <algorithm>
+#include <list>
 #include <map>
 #include <optional>
 
@@ -282,11 +283,15 @@ Interval axis_s(const Frame& f, const Rational& m, mpfr_prec_t prec) {
 // ---- helpers for results -------------------------------------------------
 // memo[p], computed by make(p) on first use (certify() asks every output at
 // the same precisions).
+// A few precisions at most: a list (stable addresses), searched linearly.
+template <class T>
+using Memo = std::list<std::pair<mpfr_prec_t, T>>;
 template <class T, class Make>
-const T& at_precision(std::map<mpfr_prec_t, T>& memo, mpfr_prec_t p, Make make) {
-  auto it = memo.find(p);
-  if (it == memo.end()) it = memo.emplace(p, make(p)).first;
-  return it->second;
+const T& at_precision(Memo<T>& memo, mpfr_prec_t p, Make make) {
+  for (const auto& [q, value] : memo)
+    if (q == p) return value;
+  memo.emplace_back(p, make(p));
+  return memo.back().second;
 }
 
 Result base_result(const Two_robot_configuration& c, Two_robot_case k) {
@@ -462,7 +467,7 @@ Result solve_normalized(const Two_robot_configuration& c, const Solve_options& o
       // T = |KD| / u_f; handover at M = K + λ (D − K), time λ|KD|/u_f.
       r.chain = {c.slow_id, c.fast_id};
       r.delivery_time = certify_root_sum(f.d2, 0, f.uf, bits, describe_all);
-      std::map<mpfr_prec_t, Interval> lambda_memo;  // λ, x, y, t ask the same precisions
+      Memo<Interval> lambda_memo;  // λ, x, y, t ask the same precisions
       auto lambda_at = [&](mpfr_prec_t prec) -> const Interval& {
         return at_precision(lambda_memo, prec, [&](mpfr_prec_t p) {
           return internal::straight_lambda(f, Interval_ops{p}, cl.root_sign);
@@ -527,7 +532,7 @@ Result solve_normalized(const Two_robot_configuration& c, const Solve_options& o
     const auto iso = internal::isolate_tangent_minimiser(f, side, &evaluations);
     filter_evaluations += evaluations;
     if (iso) {
-      std::map<mpfr_prec_t, internal::Tangent_point> memo;  // shared by the five outputs
+      Memo<internal::Tangent_point> memo;  // shared by the five outputs
       auto at = [&](mpfr_prec_t p) -> const internal::Tangent_point& {
         return at_precision(memo, p, [&](mpfr_prec_t q) {
           return internal::tangent_point(f, side, *iso, q);
