@@ -41,6 +41,14 @@ bool small_integer(mpz_srcptr z, double& d) {
   d = mpz_sgn(z) > 0 ? static_cast<double>(limb) : -static_cast<double>(limb);
   return true;
 }
+// q near enough (the double phase's guesses decide nothing): the quotient of
+// two exact doubles where possible, which mpq_get_d takes ~10x longer for.
+double to_double(const Rational& q) {
+  double n, d;
+  if (small_integer(mpq_numref(q.get_mpq_t()), n) && small_integer(mpq_denref(q.get_mpq_t()), d))
+    return n / d;
+  return q.get_d();
+}
 // Longer integers: mpz_get_d truncates toward zero, so z lies between it and
 // its next double away from zero.
 I to_I(mpz_srcptr z) {
@@ -201,7 +209,7 @@ struct Oval_f {
 
 Oval_f<double> double_oval(const Frame& f, const Oval_exact& r, int side) {
   return Oval_f<double>(
-      f, r, side, [](const Rational& q) { return q.get_d(); }, [](double x) { return sqrt_nn(x); });
+      f, r, side, [](const Rational& q) { return to_double(q); }, [](double x) { return sqrt_nn(x); });
 }
 Oval_f<I> interval_oval(const Frame& f, const Oval_exact& r, int side) {  // inside Protect only
   return Oval_f<I>(
@@ -386,9 +394,9 @@ std::optional<Tangent_isolation> isolate_tangent_minimiser(const Frame& f, int s
   Oval_exact exact{f.k2 - f.v2 * f.A, f.v - 1, f.v + 1};
   const Rational &gap = exact.gap, &v_plus = exact.v_plus, &v_minus = exact.v_minus;
   const Oval_f<double> Fd = double_oval(f, exact, side);
-  const double kd = std::sqrt(f.k2.get_d()), ad = std::sqrt(f.A.get_d()), vd = f.v.get_d();
-  const double spd = gap.get_d() / ((kd + vd * ad) * v_plus.get_d());
-  const double smd = gap.get_d() / ((kd + vd * ad) * v_minus.get_d());
+  const double kd = std::sqrt(Fd.k2), ad = Fd.a, vd = Fd.v, gd = to_double(gap);
+  const double spd = gd / ((kd + vd * ad) * to_double(v_plus));
+  const double smd = gd / ((kd + vd * ad) * to_double(v_minus));
   if (!(spd < smd) || !std::isfinite(spd) || !std::isfinite(smd)) return std::nullopt;
   const std::optional<double> guess = start ? start : guess_minimiser(Fd, spd, smd);
   if (!guess) return std::nullopt;
