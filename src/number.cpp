@@ -331,19 +331,16 @@ namespace internal {
 // integers. x = m 2^e exactly; with sh = digits − E, 10^(E−1) <= |x| < 10^E,
 // the digits are floor or ceil of |x| 10^sh = A / B, where
 // A = m 5^max(sh, 0) 2^max(e + sh, 0) and B = 5^max(−sh, 0) 2^max(−e − sh, 0).
-Rational decimal_bound(mpfr_srcptr x, int digits, bool down) {
-  if (mpfr_zero_p(x)) return Rational(0);
-  if (!mpfr_number_p(x)) throw Internal_error("decimal_bound of a non-finite number");
+Rational decimal_bound(const Integer& mantissa, long e, int digits, bool down) {
+  if (mantissa == 0) return Rational(0);
   digits = std::max(digits, 1);
-  thread_local Integer m;
-  const long e = static_cast<long>(mpfr_get_z_2exp(m.get_mpz_t(), x));
-  const bool negative = m < 0;
-  if (negative) m = -m;
+  thread_local Integer m, A, B;  // scratch: their limbs stay allocated
+  mpz_abs(m.get_mpz_t(), mantissa.get_mpz_t());
+  const bool negative = mantissa < 0;
   // First guess of E from x's binary exponent (2^(ex−1) <= |x| < 2^ex); the
   // digit count of the floor corrects it.
-  const long ex = static_cast<long>(mpfr_get_exp(x));
+  const long ex = static_cast<long>(mpz_sizeinbase(m.get_mpz_t(), 2)) + e;
   long E = static_cast<long>(std::floor(static_cast<double>(ex - 1) * 0.30102999566398120)) + 1;
-  thread_local Integer A, B, R;  // scratch: their limbs stay allocated
   Integer N;
   Integer low_scratch, high_scratch, p5;
   const Integer& low = power(10, static_cast<unsigned long>(digits - 1), low_scratch);
@@ -353,16 +350,31 @@ Rational decimal_bound(mpfr_srcptr x, int digits, bool down) {
     const long sh = digits - E;
     mpz_mul(A.get_mpz_t(), m.get_mpz_t(), power(5, static_cast<unsigned long>(std::max(sh, 0L)), p5).get_mpz_t());
     mpz_mul_2exp(A.get_mpz_t(), A.get_mpz_t(), static_cast<mp_bitcnt_t>(std::max(e + sh, 0L)));
-    mpz_mul_2exp(B.get_mpz_t(), power(5, static_cast<unsigned long>(std::max(-sh, 0L)), p5).get_mpz_t(),
-                 static_cast<mp_bitcnt_t>(std::max(-e - sh, 0L)));
-    mpz_tdiv_qr(N.get_mpz_t(), R.get_mpz_t(), A.get_mpz_t(), B.get_mpz_t());  // floor: A, B > 0
+    const auto shift = static_cast<mp_bitcnt_t>(std::max(-e - sh, 0L));
+    bool exact;
+    if (sh >= 0) {  // B = 2^shift: N = floor(A / B) by a shift
+      mpz_fdiv_q_2exp(N.get_mpz_t(), A.get_mpz_t(), shift);
+      exact = mpz_divisible_2exp_p(A.get_mpz_t(), shift) != 0;
+    } else {
+      mpz_mul_2exp(B.get_mpz_t(), power(5, static_cast<unsigned long>(-sh), p5).get_mpz_t(), shift);
+      mpz_fdiv_q(N.get_mpz_t(), A.get_mpz_t(), B.get_mpz_t());  // A, B > 0
+      exact = mpz_divisible_p(A.get_mpz_t(), B.get_mpz_t()) != 0;
+    }
     if (N < low) { --E; continue; }
     if (N >= high) { ++E; continue; }
     // |x| rounded toward zero is N; away from zero N + 1 unless exact.
-    if (R != 0 && down == negative) N += 1;
+    if (!exact && down == negative) N += 1;
     if (negative) N = -N;
     return decimal_rational(std::move(N), -sh);
   }
+}
+
+Rational decimal_bound(mpfr_srcptr x, int digits, bool down) {
+  if (mpfr_zero_p(x)) return Rational(0);
+  if (!mpfr_number_p(x)) throw Internal_error("decimal_bound of a non-finite number");
+  thread_local Integer m;
+  const long e = static_cast<long>(mpfr_get_z_2exp(m.get_mpz_t(), x));
+  return decimal_bound(m, e, digits, down);
 }
 
 }  // namespace internal

@@ -532,19 +532,29 @@ Result solve_normalized(const Two_robot_configuration& c, const Solve_options& o
     const auto iso = internal::isolate_tangent_minimiser(f, side, &evaluations);
     filter_evaluations += evaluations;
     if (iso) {
+      Handover h;
+      h.from = c.slow_id;
+      h.to = c.fast_id;
+      // s* is the unique global minimiser of f on the arc, so T = f(s*)/u_f.
+      if (auto out = internal::tangent_outputs_dd(f, side, *iso, bits)) {  // up to 64 bits
+        r.parameter_name = "s";
+        r.parameter = std::move(out->s);
+        r.delivery_time = std::move(out->T);
+        h.x = std::move(out->x);
+        h.y = std::move(out->y);
+        h.time = std::move(out->t);
+        r.handovers.push_back(std::move(h));
+        return r;
+      }
       Memo<internal::Tangent_point> memo;  // shared by the five outputs
       auto at = [&](mpfr_prec_t p) -> const internal::Tangent_point& {
         return at_precision(memo, p, [&](mpfr_prec_t q) {
-          return internal::tangent_point(f, side, *iso, q);
+          return internal::tangent_point(f, side, *iso, q, false);  // MPFI
         });
       };
       r.parameter_name = "s";
       r.parameter = internal::certify([&](mpfr_prec_t p) { return at(p).s; }, bits, nullptr);
-      // s* is the unique global minimiser of f on the arc, so T = f(s*)/u_f.
       r.delivery_time = internal::certify([&](mpfr_prec_t p) { return at(p).T; }, bits, nullptr);
-      Handover h;
-      h.from = c.slow_id;
-      h.to = c.fast_id;
       h.x = internal::certify([&](mpfr_prec_t p) { return at(p).x; }, bits, nullptr);
       h.y = internal::certify([&](mpfr_prec_t p) { return at(p).y; }, bits, nullptr);
       h.time = internal::certify([&](mpfr_prec_t p) { return at(p).t; }, bits, nullptr);

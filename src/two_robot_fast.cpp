@@ -518,8 +518,13 @@ Interval to_interval(const Ball& b, mpfr_prec_t prec) {
 }
 }  // namespace
 
-std::optional<Tangent_point> tangent_point_dd(const Frame& f, int side,
-                                              const Tangent_isolation& iso, mpfr_prec_t prec) {
+namespace {
+struct Tangent_balls {
+  Ball s, x, y, T, t;
+};
+// s* and the outputs as balls (see tangent_point_dd), s to 2^(4 − prec).
+std::optional<Tangent_balls> tangent_balls(const Frame& f, int side, const Tangent_isolation& iso,
+                                           mpfr_prec_t prec) {
   if (prec > 96 || std::fegetround() != FE_TONEAREST) return std::nullopt;
   // f's coefficients from the frame's lengths (MATH.md §2.2): α = c0 + c1 s + c2 s²,
   // c0 = (k² − v²a²)/(2k²), c1 = −v²a/k², c2 = (1 − v²)/(2k²).
@@ -573,8 +578,76 @@ std::optional<Tangent_point> tangent_point_dd(const Frame& f, int side,
   const Ball t = (F.a + s) / to_ball(f.us);
   for (const Ball* b : {&s, &x, &y, &T, &t})
     if (!b->ok()) return std::nullopt;
-  return Tangent_point{to_interval(s, prec), to_interval(x, prec), to_interval(y, prec),
-                       to_interval(T, prec), to_interval(t, prec)};
+  return Tangent_balls{s, x, y, T, t};
+}
+
+// The exact value of a + b + c (doubles) as m · 2^e.
+void exact_sum(double a, double b, double c, Integer& m, long& e) {
+  int exps[3];
+  long mants[3];
+  long emin = 0;
+  bool any = false;
+  const double terms[3] = {a, b, c};
+  for (int i = 0; i < 3; ++i) {
+    mants[i] = 0;
+    if (terms[i] == 0) continue;
+    const double frac = std::frexp(terms[i], &exps[i]);        // terms[i] = frac 2^exp
+    mants[i] = static_cast<long>(std::ldexp(frac, 53));        // exact: 53 bits
+    exps[i] -= 53;
+    emin = any ? std::min<long>(emin, exps[i]) : exps[i];
+    any = true;
+  }
+  m = 0;
+  e = emin;
+  Integer term;
+  for (int i = 0; i < 3; ++i) {
+    if (mants[i] == 0) continue;
+    mpz_set_si(term.get_mpz_t(), mants[i]);
+    mpz_mul_2exp(term.get_mpz_t(), term.get_mpz_t(), static_cast<mp_bitcnt_t>(exps[i] - emin));
+    m += term;
+  }
+}
+
+// A ball's ends, rounded outward to the decimals of Certified_number::from_bounds.
+Certified_number certified(const Ball& b, int bits) {
+  Integer m;
+  long e = 0;
+  if (b.r == 0) {
+    exact_sum(b.hi, b.lo, 0, m, e);
+    Rational q(m);
+    if (e >= 0) mpq_mul_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<mp_bitcnt_t>(e));
+    else mpq_div_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<mp_bitcnt_t>(-e));
+    return Certified_number::from_rational(q);
+  }
+  const int digits = decimal_digits_for_bits(bits);
+  Certified_number c;
+  exact_sum(b.hi, b.lo, -b.r, m, e);
+  c.lower = decimal_bound(m, e, digits, true);
+  exact_sum(b.hi, b.lo, b.r, m, e);
+  c.upper = decimal_bound(m, e, digits, false);
+  c.value = b.hi + b.lo;  // the centre, rounded to nearest
+  return c;
+}
+}  // namespace
+
+std::optional<Tangent_point> tangent_point_dd(const Frame& f, int side,
+                                              const Tangent_isolation& iso, mpfr_prec_t prec) {
+  const std::optional<Tangent_balls> b = tangent_balls(f, side, iso, prec);
+  if (!b) return std::nullopt;
+  return Tangent_point{to_interval(b->s, prec), to_interval(b->x, prec), to_interval(b->y, prec),
+                       to_interval(b->T, prec), to_interval(b->t, prec)};
+}
+
+std::optional<Tangent_outputs> tangent_outputs_dd(const Frame& f, int side,
+                                                  const Tangent_isolation& iso, int bits) {
+  if (bits > 64) return std::nullopt;
+  const std::optional<Tangent_balls> b = tangent_balls(f, side, iso, bits + 32);
+  if (!b) return std::nullopt;
+  Tangent_outputs out{certified(b->s, bits), certified(b->x, bits), certified(b->y, bits),
+                      certified(b->T, bits), certified(b->t, bits)};
+  for (const Certified_number* c : {&out.s, &out.x, &out.y, &out.T, &out.t})
+    if (!c->relative_width_at_most(bits)) return std::nullopt;
+  return out;
 }
 
 Tangent_point tangent_point(const Frame& f, int side, const Tangent_isolation& iso,

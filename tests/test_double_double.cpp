@@ -2,7 +2,8 @@
 // bits: every result ball must contain the exact result of the operation at
 // every tested point of its operands' balls (ends, centre, inner points),
 // including cancellation, extreme exponents and the poisoned cases. Then the
-// tangent point in balls against MPFI at 96 and at 600 bits on random frames.
+// tangent point in balls, and the outputs certified from them, against MPFI
+// at 96 and at 600 bits on random frames.
 #include "reference.hpp"
 
 #include "internal/double_double.hpp"
@@ -160,7 +161,7 @@ TEST(DoubleDouble, TightAndPoisoned) {
 // widths must be comparable).
 TEST(DoubleDouble, TangentPointAgreesWithMpfi) {
   std::mt19937_64 g(606);
-  int compared = 0, declined = 0;
+  int compared = 0, declined = 0, certified = 0;
   for (int i = 0; i < 3000 && compared < 600; ++i) {
     auto rq = [&](long lo, long hi) { return random_rational(g, lo, hi, 1000); };
     Two_robot_configuration c{{rq(-5000, 5000), rq(-5000, 5000)}, {rq(-5000, 5000), rq(-5000, 5000)},
@@ -183,6 +184,16 @@ TEST(DoubleDouble, TangentPointAgreesWithMpfi) {
     const internal::Interval* got[] = {&fast->s, &fast->x, &fast->y, &fast->T, &fast->t};
     const internal::Interval* exact[] = {&ref.s, &ref.x, &ref.y, &ref.T, &ref.t};
     const internal::Interval* mpfi[] = {&mp.s, &mp.x, &mp.y, &mp.T, &mp.t};
+    // the certified outputs straight from the balls: decimal ends around the reference
+    if (const auto out = internal::tangent_outputs_dd(f, side, *iso, 64)) {
+      const Certified_number* c[] = {&out->s, &out->x, &out->y, &out->T, &out->t};
+      for (int k = 0; k < 5; ++k) {
+        EXPECT_LE(c[k]->lower, exact[k]->lower()) << "output " << k << " of frame " << i;
+        EXPECT_GE(c[k]->upper, exact[k]->upper()) << "output " << k << " of frame " << i;
+        EXPECT_TRUE(c[k]->relative_width_at_most(64));
+      }
+      ++certified;
+    }
     for (int k = 0; k < 5; ++k) {
       EXPECT_TRUE(mpfr_lessequal_p(&got[k]->get()->left, &exact[k]->get()->left) &&
                   mpfr_lessequal_p(&exact[k]->get()->right, &got[k]->get()->right))
@@ -193,8 +204,10 @@ TEST(DoubleDouble, TangentPointAgreesWithMpfi) {
       EXPECT_LE(w, abs(exact[k]->lower()) / Rational(Integer(1) << 70) + Rational(1, Integer(1) << 100)) << k;
     }
   }
-  std::cout << "  tangent points compared: " << compared << ", declined by the balls: " << declined << "\n";
+  std::cout << "  tangent points compared: " << compared << ", declined by the balls: " << declined
+            << ", certified from the balls at 64 bits: " << certified << "\n";
   EXPECT_GE(compared, 300);
+  EXPECT_GE(certified, compared * 9 / 10);
   EXPECT_LE(declined, compared / 20);
 }
 

@@ -174,6 +174,8 @@ class Interval {
 /// decimals, as a rational (= round_to_decimal of its exact value;
 /// number.hpp), in integer arithmetic. Defined in algebraic.cpp.
 Rational decimal_bound(mpfr_srcptr x, int digits, bool down);
+/// The same for the dyadic number mantissa · 2^e.
+Rational decimal_bound(const Integer& mantissa, long e, int digits, bool down);
 
 }  // namespace ponyx::internal
 

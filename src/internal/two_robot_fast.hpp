@@ -83,6 +83,16 @@ Tangent_point tangent_point(const Frame& f, int side, const Tangent_isolation& i
 std::optional<Tangent_point> tangent_point_dd(const Frame& f, int side,
                                               const Tangent_isolation& iso, mpfr_prec_t prec);
 
+/// The five outputs certified straight from the double-double balls (their
+/// ends rounded outward to decimals, as Certified_number::from_bounds), for
+/// bits <= 64; nullopt where a ball is poisoned or an output is not 2^-bits
+/// tight (then certify() with tangent_point decides, at higher precisions).
+struct Tangent_outputs {
+  Certified_number s, x, y, T, t;
+};
+std::optional<Tangent_outputs> tangent_outputs_dd(const Frame& f, int side,
+                                                  const Tangent_isolation& iso, int bits);
+
 }  // namespace ponyx::internal
 
 #endif
