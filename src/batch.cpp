@@ -36,7 +36,9 @@ Line_result solve_line(const std::string& text, std::size_t line, const Batch_op
     std::string json = to_json(r, -1);
     bool fallback = false;
     for (const auto& [name, count] : r.statistics) fallback |= name == "exact_fallbacks" && count > 0;
-    return {"{\"line\":" + std::to_string(line) + "," + json.substr(1), true, fallback};  // {"line":N, ...}
+    // {"line":N, ...}: the prefix replaces the opening brace in place
+    json.replace(0, 1, "{\"line\":" + std::to_string(line) + ",");
+    return {std::move(json), true, fallback};
   } catch (const Input_error& e) {
     return {error_line(line, e.what())};
   } catch (const std::bad_alloc&) {

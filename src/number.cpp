@@ -205,6 +205,8 @@ Rational decimal_rational(Integer n, long exp10) {
   return r;  // canonical: n and d are coprime, d > 0
 }
 
+__extension__ typedef unsigned __int128 u128;  // GCC and Clang
+
 std::string to_exact_string(const Rational& q, std::size_t max_digits) {
   // Terminating decimal iff the denominator is 2^a 5^b: q = n / 10^scale
   // with n = num · 2^(scale − a) · 5^(scale − b).
@@ -217,16 +219,50 @@ std::string to_exact_string(const Rational& q, std::size_t max_digits) {
   const unsigned long fives = static_cast<unsigned long>(five_power);
   unsigned long scale = twos > fives ? twos : fives;
   if (scale > max_digits) return q.get_str();
-  if (twos < fives) mpz_mul_2exp(n.get_mpz_t(), q.get_num_mpz_t(), fives - twos);
-  else if (Integer p; fives < twos) mpz_mul(n.get_mpz_t(), q.get_num_mpz_t(), power(5, twos - fives, p).get_mpz_t());
-  else mpz_set(n.get_mpz_t(), q.get_num_mpz_t());
-  if (n == 0) return "0";
-  const bool neg = n < 0;
-  // The digits of |n| (mpz_get_str writes at most sizeinbase + 2 bytes).
-  std::string digits(mpz_sizeinbase(n.get_mpz_t(), 10) + 2, '\0');
-  mpz_get_str(digits.data(), 10, n.get_mpz_t());
-  digits.resize(std::strlen(digits.c_str()));
-  if (neg) digits.erase(0, 1);
+  const mpz_srcptr num = q.get_num_mpz_t();
+  if (mpz_sgn(num) == 0) return "0";
+  const bool neg = mpz_sgn(num) < 0;
+  std::string digits;
+  // |n| below 2^127 (up to 38 digits, the certified outputs' case): in a
+  // machine integer; otherwise in GMP.
+  u128 small = 0;
+  bool fits = mpz_size(num) <= 2 && mpz_sizeinbase(num, 2) <= 126;
+  if (fits) {
+    small = static_cast<u128>(mpz_getlimbn(num, 1)) << 64 | mpz_getlimbn(num, 0);
+    const u128 limit = static_cast<u128>(1) << 126;
+    for (unsigned long i = twos; fits && i < fives; ++i) fits = (small <<= 1) < limit;
+    for (unsigned long i = fives; fits && i < twos; ++i) fits = (small *= 5) < limit;
+  }
+  if (fits) {  // 19-digit chunks (one 128-bit division each), then 64-bit digits
+    constexpr std::uint64_t chunk = 10000000000000000000ULL;
+    std::uint64_t parts[3];
+    int count = 0;
+    do {
+      parts[count++] = static_cast<std::uint64_t>(small % chunk);
+      small /= chunk;
+    } while (small != 0);
+    char buffer[64];
+    char* const end = buffer + sizeof buffer;
+    char* p = end;
+    for (int k = 0; k < count; ++k) {
+      std::uint64_t x = parts[k];
+      const bool last = k + 1 == count;
+      for (int written = 0; last ? (written == 0 || x != 0) : written < 19; ++written) {
+        *--p = static_cast<char>('0' + static_cast<int>(x % 10));
+        x /= 10;
+      }
+    }
+    digits.assign(p, end);
+  } else {
+    if (twos < fives) mpz_mul_2exp(n.get_mpz_t(), num, fives - twos);
+    else if (Integer pw; fives < twos) mpz_mul(n.get_mpz_t(), num, power(5, twos - fives, pw).get_mpz_t());
+    else mpz_set(n.get_mpz_t(), num);
+    // The digits of |n| (mpz_get_str writes at most sizeinbase + 2 bytes).
+    digits.assign(mpz_sizeinbase(n.get_mpz_t(), 10) + 2, '\0');
+    mpz_get_str(digits.data(), 10, n.get_mpz_t());
+    digits.resize(std::strlen(digits.c_str()));
+    if (neg) digits.erase(0, 1);
+  }
   long exp10 = -static_cast<long>(scale);  // value = digits * 10^exp10
   std::size_t size = digits.size();
   while (size > 1 && digits[size - 1] == '0') {

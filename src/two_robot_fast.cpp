@@ -222,15 +222,16 @@ Oval_f<I> interval_oval(const Frame& f, const Oval_exact& r, int side) {  // ins
 std::optional<double> guess_minimiser(const Oval_f<double>& F, double sp, double sm) {
   // Samples: 24 uniform, and 12 geometric towards each end (v ≈ 1 makes the
   // arc far longer than the distance from s+ to the minimiser).
+  // In increasing order: the geometric ones lie within the first and the
+  // last uniform step.
   double xs[24 + 2 * 12 + 1];
   int n = 0;
-  for (int i = 0; i <= 24; ++i) xs[n++] = sp + (sm - sp) * i / 24;
-  for (int j = 1; j <= 12; ++j) {
-    const double h = (sm - sp) / 24 * std::ldexp(1.0, -2 * j);
-    xs[n++] = sp + h;
-    xs[n++] = sm - h;
-  }
-  std::sort(xs, xs + n);
+  const double step = (sm - sp) / 24;
+  xs[n++] = sp;
+  for (int j = 12; j >= 1; --j) xs[n++] = sp + step * std::ldexp(1.0, -2 * j);
+  for (int i = 1; i < 24; ++i) xs[n++] = sp + (sm - sp) * i / 24;
+  for (int j = 1; j <= 12; ++j) xs[n++] = sm - step * std::ldexp(1.0, -2 * j);
+  xs[n++] = sm;
   int ibest = 0;
   double fbest = F.value(xs[0]);
   for (int i = 1; i < n; ++i)

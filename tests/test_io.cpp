@@ -103,6 +103,14 @@ TEST(Number, GcdFreeFormsAgreeWithGmp) {
       }
     }
   }
+  // the machine-integer digits: 19-digit chunks with inner zeros, and past 2^126
+  EXPECT_EQ(to_exact_string(Rational(Integer("100000000000000000005"), 100)), "1000000000000000000.05");
+  EXPECT_EQ(to_exact_string(Rational(Integer("-30000000000000000000000000000000000007"), Integer(1) << 20)),
+            "-28610229492187500000000000000000.00000667572021484375");
+  EXPECT_EQ(to_exact_string(Rational(Integer("85070591730234615865843651857942052863"))),  // 2^126 - 1
+            "85070591730234615865843651857942052863");
+  EXPECT_EQ(to_exact_string(Rational(Integer("-85070591730234615865843651857942052865"), 8)),  // GMP
+            "-10633823966279326983230456482242756608.125");
   EXPECT_EQ(to_exact_string(Rational(1, 5 * 5 * 5 * 3)), "1/375");
   EXPECT_EQ(to_exact_string(Rational(3, 2 * 2 * 5 * 5 * 5)), "0.006");
   EXPECT_EQ(parsed("1234567890123456789"), Rational(Integer("1234567890123456789")));
