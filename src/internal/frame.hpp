@@ -9,13 +9,16 @@
 namespace ponyx::internal {
 
 struct Frame {
-  Point_2 S, D, L, K;
-  Rational us, uf;            // slow and fast speeds
+  // The configuration's points and speeds, by reference: a Frame lives
+  // within the configuration's scope (no temporaries: see below).
+  const Point_2 &S, &D, &L, &K;
+  const Rational &us, &uf;    // slow and fast speeds
   Rational v, v2;             // v = uf / us
   Rational ex, ey, wx, wy, hx, hy;
   Rational k2, A, W, d2;      // |SK|^2, |LS|^2, |SD|^2, |KD|^2
   Rational p, q, eh;          // e.w, e_perp.w, e.h
 
+  explicit Frame(Two_robot_configuration&&) = delete;  // would dangle
   explicit Frame(const Two_robot_configuration& c)
       : S(c.S), D(c.D), L(c.L), K(c.K), us(c.slow_speed), uf(c.fast_speed) {
     v = uf / us;
