@@ -315,10 +315,15 @@ Certified_number certify_root_sum(const Rational& p, const Rational& q, const Ra
                                   int bits, bool describe) {
   auto rp = exact_sqrt(p), rq = exact_sqrt(q);
   if (rp && rq) return Certified_number::from_rational((*rp + *rq) / c);
-  Rational c2 = c * c;
-  internal::Rational_polynomial P{(p + q) * (p + q) - 4 * p * q, 0, -2 * c2 * (p + q), 0,
-                                  c2 * c2};
-  auto I = to_integer_polynomial(P);
+  if (!describe)
+    if (auto fast = internal::root_sum_dd(p, q, c, bits)) return *fast;  // double-double balls
+  internal::Polynomial_1 I;
+  if (describe) {
+    Rational c2 = c * c;
+    internal::Rational_polynomial P{(p + q) * (p + q) - 4 * p * q, 0, -2 * c2 * (p + q), 0,
+                                    c2 * c2};
+    I = to_integer_polynomial(P);
+  }
   return certify(
       [&](mpfr_prec_t prec) {
         Interval_ops o{prec};

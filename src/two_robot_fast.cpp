@@ -639,6 +639,16 @@ std::optional<Tangent_point> tangent_point_dd(const Frame& f, int side,
                        to_interval(b->T, prec), to_interval(b->t, prec)};
 }
 
+std::optional<Certified_number> root_sum_dd(const Rational& p, const Rational& q,
+                                            const Rational& c, int bits) {
+  if (bits > 64 || std::fegetround() != FE_TONEAREST) return std::nullopt;
+  const Ball b = (sqrt_nn(to_ball(p)) + sqrt_nn(to_ball(q))) / to_ball(c);
+  if (!b.ok()) return std::nullopt;
+  Certified_number out = certified(b, bits);
+  if (!out.relative_width_at_most(bits)) return std::nullopt;
+  return out;
+}
+
 std::optional<Tangent_outputs> tangent_outputs_dd(const Frame& f, int side,
                                                   const Tangent_isolation& iso, int bits) {
   if (bits > 64) return std::nullopt;

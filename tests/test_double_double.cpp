@@ -211,5 +211,26 @@ TEST(DoubleDouble, TangentPointAgreesWithMpfi) {
   EXPECT_LE(declined, compared / 20);
 }
 
+// The solo cases' (√p + √q)/c from balls against 600-bit MPFI.
+TEST(DoubleDouble, RootSumAgreesWithMpfi) {
+  std::mt19937_64 g(17);
+  int certified = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Rational p = i % 10 == 0 ? Rational(0) : random_rational(g, 0, 10000000, 1000000);
+    const Rational q = random_rational(g, 1, 10000000, 1000000);
+    const Rational c = random_rational(g, 1, 100000, 1000);
+    const auto got = internal::root_sum_dd(p, q, c, 64);
+    if (!got) continue;
+    ++certified;
+    const internal::Interval ref =
+        (sqrt_nonneg(internal::Interval(p, 600)) + sqrt_nonneg(internal::Interval(q, 600))) /
+        internal::Interval(c, 600);
+    EXPECT_LE(got->lower, ref.lower()) << p << " " << q << " " << c;
+    EXPECT_GE(got->upper, ref.upper()) << p << " " << q << " " << c;
+    EXPECT_TRUE(got->relative_width_at_most(64));
+  }
+  EXPECT_GE(certified, 1900);
+}
+
 }  // namespace
 }  // namespace ponyx::test

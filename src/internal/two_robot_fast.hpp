@@ -87,6 +87,11 @@ std::optional<Tangent_point> tangent_point_dd(const Frame& f, int side,
 /// ends rounded outward to decimals, as Certified_number::from_bounds), for
 /// bits <= 64; nullopt where a ball is poisoned or an output is not 2^-bits
 /// tight (then certify() with tangent_point decides, at higher precisions).
+/// (√p + √q)/c (p, q >= 0, c > 0: the solo cases' T) certified from
+/// double-double balls for bits <= 64; nullopt where they decline.
+std::optional<Certified_number> root_sum_dd(const Rational& p, const Rational& q,
+                                            const Rational& c, int bits);
+
 struct Tangent_outputs {
   Certified_number s, x, y, T, t;
 };
