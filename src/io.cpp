@@ -550,7 +550,7 @@ class Compact_writer {
 std::string to_json(const Result& r, int indent) {
   if (indent >= 0 || !r.trajectories.empty()) return result_json(r).dump(indent);
   std::string out;
-  out.reserve(768);  // a tangent line is ~650 bytes (1000 measured 15-40 % slower: glibc's allocator)  // a tangent line is ~650 bytes; glibc caches blocks up to ~1 KiB per thread
+  out.reserve(768);  // a tangent line is ~650 bytes (reserving 1000 measured 15-40 % slower)
   Compact_writer(out).result(r);
   return out;
 }
