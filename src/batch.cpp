@@ -5,8 +5,10 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
 #include <istream>
+#include <mutex>
 #include <ostream>
 #include <string>
 #include <thread>
@@ -91,22 +93,64 @@ Batch_stats run_batch(std::istream& in, std::ostream& out, const Batch_options& 
                    stats.lines, stats.solved, stats.errors, s > 0 ? stats.lines / s : 0.0);
     }
   };
+  // threads − 1 persistent workers (their allocator caches and scratch stay
+  // warm) and the main thread, which reads and writes first, then solves.
   Chunk previous, current, next;
+  std::atomic<std::size_t> index{0};
+  auto work = [&] {
+    for (std::size_t i; (i = index.fetch_add(1)) < current.texts.size();)
+      current.results[i] = solve_line(current.texts[i], current.numbers[i], o);
+  };
+  std::mutex m;
+  std::condition_variable wake, done;
+  std::size_t generation = 0, busy = 0;
+  bool stop = false;
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t)
+    pool.emplace_back([&] {
+      for (std::size_t seen = 0;;) {
+        {
+          std::unique_lock<std::mutex> lock(m);
+          wake.wait(lock, [&] { return stop || generation != seen; });
+          if (stop) return;
+          seen = generation;
+        }
+        work();
+        std::lock_guard<std::mutex> lock(m);
+        if (--busy == 0) done.notify_one();
+      }
+    });
+  struct Joiner {  // stops the pool on every exit (also by exception)
+    std::vector<std::thread>& pool;
+    std::mutex& m;
+    std::condition_variable& wake;
+    bool& stop;
+    ~Joiner() {
+      {
+        std::lock_guard<std::mutex> lock(m);
+        stop = true;
+      }
+      wake.notify_all();
+      for (std::thread& t : pool) t.join();
+    }
+  } joiner{pool, m, wake, stop};
   read(current);
   while (!current.texts.empty()) {
     current.results.assign(current.texts.size(), Line_result{});
-    std::atomic<std::size_t> index{0};
-    auto work = [&] {
-      for (std::size_t i; (i = index.fetch_add(1)) < current.texts.size();)
-        current.results[i] = solve_line(current.texts[i], current.numbers[i], o);
-    };
-    std::vector<std::thread> pool;
-    if (threads > 1)
-      for (unsigned t = 0; t < threads; ++t) pool.emplace_back(work);
+    index = 0;
+    {
+      std::lock_guard<std::mutex> lock(m);
+      busy = pool.size();
+      ++generation;
+    }
+    wake.notify_all();
     write(previous);  // overlapped with the workers
     read(next);
-    work();  // the main thread helps (alone when threads == 1)
-    for (std::thread& t : pool) t.join();
+    work();  // the main thread joins them (alone when threads == 1)
+    {
+      std::unique_lock<std::mutex> lock(m);
+      done.wait(lock, [&] { return busy == 0; });
+    }
     previous = std::move(current);
     current = std::move(next);
     next = Chunk{};
