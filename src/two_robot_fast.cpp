@@ -1,7 +1,9 @@
 // The filtered fast path of the two-robot solver: see
 // internal/two_robot_fast.hpp. Double-precision intervals are CGAL's
 // Interval_nt<false>, valid only inside a Protect_FPU_rounding<true> scope
-// (rounding upward); every such scope is local to one function here.
+// (rounding upward); every such scope is local to one function here. The
+// double-double balls need round-to-nearest: they run outside those scopes
+// and check the mode.
 #include "internal/two_robot_fast.hpp"
 
 #include "internal/double_double.hpp"

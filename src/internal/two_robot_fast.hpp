@@ -7,8 +7,10 @@
 // by interval Newton on f' (second-order forward derivatives) plus a sweep
 // away from it that excludes the rest of the arc box by box (f monotone away
 // from s* on the box, or above the minimum; undecided boxes are halved);
-// whenever a filter cannot decide, the caller falls back to the exact path. Nothing here rounds to
-// nearest in a decision: every accepted answer is a proof.
+// whenever a filter cannot decide, the caller falls back to the exact path.
+// The outputs (s*, M, T, t) are then refined and enclosed in double-double
+// balls up to 64 bits (internal/double_double.hpp), in MPFI beyond. Nothing
+// here rounds to nearest in a decision: every accepted answer is a proof.
 #ifndef PONYX_INTERNAL_TWO_ROBOT_FAST_HPP
 #define PONYX_INTERNAL_TWO_ROBOT_FAST_HPP
 
