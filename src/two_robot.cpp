@@ -554,7 +554,7 @@ Result solve_normalized(const Two_robot_configuration& c, const Solve_options& o
       Memo<internal::Tangent_point> memo;  // shared by the five outputs
       auto at = [&](mpfr_prec_t p) -> const internal::Tangent_point& {
         return at_precision(memo, p, [&](mpfr_prec_t q) {
-          return internal::tangent_point(f, side, *iso, q, false);  // MPFI
+          return internal::tangent_point(f, side, *iso, q);  // MPFI
         });
       };
       r.parameter_name = "s";

@@ -664,9 +664,7 @@ std::optional<Tangent_outputs> tangent_outputs_dd(const Frame& f, int side,
 }
 
 Tangent_point tangent_point(const Frame& f, int side, const Tangent_isolation& iso,
-                            mpfr_prec_t prec, bool double_double) {
-  if (double_double)
-    if (std::optional<Tangent_point> fast = tangent_point_dd(f, side, iso, prec)) return *fast;
+                            mpfr_prec_t prec) {
   const Oval_f<Interval> F = mpfi_oval(f, iso.exact, side, prec);
   Interval s = refine(F, iso, prec);
   auto c = [prec](const Rational& q) { return Interval(q, prec); };

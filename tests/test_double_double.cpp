@@ -179,8 +179,8 @@ TEST(DoubleDouble, TangentPointAgreesWithMpfi) {
       continue;
     }
     ++compared;
-    const internal::Tangent_point ref = internal::tangent_point(f, side, *iso, 600, false);
-    const internal::Tangent_point mp = internal::tangent_point(f, side, *iso, 96, false);
+    const internal::Tangent_point ref = internal::tangent_point(f, side, *iso, 600);
+    const internal::Tangent_point mp = internal::tangent_point(f, side, *iso, 96);
     const internal::Interval* got[] = {&fast->s, &fast->x, &fast->y, &fast->T, &fast->t};
     const internal::Interval* exact[] = {&ref.s, &ref.x, &ref.y, &ref.T, &ref.t};
     const internal::Interval* mpfi[] = {&mp.s, &mp.x, &mp.y, &mp.T, &mp.t};

@@ -73,15 +73,15 @@ std::optional<Tangent_isolation> isolate_tangent_minimiser(const Frame& f, int s
 struct Tangent_point {
   Interval s, x, y, T, t;
 };
-/// Up to 96 bits the refinement and the outputs are first computed in
-/// double-double balls (internal/double_double.hpp: mean-value Newton steps
-/// with the proof's f'' enclosure); where a ball is poisoned (near underflow,
-/// a square root of a ball around 0, inputs that are no quotients of 53-bit
-/// integers) or too wide, and above 96 bits, in MPFI. `double_double` =
-/// false: MPFI only (tests compare the two).
+/// In MPFI at precision prec.
 Tangent_point tangent_point(const Frame& f, int side, const Tangent_isolation& iso,
-                            mpfr_prec_t prec, bool double_double = true);
-/// The double-double computation alone; nullopt where it declines.
+                            mpfr_prec_t prec);
+/// The same up to 96 bits in double-double balls (internal/double_double.hpp:
+/// mean-value Newton steps with the proof's f'' enclosure), rounded outward
+/// to MPFI intervals; nullopt where a ball is poisoned (near underflow, a
+/// square root of a ball around 0, inputs that are no quotients of 53-bit
+/// integers). Tests compare it with tangent_point; the solver takes the
+/// outputs from the balls directly (tangent_outputs_dd).
 std::optional<Tangent_point> tangent_point_dd(const Frame& f, int side,
                                               const Tangent_isolation& iso, mpfr_prec_t prec);
 
