@@ -390,6 +390,27 @@ class Compact_writer {
  public:
   explicit Compact_writer(std::string& out) : out_(out) {}
 
+  // Containers: a value inside one is preceded by a comma unless it is the
+  // first (key() and item() write it).
+  void open(char c) {
+    out_ += c;
+    first_[++depth_] = true;
+  }
+  void close(char c) {
+    out_ += c;
+    --depth_;
+  }
+  void item() {
+    if (!first_[depth_]) out_ += ',';
+    first_[depth_] = false;
+  }
+  void key(const char* k) {  // keys here are plain ASCII
+    item();
+    out_ += '"';
+    out_ += k;
+    out_ += "\":";
+  }
+
   void string(const std::string& s) {
     for (const char c : s) {
       const auto u = static_cast<unsigned char>(c);
@@ -411,139 +432,115 @@ class Compact_writer {
     const char* end = nlohmann::detail::to_chars(buffer, buffer + sizeof buffer, x);
     out_.append(buffer, static_cast<std::size_t>(end - buffer));
   }
-  void key(const char* k) {  // keys here are plain ASCII
-    out_ += '"';
-    out_ += k;
-    out_ += "\":";
-  }
   void strings(const std::vector<std::string>& v) {
-    out_ += '[';
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      if (i) out_ += ',';
-      string(v[i]);
+    open('[');
+    for (const std::string& x : v) {
+      item();
+      string(x);
     }
-    out_ += ']';
+    close(']');
   }
   void certified(const Certified_number& c) {  // keys: algebraic, lower, upper, value
-    out_ += '{';
+    open('{');
     if (c.algebraic) {
       key("algebraic");
-      out_ += '{';
+      open('{');
       key("isolating_interval");
-      out_ += '[';
-      string(to_exact_string(c.algebraic->lower));
-      out_ += ',';
-      string(to_exact_string(c.algebraic->upper));
-      out_ += "],";
+      strings({to_exact_string(c.algebraic->lower), to_exact_string(c.algebraic->upper)});
       key("polynomial");
-      out_ += '[';
-      for (std::size_t i = 0; i < c.algebraic->coefficients.size(); ++i) {
-        if (i) out_ += ',';
-        string(c.algebraic->coefficients[i].get_str());
+      open('[');
+      for (const Integer& z : c.algebraic->coefficients) {
+        item();
+        string(z.get_str());
       }
-      out_ += "]},";
+      close(']');
+      close('}');
     }
     key("lower");
     string(to_exact_string(c.lower));
-    out_ += ',';
     key("upper");
     string(to_exact_string(c.upper));
-    out_ += ',';
     key("value");
     number(c.value);
-    out_ += '}';
+    close('}');
   }
   // Result keys in sorted order: case, certified, chain, delivery_time,
   // guarantee, handovers, method, notes, parameter, relative_gap, statistics
   // (trajectories: the DOM path).
   void result(const Result& r) {
-    out_ += '{';
+    open('{');
     key("case");
     string(r.case_label);
-    out_ += ',';
     key("certified");
     out_ += r.certified ? "true" : "false";
-    out_ += ',';
     key("chain");
     strings(r.chain);
-    out_ += ',';
     key("delivery_time");
     certified(r.delivery_time);
-    out_ += ',';
     if (!r.guarantee.empty()) {
       key("guarantee");
       string(r.guarantee);
-      out_ += ',';
     }
     key("handovers");
-    out_ += '[';
-    for (std::size_t i = 0; i < r.handovers.size(); ++i) {  // keys: from, point, time, to
-      const Handover& h = r.handovers[i];
-      if (i) out_ += ',';
-      out_ += '{';
+    open('[');
+    for (const Handover& h : r.handovers) {  // keys: from, point, time, to
+      item();
+      open('{');
       key("from");
       string(h.from);
-      out_ += ',';
       key("point");
-      out_ += '{';
+      open('{');
       key("x");
       certified(h.x);
-      out_ += ',';
       key("y");
       certified(h.y);
-      out_ += "},";
+      close('}');
       key("time");
       certified(h.time);
-      out_ += ',';
       key("to");
       string(h.to);
-      out_ += '}';
+      close('}');
     }
-    out_ += "],";
+    close(']');
     key("method");
     string(r.method);
     if (!r.notes.empty()) {
-      out_ += ',';
       key("notes");
       strings(r.notes);
     }
     if (r.parameter) {  // keys: name, value
-      out_ += ',';
       key("parameter");
-      out_ += '{';
+      open('{');
       key("name");
       string(r.parameter_name);
-      out_ += ',';
       key("value");
       certified(*r.parameter);
-      out_ += '}';
+      close('}');
     }
     if (r.relative_gap) {
-      out_ += ',';
       key("relative_gap");
       number(*r.relative_gap);
     }
     if (!r.statistics.empty()) {  // a map: sorted, a repeated name keeps its last count
       std::map<std::string, std::size_t> st;
       for (const auto& [name, count] : r.statistics) st[name] = count;
-      out_ += ',';
       key("statistics");
-      out_ += '{';
-      bool first = true;
+      open('{');
       for (const auto& [name, count] : st) {
-        if (!first) out_ += ',';
-        first = false;
+        item();
         string(name);
         out_ += ':';
         out_ += std::to_string(count);
       }
-      out_ += '}';
+      close('}');
     }
-    out_ += '}';
+    close('}');
   }
 
  private:
   std::string& out_;
+  bool first_[8] = {};  // per open container (the result nests 5 deep)
+  int depth_ = 0;
 };
 }  // namespace
 
