@@ -281,9 +281,10 @@ class Plain_reader {
       } while (expect(','));
       if (!expect('}') || !position || !speed) return false;
       if (!id) r.id = "r" + std::to_string(robots.size());
-      for (const Robot& earlier : robots)
-        if (earlier.id == r.id) return false;
       robots.push_back(std::move(r));
+      std::set<std::string> unused;  // at most 16 robots: compared pairwise
+      if (internal::repeats_earlier_id(robots, robots.size() - 1, robots.size(), unused))
+        return false;
     } while (expect(','));
     return expect(']');
   }
@@ -294,6 +295,14 @@ class Plain_reader {
 };
 
 }  // namespace
+
+bool internal::repeats_earlier_id(const std::vector<Robot>& robots, std::size_t i,
+                                  std::size_t count, std::set<std::string>& seen) {
+  if (count > 16) return !seen.insert(robots[i].id).second;
+  for (std::size_t j = 0; j < i; ++j)
+    if (robots[j].id == robots[i].id) return true;
+  return false;
+}
 
 std::optional<Instance> internal::parse_plain_instance(std::string_view text,
                                                       const Parse_limits& limits) {
@@ -328,13 +337,13 @@ Instance internal::parse_instance_tree(std::string_view text, const Parse_limits
   if (robots->items.empty()) bad("robots", "at least one robot is required");
   if (robots->items.size() > limits.max_robots)
     bad("robots", "more than " + std::to_string(limits.max_robots) + " robots");
-  std::set<std::string> ids;  // for many robots; a few are compared pairwise
+  std::set<std::string> ids;  // see repeats_earlier_id
   for (std::size_t i = 0; i < robots->items.size(); ++i) {
     const std::string field = "robots[" + std::to_string(i) + "]";
     const Node& r = *robots->items[i];
     if (r.kind != Node::object) bad(field, "expected an object, got " + std::string(kind_name(r.kind)));
     check_keys(r, field, {"id", "position", "speed", "name", "comment"});
-    Robot robot;
+    Robot& robot = in.robots.emplace_back();
     if (const Node* id = member(r, "id")) {
       if (id->kind != Node::string) bad(field + ".id", "expected a string");
       if (id->text.empty()) bad(field + ".id", "must not be empty");
@@ -342,18 +351,12 @@ Instance internal::parse_instance_tree(std::string_view text, const Parse_limits
     } else {
       robot.id = "r" + std::to_string(i);
     }
-    bool repeated = false;
-    if (robots->items.size() <= 16) {
-      for (const Robot& earlier : in.robots) repeated |= earlier.id == robot.id;
-    } else {
-      repeated = !ids.insert(robot.id).second;
-    }
-    if (repeated) bad(field + ".id", "duplicate id '" + robot.id + "'");
+    if (internal::repeats_earlier_id(in.robots, i, robots->items.size(), ids))
+      bad(field + ".id", "duplicate id '" + robot.id + "'");
     robot.position = point(member(r, "position"), field, ".position", limits.numbers);
     robot.speed = number(member(r, "speed"), Name{field, ".speed"}, limits.numbers);
     if (robot.speed <= 0)
       bad(field + ".speed", "must be positive, got " + to_exact_string(robot.speed));
-    in.robots.push_back(std::move(robot));
   }
   return in;
 }

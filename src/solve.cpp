@@ -4,6 +4,8 @@
 #include <ponyx/online.hpp>
 #include <ponyx/solve.hpp>
 
+#include "internal/parse.hpp"
+
 #include <set>
 
 namespace ponyx {
@@ -20,19 +22,13 @@ Method parse_method(const std::string& name) {
 
 void validate(const Instance& in) {
   if (in.robots.empty()) throw Input_error("robots: at least one robot is required");
-  std::set<std::string> ids;  // for many robots; a few are compared pairwise
+  std::set<std::string> ids;  // see repeats_earlier_id
   for (std::size_t i = 0; i < in.robots.size(); ++i) {
     const Robot& r = in.robots[i];
     if (r.speed <= 0)
       throw Input_error("robots[" + std::to_string(i) + "].speed: must be positive, got " +
                         to_exact_string(r.speed));
-    bool repeated = false;
-    if (in.robots.size() <= 16) {
-      for (std::size_t j = 0; j < i; ++j) repeated |= in.robots[j].id == r.id;
-    } else {
-      repeated = !ids.insert(r.id).second;
-    }
-    if (repeated)
+    if (internal::repeats_earlier_id(in.robots, i, in.robots.size(), ids))
       throw Input_error("robots[" + std::to_string(i) + "].id: duplicate id '" + r.id + "'");
   }
 }
