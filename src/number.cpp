@@ -9,7 +9,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -21,12 +20,6 @@ bool all_digits(std::string_view s) {
   for (char c : s)
     if (!std::isdigit(static_cast<unsigned char>(c))) return false;
   return true;
-}
-
-Integer pow10(unsigned long e) {
-  Integer r;
-  mpz_ui_pow_ui(r.get_mpz_t(), 10, e);
-  return r;
 }
 
 // 5^k and 10^k: for small k computed once per thread (the decimal
@@ -46,6 +39,11 @@ const Integer& power(unsigned long base, unsigned long k, Integer& scratch) {
   return scratch;
 }
 
+Integer pow10(unsigned long e) {
+  Integer scratch;
+  return power(10, e, scratch);
+}
+
 // The exponent b with d = 5^b, or -1 when d (> 0, odd) is no power of 5.
 // 5^b has floor(b log2 5) + 1 bits, so only two b fit d's size.
 long power_of_five(const Integer& d) {
@@ -55,6 +53,26 @@ long power_of_five(const Integer& d) {
   for (long b = std::max(0L, guess - 1); b <= guess + 1; ++b)
     if (Integer p; power(5, static_cast<unsigned long>(b), p) == d) return b;
   return -1;
+}
+
+// decimal_rational for a machine word n: in machine words where 10^-exp10
+// fits one (the short literals of instances), the same cancellation of the
+// factors 2 and 5.
+Rational word_decimal_rational(std::uint64_t n, long exp10) {
+  if (exp10 > 0 || exp10 < -19) return decimal_rational(Integer(static_cast<unsigned long>(n)), exp10);
+  const int k = static_cast<int>(-exp10);
+  int twos = 0, fives = 0;
+  while (n != 0 && twos < k && n % 2 == 0) n /= 2, ++twos;
+  while (n != 0 && fives < k && n % 5 == 0) n /= 5, ++fives;
+  std::uint64_t den = 1;  // 2^(k − twos) 5^(k − fives) <= 10^19
+  if (n != 0) {
+    for (int j = twos; j < k; ++j) den *= 2;
+    for (int j = fives; j < k; ++j) den *= 5;
+  }
+  Rational r;
+  mpz_set_ui(mpq_numref(r.get_mpq_t()), static_cast<unsigned long>(n));
+  mpz_set_ui(mpq_denref(r.get_mpq_t()), static_cast<unsigned long>(den));
+  return r;
 }
 
 // Integer text with an optional sign.
@@ -154,22 +172,7 @@ bool parse_rational(std::string_view text, Rational& out, std::string& why,
   if (int_part.size() + frac_part.size() <= 19) {
     for (char c : int_part) small = small * 10 + static_cast<std::uint64_t>(c - '0');
     for (char c : frac_part) small = small * 10 + static_cast<std::uint64_t>(c - '0');
-    if (exponent <= 0 && exponent >= -19) {
-      // small / 10^k in machine words: cancel the common factors 2 and 5
-      const int k = static_cast<int>(-exponent);
-      int twos = 0, fives = 0;
-      while (small != 0 && twos < k && small % 2 == 0) small /= 2, ++twos;
-      while (small != 0 && fives < k && small % 5 == 0) small /= 5, ++fives;
-      std::uint64_t den = 1;  // 2^(k − twos) 5^(k − fives) <= 10^19
-      if (small != 0) {
-        for (int j = twos; j < k; ++j) den *= 2;
-        for (int j = fives; j < k; ++j) den *= 5;
-      }
-      mpz_set_ui(mpq_numref(out.get_mpq_t()), static_cast<unsigned long>(small));
-      mpz_set_ui(mpq_denref(out.get_mpq_t()), static_cast<unsigned long>(den));
-    } else {
-      out = decimal_rational(Integer(static_cast<unsigned long>(small)), exponent);
-    }
+    out = word_decimal_rational(small, exponent);
   } else {
     Integer mant;
     mant.set_str(std::string(int_part) + std::string(frac_part), 10);
