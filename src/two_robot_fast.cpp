@@ -25,10 +25,6 @@ namespace {
 using I = CGAL::Interval_nt<false>;  // only inside Protect_FPU_rounding<true>
 using Protect = CGAL::Protect_FPU_rounding<true>;
 
-// Encloses q; inside Protect_FPU_rounding<true> only. A numerator and
-// denominator of at most 53 bits are exact doubles, and one upward-rounded
-// interval division encloses their quotient (CGAL::to_interval goes through
-// MPFR, ~40x slower); longer ones are enclosed first.
 // z as a double when it is an integer of at most 53 bits (one limb: the
 // common case, without mpz_sizeinbase and mpz_get_d).
 bool small_integer(mpz_srcptr z, double& d) {
@@ -51,19 +47,21 @@ double to_double(const Rational& q) {
     return n / d;
   return q.get_d();
 }
-// Longer integers: mpz_get_d truncates toward zero, so z lies between it and
+// Encloses z; inside Protect_FPU_rounding<true> only. Longer integers than
+// small_integer's: mpz_get_d truncates toward zero, so z lies between it and
 // its next double away from zero.
 I to_I(mpz_srcptr z) {
   if (double d; small_integer(z, d)) return I(d);
   const double d = mpz_get_d(z);
-  if (mpz_sizeinbase(z, 2) <= 53) return I(d);
   return d > 0 ? I(d, std::nextafter(d, HUGE_VAL)) : I(std::nextafter(d, -HUGE_VAL), d);
 }
+// Encloses q; inside Protect_FPU_rounding<true> only. Numerator and
+// denominator enclosed, then one upward-rounded interval division: exact
+// doubles up to 53 bits (CGAL::to_interval goes through MPFR, ~40x slower).
 I to_I(const Rational& q) {
   const mpz_srcptr n = mpq_numref(q.get_mpq_t()), d = mpq_denref(q.get_mpq_t());
-  double nd, dd;
-  if (small_integer(n, nd) && small_integer(d, dd)) return dd == 1 ? I(nd) : I(nd) / I(dd);
-  if (mpz_sizeinbase(n, 2) <= 1000 && mpz_sizeinbase(d, 2) <= 1000)
+  if ((mpz_size(n) <= 1 && mpz_size(d) <= 1) ||
+      (mpz_sizeinbase(n, 2) <= 1000 && mpz_sizeinbase(d, 2) <= 1000))
     return mpz_cmp_ui(d, 1) == 0 ? to_I(n) : to_I(n) / to_I(d);
   const std::pair<double, double> p = CGAL::to_interval(q);
   return I(p.first, p.second);
@@ -453,6 +451,19 @@ Oval_f<Interval> mpfi_oval(const Frame& f, const Oval_exact& r, int side, mpfr_p
       [](const Interval& x) { return sqrt_nonneg(x); });
 }
 
+// The handover at s (any number type N of the oval): M = S + α e + β e⊥
+// with β = side·√(s²/k² − α²) (MATH.md §2.2), T = f(s)/u_f, t = (a + s)/u_s.
+template <class N, class Conv>
+Tangent_values<N> handover_at(const Oval_f<N>& F, const Frame& f, int side, const N& s, Conv c) {
+  const N s2 = s * s;
+  const N alpha = F.c0 + F.c1 * s + F.c2 * s2;
+  N beta = sqrt_nn(s2 * F.inv_k2 - alpha * alpha);
+  if (side < 0) beta = -beta;
+  const N ex = c(f.ex), ey = c(f.ey);
+  return {s, c(f.S.x) + alpha * ex - beta * ey, c(f.S.y) + alpha * ey + beta * ex,
+          F.value(s) / c(f.uf), (F.a + s) / c(f.us)};
+}
+
 Interval refine(const Oval_f<Interval>& F, const Tangent_isolation& iso, mpfr_prec_t prec) {
   Interval J(Rational(iso.lo), Rational(iso.hi), prec);
   // Relative widths as MPFR numbers (their exponents do not underflow).
@@ -522,15 +533,16 @@ Interval to_interval(const Ball& b, mpfr_prec_t prec) {
 }  // namespace
 
 namespace {
-struct Tangent_balls {
-  Ball s, x, y, T, t;
-};
+using Tangent_balls = Tangent_values<Ball>;
 // s* and the outputs as balls (see tangent_point_dd), s to 2^(4 − prec).
 std::optional<Tangent_balls> tangent_balls(const Frame& f, int side, const Tangent_isolation& iso,
                                            mpfr_prec_t prec) {
   if (prec > 96 || std::fegetround() != FE_TONEAREST) return std::nullopt;
   // f's coefficients from the frame's lengths (MATH.md §2.2): α = c0 + c1 s + c2 s²,
-  // c0 = (k² − v²a²)/(2k²), c1 = −v²a/k², c2 = (1 − v²)/(2k²).
+  // c0 = (k² − v²a²)/(2k²), c1 = −v²a/k², c2 = (1 − v²)/(2k²); not from the
+  // exact differences of Oval_exact, whose rationals outgrow 53-bit quotients
+  // (a ball then loses some bits where k ≈ va or v ≈ 1, and the width check
+  // of the outputs decides).
   const Ball v = to_ball(f.v), A = to_ball(f.A), k2 = to_ball(f.k2), W = to_ball(f.W);
   const Ball p = to_ball(f.p), q = side > 0 ? to_ball(f.q) : -to_ball(f.q);
   const Ball a = sqrt_nn(A), v2 = v * v, inv_k2 = Ball(1) / k2;
@@ -568,20 +580,11 @@ std::optional<Tangent_balls> tangent_balls(const Frame& f, int side, const Tange
     c = Ball(next.hi, next.lo, 0);
     rad = next_rad;
   }
-  const Ball s(c.hi, c.lo, rad);
-  // M = S + α e + β e⊥ with β = side·√(s²/k² − α²) (MATH.md §2.2)
-  const Ball s2 = s * s;
-  const Ball alpha = F.c0 + F.c1 * s + F.c2 * s2;
-  Ball beta = sqrt_nn(s2 * F.inv_k2 - alpha * alpha);
-  if (side < 0) beta = -beta;
-  const Ball ex = to_ball(f.ex), ey = to_ball(f.ey);
-  const Ball x = to_ball(f.S.x) + alpha * ex - beta * ey;
-  const Ball y = to_ball(f.S.y) + alpha * ey + beta * ex;
-  const Ball T = F.value(s) / to_ball(f.uf);
-  const Ball t = (F.a + s) / to_ball(f.us);
-  for (const Ball* b : {&s, &x, &y, &T, &t})
+  const Tangent_balls out =
+      handover_at(F, f, side, Ball(c.hi, c.lo, rad), [](const Rational& q) { return to_ball(q); });
+  for (const Ball* b : {&out.s, &out.x, &out.y, &out.T, &out.t})
     if (!b->ok()) return std::nullopt;
-  return Tangent_balls{s, x, y, T, t};
+  return out;
 }
 
 // The exact value of a + b + c (doubles) as m · 2^e.
@@ -613,15 +616,9 @@ void exact_sum(double a, double b, double c, Integer& m, long& e) {
 
 // A ball's ends, rounded outward to the decimals of Certified_number::from_bounds.
 Certified_number certified(const Ball& b, int bits) {
+  if (b.r == 0) return Certified_number::from_rational(exact_rational(b.hi) + exact_rational(b.lo));
   Integer m;
   long e = 0;
-  if (b.r == 0) {
-    exact_sum(b.hi, b.lo, 0, m, e);
-    Rational q(m);
-    if (e >= 0) mpq_mul_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<mp_bitcnt_t>(e));
-    else mpq_div_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<mp_bitcnt_t>(-e));
-    return Certified_number::from_rational(q);
-  }
   const int digits = decimal_digits_for_bits(bits);
   Certified_number c;
   exact_sum(b.hi, b.lo, -b.r, m, e);
@@ -666,19 +663,8 @@ std::optional<Tangent_outputs> tangent_outputs_dd(const Frame& f, int side,
 Tangent_point tangent_point(const Frame& f, int side, const Tangent_isolation& iso,
                             mpfr_prec_t prec) {
   const Oval_f<Interval> F = mpfi_oval(f, iso.exact, side, prec);
-  Interval s = refine(F, iso, prec);
-  auto c = [prec](const Rational& q) { return Interval(q, prec); };
-  // M = S + α e + β e⊥ with β = side·√(s²/k² − α²) (MATH.md §2.2)
-  Interval s2 = s * s;
-  Interval alpha = F.c0 + F.c1 * s + F.c2 * s2;
-  Interval beta = sqrt_nonneg(s2 * F.inv_k2 - alpha * alpha);
-  if (side < 0) beta = -beta;
-  Interval ex = c(f.ex), ey = c(f.ey);
-  Interval x = c(f.S.x) + alpha * ex - beta * ey;
-  Interval y = c(f.S.y) + alpha * ey + beta * ex;
-  Interval T = F.value(s) / c(f.uf);
-  Interval t = (F.a + s) / c(f.us);
-  return {s, x, y, T, t};
+  return handover_at(F, f, side, refine(F, iso, prec),
+                     [prec](const Rational& q) { return Interval(q, prec); });
 }
 
 }  // namespace ponyx::internal

@@ -70,9 +70,11 @@ std::optional<Tangent_isolation> isolate_tangent_minimiser(const Frame& f, int s
 /// interval Newton on f' from the proved enclosure: each step keeps every
 /// zero of f', and there is one), M(s*) = (x, y), T = f(s*)/u_f and the
 /// meeting time t = (a + s*)/u_s.
-struct Tangent_point {
-  Interval s, x, y, T, t;
+template <class N>
+struct Tangent_values {
+  N s, x, y, T, t;
 };
+using Tangent_point = Tangent_values<Interval>;
 /// In MPFI at precision prec.
 Tangent_point tangent_point(const Frame& f, int side, const Tangent_isolation& iso,
                             mpfr_prec_t prec);
