@@ -83,22 +83,15 @@ bool check(const Ball& out, const Ball& a, const Ball& b, const Exact& exact, co
   return true;
 }
 
-const Exact add = [](Big& lo, Big& hi, const Big& x, const Big& y) {
-  mpfr_add(lo.x, x.x, y.x, MPFR_RNDD);
-  mpfr_add(hi.x, x.x, y.x, MPFR_RNDU);
-};
-const Exact sub = [](Big& lo, Big& hi, const Big& x, const Big& y) {
-  mpfr_sub(lo.x, x.x, y.x, MPFR_RNDD);
-  mpfr_sub(hi.x, x.x, y.x, MPFR_RNDU);
-};
-const Exact mul = [](Big& lo, Big& hi, const Big& x, const Big& y) {
-  mpfr_mul(lo.x, x.x, y.x, MPFR_RNDD);
-  mpfr_mul(hi.x, x.x, y.x, MPFR_RNDU);
-};
-const Exact divide = [](Big& lo, Big& hi, const Big& x, const Big& y) {
-  mpfr_div(lo.x, x.x, y.x, MPFR_RNDD);
-  mpfr_div(hi.x, x.x, y.x, MPFR_RNDU);
-};
+// An MPFR operation rounded down and up: the exact result's enclosure.
+Exact both_ways(int (*op)(mpfr_ptr, mpfr_srcptr, mpfr_srcptr, mpfr_rnd_t)) {
+  return [op](Big& lo, Big& hi, const Big& x, const Big& y) {
+    op(lo.x, x.x, y.x, MPFR_RNDD);
+    op(hi.x, x.x, y.x, MPFR_RNDU);
+  };
+}
+const Exact add = both_ways(mpfr_add), sub = both_ways(mpfr_sub), mul = both_ways(mpfr_mul),
+            divide = both_ways(mpfr_div);
 const Exact root = [](Big& lo, Big& hi, const Big& x, const Big&) {
   mpfr_sqrt(lo.x, x.x, MPFR_RNDD);
   mpfr_sqrt(hi.x, x.x, MPFR_RNDU);

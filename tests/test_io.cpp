@@ -197,16 +197,6 @@ TEST(Instance, MalformedInputsNameTheField) {
   }
 }
 
-bool same(const Instance& a, const Instance& b) {
-  if (a.source != b.source || a.destination != b.destination || a.robots.size() != b.robots.size())
-    return false;
-  for (std::size_t i = 0; i < a.robots.size(); ++i)
-    if (a.robots[i].id != b.robots[i].id || a.robots[i].position != b.robots[i].position ||
-        a.robots[i].speed != b.robots[i].speed)
-      return false;
-  return true;
-}
-
 // The one-pass reader of the plain shape (io.cpp's Plain_reader) against the
 // tree parser: on valid texts of every form it reads the same instance (or
 // leaves it to the tree parser), and on 60 000 random mutations of them it
@@ -227,7 +217,7 @@ TEST(Instance, PlainReaderAgreesWithTheTreeParser) {
   for (const std::string& text : valid) {
     const Instance tree = internal::parse_instance_tree(text, {});
     if (const auto p = internal::parse_plain_instance(text, {})) {
-      EXPECT_TRUE(same(*p, tree)) << text;
+      EXPECT_EQ(*p, tree) << text;
       ++plain;
     }
   }
@@ -251,7 +241,7 @@ TEST(Instance, PlainReaderAgreesWithTheTreeParser) {
     if (!p) continue;
     ++accepted;
     try {
-      EXPECT_TRUE(same(*p, internal::parse_instance_tree(t, {}))) << t;
+      EXPECT_TRUE(*p == internal::parse_instance_tree(t, {})) << t;
     } catch (const Input_error& e) {
       ADD_FAILURE() << "plain path accepted what the tree parser rejects (" << e.what() << "): " << t;
     }

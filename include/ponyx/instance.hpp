@@ -29,12 +29,21 @@ struct Robot {
   std::string id;
   Point_2 position;
   Rational speed;
+  friend bool operator==(const Robot& a, const Robot& b) {
+    return a.id == b.id && a.position == b.position && a.speed == b.speed;
+  }
+  friend bool operator!=(const Robot& a, const Robot& b) { return !(a == b); }
 };
 
 struct Instance {
   Point_2 source;
   Point_2 destination;
   std::vector<Robot> robots;
+  /// The same data (ids, exact values, robots in the same order).
+  friend bool operator==(const Instance& a, const Instance& b) {
+    return a.source == b.source && a.destination == b.destination && a.robots == b.robots;
+  }
+  friend bool operator!=(const Instance& a, const Instance& b) { return !(a == b); }
 };
 
 }  // namespace ponyx

@@ -20,14 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } catch (const ponyx::Input_error&) {
       __builtin_trap();  // the plain reader accepted what the tree parser rejects
     }
-    if (tree.source != plain->source || tree.destination != plain->destination ||
-        tree.robots.size() != plain->robots.size())
-      __builtin_trap();
-    for (std::size_t i = 0; i < tree.robots.size(); ++i)
-      if (tree.robots[i].id != plain->robots[i].id ||
-          tree.robots[i].position != plain->robots[i].position ||
-          tree.robots[i].speed != plain->robots[i].speed)
-        __builtin_trap();
+    if (tree != *plain) __builtin_trap();
   }
   try {
     ponyx::Instance in = ponyx::parse_instance(text);
