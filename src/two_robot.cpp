@@ -18,7 +18,6 @@
 
 #include <algorithm>
 #include <list>
-#include <map>
 #include <optional>
 
 namespace ponyx {
@@ -281,9 +280,9 @@ Interval axis_s(const Frame& f, const Rational& m, mpfr_prec_t prec) {
 }
 
 // ---- helpers for results -------------------------------------------------
-// memo[p], computed by make(p) on first use (certify() asks every output at
-// the same precisions).
-// A few precisions at most: a list (stable addresses), searched linearly.
+// The value at precision p, computed by make(p) on first use (certify()
+// asks every output at the same few precisions: a list, stable addresses,
+// searched linearly).
 template <class T>
 using Memo = std::list<std::pair<mpfr_prec_t, T>>;
 template <class T, class Make>
