@@ -1,10 +1,12 @@
 #include <ponyx/number.hpp>
 
+#include "internal/ball_decimal.hpp"
 #include "internal/interval.hpp"
 
 #include <mpfr.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -414,6 +416,200 @@ Rational decimal_bound(mpfr_srcptr x, int digits, bool down) {
   thread_local Integer m;
   const long e = static_cast<long>(mpfr_get_z_2exp(m.get_mpz_t(), x));
   return decimal_bound(m, e, digits, down);
+}
+
+
+// ---- double-double balls to decimals (ball_decimal.hpp) -------------------
+namespace {
+__extension__ typedef __int128 i128;
+static_assert(GMP_NUMB_BITS == 64, "the 128-bit conversions assume 64-bit limbs");
+
+constexpr int scale_bits = 32;  // the ends are summed in units of 2^-32
+
+// floor (up = false) or ceil of x · 2^32 for a finite double x with
+// |x| < 2^94, exactly.
+i128 scaled(double x, bool up) {
+  if (x == 0) return 0;
+  int e;
+  const double m = std::frexp(std::abs(x), &e);  // |x| = m 2^e, m in [1/2, 1)
+  const auto mi = static_cast<std::uint64_t>(std::ldexp(m, 53));  // exact
+  const int shift = e - 53 + scale_bits;                           // |x| 2^32 = mi 2^shift
+  i128 q;
+  bool rest = false;
+  if (shift >= 0) {
+    q = static_cast<i128>(mi) << shift;
+  } else if (shift > -64) {
+    q = static_cast<i128>(mi >> -shift);
+    rest = (mi & ((std::uint64_t{1} << -shift) - 1)) != 0;
+  } else {
+    q = 0;
+    rest = true;
+  }
+  // x >= 0: floor = q, ceil = q + rest; x < 0: floor = −(q + rest), ceil = −q
+  if (x > 0) return up && rest ? q + 1 : q;
+  return up || !rest ? -q : -(q + 1);
+}
+
+i128 ten_to(int k) {  // 0 <= k <= 38
+  static const auto table = [] {
+    std::array<i128, 39> t{};
+    t[0] = 1;
+    for (std::size_t i = 1; i < t.size(); ++i) t[i] = t[i - 1] * 10;
+    return t;
+  }();
+  return table[static_cast<std::size_t>(k)];
+}
+
+// The lower (down) or upper end of b, rounded outward to `digits`
+// significant decimals: N · 10^-sh. The rounding of decimal_bound (toward
+// zero, or away from zero unless exact, with 10^(digits−1) <= |N| < 10^digits
+// before rounding away), applied to the end of the ball b · 10^sh. False when
+// out of range or when that end is within 2^-32 of an integer.
+bool decimal_end(const dd::Ball& b, int digits, bool down, i128& N, long& sh) {
+  static constexpr double p10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                     1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                     1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};  // exact
+  // The end's sign is hi's when |hi + lo| > r.
+  const double mag = std::abs(b.hi);
+  if (!(mag * (1 - 0x1p-50) > b.r * (1 + 0x1p-50))) return false;
+  const bool negative = b.hi < 0;
+  int ex;
+  std::frexp(mag, &ex);  // 2^(ex−1) <= |end| < 2^ex, about
+  long E = static_cast<long>(std::floor(static_cast<double>(ex - 1) * 0.30102999566398120)) + 1;
+  for (int guard = 0; guard < 4; ++guard) {
+    const long s = digits - E;
+    dd::Ball Y;
+    if (s >= 0 && s <= 22) Y = b * dd::Ball(p10[s]);
+    else if (s > 22 && s <= 44) Y = b * dd::Ball(1e22) * dd::Ball(p10[s - 22]);
+    else if (s < 0 && s >= -22) Y = b / dd::Ball(p10[-s]);
+    else return false;
+    if (!Y.ok() || !(std::abs(Y.hi) < 0x1p93)) return false;
+    // |end| of Y = sign · (hi + lo ∓ r), summed in units of 2^-32 with each
+    // term rounded down (lo) and up (hi): lo <= |end| 2^32 <= hi.
+    const double sign = negative ? -1 : 1;
+    const double terms[3] = {sign * Y.hi, sign * Y.lo, sign * (down ? -Y.r : Y.r)};
+    i128 lo = 0, hi = 0;
+    for (double t : terms) {
+      lo += scaled(t, false);
+      hi += scaled(t, true);
+    }
+    constexpr i128 unit = static_cast<i128>(1) << scale_bits;
+    if (lo < 0) return false;
+    const i128 Z = lo >> scale_bits;  // floor(|end|) unless it is ambiguous
+    bool exact;
+    if (lo == hi && lo % unit == 0) exact = true;
+    else if (lo % unit != 0 && hi < (Z + 1) * unit) exact = false;
+    else return false;
+    if (Z < ten_to(digits - 1)) { --E; continue; }
+    if (Z >= ten_to(digits)) { ++E; continue; }
+    N = !exact && down == negative ? Z + 1 : Z;
+    if (negative) N = -N;
+    sh = s;
+    return true;
+  }
+  return false;
+}
+
+void set_integer(mpz_ptr z, i128 x) {
+  const bool negative = x < 0;
+  const auto u = static_cast<u128>(negative ? -x : x);
+  mp_limb_t* limbs = mpz_limbs_write(z, 2);
+  limbs[0] = static_cast<mp_limb_t>(u);
+  limbs[1] = static_cast<mp_limb_t>(u >> 64);
+  const mp_size_t size = limbs[1] != 0 ? 2 : limbs[0] != 0 ? 1 : 0;
+  mpz_limbs_finish(z, negative ? -size : size);
+}
+
+// N · 10^-sh, canonical (decimal_rational in machine integers).
+Rational decimal_from(i128 N, long sh) {
+  Rational r;
+  if (N == 0) return r;
+  if (sh <= 0) {
+    set_integer(mpq_numref(r.get_mpq_t()), N);
+    Integer p;
+    mpz_mul(mpq_numref(r.get_mpq_t()), mpq_numref(r.get_mpq_t()),
+            power(10, static_cast<unsigned long>(-sh), p).get_mpz_t());
+    return r;
+  }
+  const bool negative = N < 0;
+  auto u = static_cast<u128>(negative ? -N : N);
+  const auto k = static_cast<unsigned long>(sh);
+  const auto low_word = static_cast<std::uint64_t>(u);
+  unsigned long twos = low_word != 0 ? static_cast<unsigned long>(__builtin_ctzll(low_word))
+                                     : 64 + static_cast<unsigned long>(__builtin_ctzll(
+                                                static_cast<std::uint64_t>(u >> 64)));
+  twos = std::min(twos, k);
+  u >>= twos;
+  unsigned long fives = 0;
+  while (fives < k && u % 5 == 0) {
+    u /= 5;
+    ++fives;
+  }
+  set_integer(mpq_numref(r.get_mpq_t()), negative ? -static_cast<i128>(u) : static_cast<i128>(u));
+  Integer p;
+  mpz_mul_2exp(mpq_denref(r.get_mpq_t()), power(5, k - fives, p).get_mpz_t(), k - twos);
+  return r;
+}
+
+// The exact value of a + b + c (doubles) as m · 2^e.
+void exact_sum(double a, double b, double c, Integer& m, long& e) {
+  int exps[3];
+  long mants[3];
+  long emin = 0;
+  bool any = false;
+  const double terms[3] = {a, b, c};
+  for (int i = 0; i < 3; ++i) {
+    mants[i] = 0;
+    if (terms[i] == 0) continue;
+    const double frac = std::frexp(terms[i], &exps[i]);  // terms[i] = frac 2^exp
+    mants[i] = static_cast<long>(std::ldexp(frac, 53));  // exact: 53 bits
+    exps[i] -= 53;
+    emin = any ? std::min<long>(emin, exps[i]) : exps[i];
+    any = true;
+  }
+  m = 0;
+  e = emin;
+  Integer term;
+  for (int i = 0; i < 3; ++i) {
+    if (mants[i] == 0) continue;
+    mpz_set_si(term.get_mpz_t(), mants[i]);
+    mpz_mul_2exp(term.get_mpz_t(), term.get_mpz_t(), static_cast<mp_bitcnt_t>(exps[i] - emin));
+    m += term;
+  }
+}
+}  // namespace
+
+std::optional<Certified_number> certified_ball(const dd::Ball& b, int bits) {
+  if (!b.ok()) return std::nullopt;
+  if (b.r == 0) return Certified_number::from_rational(exact_rational(b.hi) + exact_rational(b.lo));
+  const int digits = decimal_digits_for_bits(bits);
+  Certified_number c;
+  c.value = b.hi + b.lo;  // the centre, rounded to nearest
+  i128 lo, hi;
+  long sl, su;
+  if (digits <= 27 && decimal_end(b, digits, true, lo, sl) && decimal_end(b, digits, false, hi, su)) {
+    if (sl == su) {
+      // (hi − lo) / min(|lo|, |hi|) <= 2^-bits: lo, hi of one sign, and the
+      // integer hi − lo at most floor(min / 2^bits).
+      if ((lo > 0) != (hi > 0) || lo == 0 || hi == 0) return std::nullopt;
+      const i128 m = lo > 0 ? lo : -hi;
+      if (!(hi - lo <= (bits < 127 ? m >> bits : 0))) return std::nullopt;
+      c.lower = decimal_from(lo, sl);
+      c.upper = decimal_from(hi, su);
+      return c;
+    }
+    c.lower = decimal_from(lo, sl);
+    c.upper = decimal_from(hi, su);
+  } else {  // the exact conversion of the ball's ends
+    Integer m;
+    long e = 0;
+    exact_sum(b.hi, b.lo, -b.r, m, e);
+    c.lower = decimal_bound(m, e, digits, true);
+    exact_sum(b.hi, b.lo, b.r, m, e);
+    c.upper = decimal_bound(m, e, digits, false);
+  }
+  if (!c.relative_width_at_most(bits)) return std::nullopt;
+  return c;
 }
 
 }  // namespace internal

@@ -6,6 +6,7 @@
 // and check the mode.
 #include "internal/two_robot_fast.hpp"
 
+#include "internal/ball_decimal.hpp"
 #include "internal/double_double.hpp"
 #include "internal/two_robot_formulas.hpp"
 
@@ -587,47 +588,6 @@ std::optional<Tangent_balls> tangent_balls(const Frame& f, int side, const Tange
   return out;
 }
 
-// The exact value of a + b + c (doubles) as m · 2^e.
-void exact_sum(double a, double b, double c, Integer& m, long& e) {
-  int exps[3];
-  long mants[3];
-  long emin = 0;
-  bool any = false;
-  const double terms[3] = {a, b, c};
-  for (int i = 0; i < 3; ++i) {
-    mants[i] = 0;
-    if (terms[i] == 0) continue;
-    const double frac = std::frexp(terms[i], &exps[i]);        // terms[i] = frac 2^exp
-    mants[i] = static_cast<long>(std::ldexp(frac, 53));        // exact: 53 bits
-    exps[i] -= 53;
-    emin = any ? std::min<long>(emin, exps[i]) : exps[i];
-    any = true;
-  }
-  m = 0;
-  e = emin;
-  Integer term;
-  for (int i = 0; i < 3; ++i) {
-    if (mants[i] == 0) continue;
-    mpz_set_si(term.get_mpz_t(), mants[i]);
-    mpz_mul_2exp(term.get_mpz_t(), term.get_mpz_t(), static_cast<mp_bitcnt_t>(exps[i] - emin));
-    m += term;
-  }
-}
-
-// A ball's ends, rounded outward to the decimals of Certified_number::from_bounds.
-Certified_number certified(const Ball& b, int bits) {
-  if (b.r == 0) return Certified_number::from_rational(exact_rational(b.hi) + exact_rational(b.lo));
-  Integer m;
-  long e = 0;
-  const int digits = decimal_digits_for_bits(bits);
-  Certified_number c;
-  exact_sum(b.hi, b.lo, -b.r, m, e);
-  c.lower = decimal_bound(m, e, digits, true);
-  exact_sum(b.hi, b.lo, b.r, m, e);
-  c.upper = decimal_bound(m, e, digits, false);
-  c.value = b.hi + b.lo;  // the centre, rounded to nearest
-  return c;
-}
 }  // namespace
 
 std::optional<Tangent_point> tangent_point_dd(const Frame& f, int side,
@@ -641,11 +601,7 @@ std::optional<Tangent_point> tangent_point_dd(const Frame& f, int side,
 std::optional<Certified_number> root_sum_dd(const Rational& p, const Rational& q,
                                             const Rational& c, int bits) {
   if (bits > 64 || std::fegetround() != FE_TONEAREST) return std::nullopt;
-  const Ball b = (sqrt_nn(to_ball(p)) + sqrt_nn(to_ball(q))) / to_ball(c);
-  if (!b.ok()) return std::nullopt;
-  Certified_number out = certified(b, bits);
-  if (!out.relative_width_at_most(bits)) return std::nullopt;
-  return out;
+  return certified_ball((sqrt_nn(to_ball(p)) + sqrt_nn(to_ball(q))) / to_ball(c), bits);
 }
 
 std::optional<Tangent_outputs> tangent_outputs_dd(const Frame& f, int side,
@@ -653,11 +609,12 @@ std::optional<Tangent_outputs> tangent_outputs_dd(const Frame& f, int side,
   if (bits > 64) return std::nullopt;
   const std::optional<Tangent_balls> b = tangent_balls(f, side, iso, bits + 32);
   if (!b) return std::nullopt;
-  Tangent_outputs out{certified(b->s, bits), certified(b->x, bits), certified(b->y, bits),
-                      certified(b->T, bits), certified(b->t, bits)};
-  for (const Certified_number* c : {&out.s, &out.x, &out.y, &out.T, &out.t})
-    if (!c->relative_width_at_most(bits)) return std::nullopt;
-  return out;
+  std::optional<Certified_number> s, x, y, T, t;
+  if (!(s = certified_ball(b->s, bits)) || !(x = certified_ball(b->x, bits)) ||
+      !(y = certified_ball(b->y, bits)) || !(T = certified_ball(b->T, bits)) ||
+      !(t = certified_ball(b->t, bits)))
+    return std::nullopt;
+  return Tangent_outputs{std::move(*s), std::move(*x), std::move(*y), std::move(*T), std::move(*t)};
 }
 
 Tangent_point tangent_point(const Frame& f, int side, const Tangent_isolation& iso,

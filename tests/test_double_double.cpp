@@ -6,6 +6,7 @@
 // at 96 and at 600 bits on random frames.
 #include "reference.hpp"
 
+#include "internal/ball_decimal.hpp"
 #include "internal/double_double.hpp"
 #include "internal/frame.hpp"
 #include "internal/two_robot_fast.hpp"
@@ -223,6 +224,64 @@ TEST(DoubleDouble, RootSumAgreesWithMpfi) {
     EXPECT_TRUE(got->relative_width_at_most(64));
   }
   EXPECT_GE(certified, 1900);
+}
+
+// Balls to decimals in machine integers (internal::certified_ball) against
+// the exact rounding of the ball's ends (round_to_decimal of the rationals
+// hi + lo -+ r, as Certified_number::from_bounds rounds them): always an
+// enclosure of the ends, the same decimals except where a scaled end lies
+// within the scaled ball's rounding radius (~2^-20) of an integer.
+TEST(DoubleDouble, BallDecimalsAgreeWithExactRounding) {
+  std::mt19937_64 g(23);
+  int compared = 0, same = 0, tight = 0;
+  for (int i = 0; i < 40000; ++i) {
+    const int bits = std::vector<int>{1, 16, 32, 53, 64, 70}[g() % 6];
+    std::uniform_real_distribution<double> mant(1, 2);
+    double hi = std::ldexp(mant(g), static_cast<int>(g() % 200) - 80);
+    if (i % 7 == 0) hi = std::ldexp(std::round(std::ldexp(hi, 20)), -20);  // short binary
+    if (g() % 2) hi = -hi;
+    double lo = g() % 3 == 0 ? 0.0 : hi * 0x1p-53 * std::uniform_real_distribution<double>(-1, 1)(g);
+    const double c = hi + lo;
+    lo = lo - (c - hi);
+    hi = c;
+    const double r = std::abs(hi) * std::ldexp(mant(g), -bits + 1 - static_cast<int>(g() % 40));
+    const Ball b(hi, lo, r);
+    const Rational centre = exact_rational(hi) + exact_rational(lo);
+    const int digits = decimal_digits_for_bits(bits);
+    Certified_number ref;
+    ref.lower = round_to_decimal(centre - exact_rational(r), digits, true);
+    ref.upper = round_to_decimal(centre + exact_rational(r), digits, false);
+    const std::optional<Certified_number> got = internal::certified_ball(b, bits);
+    ++compared;
+    if (!got) {
+      EXPECT_FALSE(ref.relative_width_at_most(bits)) << hi << " " << lo << " " << r << " " << bits;
+      continue;
+    }
+    ++tight;
+    EXPECT_TRUE(got->relative_width_at_most(bits));
+    EXPECT_LE(got->lower, centre - exact_rational(r)) << hi << " " << lo << " " << r << " " << bits;
+    EXPECT_GE(got->upper, centre + exact_rational(r)) << hi << " " << lo << " " << r << " " << bits;
+    EXPECT_EQ(got->value, hi + lo);
+    if (got->lower == ref.lower && got->upper == ref.upper) ++same;
+  }
+  std::cout << "  balls: " << compared << ", tight: " << tight << ", same decimals: " << same << "\n";
+  EXPECT_GE(tight, compared * 8 / 10);
+  EXPECT_LT(tight, compared);
+  EXPECT_GE(same, tight - tight / 1000);
+  // Exact decimal ends stay exact: 1.25 -+ 0.25 is [1, 1.5] at 1 bit.
+  const auto exact = internal::certified_ball(Ball(1.25, 0, 0.25), 1);
+  ASSERT_TRUE(exact.has_value());
+  EXPECT_EQ(exact->lower, Rational(1));
+  EXPECT_EQ(exact->upper, Rational(3, 2));
+  // Poisoned, containing 0, not tight: declined.
+  EXPECT_FALSE(internal::certified_ball(Ball(1, 0, HUGE_VAL), 64).has_value());
+  EXPECT_FALSE(internal::certified_ball(Ball(1e-3, 0, 1e-2), 8).has_value());
+  EXPECT_FALSE(internal::certified_ball(Ball(1, 0, 0x1p-40), 64).has_value());
+  // An exact ball is its rational.
+  const auto point = internal::certified_ball(Ball(0.1, 0x1p-60, 0), 64);
+  ASSERT_TRUE(point.has_value());
+  EXPECT_TRUE(point->exact);
+  EXPECT_EQ(point->lower, exact_rational(0.1) + exact_rational(0x1p-60));
 }
 
 }  // namespace
