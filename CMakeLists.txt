@@ -65,6 +65,7 @@ add_library(ponyx
   src/algebraic.cpp
   src/two_robot.cpp
   src/two_robot_fast.cpp
+  src/frame.cpp
   src/online.cpp
   src/batch.cpp
   src/ratio.cpp

@@ -178,16 +178,21 @@ TEST(DecimalBound, AgreesWithRationalRoundingAndMpfr) {
 // and mixed coordinates.
 TEST(Frame, CommonDenominatorMatchesRationalArithmetic) {
   std::mt19937_64 g(31);
-  for (int i = 0; i < 3000; ++i) {
+  for (int i = 0; i < 6000; ++i) {
+    // Even i: no big coordinate, so that most frames take the machine-word
+    // construction (src/frame.cpp), some near its 2^61 limit.
+    const bool words = i % 2 == 0;
     auto coordinate = [&]() -> Rational {
-      switch (g() % 4) {
+      switch (g() % (words ? 3 : 4)) {
         case 0: return random_rational(g, -100000, 100000, 1000);
         case 1: {
           Rational x(static_cast<long>(g() % 2001) - 1000, 1 + static_cast<long>(g() % 97));
           x.canonicalize();
           return x;
         }
-        case 2: return Rational(static_cast<long>(g() % 21) - 10);
+        case 2:
+          if (g() % 4 == 0) return Rational(static_cast<long>(g() >> 3) * (g() % 2 ? 1 : -1));
+          return Rational(static_cast<long>(g() % 21) - 10);
         default: {
           Rational big(Integer(static_cast<unsigned long>(g())) * Integer(static_cast<unsigned long>(g())),
                        Integer(static_cast<unsigned long>(1 + g() % 1000000007)));

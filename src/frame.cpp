@@ -1,0 +1,132 @@
+// The exact frame of MATH.md §2.2 (internal/frame.hpp).
+#include "internal/frame.hpp"
+
+#include <cstdint>
+#include <numeric>
+
+namespace ponyx::internal {
+
+namespace {
+__extension__ typedef __int128 i128;
+__extension__ typedef unsigned __int128 u128;
+static_assert(GMP_NUMB_BITS == 64, "the machine-integer frame assumes 64-bit limbs");
+
+void set_integer(mpz_ptr z, u128 u, bool negative) {
+  mp_limb_t* limbs = mpz_limbs_write(z, 2);
+  limbs[0] = static_cast<mp_limb_t>(u);
+  limbs[1] = static_cast<mp_limb_t>(u >> 64);
+  const mp_size_t size = limbs[1] != 0 ? 2 : limbs[0] != 0 ? 1 : 0;
+  mpz_limbs_finish(z, negative ? -size : size);
+}
+
+// out = num / den (den > 0, below 2^126), canonical: the gcd taken in
+// machine words (den's first reduction leaves words when den fits one).
+void set_quotient(Rational& out, i128 num, u128 den) {
+  const bool negative = num < 0;
+  u128 u = negative ? -static_cast<u128>(num) : static_cast<u128>(num);
+  u128 g;
+  if (u == 0) {
+    g = den;
+  } else if (den >> 64 == 0) {
+    const auto d = static_cast<std::uint64_t>(den);
+    g = std::gcd(d, static_cast<std::uint64_t>(u % d));
+  } else {
+    u128 a = den, b = u;  // Euclid in 128 bits (rare: denominators above 2^64)
+    while (b != 0) {
+      const u128 t = a % b;
+      a = b;
+      b = t;
+    }
+    g = a;
+  }
+  if (g != 1) {
+    u /= g;
+    den /= g;
+  }
+  set_integer(mpq_numref(out.get_mpq_t()), u, negative);
+  set_integer(mpq_denref(out.get_mpq_t()), den, false);
+}
+
+// The coordinates over their common denominator n in machine words:
+// |X[i]| < 2^61 and n < 2^61, so that every product of two and the sum of
+// two such products fit in 127 bits. False otherwise.
+bool word_coordinates(const Rational* const (&xs)[8], std::int64_t (&X)[8], std::uint64_t& n) {
+  constexpr std::uint64_t limit = std::uint64_t{1} << 61;
+  n = 1;
+  for (const Rational* x : xs) {
+    const mpz_srcptr d = x->get_den_mpz_t();
+    if (mpz_size(d) != 1) return false;
+    const std::uint64_t dv = mpz_getlimbn(d, 0);
+    if (n % dv == 0) continue;
+    const std::uint64_t l = n / std::gcd(n, dv);
+    if (__builtin_mul_overflow(l, dv, &n) || n >= limit) return false;
+  }
+  for (int i = 0; i < 8; ++i) {
+    const mpz_srcptr num = xs[i]->get_num_mpz_t();
+    if (mpz_size(num) > 1) return false;
+    const std::uint64_t a = mpz_getlimbn(num, 0);  // 0 when num = 0
+    std::uint64_t m;
+    if (__builtin_mul_overflow(a, n / mpz_getlimbn(xs[i]->get_den_mpz_t(), 0), &m) || m >= limit)
+      return false;
+    X[i] = mpz_sgn(num) < 0 ? -static_cast<std::int64_t>(m) : static_cast<std::int64_t>(m);
+  }
+  return true;
+}
+}  // namespace
+
+Frame::Frame(const Two_robot_configuration& c)
+    : S(c.S), D(c.D), L(c.L), K(c.K), us(c.slow_speed), uf(c.fast_speed) {
+  v = uf / us;
+  v2 = v * v;
+  // The eight coordinates over one denominator n (their lcm; decimal input
+  // shares it): integer arithmetic, and one canonicalisation per field
+  // instead of one per rational operation; in machine words when they fit.
+  const Rational* const xs[8] = {&S.x, &S.y, &D.x, &D.y, &L.x, &L.y, &K.x, &K.y};
+  std::int64_t X[8];
+  std::uint64_t n = 0;
+  if (word_coordinates(xs, X, n)) {
+    const i128 Ex = X[6] - X[0], Ey = X[7] - X[1], Wx = X[2] - X[0], Wy = X[3] - X[1];
+    const i128 Hx = X[2] - X[6], Hy = X[3] - X[7], Ax = X[4] - X[0], Ay = X[5] - X[1];
+    const u128 n2 = static_cast<u128>(n) * n;
+    set_quotient(ex, Ex, n); set_quotient(ey, Ey, n);
+    set_quotient(wx, Wx, n); set_quotient(wy, Wy, n);
+    set_quotient(hx, Hx, n); set_quotient(hy, Hy, n);
+    set_quotient(k2, Ex * Ex + Ey * Ey, n2);
+    set_quotient(A, Ax * Ax + Ay * Ay, n2);
+    set_quotient(W, Wx * Wx + Wy * Wy, n2);
+    set_quotient(d2, Hx * Hx + Hy * Hy, n2);
+    set_quotient(p, Ex * Wx + Ey * Wy, n2);
+    set_quotient(q, Ex * Wy - Ey * Wx, n2);
+    set_quotient(eh, Ex * Hx + Ey * Hy, n2);
+    return;
+  }
+  Integer N = 1;
+  for (const Rational* x : xs)
+    if (mpz_cmp(N.get_mpz_t(), x->get_den_mpz_t()) != 0)
+      mpz_lcm(N.get_mpz_t(), N.get_mpz_t(), x->get_den_mpz_t());
+  Integer Y[8];
+  for (int i = 0; i < 8; ++i) {
+    mpz_divexact(Y[i].get_mpz_t(), N.get_mpz_t(), xs[i]->get_den_mpz_t());
+    Y[i] *= xs[i]->get_num();
+  }
+  const Integer Ex = Y[6] - Y[0], Ey = Y[7] - Y[1], Wx = Y[2] - Y[0], Wy = Y[3] - Y[1];
+  const Integer Hx = Y[2] - Y[6], Hy = Y[3] - Y[7], Ax = Y[4] - Y[0], Ay = Y[5] - Y[1];
+  const Integer N2 = N * N;
+  auto over = [](Rational& out, Integer num, const Integer& den) {
+    mpz_swap(out.get_num_mpz_t(), num.get_mpz_t());
+    out.get_den() = den;
+    out.canonicalize();
+  };
+  over(ex, Ex, N); over(ey, Ey, N);
+  over(wx, Wx, N); over(wy, Wy, N);
+  over(hx, Hx, N); over(hy, Hy, N);
+  over(k2, Ex * Ex + Ey * Ey, N2);
+  over(A, Ax * Ax + Ay * Ay, N2);
+  over(W, Wx * Wx + Wy * Wy, N2);
+  over(d2, Hx * Hx + Hy * Hy, N2);
+  over(p, Ex * Wx + Ey * Wy, N2);
+  over(q, Ex * Wy - Ey * Wx, N2);
+  over(eh, Ex * Hx + Ey * Hy, N2);
+}
+
+}  // namespace ponyx::internal
