@@ -47,6 +47,39 @@ void set_quotient(Rational& out, i128 num, u128 den) {
   set_integer(mpq_denref(out.get_mpq_t()), den, false);
 }
 
+// u mod 5 from its words (2^64 = 1 mod 5), and exact division by 5 as a
+// product with 5's inverse mod 2^128: no 128-bit division.
+bool divisible_by_5(u128 u) {
+  return (static_cast<std::uint64_t>(u) % 5 + static_cast<std::uint64_t>(u >> 64) % 5) % 5 == 0;
+}
+constexpr u128 inverse_of_5 = (static_cast<u128>(0xCCCCCCCCCCCCCCCCULL) << 64) | 0xCCCCCCCCCCCCCCCDULL;
+static_assert(static_cast<u128>(5) * inverse_of_5 == 1, "5 · 5^-1 = 1 mod 2^128");
+
+// out = num / (2^twos 5^fives) (below 2^126), canonical: the common factors
+// 2 and 5 cancelled directly (decimal input: n a power of 10).
+void set_decimal_quotient(Rational& out, i128 num, int twos, int fives) {
+  const bool negative = num < 0;
+  u128 u = negative ? -static_cast<u128>(num) : static_cast<u128>(num);
+  if (u == 0) {
+    twos = fives = 0;
+  } else {
+    const auto low = static_cast<std::uint64_t>(u);
+    const int zeros = low != 0 ? __builtin_ctzll(low)
+                               : 64 + __builtin_ctzll(static_cast<std::uint64_t>(u >> 64));
+    const int shift = zeros < twos ? zeros : twos;
+    u >>= shift;
+    twos -= shift;
+    while (fives > 0 && divisible_by_5(u)) {
+      u *= inverse_of_5;
+      --fives;
+    }
+  }
+  u128 den = 1;
+  for (int i = 0; i < fives; ++i) den *= 5;
+  set_integer(mpq_numref(out.get_mpq_t()), u, negative);
+  set_integer(mpq_denref(out.get_mpq_t()), den << twos, false);
+}
+
 // The coordinates over their common denominator n in machine words:
 // |X[i]| < 2^61 and n < 2^61, so that every product of two and the sum of
 // two such products fit in 127 bits. False otherwise.
@@ -87,17 +120,28 @@ Frame::Frame(const Two_robot_configuration& c)
   if (word_coordinates(xs, X, n)) {
     const i128 Ex = X[6] - X[0], Ey = X[7] - X[1], Wx = X[2] - X[0], Wy = X[3] - X[1];
     const i128 Hx = X[2] - X[6], Hy = X[3] - X[7], Ax = X[4] - X[0], Ay = X[5] - X[1];
+    // n = 2^twos 5^fives (decimal input) or not.
+    int twos = __builtin_ctzll(n), fives = 0;
+    std::uint64_t rest = n >> twos;
+    while (rest % 5 == 0) {
+      rest /= 5;
+      ++fives;
+    }
+    Rational* const linear[6] = {&ex, &ey, &wx, &wy, &hx, &hy};
+    const i128 linear_num[6] = {Ex, Ey, Wx, Wy, Hx, Hy};
+    Rational* const quadratic[7] = {&k2, &A, &W, &d2, &p, &q, &eh};
+    const i128 quadratic_num[7] = {Ex * Ex + Ey * Ey, Ax * Ax + Ay * Ay, Wx * Wx + Wy * Wy,
+                                   Hx * Hx + Hy * Hy, Ex * Wx + Ey * Wy, Ex * Wy - Ey * Wx,
+                                   Ex * Hx + Ey * Hy};
     const u128 n2 = static_cast<u128>(n) * n;
-    set_quotient(ex, Ex, n); set_quotient(ey, Ey, n);
-    set_quotient(wx, Wx, n); set_quotient(wy, Wy, n);
-    set_quotient(hx, Hx, n); set_quotient(hy, Hy, n);
-    set_quotient(k2, Ex * Ex + Ey * Ey, n2);
-    set_quotient(A, Ax * Ax + Ay * Ay, n2);
-    set_quotient(W, Wx * Wx + Wy * Wy, n2);
-    set_quotient(d2, Hx * Hx + Hy * Hy, n2);
-    set_quotient(p, Ex * Wx + Ey * Wy, n2);
-    set_quotient(q, Ex * Wy - Ey * Wx, n2);
-    set_quotient(eh, Ex * Hx + Ey * Hy, n2);
+    for (int i = 0; i < 6; ++i) {
+      if (rest == 1) set_decimal_quotient(*linear[i], linear_num[i], twos, fives);
+      else set_quotient(*linear[i], linear_num[i], n);
+    }
+    for (int i = 0; i < 7; ++i) {
+      if (rest == 1) set_decimal_quotient(*quadratic[i], quadratic_num[i], 2 * twos, 2 * fives);
+      else set_quotient(*quadratic[i], quadratic_num[i], n2);
+    }
     return;
   }
   Integer N = 1;

@@ -510,6 +510,14 @@ bool decimal_end(const dd::Ball& b, int digits, bool down, i128& N, long& sh) {
   return false;
 }
 
+// u mod 5 from its words (2^64 = 1 mod 5), and exact division by 5 as a
+// product with 5's inverse mod 2^128: no 128-bit division.
+bool divisible_by_5(u128 u) {
+  return (static_cast<std::uint64_t>(u) % 5 + static_cast<std::uint64_t>(u >> 64) % 5) % 5 == 0;
+}
+constexpr u128 inverse_of_5 = (static_cast<u128>(0xCCCCCCCCCCCCCCCCULL) << 64) | 0xCCCCCCCCCCCCCCCDULL;
+static_assert(static_cast<u128>(5) * inverse_of_5 == 1, "5 · 5^-1 = 1 mod 2^128");
+
 void set_integer(mpz_ptr z, i128 x) {
   const bool negative = x < 0;
   const auto u = static_cast<u128>(negative ? -x : x);
@@ -520,16 +528,18 @@ void set_integer(mpz_ptr z, i128 x) {
   mpz_limbs_finish(z, negative ? -size : size);
 }
 
-// N · 10^-sh, canonical (decimal_rational in machine integers).
-Rational decimal_from(i128 N, long sh) {
-  Rational r;
-  if (N == 0) return r;
-  if (sh <= 0) {
-    set_integer(mpq_numref(r.get_mpq_t()), N);
-    Integer p;
-    mpz_mul(mpq_numref(r.get_mpq_t()), mpq_numref(r.get_mpq_t()),
-            power(10, static_cast<unsigned long>(-sh), p).get_mpz_t());
-    return r;
+// r = N · 10^-sh, canonical (decimal_rational in machine integers), into
+// r's own limbs.
+void set_decimal(Rational& r, i128 N, long sh) {
+  const mpz_ptr num = mpq_numref(r.get_mpq_t()), den = mpq_denref(r.get_mpq_t());
+  if (N == 0 || sh <= 0) {
+    set_integer(num, N);
+    mpz_set_ui(den, 1);
+    if (N != 0 && sh < 0) {
+      Integer p;
+      mpz_mul(num, num, power(10, static_cast<unsigned long>(-sh), p).get_mpz_t());
+    }
+    return;
   }
   const bool negative = N < 0;
   auto u = static_cast<u128>(negative ? -N : N);
@@ -541,14 +551,13 @@ Rational decimal_from(i128 N, long sh) {
   twos = std::min(twos, k);
   u >>= twos;
   unsigned long fives = 0;
-  while (fives < k && u % 5 == 0) {
-    u /= 5;
+  while (fives < k && divisible_by_5(u)) {
+    u *= inverse_of_5;  // u / 5, exact
     ++fives;
   }
-  set_integer(mpq_numref(r.get_mpq_t()), negative ? -static_cast<i128>(u) : static_cast<i128>(u));
+  set_integer(num, negative ? -static_cast<i128>(u) : static_cast<i128>(u));
   Integer p;
-  mpz_mul_2exp(mpq_denref(r.get_mpq_t()), power(5, k - fives, p).get_mpz_t(), k - twos);
-  return r;
+  mpz_mul_2exp(den, power(5, k - fives, p).get_mpz_t(), k - twos);
 }
 
 // The exact value of a + b + c (doubles) as m · 2^e.
@@ -579,27 +588,33 @@ void exact_sum(double a, double b, double c, Integer& m, long& e) {
 }
 }  // namespace
 
-std::optional<Certified_number> certified_ball(const dd::Ball& b, int bits) {
-  if (!b.ok()) return std::nullopt;
-  if (b.r == 0) return Certified_number::from_rational(exact_rational(b.hi) + exact_rational(b.lo));
-  const int digits = decimal_digits_for_bits(bits);
-  Certified_number c;
+bool certified_ball(const dd::Ball& b, int bits, Certified_number& c) {
+  if (!b.ok()) return false;
+  c.algebraic.reset();
   c.value = b.hi + b.lo;  // the centre, rounded to nearest
+  if (b.r == 0) {
+    c.lower = exact_rational(b.hi) + exact_rational(b.lo);
+    c.upper = c.lower;
+    c.exact = true;
+    return true;
+  }
+  c.exact = false;
+  const int digits = decimal_digits_for_bits(bits);
   i128 lo, hi;
   long sl, su;
   if (digits <= 27 && decimal_end(b, digits, true, lo, sl) && decimal_end(b, digits, false, hi, su)) {
     if (sl == su) {
       // (hi − lo) / min(|lo|, |hi|) <= 2^-bits: lo, hi of one sign, and the
       // integer hi − lo at most floor(min / 2^bits).
-      if ((lo > 0) != (hi > 0) || lo == 0 || hi == 0) return std::nullopt;
+      if ((lo > 0) != (hi > 0) || lo == 0 || hi == 0) return false;
       const i128 m = lo > 0 ? lo : -hi;
-      if (!(hi - lo <= (bits < 127 ? m >> bits : 0))) return std::nullopt;
-      c.lower = decimal_from(lo, sl);
-      c.upper = decimal_from(hi, su);
-      return c;
+      if (!(hi - lo <= (bits < 127 ? m >> bits : 0))) return false;
+      set_decimal(c.lower, lo, sl);
+      set_decimal(c.upper, hi, su);
+      return true;
     }
-    c.lower = decimal_from(lo, sl);
-    c.upper = decimal_from(hi, su);
+    set_decimal(c.lower, lo, sl);
+    set_decimal(c.upper, hi, su);
   } else {  // the exact conversion of the ball's ends
     Integer m;
     long e = 0;
@@ -608,8 +623,7 @@ std::optional<Certified_number> certified_ball(const dd::Ball& b, int bits) {
     exact_sum(b.hi, b.lo, b.r, m, e);
     c.upper = decimal_bound(m, e, digits, false);
   }
-  if (!c.relative_width_at_most(bits)) return std::nullopt;
-  return c;
+  return c.relative_width_at_most(bits);
 }
 
 }  // namespace internal

@@ -314,8 +314,8 @@ Certified_number certify_root_sum(const Rational& p, const Rational& q, const Ra
                                   int bits, bool describe) {
   auto rp = exact_sqrt(p), rq = exact_sqrt(q);
   if (rp && rq) return Certified_number::from_rational((*rp + *rq) / c);
-  if (!describe)
-    if (auto fast = internal::root_sum_dd(p, q, c, bits)) return *fast;  // double-double balls
+  if (Certified_number fast; !describe && internal::root_sum_dd(p, q, c, bits, fast))
+    return fast;  // from double-double balls
   internal::Polynomial_1 I;
   if (describe) {
     Rational c2 = c * c;
@@ -536,33 +536,27 @@ Result solve_normalized(const Two_robot_configuration& c, const Solve_options& o
     const auto iso = internal::isolate_tangent_minimiser(f, side, &evaluations);
     filter_evaluations += evaluations;
     if (iso) {
-      Handover h;
+      // The outputs are written in place (moving a Certified_number in allocates).
+      r.parameter_name = "s";
+      r.parameter.emplace();
+      Handover& h = r.handovers.emplace_back();
       h.from = c.slow_id;
       h.to = c.fast_id;
       // s* is the unique global minimiser of f on the arc, so T = f(s*)/u_f.
-      if (auto out = internal::tangent_outputs_dd(f, side, *iso, bits)) {  // up to 64 bits
-        r.parameter_name = "s";
-        r.parameter = std::move(out->s);
-        r.delivery_time = std::move(out->T);
-        h.x = std::move(out->x);
-        h.y = std::move(out->y);
-        h.time = std::move(out->t);
-        r.handovers.push_back(std::move(h));
-        return r;
-      }
+      if (internal::tangent_outputs_dd(f, side, *iso, bits,
+                                       {&*r.parameter, &h.x, &h.y, &r.delivery_time, &h.time}))
+        return r;  // up to 64 bits
       Memo<internal::Tangent_point> memo;  // shared by the five outputs
       auto at = [&](mpfr_prec_t p) -> const internal::Tangent_point& {
         return at_precision(memo, p, [&](mpfr_prec_t q) {
           return internal::tangent_point(f, side, *iso, q);  // MPFI
         });
       };
-      r.parameter_name = "s";
       r.parameter = internal::certify([&](mpfr_prec_t p) { return at(p).s; }, bits, nullptr);
       r.delivery_time = internal::certify([&](mpfr_prec_t p) { return at(p).T; }, bits, nullptr);
       h.x = internal::certify([&](mpfr_prec_t p) { return at(p).x; }, bits, nullptr);
       h.y = internal::certify([&](mpfr_prec_t p) { return at(p).y; }, bits, nullptr);
       h.time = internal::certify([&](mpfr_prec_t p) { return at(p).t; }, bits, nullptr);
-      r.handovers.push_back(h);
       return r;
     }
   }

@@ -598,23 +598,19 @@ std::optional<Tangent_point> tangent_point_dd(const Frame& f, int side,
                        to_interval(b->T, prec), to_interval(b->t, prec)};
 }
 
-std::optional<Certified_number> root_sum_dd(const Rational& p, const Rational& q,
-                                            const Rational& c, int bits) {
-  if (bits > 64 || std::fegetround() != FE_TONEAREST) return std::nullopt;
-  return certified_ball((sqrt_nn(to_ball(p)) + sqrt_nn(to_ball(q))) / to_ball(c), bits);
+bool root_sum_dd(const Rational& p, const Rational& q, const Rational& c, int bits,
+                 Certified_number& out) {
+  if (bits > 64 || std::fegetround() != FE_TONEAREST) return false;
+  return certified_ball((sqrt_nn(to_ball(p)) + sqrt_nn(to_ball(q))) / to_ball(c), bits, out);
 }
 
-std::optional<Tangent_outputs> tangent_outputs_dd(const Frame& f, int side,
-                                                  const Tangent_isolation& iso, int bits) {
-  if (bits > 64) return std::nullopt;
+bool tangent_outputs_dd(const Frame& f, int side, const Tangent_isolation& iso, int bits,
+                        const Tangent_outputs& out) {
+  if (bits > 64) return false;
   const std::optional<Tangent_balls> b = tangent_balls(f, side, iso, bits + 32);
-  if (!b) return std::nullopt;
-  std::optional<Certified_number> s, x, y, T, t;
-  if (!(s = certified_ball(b->s, bits)) || !(x = certified_ball(b->x, bits)) ||
-      !(y = certified_ball(b->y, bits)) || !(T = certified_ball(b->T, bits)) ||
-      !(t = certified_ball(b->t, bits)))
-    return std::nullopt;
-  return Tangent_outputs{std::move(*s), std::move(*x), std::move(*y), std::move(*T), std::move(*t)};
+  return b && certified_ball(b->s, bits, *out.s) && certified_ball(b->x, bits, *out.x) &&
+         certified_ball(b->y, bits, *out.y) && certified_ball(b->T, bits, *out.T) &&
+         certified_ball(b->t, bits, *out.t);
 }
 
 Tangent_point tangent_point(const Frame& f, int side, const Tangent_isolation& iso,

@@ -179,8 +179,9 @@ TEST(DoubleDouble, TangentPointAgreesWithMpfi) {
     const internal::Interval* exact[] = {&ref.s, &ref.x, &ref.y, &ref.T, &ref.t};
     const internal::Interval* mpfi[] = {&mp.s, &mp.x, &mp.y, &mp.T, &mp.t};
     // the certified outputs straight from the balls: decimal ends around the reference
-    if (const auto out = internal::tangent_outputs_dd(f, side, *iso, 64)) {
-      const Certified_number* c[] = {&out->s, &out->x, &out->y, &out->T, &out->t};
+    Certified_number out[5];
+    if (internal::tangent_outputs_dd(f, side, *iso, 64, {&out[0], &out[1], &out[2], &out[3], &out[4]})) {
+      const Certified_number* c[] = {&out[0], &out[1], &out[2], &out[3], &out[4]};
       for (int k = 0; k < 5; ++k) {
         EXPECT_LE(c[k]->lower, exact[k]->lower()) << "output " << k << " of frame " << i;
         EXPECT_GE(c[k]->upper, exact[k]->upper()) << "output " << k << " of frame " << i;
@@ -213,8 +214,8 @@ TEST(DoubleDouble, RootSumAgreesWithMpfi) {
     const Rational p = i % 10 == 0 ? Rational(0) : random_rational(g, 0, 10000000, 1000000);
     const Rational q = random_rational(g, 1, 10000000, 1000000);
     const Rational c = random_rational(g, 1, 100000, 1000);
-    const auto got = internal::root_sum_dd(p, q, c, 64);
-    if (!got) continue;
+    std::optional<Certified_number> got(std::in_place);
+    if (!internal::root_sum_dd(p, q, c, 64, *got)) continue;
     ++certified;
     const internal::Interval ref =
         (sqrt_nonneg(internal::Interval(p, 600)) + sqrt_nonneg(internal::Interval(q, 600))) /
@@ -224,6 +225,12 @@ TEST(DoubleDouble, RootSumAgreesWithMpfi) {
     EXPECT_TRUE(got->relative_width_at_most(64));
   }
   EXPECT_GE(certified, 1900);
+}
+
+std::optional<Certified_number> ball_decimals(const Ball& b, int bits) {
+  std::optional<Certified_number> c(std::in_place);
+  if (!internal::certified_ball(b, bits, *c)) c.reset();
+  return c;
 }
 
 // Balls to decimals in machine integers (internal::certified_ball) against
@@ -251,7 +258,7 @@ TEST(DoubleDouble, BallDecimalsAgreeWithExactRounding) {
     Certified_number ref;
     ref.lower = round_to_decimal(centre - exact_rational(r), digits, true);
     ref.upper = round_to_decimal(centre + exact_rational(r), digits, false);
-    const std::optional<Certified_number> got = internal::certified_ball(b, bits);
+    const std::optional<Certified_number> got = ball_decimals(b, bits);
     ++compared;
     if (!got) {
       EXPECT_FALSE(ref.relative_width_at_most(bits)) << hi << " " << lo << " " << r << " " << bits;
@@ -269,16 +276,16 @@ TEST(DoubleDouble, BallDecimalsAgreeWithExactRounding) {
   EXPECT_LT(tight, compared);
   EXPECT_GE(same, tight - tight / 1000);
   // Exact decimal ends stay exact: 1.25 -+ 0.25 is [1, 1.5] at 1 bit.
-  const auto exact = internal::certified_ball(Ball(1.25, 0, 0.25), 1);
+  const auto exact = ball_decimals(Ball(1.25, 0, 0.25), 1);
   ASSERT_TRUE(exact.has_value());
   EXPECT_EQ(exact->lower, Rational(1));
   EXPECT_EQ(exact->upper, Rational(3, 2));
   // Poisoned, containing 0, not tight: declined.
-  EXPECT_FALSE(internal::certified_ball(Ball(1, 0, HUGE_VAL), 64).has_value());
-  EXPECT_FALSE(internal::certified_ball(Ball(1e-3, 0, 1e-2), 8).has_value());
-  EXPECT_FALSE(internal::certified_ball(Ball(1, 0, 0x1p-40), 64).has_value());
+  EXPECT_FALSE(ball_decimals(Ball(1, 0, HUGE_VAL), 64).has_value());
+  EXPECT_FALSE(ball_decimals(Ball(1e-3, 0, 1e-2), 8).has_value());
+  EXPECT_FALSE(ball_decimals(Ball(1, 0, 0x1p-40), 64).has_value());
   // An exact ball is its rational.
-  const auto point = internal::certified_ball(Ball(0.1, 0x1p-60, 0), 64);
+  const auto point = ball_decimals(Ball(0.1, 0x1p-60, 0), 64);
   ASSERT_TRUE(point.has_value());
   EXPECT_TRUE(point->exact);
   EXPECT_EQ(point->lower, exact_rational(0.1) + exact_rational(0x1p-60));

@@ -6,7 +6,6 @@
 
 #include <ponyx/certified.hpp>
 
-#include <optional>
 
 namespace ponyx::internal {
 
@@ -19,8 +18,9 @@ namespace ponyx::internal {
 /// the GMP conversion (decimal_bound) takes over, as it does out of range
 /// (more than 27 digits, |sh| > 44) — so the result is that of the exact
 /// rounding of a value between the ball's end and its scaled enclosure.
-/// nullopt: not tight, a poisoned ball, or one not bounded away from 0.
-std::optional<Certified_number> certified_ball(const dd::Ball& b, int bits);
+/// Written into `out` (its numbers' limbs reused); false, with `out`
+/// unspecified: not tight, a poisoned ball, or one not bounded away from 0.
+bool certified_ball(const dd::Ball& b, int bits, Certified_number& out);
 
 }  // namespace ponyx::internal
 

@@ -87,20 +87,24 @@ Tangent_point tangent_point(const Frame& f, int side, const Tangent_isolation& i
 std::optional<Tangent_point> tangent_point_dd(const Frame& f, int side,
                                               const Tangent_isolation& iso, mpfr_prec_t prec);
 
+/// (√p + √q)/c (p, q >= 0, c > 0: the solo cases' T) certified from
+/// double-double balls for bits <= 64, into `out`; false (`out`
+/// unspecified) where they decline.
+bool root_sum_dd(const Rational& p, const Rational& q, const Rational& c, int bits,
+                 Certified_number& out);
+
+/// Where tangent_outputs_dd writes: the caller's result fields, filled in
+/// place (a Certified_number moved into place would allocate afresh).
+struct Tangent_outputs {
+  Certified_number *s, *x, *y, *T, *t;
+};
 /// The five outputs certified straight from the double-double balls (their
 /// ends rounded outward to decimals, as Certified_number::from_bounds), for
-/// bits <= 64; nullopt where a ball is poisoned or an output is not 2^-bits
-/// tight (then certify() with tangent_point decides, at higher precisions).
-/// (√p + √q)/c (p, q >= 0, c > 0: the solo cases' T) certified from
-/// double-double balls for bits <= 64; nullopt where they decline.
-std::optional<Certified_number> root_sum_dd(const Rational& p, const Rational& q,
-                                            const Rational& c, int bits);
-
-struct Tangent_outputs {
-  Certified_number s, x, y, T, t;
-};
-std::optional<Tangent_outputs> tangent_outputs_dd(const Frame& f, int side,
-                                                  const Tangent_isolation& iso, int bits);
+/// bits <= 64; false (the outputs unspecified) where a ball is poisoned or
+/// an output is not 2^-bits tight (then certify() with tangent_point
+/// decides, at higher precisions).
+bool tangent_outputs_dd(const Frame& f, int side, const Tangent_isolation& iso, int bits,
+                        const Tangent_outputs& out);
 
 }  // namespace ponyx::internal
 
