@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <numeric>
+#include <vector>
 
 namespace ponyx::internal {
 
@@ -11,11 +12,13 @@ __extension__ typedef __int128 i128;
 __extension__ typedef unsigned __int128 u128;
 static_assert(GMP_NUMB_BITS == 64, "the machine-integer frame assumes 64-bit limbs");
 
+// z = ±u, into z's limbs (one word needs no reallocation: mpz_init gives one).
 void set_integer(mpz_ptr z, u128 u, bool negative) {
-  mp_limb_t* limbs = mpz_limbs_write(z, 2);
+  const auto high = static_cast<mp_limb_t>(u >> 64);
+  const mp_size_t size = high != 0 ? 2 : u != 0 ? 1 : 0;
+  mp_limb_t* limbs = mpz_limbs_write(z, size > 0 ? size : 1);
   limbs[0] = static_cast<mp_limb_t>(u);
-  limbs[1] = static_cast<mp_limb_t>(u >> 64);
-  const mp_size_t size = limbs[1] != 0 ? 2 : limbs[0] != 0 ? 1 : 0;
+  if (size == 2) limbs[1] = high;
   mpz_limbs_finish(z, negative ? -size : size);
 }
 
@@ -107,10 +110,42 @@ bool word_coordinates(const Rational* const (&xs)[8], std::int64_t (&X)[8], std:
 }
 }  // namespace
 
-Frame::Frame(const Two_robot_configuration& c)
-    : S(c.S), D(c.D), L(c.L), K(c.K), us(c.slow_speed), uf(c.fast_speed) {
-  v = uf / us;
-  v2 = v * v;
+namespace {
+// The pool of finished frames' numbers (a few: frames nest only shallowly).
+thread_local std::vector<std::unique_ptr<Frame_numbers>> pool;
+
+Frame_numbers* acquire() {
+  if (pool.empty()) return new Frame_numbers;
+  Frame_numbers* n = pool.back().release();
+  pool.pop_back();
+  return n;
+}
+}  // namespace
+
+void Frame::Release::operator()(Frame_numbers* n) const {
+  if (pool.size() < 8) pool.emplace_back(n);
+  else delete n;
+}
+
+Frame::Frame(const Point_2& S_, const Point_2& D_, const Point_2& L_, const Point_2& K_,
+             const Rational& slow_speed, const Rational& fast_speed)
+    : numbers_(acquire()), S(S_), D(D_), L(L_), K(K_), us(slow_speed), uf(fast_speed),
+      v(numbers_->v), v2(numbers_->v2), ex(numbers_->ex), ey(numbers_->ey), wx(numbers_->wx),
+      wy(numbers_->wy), hx(numbers_->hx), hy(numbers_->hy), k2(numbers_->k2), A(numbers_->A),
+      W(numbers_->W), d2(numbers_->d2), p(numbers_->p), q(numbers_->q), eh(numbers_->eh),
+      gap(numbers_->gap), v_minus(numbers_->v_minus), v_plus(numbers_->v_plus) {
+  mpq_div(v.get_mpq_t(), uf.get_mpq_t(), us.get_mpq_t());
+  mpq_mul(v2.get_mpq_t(), v.get_mpq_t(), v.get_mpq_t());
+  mpz_sub(mpq_numref(v_minus.get_mpq_t()), mpq_numref(v.get_mpq_t()), mpq_denref(v.get_mpq_t()));
+  mpz_set(mpq_denref(v_minus.get_mpq_t()), mpq_denref(v.get_mpq_t()));
+  mpz_add(mpq_numref(v_plus.get_mpq_t()), mpq_numref(v.get_mpq_t()), mpq_denref(v.get_mpq_t()));
+  mpz_set(mpq_denref(v_plus.get_mpq_t()), mpq_denref(v.get_mpq_t()));
+  coordinates();
+  mpq_mul(gap.get_mpq_t(), v2.get_mpq_t(), A.get_mpq_t());
+  mpq_sub(gap.get_mpq_t(), k2.get_mpq_t(), gap.get_mpq_t());
+}
+
+void Frame::coordinates() {
   // The eight coordinates over one denominator n (their lcm; decimal input
   // shares it): integer arithmetic, and one canonicalisation per field
   // instead of one per rational operation; in machine words when they fit.

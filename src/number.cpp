@@ -518,13 +518,15 @@ bool divisible_by_5(u128 u) {
 constexpr u128 inverse_of_5 = (static_cast<u128>(0xCCCCCCCCCCCCCCCCULL) << 64) | 0xCCCCCCCCCCCCCCCDULL;
 static_assert(static_cast<u128>(5) * inverse_of_5 == 1, "5 · 5^-1 = 1 mod 2^128");
 
+// z = x, into z's limbs (one word needs no reallocation: mpz_init gives one).
 void set_integer(mpz_ptr z, i128 x) {
   const bool negative = x < 0;
   const auto u = static_cast<u128>(negative ? -x : x);
-  mp_limb_t* limbs = mpz_limbs_write(z, 2);
+  const auto high = static_cast<mp_limb_t>(u >> 64);
+  const mp_size_t size = high != 0 ? 2 : u != 0 ? 1 : 0;
+  mp_limb_t* limbs = mpz_limbs_write(z, size > 0 ? size : 1);
   limbs[0] = static_cast<mp_limb_t>(u);
-  limbs[1] = static_cast<mp_limb_t>(u >> 64);
-  const mp_size_t size = limbs[1] != 0 ? 2 : limbs[0] != 0 ? 1 : 0;
+  if (size == 2) limbs[1] = high;
   mpz_limbs_finish(z, negative ? -size : size);
 }
 

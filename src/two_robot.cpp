@@ -388,7 +388,7 @@ bool has_on_region_F(const Two_robot_configuration& c, const Point_2& M) {
 }
 
 namespace {
-bool fast_solo(const Frame& f) { return f.k2 <= f.v2 * f.A; }  // |KS|² <= v² |LS|²
+bool fast_solo(const Frame& f) { return sgn(f.gap) <= 0; }  // |KS|² <= v² |LS|²
 
 bool slow_solo(const Frame& f) {
   if (auto decided = internal::filtered_slow_solo(f)) return *decided;

@@ -136,6 +136,12 @@ Jet<T> sqrt_jet(const Jet<T>& a) {
   return {r, d, (a.dd - (d * d + d * d)) / two_r};
 }
 
+// 0 or 1 as a Rational, without constructing one (an allocation) each time.
+const Rational& constant(int k) {
+  static const Rational values[2] = {Rational(0), Rational(1)};
+  return values[k];
+}
+
 // ---- f(s) = v(a + s) + |MD(s)| on the arc (MATH.md §2.2) -----------------
 // α = c0 + c1 s + c2 s² with c0 = (k² − v²a²)/(2k²), c1 = −v²a/k²,
 // c2 = (1 − v²)/(2k²); β = side·√(s²/k² − α²). In the orthonormal frame
@@ -149,11 +155,11 @@ struct Oval_f {
   /// From the frame's rationals and the exact differences (no cancellation
   /// in T): c0 = gap/(2k²), c1 = −v²a/k², c2 = −(v − 1)(v + 1)/(2k²).
   template <class Conv, class Sqrt>
-  Oval_f(const Frame& f, const Oval_exact& r, int side, Conv conv, Sqrt sq)
-      : zero(conv(Rational(0))), one(conv(Rational(1))), a(sq(conv(f.A))), v(conv(f.v)),
-        k2(conv(f.k2)), inv_k2(one / k2), c0(conv(r.gap) * inv_k2 / (one + one)),
+  Oval_f(const Frame& f, int side, Conv conv, Sqrt sq)
+      : zero(conv(constant(0))), one(conv(constant(1))), a(sq(conv(f.A))), v(conv(f.v)),
+        k2(conv(f.k2)), inv_k2(one / k2), c0(conv(f.gap) * inv_k2 / (one + one)),
         c1((zero - conv(f.v2) * a) * inv_k2),
-        c2((zero - conv(r.v_minus) * conv(r.v_plus)) * inv_k2 / (one + one)),
+        c2((zero - conv(f.v_minus) * conv(f.v_plus)) * inv_k2 / (one + one)),
         p(conv(f.p)), q(side > 0 ? conv(f.q) : zero - conv(f.q)), sd(sq(conv(f.W))) {}
 
   /// From values already in T.
@@ -208,13 +214,13 @@ struct Oval_f {
   }
 };
 
-Oval_f<double> double_oval(const Frame& f, const Oval_exact& r, int side) {
+Oval_f<double> double_oval(const Frame& f, int side) {
   return Oval_f<double>(
-      f, r, side, [](const Rational& q) { return to_double(q); }, [](double x) { return sqrt_nn(x); });
+      f, side, [](const Rational& q) { return to_double(q); }, [](double x) { return sqrt_nn(x); });
 }
-Oval_f<I> interval_oval(const Frame& f, const Oval_exact& r, int side) {  // inside Protect only
+Oval_f<I> interval_oval(const Frame& f, int side) {  // inside Protect only
   return Oval_f<I>(
-      f, r, side, [](const Rational& q) { return to_I(q); }, [](const I& x) { return sqrt_nn(x); });
+      f, side, [](const Rational& q) { return to_I(q); }, [](const I& x) { return sqrt_nn(x); });
 }
 
 // The candidate minimiser in plain double (a guess: it decides nothing).
@@ -393,9 +399,8 @@ std::optional<Tangent_isolation> isolate_tangent_minimiser(const Frame& f, int s
   // s± = (k − va)/(v ± 1) = (k² − v²a²)/((k + va)(v ± 1)): numerator and v ± 1
   // exact rationals, so neither k ≈ va (near the fast-solo boundary) nor
   // v ≈ 1 cancels digits (nor do α's coefficients).
-  Oval_exact exact{f.k2 - f.v2 * f.A, f.v - 1, f.v + 1};
-  const Rational &gap = exact.gap, &v_plus = exact.v_plus, &v_minus = exact.v_minus;
-  const Oval_f<double> Fd = double_oval(f, exact, side);
+  const Rational &gap = f.gap, &v_plus = f.v_plus, &v_minus = f.v_minus;
+  const Oval_f<double> Fd = double_oval(f, side);
   const double kd = std::sqrt(Fd.k2), ad = Fd.a, vd = Fd.v, gd = to_double(gap);
   const double spd = gd / ((kd + vd * ad) * to_double(v_plus));
   const double smd = gd / ((kd + vd * ad) * to_double(v_minus));
@@ -405,7 +410,7 @@ std::optional<Tangent_isolation> isolate_tangent_minimiser(const Frame& f, int s
 
   // Phase 2, double intervals: the proof.
   Protect guard;
-  const Oval_f<I> F = interval_oval(f, exact, side);
+  const Oval_f<I> F = interval_oval(f, side);
   const I k_plus_va = sqrt_nn(to_I(f.k2)) + to_I(f.v) * F.a;
   const I sp = to_I(gap) / (k_plus_va * to_I(v_plus)), sm = to_I(gap) / (k_plus_va * to_I(v_minus));
   if (!(sp.sup() < sm.inf())) return std::nullopt;
@@ -442,13 +447,13 @@ std::optional<Tangent_isolation> isolate_tangent_minimiser(const Frame& f, int s
   if (!sweep_away(F, -(-J->inf() + left), sp.inf(), -1, upper, lower, budget, evals) ||
       !sweep_away(F, J->sup() + right, sm.sup(), +1, upper, lower, budget, evals))
     return std::nullopt;
-  return Tangent_isolation{J->inf(), J->sup(), f2->inf(), f2->sup(), std::move(exact)};
+  return Tangent_isolation{J->inf(), J->sup(), f2->inf(), f2->sup()};
 }
 
 namespace {
-Oval_f<Interval> mpfi_oval(const Frame& f, const Oval_exact& r, int side, mpfr_prec_t prec) {
+Oval_f<Interval> mpfi_oval(const Frame& f, int side, mpfr_prec_t prec) {
   return Oval_f<Interval>(
-      f, r, side, [prec](const Rational& q) { return Interval(q, prec); },
+      f, side, [prec](const Rational& q) { return Interval(q, prec); },
       [](const Interval& x) { return sqrt_nonneg(x); });
 }
 
@@ -541,7 +546,7 @@ std::optional<Tangent_balls> tangent_balls(const Frame& f, int side, const Tange
   if (prec > 96 || std::fegetround() != FE_TONEAREST) return std::nullopt;
   // f's coefficients from the frame's lengths (MATH.md §2.2): α = c0 + c1 s + c2 s²,
   // c0 = (k² − v²a²)/(2k²), c1 = −v²a/k², c2 = (1 − v²)/(2k²); not from the
-  // exact differences of Oval_exact, whose rationals outgrow 53-bit quotients
+  // frame's exact differences (gap, v -+ 1), whose rationals outgrow 53-bit quotients
   // (a ball then loses some bits where k ≈ va or v ≈ 1, and the width check
   // of the outputs decides).
   const Ball v = to_ball(f.v), A = to_ball(f.A), k2 = to_ball(f.k2), W = to_ball(f.W);
@@ -615,7 +620,7 @@ bool tangent_outputs_dd(const Frame& f, int side, const Tangent_isolation& iso, 
 
 Tangent_point tangent_point(const Frame& f, int side, const Tangent_isolation& iso,
                             mpfr_prec_t prec) {
-  const Oval_f<Interval> F = mpfi_oval(f, iso.exact, side, prec);
+  const Oval_f<Interval> F = mpfi_oval(f, side, prec);
   return handover_at(F, f, side, refine(F, iso, prec),
                      [prec](const Rational& q) { return Interval(q, prec); });
 }

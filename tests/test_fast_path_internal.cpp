@@ -209,11 +209,15 @@ TEST(Frame, CommonDenominatorMatchesRationalArithmetic) {
     const Rational ex = c.K.x - c.S.x, ey = c.K.y - c.S.y, wx = c.D.x - c.S.x, wy = c.D.y - c.S.y;
     const Rational hx = c.D.x - c.K.x, hy = c.D.y - c.K.y;
     const Rational ax = c.L.x - c.S.x, ay = c.L.y - c.S.y;
+    const Rational v = c.fast_speed / c.slow_speed;
+    // (frames reuse the numbers of earlier ones: src/frame.cpp's pool)
     for (const auto& [got, want] :
          {std::pair<Rational, Rational>{f.ex, ex}, {f.ey, ey}, {f.wx, wx}, {f.wy, wy}, {f.hx, hx},
           {f.hy, hy}, {f.k2, ex * ex + ey * ey}, {f.A, ax * ax + ay * ay}, {f.W, wx * wx + wy * wy},
           {f.d2, hx * hx + hy * hy}, {f.p, ex * wx + ey * wy}, {f.q, ex * wy - ey * wx},
-          {f.eh, ex * hx + ey * hy}, {f.v, c.fast_speed / c.slow_speed}}) {
+          {f.eh, ex * hx + ey * hy}, {f.v, c.fast_speed / c.slow_speed},
+          {f.v2, v * v}, {f.gap, (ex * ex + ey * ey) - v * v * (ax * ax + ay * ay)},
+          {f.v_minus, v - 1}, {f.v_plus, v + 1}}) {
       ASSERT_EQ(got, want);
       ASSERT_EQ(mpz_cmp(got.get_den_mpz_t(), want.get_den_mpz_t()), 0);  // canonical
     }

@@ -41,13 +41,6 @@ std::optional<bool> filtered_slow_solo(const Frame& f);
 /// valid root's sign (+1, −1), or 0 when segment KD misses F.
 std::optional<int> filtered_straight_root(const Frame& f);
 
-/// The differences in α(s) = c0 + c1 s + c2 s² (MATH.md §2.2) that would
-/// cancel digits in floating point, exact: c0 = gap/(2k²) with
-/// gap = k² − v²a², c2 = −(v − 1)(v + 1)/(2k²).
-struct Oval_exact {
-  Rational gap, v_minus, v_plus;
-};
-
 /// A proof, in double intervals, that f(s) = v(a + s) + |MD(s)| (MATH.md
 /// §2.2, on D's side `side` of line SK) has a unique global minimiser s* on
 /// the arc [s+, s−], that s* lies in [lo, hi], strictly inside the arc, and
@@ -55,7 +48,6 @@ struct Oval_exact {
 struct Tangent_isolation {
   double lo = 0, hi = 0;
   double f2_lo = 0, f2_hi = 0;  ///< encloses f'' on [lo, hi] (and is > 0)
-  Oval_exact exact;
 };
 
 /// MATH.md §2 item 3b by the filtered path; nullopt when it cannot prove the
