@@ -293,7 +293,17 @@ const T& at_precision(Memo<T>& memo, mpfr_prec_t p, Make make) {
   return memo.back().second;
 }
 
-Result base_result(const Two_robot_configuration& c, Two_robot_case k) {
+// A configuration's roles by reference: the solver reads them from an
+// instance or a configuration without copying a number.
+struct Roles {
+  const Point_2 &S, &D, &L, &K;
+  const Rational &slow_speed, &fast_speed;
+  const std::string &slow_id, &fast_id;
+};
+Roles roles(const Two_robot_configuration& c) {
+  return {c.S, c.D, c.L, c.K, c.slow_speed, c.fast_speed, c.slow_id, c.fast_id};
+}
+Result base_result(const Roles& c, Two_robot_case k) {
   Result r;
   r.method = "two-robot";
   r.certified = true;
@@ -345,9 +355,18 @@ using internal::certify_root_sum;
 namespace {
 // The solver's convention: slow_speed <= fast_speed, and with equal speeds
 // the "fast" robot is the one nearer to S (so MATH.md §2 item 1 applies).
+bool in_order(const Point_2& S, const Point_2& L, const Point_2& K, const Rational& us,
+              const Rational& uf) {
+  return us < uf || (us == uf && squared_distance(L, S) >= squared_distance(K, S));
+}
 bool is_normalized(const Two_robot_configuration& c) {
-  return c.slow_speed < c.fast_speed ||
-         (c.slow_speed == c.fast_speed && squared_distance(c.L, c.S) >= squared_distance(c.K, c.S));
+  return in_order(c.S, c.L, c.K, c.slow_speed, c.fast_speed);
+}
+
+void check_two_robots(const Instance& in) {
+  if (in.robots.size() != 2)
+    throw Unsupported_error("method two-robot needs exactly 2 robots, the instance has " +
+                            std::to_string(in.robots.size()));
 }
 Two_robot_configuration normalized(Two_robot_configuration c) {
   if (!is_normalized(c)) {
@@ -360,9 +379,7 @@ Two_robot_configuration normalized(Two_robot_configuration c) {
 }  // namespace
 
 Two_robot_configuration make_two_robot_configuration(const Instance& in) {
-  if (in.robots.size() != 2)
-    throw Unsupported_error("method two-robot needs exactly 2 robots, the instance has " +
-                            std::to_string(in.robots.size()));
+  check_two_robots(in);
   const Robot& r0 = in.robots[0];
   const Robot& r1 = in.robots[1];
   return normalized({in.source, in.destination, r0.position, r1.position, r0.speed, r1.speed,
@@ -402,7 +419,7 @@ struct Classification {
   Two_robot_case k;
   int root_sign = 0;
 };
-Classification classify_normalized(const Two_robot_configuration& c, const Frame& f) {
+Classification classify_normalized(const Roles& c, const Frame& f) {
   if (c.S == c.D) return {Two_robot_case::source_is_destination};
   if (fast_solo(f)) return {Two_robot_case::fast_solo};
   if (slow_solo(f)) return {Two_robot_case::slow_solo};
@@ -421,35 +438,47 @@ bool segment_KD_meets_region_F(const Two_robot_configuration& c) {
 
 Two_robot_case classify(const Two_robot_configuration& given) {
   const Two_robot_configuration c = normalized(given);
-  return classify_normalized(c, Frame(c)).k;
-}
-
-Result solve_two_robot(const Instance& instance, const Solve_options& options) {
-  return solve_two_robot(make_two_robot_configuration(instance), options);
+  return classify_normalized(roles(c), Frame(c)).k;
 }
 
 namespace {
-Result solve_normalized(const Two_robot_configuration& c, const Solve_options& options);
-}
+Result solve_normalized(const Roles& c, const Solve_options& options);
 
-Result solve_two_robot(const Two_robot_configuration& given, const Solve_options& options) {
-  if (given.slow_speed <= 0 || given.fast_speed <= 0)
+Result solve_roles(const Roles& c, const Solve_options& options) {
+  if (c.slow_speed <= 0 || c.fast_speed <= 0)
     throw Input_error("two-robot: speeds must be positive");
   const std::size_t fallbacks = exact_fallbacks, evaluations = filter_evaluations;
-  Result r = is_normalized(given) ? solve_normalized(given, options)
-                                  : solve_normalized(normalized(given), options);
+  Result r = solve_normalized(c, options);
   if (options.statistics) {
     r.statistics.emplace_back("exact_fallbacks", exact_fallbacks - fallbacks);
     r.statistics.emplace_back("filter_evaluations", filter_evaluations - evaluations);
   }
   return r;
 }
+}  // namespace
+
+Result solve_two_robot(const Instance& instance, const Solve_options& options) {
+  check_two_robots(instance);
+  // make_two_robot_configuration's roles, by reference
+  const Robot &r0 = instance.robots[0], &r1 = instance.robots[1];
+  const bool kept = in_order(instance.source, r0.position, r1.position, r0.speed, r1.speed);
+  const Robot &slow = kept ? r0 : r1, &fast = kept ? r1 : r0;
+  return solve_roles({instance.source, instance.destination, slow.position, fast.position,
+                      slow.speed, fast.speed, slow.id, fast.id},
+                     options);
+}
+
+Result solve_two_robot(const Two_robot_configuration& given, const Solve_options& options) {
+  if (is_normalized(given)) return solve_roles(roles(given), options);
+  const Two_robot_configuration c = normalized(given);
+  return solve_roles(roles(c), options);
+}
 
 namespace {
-Result solve_normalized(const Two_robot_configuration& c, const Solve_options& options) {
+Result solve_normalized(const Roles& c, const Solve_options& options) {
   const int bits = options.bits;
   bool describe_all = options.algebraic == Algebraic_output::all;
-  const Frame f(c);
+  const Frame f(c.S, c.D, c.L, c.K, c.slow_speed, c.fast_speed);
   const Classification cl = classify_normalized(c, f);
   const Two_robot_case k = cl.k;
   Result r = base_result(c, k);
