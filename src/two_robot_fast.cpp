@@ -73,12 +73,12 @@ I to_I(const Rational& q) {
 // the compiler from folding the negations).
 I sqrt_nn(const I& x) {
   if (!(x.sup() > 0)) return I(0);
-  const double hi = std::sqrt(x.sup());
+  const double hi = hw_sqrt(x.sup());
   const double lo = x.inf();
   if (!(lo > 0)) return I(0, hi);
-  return I(-(-lo / std::sqrt(lo)), hi);
+  return I(-(-lo / hw_sqrt(lo)), hi);
 }
-double sqrt_nn(double x) { return std::sqrt(std::max(0.0, x)); }
+double sqrt_nn(double x) { return hw_sqrt(std::max(0.0, x)); }
 Interval sqrt_nn(const Interval& x) { return sqrt_nonneg(x); }
 // Two enclosures of one quantity: their intersection (or, if they were
 // disjoint, which cannot happen with sound enclosures, nothing is claimed).

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 #include <mpfr.h>
 
+#include <cfenv>
 #include <cmath>
 #include <functional>
 #include <random>
@@ -225,6 +226,29 @@ TEST(DoubleDouble, RootSumAgreesWithMpfi) {
     EXPECT_TRUE(got->relative_width_at_most(64));
   }
   EXPECT_GE(certified, 1900);
+}
+
+// hw_sqrt follows the rounding mode (the interval square roots of the
+// filters rely on it): against MPFR's directed roundings.
+TEST(DoubleDouble, HardwareSqrtFollowsTheRoundingMode) {
+  std::mt19937_64 g(29);
+  mpfr_t x, r;
+  mpfr_inits2(53, x, r, static_cast<mpfr_ptr>(nullptr));
+  const std::pair<int, mpfr_rnd_t> modes[] = {
+      {FE_TONEAREST, MPFR_RNDN}, {FE_UPWARD, MPFR_RNDU}, {FE_DOWNWARD, MPFR_RNDD}};
+  for (int i = 0; i < 20000; ++i) {
+    const double v = std::ldexp(std::uniform_real_distribution<double>(1, 4)(g),
+                                static_cast<int>(g() % 400) - 200);
+    mpfr_set_d(x, v, MPFR_RNDN);
+    for (const auto& [mode, rnd] : modes) {
+      mpfr_sqrt(r, x, rnd);
+      std::fesetround(mode);
+      const double got = internal::hw_sqrt(v);
+      std::fesetround(FE_TONEAREST);
+      ASSERT_EQ(got, mpfr_get_d(r, MPFR_RNDN)) << v << " in mode " << mode;
+    }
+  }
+  mpfr_clears(x, r, static_cast<mpfr_ptr>(nullptr));
 }
 
 std::optional<Certified_number> ball_decimals(const Ball& b, int bits) {

@@ -25,6 +25,34 @@
 #include <cmath>
 #include <limits>
 
+namespace ponyx::internal {
+
+/// √x correctly rounded in the current rounding mode (IEEE 754 requires it
+/// of sqrt), by the SSE2 instruction where there is one: GCC does not expand
+/// std::sqrt inline under -frounding-math, and the library call costs
+/// several times the instruction. The instruction is a volatile asm, so the
+/// compiler keeps it between the rounding-mode changes around it (GCC moves
+/// plain floating-point code across them: CGAL's IA_opacify guards the same).
+inline double hw_sqrt(double x) {
+#if defined(__SSE2__) && defined(__GNUC__)
+  double r;
+  __asm__ volatile("sqrtsd %1, %0" : "=x"(r) : "x"(x));
+  return r;
+#else
+  return std::sqrt(x);
+#endif
+}
+
+}  // namespace ponyx::internal
+
+// The operations are small and run in long chains: inlined always (GCC
+// otherwise calls them, passing the balls through memory).
+#if defined(__GNUC__)
+#define PONYX_DD_INLINE inline __attribute__((always_inline))
+#else
+#define PONYX_DD_INLINE inline
+#endif
+
 namespace ponyx::internal::dd {
 
 struct Ball {
@@ -74,7 +102,7 @@ inline void mul(double ah, double al, double bh, double bl, double& h, double& l
 // The checks of the header: poisons r when a centre is outside the range
 // where the error bounds hold, or is not normalised (|lo| <= ulp(hi)/2 <=
 // 2^-53 |hi|, which mag() and the lower bounds rely on).
-inline Ball checked(double h, double l, double r) {
+PONYX_DD_INLINE Ball checked(double h, double l, double r) {
   const double m = std::abs(h);
   if (!(m == 0 || (m > 0x1p-900 && m < 0x1p900)) || !(std::abs(l) <= 0x1p-53 * m) ||
       !std::isfinite(r))
@@ -84,22 +112,22 @@ inline Ball checked(double h, double l, double r) {
 inline double mag(const Ball& x) { return std::abs(x.hi) * (1 + 0x1p-52); }  // >= |centre|
 }  // namespace detail
 
-inline Ball operator+(const Ball& a, const Ball& b) {
+PONYX_DD_INLINE Ball operator+(const Ball& a, const Ball& b) {
   using namespace detail;
   double h, l;
   add(a.hi, a.lo, b.hi, b.lo, h, l);
   return checked(h, l, (a.r + b.r + rel * std::abs(h)) * grow + tiny);
 }
 inline Ball operator-(const Ball& a) { return {-a.hi, -a.lo, a.r}; }
-inline Ball operator-(const Ball& a, const Ball& b) { return a + (-b); }
-inline Ball operator*(const Ball& a, const Ball& b) {
+PONYX_DD_INLINE Ball operator-(const Ball& a, const Ball& b) { return a + (-b); }
+PONYX_DD_INLINE Ball operator*(const Ball& a, const Ball& b) {
   using namespace detail;
   double h, l;
   mul(a.hi, a.lo, b.hi, b.lo, h, l);
   // |xy − ab| <= |a| rb + |b| ra + ra rb for x in a, y in b
   return checked(h, l, (mag(a) * b.r + mag(b) * a.r + a.r * b.r + rel * std::abs(h)) * grow + tiny);
 }
-inline Ball operator/(const Ball& a, const Ball& b) {
+PONYX_DD_INLINE Ball operator/(const Ball& a, const Ball& b) {
   using namespace detail;
   const double bmin = (std::abs(b.hi) * below - b.r) * shrink;  // <= |y| for y in b
   if (!(bmin > 0) || !a.ok() || !b.ok()) return {a.hi / b.hi, 0, poison};
@@ -119,11 +147,11 @@ inline Ball operator/(const Ball& a, const Ball& b) {
   return checked(h, l, (err + (a.r + q * b.r) / bmin) * grow + tiny);
 }
 /// Square root of a ball certainly > 0 (otherwise poisoned).
-inline Ball sqrt(const Ball& a) {
+PONYX_DD_INLINE Ball sqrt(const Ball& a) {
   using namespace detail;
   const double amin = (a.hi * below - a.r) * shrink;
-  if (!(amin > 0) || !a.ok()) return {std::sqrt(std::abs(a.hi)), 0, poison};
-  const double q1 = std::sqrt(a.hi);
+  if (!(amin > 0) || !a.ok()) return {hw_sqrt(std::abs(a.hi)), 0, poison};
+  const double q1 = hw_sqrt(a.hi);
   const double e = std::fma(-q1, q1, a.hi) + a.lo;
   double h, l;
   fast_two_sum(q1, e / (2 * q1), h, l);
