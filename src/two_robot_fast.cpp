@@ -336,11 +336,11 @@ bool sweep_away(const Oval_f<I>& F, double from, double to, int dir, double uppe
     --budget;
     ++evals;
     const I X = dir > 0 ? I(near, far) : I(far, near);
-    const Jet<I> j = F.jet(X);
-    if (dir > 0 ? j.d.inf() > 0 : j.d.sup() < 0) continue;  // monotone away from s*
+    const I d = F.slope(X);  // f' on X (the first-order part of F.jet, at ~40 % of its cost)
+    if (dir > 0 ? d.inf() > 0 : d.sup() < 0) continue;  // monotone away from s*
     const double c = std::min(std::max(X.inf() + (X.sup() - X.inf()) / 2, X.inf()), X.sup());
     // h on X, natural and mean-value forms intersected (h' = f')
-    const I h = intersect(F.excess(X), F.excess(I(c)) + j.d * (X - I(c)));
+    const I h = intersect(F.excess(X), F.excess(I(c)) + d * (X - I(c)));
     if (h.inf() > upper) continue;                   // above the minimum
     if (h.sup() < lower) return false;               // a better point: a wrong guess
     if (std::abs(far - near) <= tiny) return false;  // a near tie: the exact kernel decides
@@ -518,7 +518,7 @@ Ball to_ball(const Rational& q) {
   double n, d;
   if (!small_integer(mpq_numref(q.get_mpq_t()), n) || !small_integer(mpq_denref(q.get_mpq_t()), d))
     return {0, 0, dd::detail::poison};
-  return d == 1 ? Ball(n) : Ball(n) / Ball(d);
+  return d == 1 ? Ball(n) : dd::integer_quotient(n, d);
 }
 // Outward bounds of a double computed by one or two rounded operations.
 double up(double x) { return x + std::abs(x) * 0x1p-50 + 0x1p-1000; }

@@ -228,6 +228,26 @@ TEST(DoubleDouble, RootSumAgreesWithMpfi) {
   EXPECT_GE(certified, 1900);
 }
 
+// integer_quotient (the frame's rationals as balls) against MPFR: the
+// ball contains n/d and its radius is about 2^-104 relative.
+TEST(DoubleDouble, IntegerQuotientContainsTheQuotient) {
+  std::mt19937_64 g(31);
+  for (int i = 0; i < 20000; ++i) {
+    const int nb = 1 + static_cast<int>(g() % 53), db = 1 + static_cast<int>(g() % 53);
+    double n = static_cast<double>(g() >> (64 - nb)), d = static_cast<double>(g() >> (64 - db));
+    if (d == 0) d = 1;
+    if (g() % 2) n = -n;
+    const Ball q = internal::dd::integer_quotient(n, d);
+    ASSERT_TRUE(q.ok()) << n << "/" << d;
+    Big lo, hi, bn(n), bd(d);
+    mpfr_div(lo.x, bn.x, bd.x, MPFR_RNDD);
+    mpfr_div(hi.x, bn.x, bd.x, MPFR_RNDU);
+    EXPECT_TRUE(inside(q, lo, hi)) << n << "/" << d;
+    EXPECT_LE(q.r, std::abs(q.hi) * 0x1p-103 + 0x1p-999);
+  }
+  EXPECT_EQ(internal::dd::integer_quotient(0, 7).r, 0.0);
+}
+
 // hw_sqrt follows the rounding mode (the interval square roots of the
 // filters rely on it): against MPFR's directed roundings.
 TEST(DoubleDouble, HardwareSqrtFollowsTheRoundingMode) {

@@ -146,6 +146,21 @@ PONYX_DD_INLINE Ball operator/(const Ball& a, const Ball& b) {
   const double q = std::abs(h) * (1 + 0x1p-52) + err;  // >= |a/b|
   return checked(h, l, (err + (a.r + q * b.r) / bmin) * grow + tiny);
 }
+/// n/d of two integers below 2^53 held exactly in doubles (d != 0): the
+/// quotient h, its remainder n − h·d (exact, by one FMA: the remainder of a
+/// correctly rounded quotient is representable, and integers do not
+/// underflow) and l = fl(rem/d): |n/d − (h + l)| = |rem/d − l| <= u |rem/d|
+/// <= u · ulp(h)/2 <= 2^-106 |h|. The radius takes 2^-104 |h|.
+PONYX_DD_INLINE Ball integer_quotient(double n, double d) {
+  using namespace detail;
+  if (n == 0) return Ball(0);
+  const double h = n / d;
+  const double l = std::fma(-h, d, n) / d;
+  double hi, lo;
+  fast_two_sum(h, l, hi, lo);
+  return checked(hi, lo, std::abs(hi) * 0x1p-104 + tiny);
+}
+
 /// Square root of a ball certainly > 0 (otherwise poisoned).
 PONYX_DD_INLINE Ball sqrt(const Ball& a) {
   using namespace detail;
