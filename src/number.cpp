@@ -426,28 +426,42 @@ static_assert(GMP_NUMB_BITS == 64, "the 128-bit conversions assume 64-bit limbs"
 
 constexpr int scale_bits = 32;  // the ends are summed in units of 2^-32
 
-// floor (up = false) or ceil of x · 2^32 for a finite double x with
-// |x| < 2^94, exactly.
-i128 scaled(double x, bool up) {
-  if (x == 0) return 0;
-  int e;
-  const double m = std::frexp(std::abs(x), &e);  // |x| = m 2^e, m in [1/2, 1)
-  const auto mi = static_cast<std::uint64_t>(std::ldexp(m, 53));  // exact
-  const int shift = e - 53 + scale_bits;                           // |x| 2^32 = mi 2^shift
+// floor and ceil of x · 2^32 for a finite double x with |x| < 2^94,
+// exactly, from x's bits: |x| = m 2^e with an integer m < 2^53.
+void scaled(double x, i128& down, i128& up) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  const int biased = static_cast<int>((bits >> 52) & 0x7ff);
+  std::uint64_t m = bits & ((std::uint64_t{1} << 52) - 1);
+  if (biased == 0 && m == 0) {
+    down = up = 0;
+    return;
+  }
+  int e = -1074;  // subnormal
+  if (biased != 0) {
+    m |= std::uint64_t{1} << 52;
+    e = biased - 1075;
+  }
+  const int shift = e + scale_bits;  // |x| 2^32 = m 2^shift
   i128 q;
   bool rest = false;
   if (shift >= 0) {
-    q = static_cast<i128>(mi) << shift;
+    q = static_cast<i128>(m) << shift;
   } else if (shift > -64) {
-    q = static_cast<i128>(mi >> -shift);
-    rest = (mi & ((std::uint64_t{1} << -shift) - 1)) != 0;
+    q = static_cast<i128>(m >> -shift);
+    rest = (m & ((std::uint64_t{1} << -shift) - 1)) != 0;
   } else {
     q = 0;
     rest = true;
   }
   // x >= 0: floor = q, ceil = q + rest; x < 0: floor = −(q + rest), ceil = −q
-  if (x > 0) return up && rest ? q + 1 : q;
-  return up || !rest ? -q : -(q + 1);
+  if (bits >> 63 == 0) {
+    down = q;
+    up = rest ? q + 1 : q;
+  } else {
+    down = rest ? -(q + 1) : -q;
+    up = -q;
+  }
 }
 
 i128 ten_to(int k) {  // 0 <= k <= 38
@@ -473,8 +487,10 @@ bool decimal_end(const dd::Ball& b, int digits, bool down, i128& N, long& sh) {
   const double mag = std::abs(b.hi);
   if (!(mag * (1 - 0x1p-50) > b.r * (1 + 0x1p-50))) return false;
   const bool negative = b.hi < 0;
-  int ex;
-  std::frexp(mag, &ex);  // 2^(ex−1) <= |end| < 2^ex, about
+  std::uint64_t bits;
+  std::memcpy(&bits, &mag, sizeof bits);
+  const long ex = static_cast<long>((bits >> 52) & 0x7ff) - 1022;  // 2^(ex−1) <= |hi| < 2^ex
+  if (ex < -1000) return false;  // subnormal (a ball poisons those anyway)
   long E = static_cast<long>(std::floor(static_cast<double>(ex - 1) * 0.30102999566398120)) + 1;
   for (int guard = 0; guard < 4; ++guard) {
     const long s = digits - E;
@@ -490,8 +506,10 @@ bool decimal_end(const dd::Ball& b, int digits, bool down, i128& N, long& sh) {
     const double terms[3] = {sign * Y.hi, sign * Y.lo, sign * (down ? -Y.r : Y.r)};
     i128 lo = 0, hi = 0;
     for (double t : terms) {
-      lo += scaled(t, false);
-      hi += scaled(t, true);
+      i128 d, u;
+      scaled(t, d, u);
+      lo += d;
+      hi += u;
     }
     constexpr i128 unit = static_cast<i128>(1) << scale_bits;
     if (lo < 0) return false;
