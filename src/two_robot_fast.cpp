@@ -338,9 +338,12 @@ bool sweep_away(const Oval_f<I>& F, double from, double to, int dir, double uppe
     const I X = dir > 0 ? I(near, far) : I(far, near);
     const I d = F.slope(X);  // f' on X (the first-order part of F.jet, at ~40 % of its cost)
     if (dir > 0 ? d.inf() > 0 : d.sup() < 0) continue;  // monotone away from s*
+    // h on X: the natural form (it alone decides a third of these boxes),
+    // then intersected with the mean-value form (h' = f').
+    const I natural = F.excess(X);
+    if (natural.inf() > upper) continue;  // above the minimum
     const double c = std::min(std::max(X.inf() + (X.sup() - X.inf()) / 2, X.inf()), X.sup());
-    // h on X, natural and mean-value forms intersected (h' = f')
-    const I h = intersect(F.excess(X), F.excess(I(c)) + d * (X - I(c)));
+    const I h = intersect(natural, F.excess(I(c)) + d * (X - I(c)));
     if (h.inf() > upper) continue;                   // above the minimum
     if (h.sup() < lower) return false;               // a better point: a wrong guess
     if (std::abs(far - near) <= tiny) return false;  // a near tie: the exact kernel decides
