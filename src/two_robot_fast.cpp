@@ -176,7 +176,10 @@ struct Oval_f {
   T value(const T& s) const {
     T s2 = s * s;
     T alpha = c0 + c1 * s + c2 * s2;
-    T beta = sqrt_nn(s2 * inv_k2 - alpha * alpha);
+    return value(s, alpha, sqrt_nn(s2 * inv_k2 - alpha * alpha));
+  }
+  /// f at s from α(s) and β(s) >= 0 already computed.
+  T value(const T& s, const T& alpha, const T& beta) const {
     T x = alpha * k2 - p, y = beta * k2 - q;
     return v * (a + s) + sqrt_nn((x * x + y * y) * inv_k2);
   }
@@ -466,11 +469,11 @@ template <class N, class Conv>
 Tangent_values<N> handover_at(const Oval_f<N>& F, const Frame& f, int side, const N& s, Conv c) {
   const N s2 = s * s;
   const N alpha = F.c0 + F.c1 * s + F.c2 * s2;
-  N beta = sqrt_nn(s2 * F.inv_k2 - alpha * alpha);
-  if (side < 0) beta = -beta;
+  const N root = sqrt_nn(s2 * F.inv_k2 - alpha * alpha);  // |β|
+  const N beta = side < 0 ? -root : root;
   const N ex = c(f.ex), ey = c(f.ey);
   return {s, c(f.S.x) + alpha * ex - beta * ey, c(f.S.y) + alpha * ey + beta * ex,
-          F.value(s) / c(f.uf), (F.a + s) / c(f.us)};
+          F.value(s, alpha, root) / c(f.uf), (F.a + s) / c(f.us)};
 }
 
 Interval refine(const Oval_f<Interval>& F, const Tangent_isolation& iso, mpfr_prec_t prec) {
@@ -552,12 +555,13 @@ std::optional<Tangent_balls> tangent_balls(const Frame& f, int side, const Tange
   // frame's exact differences (gap, v -+ 1), whose rationals outgrow 53-bit quotients
   // (a ball then loses some bits where k ≈ va or v ≈ 1, and the width check
   // of the outputs decides).
-  const Ball v = to_ball(f.v), A = to_ball(f.A), k2 = to_ball(f.k2), W = to_ball(f.W);
+  const Ball v = to_ball(f.v), A = to_ball(f.A), k2 = to_ball(f.k2);
   const Ball p = to_ball(f.p), q = side > 0 ? to_ball(f.q) : -to_ball(f.q);
   const Ball a = sqrt_nn(A), v2 = v * v, inv_k2 = Ball(1) / k2;
   const Ball half_inv_k2 = inv_k2 * Ball(0.5);
+  // (|SD| only serves Oval_f::excess, which the balls do not evaluate: 0)
   const Oval_f<Ball> F(Ball(0), Ball(1), a, v, k2, inv_k2, (k2 - v2 * A) * half_inv_k2,
-                       -(v2 * a) * inv_k2, (Ball(1) - v2) * half_inv_k2, p, q, sqrt_nn(W));
+                       -(v2 * a) * inv_k2, (Ball(1) - v2) * half_inv_k2, p, q, Ball(0));
 
   // Mean-value Newton steps from a point c of J = [lo, hi] (where the proof
   // bounds f'' by [L, U], L > 0): 0 = f'(s*) = f'(c) + f''(ξ)(s* − c) with ξ
