@@ -500,6 +500,17 @@ Result solve_normalized(const Roles& c, const Solve_options& options) {
       // T = |KD| / u_f; handover at M = K + λ (D − K), time λ|KD|/u_f.
       r.chain = {c.slow_id, c.fast_id};
       r.delivery_time = certify_root_sum(f.d2, 0, f.uf, bits, describe_all);
+      if (options.algebraic == Algebraic_output::none) {  // from balls, up to 64 bits
+        r.parameter_name = "lambda";
+        r.parameter.emplace();
+        Handover& h = r.handovers.emplace_back();
+        h.from = c.slow_id;
+        h.to = c.fast_id;
+        if (internal::straight_outputs_dd(f, cl.root_sign, bits,
+                                          {&*r.parameter, &h.x, &h.y, &h.time}))
+          return r;
+        r.handovers.clear();
+      }
       Memo<Interval> lambda_memo;  // λ, x, y, t ask the same precisions
       auto lambda_at = [&](mpfr_prec_t prec) -> const Interval& {
         return at_precision(lambda_memo, prec, [&](mpfr_prec_t p) {

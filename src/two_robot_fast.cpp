@@ -616,6 +616,31 @@ bool root_sum_dd(const Rational& p, const Rational& q, const Rational& c, int bi
   return certified_ball((sqrt_nn(to_ball(p)) + sqrt_nn(to_ball(q))) / to_ball(c), bits, out);
 }
 
+namespace {
+// The adaptor of two_robot_formulas.hpp for double-double balls (round to
+// nearest only).
+struct Ball_ops {
+  Ball operator()(const Rational& q) const { return to_ball(q); }
+  Ball integer(long k) const { return Ball(static_cast<double>(k)); }
+  Ball sqrt(const Ball& x) const { return sqrt_nn(x); }
+};
+}  // namespace
+
+bool straight_outputs_dd(const Frame& f, int root_sign, int bits, const Straight_outputs& out) {
+  if (bits > 64 || std::fegetround() != FE_TONEAREST) return false;
+  const Ball_ops o;
+  const Ball lambda = straight_lambda(f, o, root_sign);
+  if (!certified_ball(lambda, bits, *out.lambda)) return false;
+  // x = K0 + λ dh (exactly K0 when dh = 0), t = λ |KD| / u_f
+  auto coordinate = [&](const Rational& K0, const Rational& dh, Certified_number& c) {
+    if (dh != 0) return certified_ball(o(K0) + lambda * o(dh), bits, c);
+    c = Certified_number::from_rational(K0);
+    return true;
+  };
+  return coordinate(f.K.x, f.hx, *out.x) && coordinate(f.K.y, f.hy, *out.y) &&
+         certified_ball(lambda * sqrt_nn(o(f.d2)) / o(f.uf), bits, *out.t);
+}
+
 bool tangent_outputs_dd(const Frame& f, int side, const Tangent_isolation& iso, int bits,
                         const Tangent_outputs& out) {
   if (bits > 64) return false;

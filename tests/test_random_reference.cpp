@@ -128,7 +128,7 @@ TEST(RandomReference, EnclosuresContainIndependentValues) {
 // branch and bound share no code with the exact path's polynomials.
 TEST(RandomReference, FastPathEnclosuresContainIndependentValues) {
   std::mt19937_64 g(20261214);
-  int tangent = 0, fast = 0, points_checked = 0;
+  int tangent = 0, fast = 0, points_checked = 0, straight = 0;
   const int n = 300;
   for (int i = 0; i < n; ++i) {
     Two_robot_configuration c = random_configuration(g, i % 2 == 0);
@@ -139,6 +139,22 @@ TEST(RandomReference, FastPathEnclosuresContainIndependentValues) {
     Reference ref = reference_two_robot(c.S, c.D, c.L, c.K, c.slow_speed, c.fast_speed, 2048);
     expect_encloses(r.delivery_time, ref.T, "delivery time");
     EXPECT_TRUE(r.delivery_time.relative_width_at_most(64));
+    if (r.case_label == "straight") {  // λ, M and t from balls: against MPFI
+      ++straight;
+      const Result mp = solve_two_robot(c, {64, Algebraic_output::parameter});
+      ASSERT_EQ(r.handovers.size(), 1u);
+      ASSERT_EQ(mp.handovers.size(), 1u);
+      auto meet = [](const Certified_number& a, const Certified_number& b) {
+        return !(a.upper < b.lower || b.upper < a.lower);
+      };
+      EXPECT_TRUE(meet(*r.parameter, *mp.parameter));
+      EXPECT_TRUE(meet(r.handovers[0].x, mp.handovers[0].x));
+      EXPECT_TRUE(meet(r.handovers[0].y, mp.handovers[0].y));
+      EXPECT_TRUE(meet(r.handovers[0].time, mp.handovers[0].time));
+      for (const Certified_number* x : {&*r.parameter, &r.handovers[0].x, &r.handovers[0].y,
+                                        &r.handovers[0].time})
+        EXPECT_TRUE(x->relative_width_at_most(64) || x->exact || abs(R(x->lower)) < 1e-15);
+    }
     if (r.case_label != "tangent") continue;
     ++tangent;
     std::size_t fallbacks = 1;
@@ -155,8 +171,10 @@ TEST(RandomReference, FastPathEnclosuresContainIndependentValues) {
     }
   }
   std::cout << "  tangent instances: " << tangent << ", by the fast path: " << fast
-            << ", handover points checked: " << points_checked << "\n";
+            << ", handover points checked: " << points_checked << ", straight: " << straight
+            << "\n";
   EXPECT_GT(tangent, 100);
+  EXPECT_GT(straight, 5);
   EXPECT_GE(fast, tangent * 95 / 100);  // on random instances the exact kernel is rare
 }
 

@@ -85,6 +85,15 @@ std::optional<Tangent_point> tangent_point_dd(const Frame& f, int side,
 bool root_sum_dd(const Rational& p, const Rational& q, const Rational& c, int bits,
                  Certified_number& out);
 
+/// Where straight_outputs_dd writes (the caller's result fields).
+struct Straight_outputs {
+  Certified_number *lambda, *x, *y, *t;
+};
+/// §2 item 3a's outputs from double-double balls, for bits <= 64: λ (the
+/// valid root, root_sign as decided), M = K + λ (D − K) and t = λ|KD|/u_f;
+/// false (the outputs unspecified) where a ball declines (then MPFI).
+bool straight_outputs_dd(const Frame& f, int root_sign, int bits, const Straight_outputs& out);
+
 /// Where tangent_outputs_dd writes: the caller's result fields, filled in
 /// place (a Certified_number moved into place would allocate afresh).
 struct Tangent_outputs {
