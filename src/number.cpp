@@ -474,58 +474,73 @@ i128 ten_to(int k) {  // 0 <= k <= 38
   return table[static_cast<std::size_t>(k)];
 }
 
-// The lower (down) or upper end of b, rounded outward to `digits`
+// The lower and the upper end of b, each rounded outward to `digits`
 // significant decimals: N · 10^-sh. The rounding of decimal_bound (toward
 // zero, or away from zero unless exact, with 10^(digits−1) <= |N| < 10^digits
-// before rounding away), applied to the end of the ball b · 10^sh. False when
-// out of range or when that end is within 2^-32 of an integer.
-bool decimal_end(const dd::Ball& b, int digits, bool down, i128& N, long& sh) {
+// before rounding away), applied to the ends of the ball b · 10^sh. False
+// when out of range or when an end is within 2^-32 of an integer.
+bool decimal_ends(const dd::Ball& b, int digits, i128 (&N)[2], long (&sh)[2]) {
   static constexpr double p10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                                      1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
                                      1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};  // exact
-  // The end's sign is hi's when |hi + lo| > r.
+  // The ends' sign is hi's when |hi + lo| > r.
   const double mag = std::abs(b.hi);
   if (!(mag * (1 - 0x1p-50) > b.r * (1 + 0x1p-50))) return false;
   const bool negative = b.hi < 0;
+  const double sign = negative ? -1 : 1;
   std::uint64_t bits;
   std::memcpy(&bits, &mag, sizeof bits);
   const long ex = static_cast<long>((bits >> 52) & 0x7ff) - 1022;  // 2^(ex−1) <= |hi| < 2^ex
   if (ex < -1000) return false;  // subnormal (a ball poisons those anyway)
   long E = static_cast<long>(std::floor(static_cast<double>(ex - 1) * 0.30102999566398120)) + 1;
-  for (int guard = 0; guard < 4; ++guard) {
-    const long s = digits - E;
-    dd::Ball Y;
-    if (s >= 0 && s <= 22) Y = b * dd::Ball(p10[s]);
-    else if (s > 22 && s <= 44) Y = b * dd::Ball(1e22) * dd::Ball(p10[s - 22]);
-    else if (s < 0 && s >= -22) Y = b / dd::Ball(p10[-s]);
-    else return false;
-    if (!Y.ok() || !(std::abs(Y.hi) < 0x1p93)) return false;
-    // |end| of Y = sign · (hi + lo ∓ r), summed in units of 2^-32 with each
-    // term rounded down (lo) and up (hi): lo <= |end| 2^32 <= hi.
-    const double sign = negative ? -1 : 1;
-    const double terms[3] = {sign * Y.hi, sign * Y.lo, sign * (down ? -Y.r : Y.r)};
-    i128 lo = 0, hi = 0;
-    for (double t : terms) {
-      i128 d, u;
-      scaled(t, d, u);
-      lo += d;
-      hi += u;
+  // Y = b · 10^s and its centre's terms, scaled (kept for the other end:
+  // both ends nearly always share s).
+  long ys = 0;
+  bool have = false;
+  i128 centre_down = 0, centre_up = 0, r_down = 0, r_up = 0;
+  constexpr i128 unit = static_cast<i128>(1) << scale_bits;
+  for (int k = 0; k < 2; ++k) {
+    const bool down = k == 0;
+    bool done = false;
+    for (int guard = 0; guard < 4 && !done; ++guard) {
+      const long s = digits - E;
+      if (!have || s != ys) {
+        dd::Ball Y;
+        if (s >= 0 && s <= 22) Y = b * dd::Ball(p10[s]);
+        else if (s > 22 && s <= 44) Y = b * dd::Ball(1e22) * dd::Ball(p10[s - 22]);
+        else if (s < 0 && s >= -22) Y = b / dd::Ball(p10[-s]);
+        else return false;
+        if (!Y.ok() || !(std::abs(Y.hi) < 0x1p93)) return false;
+        i128 d, u;
+        scaled(sign * Y.hi, centre_down, centre_up);
+        scaled(sign * Y.lo, d, u);
+        centre_down += d;
+        centre_up += u;
+        scaled(Y.r, r_down, r_up);
+        ys = s;
+        have = true;
+      }
+      // |end| = |centre| − r (lower end of a positive b, upper of a negative
+      // one) or |centre| + r, in units of 2^-32 rounded down (lo) and up (hi).
+      const bool inner = down != negative;
+      const i128 lo = inner ? centre_down - r_up : centre_down + r_down;
+      const i128 hi = inner ? centre_up - r_down : centre_up + r_up;
+      if (lo < 0) return false;
+      const i128 Z = lo >> scale_bits;  // floor(|end|) unless it is ambiguous
+      bool exact;
+      if (lo == hi && lo % unit == 0) exact = true;
+      else if (lo % unit != 0 && hi < (Z + 1) * unit) exact = false;
+      else return false;
+      if (Z < ten_to(digits - 1)) { --E; continue; }
+      if (Z >= ten_to(digits)) { ++E; continue; }
+      N[k] = !exact && down == negative ? Z + 1 : Z;
+      if (negative) N[k] = -N[k];
+      sh[k] = s;
+      done = true;
     }
-    constexpr i128 unit = static_cast<i128>(1) << scale_bits;
-    if (lo < 0) return false;
-    const i128 Z = lo >> scale_bits;  // floor(|end|) unless it is ambiguous
-    bool exact;
-    if (lo == hi && lo % unit == 0) exact = true;
-    else if (lo % unit != 0 && hi < (Z + 1) * unit) exact = false;
-    else return false;
-    if (Z < ten_to(digits - 1)) { --E; continue; }
-    if (Z >= ten_to(digits)) { ++E; continue; }
-    N = !exact && down == negative ? Z + 1 : Z;
-    if (negative) N = -N;
-    sh = s;
-    return true;
+    if (!done) return false;
   }
-  return false;
+  return true;
 }
 
 // u mod 5 from its words (2^64 = 1 mod 5), and exact division by 5 as a
@@ -620,9 +635,11 @@ bool certified_ball(const dd::Ball& b, int bits, Certified_number& c) {
   }
   c.exact = false;
   const int digits = decimal_digits_for_bits(bits);
-  i128 lo, hi;
-  long sl, su;
-  if (digits <= 27 && decimal_end(b, digits, true, lo, sl) && decimal_end(b, digits, false, hi, su)) {
+  i128 N[2];
+  long sh[2];
+  if (digits <= 27 && decimal_ends(b, digits, N, sh)) {
+    const i128 lo = N[0], hi = N[1];
+    const long sl = sh[0], su = sh[1];
     if (sl == su) {
       // (hi − lo) / min(|lo|, |hi|) <= 2^-bits: lo, hi of one sign, and the
       // integer hi − lo at most floor(min / 2^bits).
