@@ -591,8 +591,16 @@ void set_decimal(Rational& r, i128 N, long sh) {
     ++fives;
   }
   set_integer(num, negative ? -static_cast<i128>(u) : static_cast<i128>(u));
+  // den = 5^(k − fives) 2^(k − twos): in 127 bits (5^a < 2^(2.33 a)) directly
+  const unsigned long a = k - fives, t = k - twos;
+  if (a <= 54 && 7 * a / 3 + 1 + t <= 126) {
+    u128 d = 1;
+    for (unsigned long i = 0; i < a; ++i) d *= 5;
+    set_integer(den, static_cast<i128>(d << t));
+    return;
+  }
   Integer p;
-  mpz_mul_2exp(den, power(5, k - fives, p).get_mpz_t(), k - twos);
+  mpz_mul_2exp(den, power(5, a, p).get_mpz_t(), t);
 }
 
 // The exact value of a + b + c (doubles) as m · 2^e.

@@ -384,10 +384,11 @@ std::optional<int> filtered_straight_root(const Frame& f) {
   Protect guard;
   const I_ops o;
   // the sign of the discriminant of §2 item 3a's quadratic
-  const I disc = straight_discriminant(f, o);
+  const I c1 = straight_c1(f, o), c2 = straight_c2(f, o);
+  const I disc = straight_discriminant(f, o, c1, c2);
   if (disc.sup() < 0) return 0;  // the line misses F's boundary
   if (!(disc.inf() > 0)) return std::nullopt;
-  return decide_straight_root(f, o);
+  return decide_straight_root(f, o, c1, c2, disc);
 }
 
 std::optional<Tangent_isolation> isolate_tangent_minimiser(const Frame& f, int side,
