@@ -17,7 +17,7 @@
 #include <cfenv>
 #include <cmath>
 #include <utility>
-#include <vector>
+#include <iterator>
 
 namespace ponyx::internal {
 
@@ -325,16 +325,19 @@ bool sweep_away(const Oval_f<I>& F, double from, double to, int dir, double uppe
                 std::size_t& budget, std::size_t& evals) {
   if (dir > 0 ? !(from < to) : !(to < from)) return true;  // J's convex stretch reached the end
   const double tiny = 1e-13 * std::abs(to - from) + 1e-300;
-  std::vector<std::pair<double, double>> pending;  // (near, far) ends; nearest on top
+  // (near, far) ends, nearest on top: depth first, so the stack holds at
+  // most the two first boxes plus one per halving level (the halving stops
+  // at `tiny`, 2^-43 of the range: ~45 levels); a fuller stack declines.
+  std::pair<double, double> pending[128];
+  std::size_t size = 0;
   constexpr int parts = 2;
   for (int i = parts; i-- > 0;) {
     const double a = i == 0 ? from : from + (to - from) * i / parts;
     const double b = i + 1 == parts ? to : from + (to - from) * (i + 1) / parts;
-    pending.emplace_back(a, b);
+    pending[size++] = {a, b};
   }
-  while (!pending.empty()) {
-    const auto [near, far] = pending.back();
-    pending.pop_back();
+  while (size > 0) {
+    const auto [near, far] = pending[--size];
     if (budget == 0) return false;
     --budget;
     ++evals;
@@ -350,9 +353,10 @@ bool sweep_away(const Oval_f<I>& F, double from, double to, int dir, double uppe
     if (h.inf() > upper) continue;                   // above the minimum
     if (h.sup() < lower) return false;               // a better point: a wrong guess
     if (std::abs(far - near) <= tiny) return false;  // a near tie: the exact kernel decides
+    if (size + 2 > std::size(pending)) return false;
     const double mid = near + (far - near) / 2;
-    pending.emplace_back(mid, far);
-    pending.emplace_back(near, mid);
+    pending[size++] = {mid, far};
+    pending[size++] = {near, mid};
   }
   return true;
 }
