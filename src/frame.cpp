@@ -1,5 +1,6 @@
 // The exact frame of MATH.md §2.2 (internal/frame.hpp).
 #include "internal/frame.hpp"
+#include "internal/words.hpp"
 
 #include <cstdint>
 #include <numeric>
@@ -8,19 +9,9 @@
 namespace ponyx::internal {
 
 namespace {
-__extension__ typedef __int128 i128;
-__extension__ typedef unsigned __int128 u128;
-static_assert(GMP_NUMB_BITS == 64, "the machine-integer frame assumes 64-bit limbs");
-
-// z = ±u, into z's limbs (one word needs no reallocation: mpz_init gives one).
-void set_integer(mpz_ptr z, u128 u, bool negative) {
-  const auto high = static_cast<mp_limb_t>(u >> 64);
-  const mp_size_t size = high != 0 ? 2 : u != 0 ? 1 : 0;
-  mp_limb_t* limbs = mpz_limbs_write(z, size > 0 ? size : 1);
-  limbs[0] = static_cast<mp_limb_t>(u);
-  if (size == 2) limbs[1] = high;
-  mpz_limbs_finish(z, negative ? -size : size);
-}
+using words::i128;
+using words::set_integer;
+using words::u128;
 
 // out = num / den (den > 0, below 2^126), canonical: the gcd taken in
 // machine words (den's first reduction leaves words when den fits one).
@@ -48,39 +39,6 @@ void set_quotient(Rational& out, i128 num, u128 den) {
   }
   set_integer(mpq_numref(out.get_mpq_t()), u, negative);
   set_integer(mpq_denref(out.get_mpq_t()), den, false);
-}
-
-// u mod 5 from its words (2^64 = 1 mod 5), and exact division by 5 as a
-// product with 5's inverse mod 2^128: no 128-bit division.
-bool divisible_by_5(u128 u) {
-  return (static_cast<std::uint64_t>(u) % 5 + static_cast<std::uint64_t>(u >> 64) % 5) % 5 == 0;
-}
-constexpr u128 inverse_of_5 = (static_cast<u128>(0xCCCCCCCCCCCCCCCCULL) << 64) | 0xCCCCCCCCCCCCCCCDULL;
-static_assert(static_cast<u128>(5) * inverse_of_5 == 1, "5 · 5^-1 = 1 mod 2^128");
-
-// out = num / (2^twos 5^fives) (below 2^126), canonical: the common factors
-// 2 and 5 cancelled directly (decimal input: n a power of 10).
-void set_decimal_quotient(Rational& out, i128 num, int twos, int fives) {
-  const bool negative = num < 0;
-  u128 u = negative ? -static_cast<u128>(num) : static_cast<u128>(num);
-  if (u == 0) {
-    twos = fives = 0;
-  } else {
-    const auto low = static_cast<std::uint64_t>(u);
-    const int zeros = low != 0 ? __builtin_ctzll(low)
-                               : 64 + __builtin_ctzll(static_cast<std::uint64_t>(u >> 64));
-    const int shift = zeros < twos ? zeros : twos;
-    u >>= shift;
-    twos -= shift;
-    while (fives > 0 && divisible_by_5(u)) {
-      u *= inverse_of_5;
-      --fives;
-    }
-  }
-  u128 den = 1;
-  for (int i = 0; i < fives; ++i) den *= 5;
-  set_integer(mpq_numref(out.get_mpq_t()), u, negative);
-  set_integer(mpq_denref(out.get_mpq_t()), den << twos, false);
 }
 
 // The coordinates over their common denominator n in machine words:
@@ -156,7 +114,7 @@ void Frame::coordinates() {
     const i128 Ex = X[6] - X[0], Ey = X[7] - X[1], Wx = X[2] - X[0], Wy = X[3] - X[1];
     const i128 Hx = X[2] - X[6], Hy = X[3] - X[7], Ax = X[4] - X[0], Ay = X[5] - X[1];
     // n = 2^twos 5^fives (decimal input) or not.
-    int twos = __builtin_ctzll(n), fives = 0;
+    unsigned long twos = static_cast<unsigned long>(__builtin_ctzll(n)), fives = 0;
     std::uint64_t rest = n >> twos;
     while (rest % 5 == 0) {
       rest /= 5;
@@ -170,11 +128,11 @@ void Frame::coordinates() {
                                    Ex * Hx + Ey * Hy};
     const u128 n2 = static_cast<u128>(n) * n;
     for (int i = 0; i < 6; ++i) {
-      if (rest == 1) set_decimal_quotient(*linear[i], linear_num[i], twos, fives);
+      if (rest == 1) words::set_quotient_2_5(*linear[i], linear_num[i], twos, fives);
       else set_quotient(*linear[i], linear_num[i], n);
     }
     for (int i = 0; i < 7; ++i) {
-      if (rest == 1) set_decimal_quotient(*quadratic[i], quadratic_num[i], 2 * twos, 2 * fives);
+      if (rest == 1) words::set_quotient_2_5(*quadratic[i], quadratic_num[i], 2 * twos, 2 * fives);
       else set_quotient(*quadratic[i], quadratic_num[i], n2);
     }
     return;

@@ -2,6 +2,7 @@
 
 #include "internal/ball_decimal.hpp"
 #include "internal/interval.hpp"
+#include "internal/words.hpp"
 
 #include <mpfr.h>
 
@@ -210,7 +211,7 @@ Rational decimal_rational(Integer n, long exp10) {
   return r;  // canonical: n and d are coprime, d > 0
 }
 
-__extension__ typedef unsigned __int128 u128;  // GCC and Clang
+using internal::words::u128;
 
 std::string to_exact_string(const Rational& q, std::size_t max_digits) {
   // Terminating decimal iff the denominator is 2^a 5^b: q = n / 10^scale
@@ -419,10 +420,40 @@ Rational decimal_bound(mpfr_srcptr x, int digits, bool down) {
 }
 
 
+void words::set_quotient_2_5(Rational& out, i128 num, unsigned long twos, unsigned long fives) {
+  const bool negative = num < 0;
+  u128 u = magnitude(num);
+  if (u == 0) {
+    twos = fives = 0;
+  } else {
+    const auto low = static_cast<std::uint64_t>(u);
+    const unsigned long zeros =
+        low != 0 ? static_cast<unsigned long>(__builtin_ctzll(low))
+                 : 64 + static_cast<unsigned long>(__builtin_ctzll(static_cast<std::uint64_t>(u >> 64)));
+    const unsigned long shift = std::min(zeros, twos);
+    u >>= shift;
+    twos -= shift;
+    while (fives > 0 && divisible_by_5(u)) {
+      u *= inverse_of_5;  // u / 5, exact
+      --fives;
+    }
+  }
+  set_integer(mpq_numref(out.get_mpq_t()), u, negative);
+  // 5^fives 2^twos: in 127 bits (5^a < 2^(2.33 a)) directly, else in GMP
+  const mpz_ptr den = mpq_denref(out.get_mpq_t());
+  if (fives <= 54 && 7 * fives / 3 + 1 + twos <= 126) {
+    u128 d = 1;
+    for (unsigned long i = 0; i < fives; ++i) d *= 5;
+    set_integer(den, d << twos, false);
+    return;
+  }
+  Integer p;
+  mpz_mul_2exp(den, power(5, fives, p).get_mpz_t(), twos);
+}
+
 // ---- double-double balls to decimals (ball_decimal.hpp) -------------------
 namespace {
-__extension__ typedef __int128 i128;
-static_assert(GMP_NUMB_BITS == 64, "the 128-bit conversions assume 64-bit limbs");
+using words::i128;
 
 constexpr int scale_bits = 32;  // the ends are summed in units of 2^-32
 
@@ -543,64 +574,22 @@ bool decimal_ends(const dd::Ball& b, int digits, i128 (&N)[2], long (&sh)[2]) {
   return true;
 }
 
-// u mod 5 from its words (2^64 = 1 mod 5), and exact division by 5 as a
-// product with 5's inverse mod 2^128: no 128-bit division.
-bool divisible_by_5(u128 u) {
-  return (static_cast<std::uint64_t>(u) % 5 + static_cast<std::uint64_t>(u >> 64) % 5) % 5 == 0;
-}
-constexpr u128 inverse_of_5 = (static_cast<u128>(0xCCCCCCCCCCCCCCCCULL) << 64) | 0xCCCCCCCCCCCCCCCDULL;
-static_assert(static_cast<u128>(5) * inverse_of_5 == 1, "5 · 5^-1 = 1 mod 2^128");
-
-// z = x, into z's limbs (one word needs no reallocation: mpz_init gives one).
-void set_integer(mpz_ptr z, i128 x) {
-  const bool negative = x < 0;
-  const auto u = static_cast<u128>(negative ? -x : x);
-  const auto high = static_cast<mp_limb_t>(u >> 64);
-  const mp_size_t size = high != 0 ? 2 : u != 0 ? 1 : 0;
-  mp_limb_t* limbs = mpz_limbs_write(z, size > 0 ? size : 1);
-  limbs[0] = static_cast<mp_limb_t>(u);
-  if (size == 2) limbs[1] = high;
-  mpz_limbs_finish(z, negative ? -size : size);
-}
+void set_integer(mpz_ptr z, i128 x) { words::set_integer(z, words::magnitude(x), x < 0); }
 
 // r = N · 10^-sh, canonical (decimal_rational in machine integers), into
 // r's own limbs.
 void set_decimal(Rational& r, i128 N, long sh) {
-  const mpz_ptr num = mpq_numref(r.get_mpq_t()), den = mpq_denref(r.get_mpq_t());
-  if (N == 0 || sh <= 0) {
-    set_integer(num, N);
-    mpz_set_ui(den, 1);
-    if (N != 0 && sh < 0) {
-      Integer p;
-      mpz_mul(num, num, power(10, static_cast<unsigned long>(-sh), p).get_mpz_t());
-    }
+  if (N != 0 && sh > 0) {
+    words::set_quotient_2_5(r, N, static_cast<unsigned long>(sh), static_cast<unsigned long>(sh));
     return;
   }
-  const bool negative = N < 0;
-  auto u = static_cast<u128>(negative ? -N : N);
-  const auto k = static_cast<unsigned long>(sh);
-  const auto low_word = static_cast<std::uint64_t>(u);
-  unsigned long twos = low_word != 0 ? static_cast<unsigned long>(__builtin_ctzll(low_word))
-                                     : 64 + static_cast<unsigned long>(__builtin_ctzll(
-                                                static_cast<std::uint64_t>(u >> 64)));
-  twos = std::min(twos, k);
-  u >>= twos;
-  unsigned long fives = 0;
-  while (fives < k && divisible_by_5(u)) {
-    u *= inverse_of_5;  // u / 5, exact
-    ++fives;
+  const mpz_ptr num = mpq_numref(r.get_mpq_t());
+  set_integer(num, N);
+  mpz_set_ui(mpq_denref(r.get_mpq_t()), 1);
+  if (N != 0 && sh < 0) {
+    Integer p;
+    mpz_mul(num, num, power(10, static_cast<unsigned long>(-sh), p).get_mpz_t());
   }
-  set_integer(num, negative ? -static_cast<i128>(u) : static_cast<i128>(u));
-  // den = 5^(k − fives) 2^(k − twos): in 127 bits (5^a < 2^(2.33 a)) directly
-  const unsigned long a = k - fives, t = k - twos;
-  if (a <= 54 && 7 * a / 3 + 1 + t <= 126) {
-    u128 d = 1;
-    for (unsigned long i = 0; i < a; ++i) d *= 5;
-    set_integer(den, static_cast<i128>(d << t));
-    return;
-  }
-  Integer p;
-  mpz_mul_2exp(den, power(5, a, p).get_mpz_t(), t);
 }
 
 // The exact value of a + b + c (doubles) as m · 2^e.
