@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 namespace ponyx::test {
 namespace {
@@ -161,6 +162,33 @@ TEST(TwoRobot, Degenerate) {
     EXPECT_TRUE(r.handovers[0].y.exact);
     EXPECT_EQ(r.handovers[0].y.lower, 0);
     EXPECT_TRUE(r.notes.empty());  // no mirror pair: the optimum is on the line
+  }
+}
+
+// solve_two_robot of an instance (the robots' roles read by reference) and
+// of its configuration (make_two_robot_configuration's copy) give the same
+// result, for either order of the robots and for equal speeds (the robot
+// nearer to S is the fast one; at equal distances, the second).
+TEST(TwoRobot, InstanceAndConfigurationAgree) {
+  std::mt19937_64 g(41);
+  auto coordinate = [&] {
+    Rational x(static_cast<long>(g() % 2001) - 1000, 100);
+    x.canonicalize();
+    return x;
+  };
+  for (int i = 0; i < 300; ++i) {
+    const Point_2 S{coordinate(), coordinate()}, D{coordinate(), coordinate()};
+    Point_2 p0{coordinate(), coordinate()}, p1{coordinate(), coordinate()};
+    if (i % 10 == 0) p1 = {S.x + (p0.y - S.y), S.y - (p0.x - S.x)};  // equidistant from S
+    const Rational v0(1 + static_cast<long>(g() % 5));
+    Rational v1 = i % 3 == 0 ? v0 : Rational(1 + static_cast<long>(g() % 5), 2);
+    v1.canonicalize();
+    for (const Instance& in : {two(S, D, p0, v0, p1, v1), two(S, D, p1, v1, p0, v0)}) {
+      const Solve_options o{64, Algebraic_output::none};
+      EXPECT_EQ(to_json(solve_two_robot(in, o)),
+                to_json(solve_two_robot(make_two_robot_configuration(in), o)))
+          << to_json(in);
+    }
   }
 }
 

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# ThreadSanitizer run of the parallel batch mode (not part of CI: ~5 min to
+# build): test_batch (1, 2 and 3 threads, many chunks), then `ponyx batch`
+# on 3 threads over 20 000 generated instances, compared with one thread.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh >/dev/null  # dependencies (and the normal build)
+cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPONYX_SANITIZE=thread \
+  -DPONYX_BUILD_BENCH=OFF >/dev/null
+cmake --build build-tsan -j "$(nproc)" --target test_batch ponyx_cli
+export TSAN_OPTIONS=halt_on_error=1
+./build-tsan/tests/test_batch
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+./build/ponyx generate --random 20000 --seed 5 > "$tmp/in.jsonl"
+./build-tsan/ponyx batch --method two-robot --threads 3 < "$tmp/in.jsonl" > "$tmp/three.jsonl"
+./build/ponyx batch --method two-robot --threads 1 < "$tmp/in.jsonl" > "$tmp/one.jsonl"
+cmp "$tmp/one.jsonl" "$tmp/three.jsonl"
+echo "tsan: clean; 3 threads = 1 thread on 20000 lines"
