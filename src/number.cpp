@@ -620,7 +620,7 @@ void exact_sum(double a, double b, double c, Integer& m, long& e) {
 }
 }  // namespace
 
-bool certified_ball(const dd::Ball& b, int bits, Certified_number& c) {
+PONYX_DD_CLONES bool certified_ball(const dd::Ball& b, int bits, Certified_number& c) {
   if (!b.ok()) return false;
   c.algebraic.reset();
   c.value = b.hi + b.lo;  // the centre, rounded to nearest

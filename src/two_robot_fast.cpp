@@ -552,6 +552,7 @@ Interval to_interval(const Ball& b, mpfr_prec_t prec) {
 namespace {
 using Tangent_balls = Tangent_values<Ball>;
 // s* and the outputs as balls (see tangent_point_dd), s to 2^(4 − prec).
+PONYX_DD_CLONES
 std::optional<Tangent_balls> tangent_balls(const Frame& f, int side, const Tangent_isolation& iso,
                                            mpfr_prec_t prec) {
   if (prec > 96 || std::fegetround() != FE_TONEAREST) return std::nullopt;
@@ -615,6 +616,7 @@ std::optional<Tangent_point> tangent_point_dd(const Frame& f, int side,
                        to_interval(b->T, prec), to_interval(b->t, prec)};
 }
 
+PONYX_DD_CLONES
 bool root_sum_dd(const Rational& p, const Rational& q, const Rational& c, int bits,
                  Certified_number& out) {
   if (bits > 64 || std::fegetround() != FE_TONEAREST) return false;
@@ -631,6 +633,7 @@ struct Ball_ops {
 };
 }  // namespace
 
+PONYX_DD_CLONES
 bool straight_outputs_dd(const Frame& f, int root_sign, int bits, const Straight_outputs& out) {
   if (bits > 64 || std::fegetround() != FE_TONEAREST) return false;
   const Ball_ops o;

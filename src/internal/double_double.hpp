@@ -53,6 +53,16 @@ inline double hw_sqrt(double x) {
 #define PONYX_DD_INLINE inline
 #endif
 
+// Functions that run long chains of ball operations are compiled twice,
+// with and without the FMA instruction set, the version chosen when the
+// program loads (GCC's target_clones: std::fma is then one instruction
+// instead of a call into libm; both compute the same correctly rounded fma).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
+#define PONYX_DD_CLONES __attribute__((target_clones("fma", "default"), flatten))
+#else
+#define PONYX_DD_CLONES
+#endif
+
 namespace ponyx::internal::dd {
 
 struct Ball {
