@@ -441,10 +441,14 @@ void words::set_quotient_2_5(Rational& out, i128 num, unsigned long twos, unsign
   set_integer(mpq_numref(out.get_mpq_t()), u, negative);
   // 5^fives 2^twos: in 127 bits (5^a < 2^(2.33 a)) directly, else in GMP
   const mpz_ptr den = mpq_denref(out.get_mpq_t());
-  if (fives <= 54 && 7 * fives / 3 + 1 + twos <= 126) {
-    u128 d = 1;
-    for (unsigned long i = 0; i < fives; ++i) d *= 5;
-    set_integer(den, d << twos, false);
+  static const auto five_to = [] {
+    std::array<u128, 55> t{};
+    t[0] = 1;
+    for (std::size_t i = 1; i < t.size(); ++i) t[i] = t[i - 1] * 5;
+    return t;
+  }();
+  if (fives < five_to.size() && 7 * fives / 3 + 1 + twos <= 126) {
+    set_integer(den, five_to[fives] << twos, false);
     return;
   }
   Integer p;
