@@ -8,7 +8,11 @@
 
 namespace ponyx {
 
-/// Exact rational number (GMP). Inputs are never rounded.
+/// Exact rational number (GMP). Inputs are never rounded. Values must be
+/// canonical, as GMP's arithmetic assumes: a Rational built from a numerator
+/// and a denominator by hand (`Rational(106, 100)`) needs `canonicalize()`
+/// before it is handed to ponyx (parse_rational, the JSON readers and every
+/// ponyx function return canonical values; validate() does not check this).
 using Rational = mpq_class;
 /// Exact integer (GMP).
 using Integer = mpz_class;
