@@ -58,26 +58,6 @@ long power_of_five(const Integer& d) {
   return -1;
 }
 
-// decimal_rational for a machine word n: in machine words where 10^-exp10
-// fits one (the short literals of instances), the same cancellation of the
-// factors 2 and 5.
-Rational word_decimal_rational(std::uint64_t n, long exp10) {
-  if (exp10 > 0 || exp10 < -19) return decimal_rational(Integer(static_cast<unsigned long>(n)), exp10);
-  const int k = static_cast<int>(-exp10);
-  int twos = 0, fives = 0;
-  while (n != 0 && twos < k && n % 2 == 0) n /= 2, ++twos;
-  while (n != 0 && fives < k && n % 5 == 0) n /= 5, ++fives;
-  std::uint64_t den = 1;  // 2^(k − twos) 5^(k − fives) <= 10^19
-  if (n != 0) {
-    for (int j = twos; j < k; ++j) den *= 2;
-    for (int j = fives; j < k; ++j) den *= 5;
-  }
-  Rational r;
-  mpz_set_ui(mpq_numref(r.get_mpq_t()), static_cast<unsigned long>(n));
-  mpz_set_ui(mpq_denref(r.get_mpq_t()), static_cast<unsigned long>(den));
-  return r;
-}
-
 // Integer text with an optional sign.
 bool parse_integer(std::string_view s, Integer& out) {
   bool neg = false;
@@ -175,7 +155,7 @@ bool parse_rational(std::string_view text, Rational& out, std::string& why,
   if (int_part.size() + frac_part.size() <= 19) {
     for (char c : int_part) small = small * 10 + static_cast<std::uint64_t>(c - '0');
     for (char c : frac_part) small = small * 10 + static_cast<std::uint64_t>(c - '0');
-    out = word_decimal_rational(small, exponent);
+    internal::words::set_decimal(out, static_cast<internal::words::i128>(small), -exponent);
   } else {
     Integer mant;
     mant.set_str(std::string(int_part) + std::string(frac_part), 10);
@@ -419,7 +399,6 @@ Rational decimal_bound(mpfr_srcptr x, int digits, bool down) {
   return decimal_bound(m, e, digits, down);
 }
 
-
 void words::set_quotient_2_5(Rational& out, i128 num, unsigned long twos, unsigned long fives) {
   const bool negative = num < 0;
   u128 u = magnitude(num);
@@ -455,9 +434,24 @@ void words::set_quotient_2_5(Rational& out, i128 num, unsigned long twos, unsign
   mpz_mul_2exp(den, power(5, fives, p).get_mpz_t(), twos);
 }
 
+void words::set_decimal(Rational& r, i128 N, long sh) {
+  if (N != 0 && sh > 0) {
+    set_quotient_2_5(r, N, static_cast<unsigned long>(sh), static_cast<unsigned long>(sh));
+    return;
+  }
+  const mpz_ptr num = mpq_numref(r.get_mpq_t());
+  set_integer(num, N);
+  mpz_set_ui(mpq_denref(r.get_mpq_t()), 1);
+  if (N != 0 && sh < 0) {
+    Integer p;
+    mpz_mul(num, num, power(10, static_cast<unsigned long>(-sh), p).get_mpz_t());
+  }
+}
+
 // ---- double-double balls to decimals (ball_decimal.hpp) -------------------
 namespace {
 using words::i128;
+using words::set_decimal;
 
 constexpr int scale_bits = 32;  // the ends are summed in units of 2^-32
 
@@ -576,24 +570,6 @@ bool decimal_ends(const dd::Ball& b, int digits, i128 (&N)[2], long (&sh)[2]) {
     if (!done) return false;
   }
   return true;
-}
-
-void set_integer(mpz_ptr z, i128 x) { words::set_integer(z, words::magnitude(x), x < 0); }
-
-// r = N · 10^-sh, canonical (decimal_rational in machine integers), into
-// r's own limbs.
-void set_decimal(Rational& r, i128 N, long sh) {
-  if (N != 0 && sh > 0) {
-    words::set_quotient_2_5(r, N, static_cast<unsigned long>(sh), static_cast<unsigned long>(sh));
-    return;
-  }
-  const mpz_ptr num = mpq_numref(r.get_mpq_t());
-  set_integer(num, N);
-  mpz_set_ui(mpq_denref(r.get_mpq_t()), 1);
-  if (N != 0 && sh < 0) {
-    Integer p;
-    mpz_mul(num, num, power(10, static_cast<unsigned long>(-sh), p).get_mpz_t());
-  }
 }
 
 // The exact value of a + b + c (doubles) as m · 2^e.

@@ -25,6 +25,8 @@ inline void set_integer(mpz_ptr z, u128 u, bool negative) {
   mpz_limbs_finish(z, negative ? -size : size);
 }
 inline u128 magnitude(i128 x) { return x < 0 ? -static_cast<u128>(x) : static_cast<u128>(x); }
+/// z = x, into z's own limbs.
+inline void set_integer(mpz_ptr z, i128 x) { set_integer(z, magnitude(x), x < 0); }
 
 /// u mod 5 from its words (2^64 = 1 mod 5): no 128-bit division.
 inline bool divisible_by_5(u128 u) {
@@ -39,6 +41,9 @@ static_assert(static_cast<u128>(5) * inverse_of_5 == 1, "5 · 5^-1 = 1 mod 2^128
 /// factors 2 and 5 that num shares with the denominator cancelled directly
 /// (no gcd: they are its only primes). Defined in number.cpp.
 void set_quotient_2_5(Rational& out, i128 num, unsigned long twos, unsigned long fives);
+/// r = N · 10^-sh, canonical (decimal_rational in machine integers), into
+/// r's own limbs. Defined in number.cpp.
+void set_decimal(Rational& r, i128 N, long sh);
 
 }  // namespace ponyx::internal::words
 
