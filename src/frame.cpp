@@ -17,7 +17,7 @@ using words::u128;
 // machine words (den's first reduction leaves words when den fits one).
 void set_quotient(Rational& out, i128 num, u128 den) {
   const bool negative = num < 0;
-  u128 u = negative ? -static_cast<u128>(num) : static_cast<u128>(num);
+  u128 u = words::magnitude(num);
   u128 g;
   if (u == 0) {
     g = den;
@@ -66,9 +66,26 @@ bool word_coordinates(const Rational* const (&xs)[8], std::int64_t (&X)[8], std:
   }
   return true;
 }
-}  // namespace
 
-namespace {
+// The frame's fields from the eight coordinates over one denominator n
+// (X = S.x, S.y, D.x, D.y, L.x, L.y, K.x, K.y times n, in Z arithmetic):
+// set(field, numerator, d) stores numerator / n^d.
+template <class Z, class Coordinate, class Set>
+void set_fields(Frame& f, const Coordinate (&X)[8], Set set) {
+  const Z Ex = X[6] - X[0], Ey = X[7] - X[1], Wx = X[2] - X[0], Wy = X[3] - X[1];
+  const Z Hx = X[2] - X[6], Hy = X[3] - X[7], Ax = X[4] - X[0], Ay = X[5] - X[1];
+  set(f.ex, Ex, 1); set(f.ey, Ey, 1);
+  set(f.wx, Wx, 1); set(f.wy, Wy, 1);
+  set(f.hx, Hx, 1); set(f.hy, Hy, 1);
+  set(f.k2, Ex * Ex + Ey * Ey, 2);
+  set(f.A, Ax * Ax + Ay * Ay, 2);
+  set(f.W, Wx * Wx + Wy * Wy, 2);
+  set(f.d2, Hx * Hx + Hy * Hy, 2);
+  set(f.p, Ex * Wx + Ey * Wy, 2);
+  set(f.q, Ex * Wy - Ey * Wx, 2);
+  set(f.eh, Ex * Hx + Ey * Hy, 2);
+}
+
 // The pool of finished frames' numbers (a few: frames nest only shallowly).
 thread_local std::vector<std::unique_ptr<Frame_numbers>> pool;
 
@@ -111,30 +128,19 @@ void Frame::coordinates() {
   std::int64_t X[8];
   std::uint64_t n = 0;
   if (word_coordinates(xs, X, n)) {
-    const i128 Ex = X[6] - X[0], Ey = X[7] - X[1], Wx = X[2] - X[0], Wy = X[3] - X[1];
-    const i128 Hx = X[2] - X[6], Hy = X[3] - X[7], Ax = X[4] - X[0], Ay = X[5] - X[1];
-    // n = 2^twos 5^fives (decimal input) or not.
+    // n = 2^twos 5^fives (decimal input) or not. (|X| < 2^61: the
+    // differences fit 64 bits, the products are taken in 128.)
     unsigned long twos = static_cast<unsigned long>(__builtin_ctzll(n)), fives = 0;
     std::uint64_t rest = n >> twos;
     while (rest % 5 == 0) {
       rest /= 5;
       ++fives;
     }
-    Rational* const linear[6] = {&ex, &ey, &wx, &wy, &hx, &hy};
-    const i128 linear_num[6] = {Ex, Ey, Wx, Wy, Hx, Hy};
-    Rational* const quadratic[7] = {&k2, &A, &W, &d2, &p, &q, &eh};
-    const i128 quadratic_num[7] = {Ex * Ex + Ey * Ey, Ax * Ax + Ay * Ay, Wx * Wx + Wy * Wy,
-                                   Hx * Hx + Hy * Hy, Ex * Wx + Ey * Wy, Ex * Wy - Ey * Wx,
-                                   Ex * Hx + Ey * Hy};
     const u128 n2 = static_cast<u128>(n) * n;
-    for (int i = 0; i < 6; ++i) {
-      if (rest == 1) words::set_quotient_2_5(*linear[i], linear_num[i], twos, fives);
-      else set_quotient(*linear[i], linear_num[i], n);
-    }
-    for (int i = 0; i < 7; ++i) {
-      if (rest == 1) words::set_quotient_2_5(*quadratic[i], quadratic_num[i], 2 * twos, 2 * fives);
-      else set_quotient(*quadratic[i], quadratic_num[i], n2);
-    }
+    set_fields<i128>(*this, X, [&](Rational& out, i128 num, unsigned long d) {
+      if (rest == 1) words::set_quotient_2_5(out, num, d * twos, d * fives);
+      else set_quotient(out, num, d == 1 ? n : n2);
+    });
     return;
   }
   Integer N = 1;
@@ -146,24 +152,12 @@ void Frame::coordinates() {
     mpz_divexact(Y[i].get_mpz_t(), N.get_mpz_t(), xs[i]->get_den_mpz_t());
     Y[i] *= xs[i]->get_num();
   }
-  const Integer Ex = Y[6] - Y[0], Ey = Y[7] - Y[1], Wx = Y[2] - Y[0], Wy = Y[3] - Y[1];
-  const Integer Hx = Y[2] - Y[6], Hy = Y[3] - Y[7], Ax = Y[4] - Y[0], Ay = Y[5] - Y[1];
   const Integer N2 = N * N;
-  auto over = [](Rational& out, Integer num, const Integer& den) {
+  set_fields<Integer>(*this, Y, [&](Rational& out, Integer num, unsigned long d) {
     mpz_swap(out.get_num_mpz_t(), num.get_mpz_t());
-    out.get_den() = den;
+    out.get_den() = d == 1 ? N : N2;
     out.canonicalize();
-  };
-  over(ex, Ex, N); over(ey, Ey, N);
-  over(wx, Wx, N); over(wy, Wy, N);
-  over(hx, Hx, N); over(hy, Hy, N);
-  over(k2, Ex * Ex + Ey * Ey, N2);
-  over(A, Ax * Ax + Ay * Ay, N2);
-  over(W, Wx * Wx + Wy * Wy, N2);
-  over(d2, Hx * Hx + Hy * Hy, N2);
-  over(p, Ex * Wx + Ey * Wy, N2);
-  over(q, Ex * Wy - Ey * Wx, N2);
-  over(eh, Ex * Hx + Ey * Hy, N2);
+  });
 }
 
 }  // namespace ponyx::internal
