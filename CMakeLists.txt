@@ -1,5 +1,6 @@
-cmake_minimum_required(VERSION 3.16)
-project(ponyx VERSION 0.1.0 LANGUAGES CXX
+# SPDX-License-Identifier: LGPL-3.0-or-later
+cmake_minimum_required(VERSION 3.21)
+project(ponyx VERSION 0.2.0 LANGUAGES CXX
         DESCRIPTION "Certified exact solver for the pony express (message delivery) problem")
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -10,8 +11,10 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
-option(PONYX_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(PONYX_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
+# Tests and benchmarks only when ponyx is the top-level project (not when a
+# parent project adds it with add_subdirectory or FetchContent).
+option(PONYX_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(PONYX_BUILD_BENCH "Build the Google Benchmark programs in bench/" ${PROJECT_IS_TOP_LEVEL})
 option(PONYX_WERROR "Treat warnings as errors" OFF)
 option(BUILD_SHARED_LIBS "Build ponyx as a shared library" ON)
 set(PONYX_SANITIZE "" CACHE STRING
@@ -56,56 +59,81 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_G
   set(PONYX_CGAL_WARN_FLAGS -Wno-use-after-free)
 endif()
 
-# --- the library -----------------------------------------------------------
+# --- the library: layers core <- solvers <- solve <- io (docs/architecture.md) ---
 # CGAL, CORE, MPFI stay private: the public headers need only GMP's C++ types.
+configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/ponyx/version.hpp @ONLY)
 add_library(ponyx
-  src/number.cpp
-  src/io.cpp
-  src/certified.cpp
-  src/algebraic.cpp
-  src/two_robot.cpp
-  src/two_robot_fast.cpp
-  src/frame.cpp
-  src/online.cpp
-  src/batch.cpp
-  src/ratio.cpp
-  src/float_solvers.cpp
-  src/validate.cpp
-  src/svg.cpp
-  src/paper_claims.cpp
-  src/n_robot.cpp
-  src/graph_delivery.cpp
-  src/grid.cpp
-  src/compare.cpp
-  src/lower_bounds.cpp
-  src/solve.cpp)
+  src/core/number.cpp
+  src/core/ball_decimal.cpp
+  src/core/certified.cpp
+  src/core/algebraic.cpp
+  src/core/instance.cpp
+  src/solvers/frame.cpp
+  src/solvers/two_robot.cpp
+  src/solvers/two_robot_fast.cpp
+  src/solvers/online.cpp
+  src/solvers/n_robot.cpp
+  src/solvers/graph_delivery.cpp
+  src/solvers/grid.cpp
+  src/solve/solve.cpp
+  src/io/io.cpp
+  src/io/batch.cpp
+  src/io/svg.cpp)
 add_library(ponyx::ponyx ALIAS ponyx)
 target_include_directories(ponyx PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(ponyx PRIVATE ${MPFI_INCLUDE_DIR} src)
+target_compile_features(ponyx PUBLIC cxx_std_17)
 target_link_libraries(ponyx
   PUBLIC gmpxx gmp
   PRIVATE CGAL::CGAL CGAL::CGAL_Core nlohmann_json::nlohmann_json ${MPFI_LIBRARY} mpfr
-          Threads::Threads NLopt::nlopt Eigen3::Eigen)
+          Threads::Threads Eigen3::Eigen)
 target_compile_definitions(ponyx PRIVATE CGAL_USE_MPFI)
 target_compile_options(ponyx PRIVATE ${PONYX_FP_FLAGS} ${PONYX_WARN_FLAGS} ${PONYX_CGAL_WARN_FLAGS})
 set_target_properties(ponyx PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
+# --- the lab: research tools above the library (float baselines, validation
+# campaigns, ratios and worst-case search, paper claims, lower bounds). NLopt
+# lives here only. It reads the solvers' private headers (same build tree).
+add_library(ponyx_lab
+  src/lab/float_solvers.cpp
+  src/lab/validate.cpp
+  src/lab/ratio.cpp
+  src/lab/compare.cpp
+  src/lab/paper_claims.cpp
+  src/lab/lower_bounds.cpp
+  src/lab/json.cpp)
+add_library(ponyx::lab ALIAS ponyx_lab)
+set_target_properties(ponyx_lab PROPERTIES EXPORT_NAME lab VERSION ${PROJECT_VERSION} SOVERSION 0)
+target_include_directories(ponyx_lab PRIVATE ${MPFI_INCLUDE_DIR} src)
+target_link_libraries(ponyx_lab
+  PUBLIC ponyx
+  PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json ${MPFI_LIBRARY} mpfr NLopt::nlopt Eigen3::Eigen)
+target_compile_definitions(ponyx_lab PRIVATE CGAL_USE_MPFI)
+target_compile_options(ponyx_lab PRIVATE ${PONYX_FP_FLAGS} ${PONYX_WARN_FLAGS} ${PONYX_CGAL_WARN_FLAGS})
+
 # --- the command-line tool (thin: parse, call the library, print) ----------
 add_executable(ponyx_cli src/cli/main.cpp)
-set_target_properties(ponyx_cli PROPERTIES OUTPUT_NAME ponyx)
-target_link_libraries(ponyx_cli PRIVATE ponyx::ponyx CLI11::CLI11)
+set_target_properties(ponyx_cli PROPERTIES OUTPUT_NAME ponyx
+  # an installed ponyx finds its libraries from any prefix
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+target_link_libraries(ponyx_cli PRIVATE ponyx::lab CLI11::CLI11)
 target_compile_options(ponyx_cli PRIVATE ${PONYX_WARN_FLAGS})
 
-# --- install + CMake package (find_package(ponyx) -> ponyx::ponyx) ---------
+# --- install + CMake package (find_package(ponyx) -> ponyx::ponyx, ponyx::lab)
+# --- and pkg-config (ponyx.pc) ----------------------------------------------
 include(CMakePackageConfigHelpers)
-install(TARGETS ponyx EXPORT ponyxTargets
+install(TARGETS ponyx ponyx_lab EXPORT ponyxTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set_target_properties(ponyx_lab PROPERTIES INSTALL_RPATH "$ORIGIN")
 install(TARGETS ponyx_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/ponyx DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/ponyx/version.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ponyx)
 install(EXPORT ponyxTargets NAMESPACE ponyx::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ponyx)
 configure_package_config_file(cmake/ponyxConfig.cmake.in
@@ -116,6 +144,9 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ponyxConfigVersion.
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ponyxConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/ponyxConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ponyx)
+configure_file(cmake/ponyx.pc.in ${CMAKE_CURRENT_BINARY_DIR}/ponyx.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ponyx.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+install(FILES LICENSE README.md CHANGELOG.md CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 if(PONYX_BUILD_TESTS)
   enable_testing()

@@ -1,8 +1,9 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # Benchmarks (Google Benchmark): built by default, never run by the tests.
 find_package(benchmark REQUIRED)
 add_executable(bench_two_robot bench_two_robot.cpp)
-target_link_libraries(bench_two_robot PRIVATE ponyx::ponyx benchmark::benchmark)
+target_link_libraries(bench_two_robot PRIVATE ponyx::lab benchmark::benchmark)
 add_executable(bench_n_robot bench_n_robot.cpp)
-target_link_libraries(bench_n_robot PRIVATE ponyx::ponyx benchmark::benchmark)
+target_link_libraries(bench_n_robot PRIVATE ponyx::lab benchmark::benchmark)
 add_executable(bench_grid bench_grid.cpp)
-target_link_libraries(bench_grid PRIVATE ponyx::ponyx benchmark::benchmark)
+target_link_libraries(bench_grid PRIVATE ponyx::lab benchmark::benchmark)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // Google Benchmark: the implicit grid of Algorithm 3 (src/grid.cpp).
 // Instances: S = (0, 0), D = (100, 0), k robots uniform in [0, 100] x [-50, 50]
 // with one-decimal speeds in [1, 10] (fixed seed); eps' is chosen so that the
@@ -35,13 +36,14 @@ void BM_Grid(benchmark::State& state) {
   for (const auto& r : in.robots) vmin = std::min(vmin, r.speed);
   // box ~ (N + 1) x (N + 1) for robots spread over a 100 x 100 square: N = sqrt(box)
   const long N = std::lround(std::sqrt(box));
-  ponyx::Grid_options o;
-  o.epsilon_prime = ponyx::Rational(static_cast<long>(k) * 100, N) / vmin;
-  o.goal_directed = state.range(2) != 0;
-  o.max_nodes = 100000000;
+  ponyx::Solve_options o;
+  o.bits = 32;
+  o.grid.epsilon_prime = ponyx::Rational(static_cast<long>(k) * 100, N) / vmin;
+  o.grid.goal_directed = state.range(2) != 0;
+  o.grid.max_nodes = 100000000;
   ponyx::Grid_stats st;
   for (auto _ : state) {
-    ponyx::Result res = ponyx::solve_grid(in, {32, ponyx::Algebraic_output::none}, o, &st);
+    ponyx::Result res = ponyx::solve_grid(in, o, &st);
     benchmark::DoNotOptimize(res.delivery_time.lower);
   }
   state.counters["labelled"] = static_cast<double>(st.nodes_labelled);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // Google Benchmark: the exact n-robot solver (src/n_robot.cpp) on random
 // instances (points uniform in [0, 100]^2 with two decimals, speeds uniform
 // in [1, 10]; fixed seed), n = 4 .. 64. Counters: chains solved and pruned
@@ -5,7 +6,7 @@
 // distinct speeds) that the branch and bound never had to solve.
 // Run: ./build/bench/bench_n_robot
 #include <ponyx/n_robot.hpp>
-#include <ponyx/validate.hpp>
+#include <ponyx/lab/validate.hpp>
 
 #include <benchmark/benchmark.h>
 
@@ -28,7 +29,7 @@ void BM_ExactNRobot(benchmark::State& state) {
   double chains = 0, pruned = 0, cheap = 0, instances = 0, worst_gap = 0;
   for (auto _ : state) {
     ponyx::Exact_stats st;
-    ponyx::Result r = ponyx::solve_exact(all[i++ % all.size()], {64, ponyx::Algebraic_output::none}, {}, &st);
+    ponyx::Result r = ponyx::solve_exact(all[i++ % all.size()], {}, &st);
     benchmark::DoNotOptimize(r.delivery_time.lower);
     chains += static_cast<double>(st.chains_solved);
     pruned += static_cast<double>(st.pruned);

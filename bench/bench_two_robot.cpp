@@ -1,11 +1,12 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // Google Benchmark: the certified two-robot solver against the plain double
 // solvers (float-sampling, and float-newton, the lean one) on the same
 // random instances (fixed seed; a = 0 and a > 0; all cases), with the
 // exact-fallback rate and the ratio of median times.
 // Run: ./build/bench/bench_two_robot
-#include <ponyx/float_solvers.hpp>
+#include <ponyx/lab/float_solvers.hpp>
 #include <ponyx/solve.hpp>
-#include <ponyx/validate.hpp>
+#include <ponyx/lab/validate.hpp>
 
 #include <benchmark/benchmark.h>
 
@@ -35,7 +36,7 @@ void BM_TwoRobotCertified(benchmark::State& state) {
   static const double rate = [] {
     std::size_t with_fallback = 0;
     for (const ponyx::Instance& in : instances()) {
-      ponyx::Solve_options o{64, ponyx::Algebraic_output::none};
+      ponyx::Solve_options o;
       o.statistics = true;
       for (const auto& [name, count] : ponyx::solve(in, ponyx::Method::two_robot, o).statistics)
         if (name == "exact_fallbacks" && count > 0) ++with_fallback;

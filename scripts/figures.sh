@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # Regenerates the paper's figures: data/paper/NAME.json -> docs/figures/NAME.svg
 # (and NAME.png when rsvg-convert is installed), as listed in
 # data/paper/figures.txt, plus the gallery docs/figures/README.md.

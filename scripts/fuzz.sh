@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # Builds the libFuzzer harnesses with clang-14 (+ASan/UBSan) in build-fuzz and
 # runs each for SECONDS (default 60) on its corpus in tests/fuzz/corpus.
 # Crashes, leaks and hangs are written to build-fuzz/artifacts/; every one

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # Builds everything with AddressSanitizer + UndefinedBehaviorSanitizer in
 # build-asan and runs the whole test suite there.
 set -euo pipefail

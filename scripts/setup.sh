@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # Installs what ponyx needs from Debian 12 packages (only what is missing),
 # then configures and builds it in ./build. Run as root (or with sudo) on a
 # fresh machine; later runs are incremental and install nothing.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # Sets up and builds ponyx, then runs the whole test suite.
 set -euo pipefail
 cd "$(dirname "$0")/.."

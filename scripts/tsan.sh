@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # ThreadSanitizer run of the parallel batch mode (not part of CI: ~5 min to
 # build): test_batch (1, 2 and 3 threads, many chunks), then `ponyx batch`
 # on 3 threads over 20 000 generated instances, compared with one thread.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # A larger validation run (not part of the test suite): every float solver on
 # every family, N instances each (default 1000), reports in validation/reports/.
 set -euo pipefail

@@ -1,9 +1,10 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
 function(ponyx_test name label)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE ponyx::ponyx GTest::gtest GTest::gtest_main mpfr gmp)
+  target_link_libraries(${name} PRIVATE ponyx::lab GTest::gtest GTest::gtest_main mpfr gmp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${PONYX_WARN_FLAGS})
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)

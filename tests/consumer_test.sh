@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # Installs ponyx into a scratch prefix and builds examples/consumer against it
 # with find_package(ponyx): the library is usable as a CMake package.
 set -euo pipefail

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // An independent high-precision reference for two robots, sharing no code
 // with the solver: brute force over every simultaneous-arrival meeting point,
 // by MPFR (boost::multiprecision, 120 digits) sampling of the boundary of F in

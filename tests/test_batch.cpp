@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // Batch mode: order, error lines, shards, and the same output on 1 and 2 threads.
 #include <ponyx/batch.hpp>
 #include <ponyx/error.hpp>
@@ -56,7 +57,7 @@ TEST(Batch, CompactLineIsTheDomsText) {
     for (Method m : {Method::automatic, Method::two_robot, Method::exact, Method::grid, Method::online}) {
       for (Algebraic_output a : {Algebraic_output::none, Algebraic_output::all}) {
         for (bool stats : {false, true}) {
-          Solve_options o{64, a};
+          Solve_options o = describing(a);
           o.statistics = stats;
           Result r;
           try {

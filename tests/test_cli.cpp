@@ -1,5 +1,7 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // The ponyx command line on the bundled data and on every kind of bad input
 // (INTERFACE.md: exit 0 success, 2 bad input or usage with a message on stderr).
+#include <ponyx/version.hpp>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -207,6 +209,7 @@ TEST(Cli, HelpAndVersionExitZero) {
   Cli_run v = run("--version");
   EXPECT_EQ(v.status, 0);
   EXPECT_NE(v.out.find("ponyx"), std::string::npos);
+  EXPECT_NE(v.out.find(ponyx::version()), std::string::npos);  // one version source
 }
 
 }  // namespace

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // Double-double balls (src/internal/double_double.hpp) against MPFR at 2000
 // bits: every result ball must contain the exact result of the operation at
 // every tested point of its operands' balls (ends, centre, inner points),
@@ -6,10 +7,10 @@
 // at 96 and at 600 bits on random frames.
 #include "reference.hpp"
 
-#include "internal/ball_decimal.hpp"
-#include "internal/double_double.hpp"
-#include "internal/frame.hpp"
-#include "internal/two_robot_fast.hpp"
+#include "core/ball_decimal.hpp"
+#include "core/double_double.hpp"
+#include "solvers/frame.hpp"
+#include "solvers/two_robot_fast.hpp"
 
 #include <gtest/gtest.h>
 #include <mpfr.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // The tangent-case proof of the filtered fast path (src/two_robot_fast.cpp)
 // called directly, on arcs where f(s) = v(a + s) + |MD(s)| has two local
 // minima (D behind S, near line SK: such frames occur in the straight case,
@@ -10,9 +11,9 @@
 // certified and this test would see it.
 #include "reference.hpp"
 
-#include "internal/frame.hpp"
-#include "internal/interval.hpp"
-#include "internal/two_robot_fast.hpp"
+#include "solvers/frame.hpp"
+#include "core/interval.hpp"
+#include "solvers/two_robot_fast.hpp"
 
 #include <gtest/gtest.h>
 

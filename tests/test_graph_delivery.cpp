@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // Fast delivery on graphs against an independent brute force: every ordered
 // sequence of distinct agents (any speeds), handovers restricted to the
 // nodes of the graph with each edge cut into K equal pieces, each sequence

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // The grid approximation (paper Algorithm 3, Theorem 3.2) against the
 // certified solvers: T_opt <= T_grid <= sqrt(2) T_opt + eps' (4 neighbours)
 // and <= sqrt(4 - 2 sqrt 2) T_opt + eps' (8 neighbours), with T_opt from the
@@ -8,7 +9,7 @@
 #include <ponyx/grid.hpp>
 #include <ponyx/n_robot.hpp>
 #include <ponyx/solve.hpp>
-#include <ponyx/validate.hpp>
+#include <ponyx/lab/validate.hpp>
 
 #include <gtest/gtest.h>
 
@@ -18,6 +19,12 @@
 
 namespace ponyx {
 namespace {
+
+Solve_options with_grid(const Grid_options& g) {
+  Solve_options o;
+  o.grid = g;
+  return o;
+}
 
 double d(const Rational& q) { return q.get_d(); }
 
@@ -65,7 +72,7 @@ void expect_guarantee(const Instance& in, const Certified_number& opt, int neigh
   Grid_options o;
   o.epsilon_prime = eps;
   o.neighbours = neighbours;
-  Result grid = solve_grid(in, {64, Algebraic_output::none}, o);
+  Result grid = solve_grid(in, with_grid(o));
   EXPECT_FALSE(grid.certified);
   const double stretch = neighbours == 4 ? std::sqrt(2.0) : std::sqrt(4 - 2 * std::sqrt(2.0));
   EXPECT_GE(d(grid.delivery_time.upper), d(opt.lower) * (1 - 1e-12));  // a real schedule
@@ -78,7 +85,7 @@ TEST(Grid, GuaranteeOnRandomTwoRobotInstances) {
   for (int trial = 0; trial < 40; ++trial) {
     Instance in = random_instance(g, 2);
     if (in.source == in.destination) continue;
-    Result opt = solve(in, Method::automatic, {64, Algebraic_output::none});
+    Result opt = solve(in, Method::automatic, Solve_options{});
     for (int nb : {4, 8}) expect_guarantee(in, opt.delivery_time, nb, Rational(1, 10));
   }
 }
@@ -88,7 +95,7 @@ TEST(Grid, GuaranteeAgainstTheExactNRobotOptimum) {
   for (int trial = 0; trial < 12; ++trial) {
     Instance in = random_instance(g, 3 + trial % 2);
     if (in.source == in.destination) continue;
-    Result opt = solve_exact(in, {64, Algebraic_output::none});
+    Result opt = solve_exact(in, Solve_options{});
     for (int nb : {4, 8}) expect_guarantee(in, opt.delivery_time, nb, Rational(1, 4));
   }
 }
@@ -96,12 +103,12 @@ TEST(Grid, GuaranteeAgainstTheExactNRobotOptimum) {
 TEST(Grid, FinerGridsAndDiagonalsApproachTheOptimum) {
   // Example 4.2 with sqrt 2 to 6 digits: slow robot at S, fast one on line SD.
   Instance in{{0, 0}, {1, 0}, {{"slow", {0, 0}, Rational(414214, 1000000)}, {"fast", {Rational(1414214, 1000000), 0}, 1}}};
-  Result opt = solve(in, Method::two_robot, {64, Algebraic_output::none});
+  Result opt = solve(in, Method::two_robot, Solve_options{});
   double prev = INFINITY;
   for (Rational eps : {Rational(1, 4), Rational(1, 40), Rational(1, 400)}) {
     Grid_options o;
     o.epsilon_prime = eps;
-    Result r = solve_grid(in, {64, Algebraic_output::none}, o);
+    Result r = solve_grid(in, with_grid(o));
     double gap = r.delivery_time.value - opt.delivery_time.value;
     EXPECT_GE(gap, -1e-12);
     EXPECT_LE(gap, prev + 1e-12);  // never worse on a finer grid here (all on line SD)
@@ -120,9 +127,9 @@ TEST(Grid, GoalDirectedSearchAgreesWithDijkstraAndVisitsLess) {
       o.epsilon_prime = Rational(1, 2);
       o.neighbours = nb;
       Grid_stats a, b;
-      Result astar = solve_grid(in, {64, Algebraic_output::none}, o, &a);
+      Result astar = solve_grid(in, with_grid(o), &a);
       o.goal_directed = false;
-      Result plain = solve_grid(in, {64, Algebraic_output::none}, o, &b);
+      Result plain = solve_grid(in, with_grid(o), &b);
       EXPECT_EQ(astar.delivery_time.lower, plain.delivery_time.lower);  // both optimal on the grid
       EXPECT_LE(a.nodes_labelled, b.nodes_labelled);
     }
@@ -130,20 +137,19 @@ TEST(Grid, GoalDirectedSearchAgreesWithDijkstraAndVisitsLess) {
 }
 
 TEST(Grid, DegenerateInputsAndBudget) {
-  Solve_options so{64, Algebraic_output::none};
   Grid_options o;
   o.epsilon_prime = Rational(1, 4);
   Instance base{{0, 0}, {3, 4}, {{"a", {0, 0}, 1}, {"b", {1, 1}, 2}}};
   {  // S = D
     Instance in = base;
     in.destination = in.source;
-    EXPECT_EQ(solve_grid(in, so, o).delivery_time.upper, 0);
+    EXPECT_EQ(solve_grid(in, with_grid(o)).delivery_time.upper, 0);
   }
   {  // all robots at S on a grid vertex: the fastest walks, |SD| = 5 at speed 3 (4-grid: L1 7)
     Instance in = base;
     for (Robot& r : in.robots) r.position = in.source;
     in.robots[1].speed = 3;
-    Result r = solve_grid(in, so, o);
+    Result r = solve_grid(in, with_grid(o));
     EXPECT_EQ(r.chain, std::vector<std::string>{"b"});
     // The grid runs along SD: the walk is 5 long exactly.
     EXPECT_NEAR(r.delivery_time.value, 5.0 / 3, 1e-15);
@@ -151,7 +157,7 @@ TEST(Grid, DegenerateInputsAndBudget) {
   {  // equal speeds: no handover
     Instance in = base;
     in.robots[1].speed = 1;
-    Result r = solve_grid(in, so, o);
+    Result r = solve_grid(in, with_grid(o));
     EXPECT_EQ(r.chain.size(), 1u);
     expect_valid_schedule(in, r);
   }
@@ -159,12 +165,12 @@ TEST(Grid, DegenerateInputsAndBudget) {
     Grid_options tiny = o;
     tiny.epsilon_prime = Rational(1, 100000);
     tiny.max_nodes = 1000;
-    EXPECT_THROW(solve_grid(base, so, tiny), Input_error);
+    EXPECT_THROW(solve_grid(base, with_grid(tiny)), Input_error);
     tiny.neighbours = 6;
-    EXPECT_THROW(solve_grid(base, so, tiny), Input_error);
+    EXPECT_THROW(solve_grid(base, with_grid(tiny)), Input_error);
     tiny.neighbours = 4;
     tiny.epsilon_prime = 0;
-    EXPECT_THROW(solve_grid(base, so, tiny), Input_error);
+    EXPECT_THROW(solve_grid(base, with_grid(tiny)), Input_error);
   }
 }
 
@@ -177,9 +183,9 @@ TEST(Grid, WideIntegersAgree) {
   Grid_options o;
   o.epsilon_prime = Rational(1, 2);
   Grid_stats st;
-  Result r = solve_grid(in, {64, Algebraic_output::none}, o, &st);
+  Result r = solve_grid(in, with_grid(o), &st);
   expect_valid_schedule(in, r);
-  Result opt = solve_exact(in, {64, Algebraic_output::none});
+  Result opt = solve_exact(in, Solve_options{});
   EXPECT_LE(r.delivery_time.value, std::sqrt(2.0) * opt.delivery_time.value + 0.5);
   EXPECT_GE(r.delivery_time.value, opt.delivery_time.value);
 }
@@ -187,7 +193,7 @@ TEST(Grid, WideIntegersAgree) {
 }  // namespace
 }  // namespace ponyx
 
-#include <ponyx/compare.hpp>
+#include <ponyx/lab/compare.hpp>
 
 namespace ponyx {
 namespace {

@@ -1,8 +1,9 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // Exact numbers and instance parsing (INTERFACE.md "Instance").
 #include <ponyx/error.hpp>
 #include <ponyx/io.hpp>
 
-#include "internal/parse.hpp"
+#include "io/parse.hpp"
 
 #include <gtest/gtest.h>
 

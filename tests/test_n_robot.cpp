@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // The exact n-robot solver (MATH.md §4) against independent paths:
 //  - n = 2: the certified two-robot solver (MATH.md §2, a different method);
 //  - n = 3..6: exhaustive enumeration of every relay chain, each minimised by
@@ -10,7 +11,7 @@
 #include <ponyx/n_robot.hpp>
 #include <ponyx/solve.hpp>
 #include <ponyx/two_robot.hpp>
-#include <ponyx/validate.hpp>
+#include <ponyx/lab/validate.hpp>
 
 #include <gtest/gtest.h>
 #include <nlopt.hpp>
@@ -22,6 +23,13 @@
 
 namespace ponyx {
 namespace {
+
+Solve_options with_exact(double gap, std::size_t max_nodes) {
+  Solve_options o;
+  o.exact.gap = gap;
+  o.exact.max_nodes = max_nodes;
+  return o;
+}
 
 double d(const Rational& q) { return q.get_d(); }
 
@@ -185,7 +193,7 @@ TEST(NRobot, UnrolledPiecesEqualTheRecursion) {
 
 TEST(NRobot, TwoRobotsAgreeWithTheTwoRobotSolver) {
   std::mt19937_64 g(20261214);
-  Solve_options quick{64, Algebraic_output::none};
+  Solve_options quick{};
   for (int trial = 0; trial < 200; ++trial) {
     Instance in = random_instance(g, 2);
     if (trial % 4 == 0) in.robots[0].position = in.source;  // a = 0 too
@@ -205,7 +213,7 @@ TEST(NRobot, TwoRobotsAgreeWithTheTwoRobotSolver) {
 
 TEST(NRobot, ThreeToSixRobotsAgreeWithExhaustiveChainEnumeration) {
   std::mt19937_64 g(7);
-  Solve_options quick{64, Algebraic_output::none};
+  Solve_options quick{};
   int multi = 0;
   for (std::size_t n = 3; n <= 6; ++n)
     for (int trial = 0; trial < (n <= 4 ? 12 : 5); ++trial) {
@@ -227,7 +235,7 @@ TEST(NRobot, ReturnedScheduleAchievesTheUpperBound) {
   for (int trial = 0; trial < 20; ++trial) {
     Instance in = random_instance(g, 5);
     Exact_stats st;
-    Result ex = solve_exact(in, {64, Algebraic_output::none}, {}, &st);
+    Result ex = solve_exact(in, Solve_options{}, &st);
     std::vector<std::size_t> chain;
     std::vector<double> x;
     for (const std::string& id : ex.chain)
@@ -251,7 +259,7 @@ TEST(NRobot, ChainLemmaNoOrderWithDecreasingSpeedsWins) {
   std::mt19937_64 g(31);
   for (int trial = 0; trial < 12; ++trial) {
     Instance in = random_instance(g, 3);
-    double lo = d(solve_exact(in, {64, Algebraic_output::none}).delivery_time.lower);
+    double lo = d(solve_exact(in, Solve_options{}).delivery_time.lower);
     std::vector<std::size_t> p{0, 1, 2};
     do {  // every ordered chain of 2 or 3 distinct robots, increasing speed or not
       for (std::size_t k = 2; k <= 3; ++k) {
@@ -278,7 +286,7 @@ TEST(NRobot, PublicPeerValueIsBeaten) {
 }
 
 TEST(NRobot, DegenerateInputs) {
-  Solve_options quick{64, Algebraic_output::none};
+  Solve_options quick{};
   Instance base;
   base.source = {0, 0};
   base.destination = {10, 0};
@@ -331,13 +339,13 @@ TEST(NRobot, DegenerateInputs) {
   }
   {
     Instance in = base;  // the node budget is a clear error, not a hang
-    EXPECT_THROW(solve_exact(in, quick, {1e-9, 1}), Unsupported_error);
-    EXPECT_THROW(solve_exact(in, quick, {0, 10}), Input_error);
+    EXPECT_THROW(solve_exact(in, with_exact(1e-9, 1)), Unsupported_error);
+    EXPECT_THROW(solve_exact(in, with_exact(0, 10)), Input_error);
   }
 }
 
 TEST(NRobot, LargeMagnitudesAndTinyScales) {
-  Solve_options quick{64, Algebraic_output::none};
+  Solve_options quick{};
   std::mt19937_64 g(5);
   Instance in = random_instance(g, 4);
   Result ref = solve_exact(in, quick);
@@ -377,7 +385,7 @@ TEST(NRobot, ChainSolverBoundsAndSchedule) {
 TEST(NRobot, AutoUsesExactForThreeOrMoreRobots) {
   std::mt19937_64 g(3);
   Instance in = random_instance(g, 3);
-  Result r = solve(in, Method::automatic, {64, Algebraic_output::none});
+  Result r = solve(in, Method::automatic, Solve_options{});
   EXPECT_EQ(r.method, "exact");
   EXPECT_TRUE(r.certified);
 }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // Algorithm 4 (MATH.md §5): T_on = min_i (|p_i S| + |SD|) / v_i, exactly.
 #include "reference.hpp"
 
@@ -11,17 +12,20 @@
 namespace ponyx::test {
 namespace {
 
+// The exact path with every defining polynomial (the library default is none).
+const Solve_options all_values = describing(Algebraic_output::all);
+
 TEST(Online, PaperExample42AndItsRatio) {
   // MATH.md §5: T_on = 1 + √2, T_opt = 3 − √2, ratio (5 + 4√2)/7.
   Rational r2 = q("1.414213562373095048801688724209698");
   Instance in{{0, 0}, {1, 0}, {{"slow", {0, 0}, r2 - 1}, {"fast", {r2, 0}, 1}}};
-  Result on = solve(in, Method::online);
+  Result on = solve(in, Method::online, all_values);
   // √2 is truncated in the input, so |KS| + |SD| = r2 + 1 exactly, and it beats
   // the slow robot's 1/(r2 − 1) by about 1e-33: decided exactly.
   EXPECT_EQ(on.chain, (std::vector<std::string>{"fast"}));
   EXPECT_TRUE(on.delivery_time.exact);
   EXPECT_EQ(on.delivery_time.lower, r2 + 1);
-  Result opt = solve(in, Method::two_robot);
+  Result opt = solve(in, Method::two_robot, all_values);
   Real ratio_lo = R(on.delivery_time.lower) / R(opt.delivery_time.upper);
   Real ratio_hi = R(on.delivery_time.upper) / R(opt.delivery_time.lower);
   Real sup = (5 + 4 * sqrt(Real(2))) / 7;
@@ -38,7 +42,7 @@ TEST(Online, AgreesWithDirectEvaluation) {
     for (std::size_t i = 0; i < n; ++i)
       in.robots.push_back({"r" + std::to_string(i), {rnd(-900, 900), rnd(-900, 900)}, rnd(1, 900)});
     for (auto& r : in.robots) r.speed.canonicalize();
-    Result on = solve(in, Method::online);
+    Result on = solve(in, Method::online, all_values);
     Real best = -1;
     for (const Robot& r : in.robots) {
       Real Ti = (sqrt(R(squared_distance(r.position, in.source))) +
@@ -49,7 +53,7 @@ TEST(Online, AgreesWithDirectEvaluation) {
     EXPECT_GE(R(on.delivery_time.upper) + 1e-50, best);
     ASSERT_EQ(on.chain.size(), 1u);
     if (in.robots.size() == 2) {  // online can never beat the optimum
-      Result opt = solve(in, Method::two_robot);
+      Result opt = solve(in, Method::two_robot, all_values);
       EXPECT_GE(on.delivery_time.upper, opt.delivery_time.lower);
     }
   }
@@ -58,7 +62,7 @@ TEST(Online, AgreesWithDirectEvaluation) {
 TEST(Online, ExactTieGoesToTheFirstRobot) {
   // a: (5 + 5)/1 = 10; b: (10 + 5)/(3/2) = 10: an exact tie.
   Instance in{{0, 0}, {3, 4}, {{"a", {0, 5}, 1}, {"b", {-6, 8}, Rational(3, 2)}}};
-  Result on = solve(in, Method::online);
+  Result on = solve(in, Method::online, all_values);
   EXPECT_EQ(on.chain, (std::vector<std::string>{"a"}));
   EXPECT_EQ(on.delivery_time.lower, 10);
 }
@@ -68,7 +72,7 @@ TEST(Online, HundredThousandRobots) {
   for (int i = 0; i < 100000; ++i)
     in.robots.push_back({"r" + std::to_string(i), {Rational(i % 1000, 7), Rational(i / 1000, 3)},
                          Rational(1 + i % 13, 5)});
-  Result on = solve(in, Method::online);
+  Result on = solve(in, Method::online, all_values);
   ASSERT_EQ(on.chain.size(), 1u);
   EXPECT_TRUE(on.delivery_time.relative_width_at_most(64) || on.delivery_time.exact);
 }

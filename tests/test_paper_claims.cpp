@@ -1,9 +1,10 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // The paper-claims report (issue 5): computed verdicts, checked.
 #include <ponyx/online.hpp>
 #include <ponyx/error.hpp>
-#include <ponyx/lower_bounds.hpp>
-#include <ponyx/paper_claims.hpp>
-#include <ponyx/ratio.hpp>
+#include <ponyx/lab/lower_bounds.hpp>
+#include <ponyx/lab/paper_claims.hpp>
+#include <ponyx/lab/ratio.hpp>
 
 #include <gtest/gtest.h>
 
@@ -35,7 +36,7 @@ TEST(PaperClaims, Theorem44ThreeRobotsByHand) {
   // 7/9 to D: T = 32/9 (no other chain is faster: r2 is far too slow), so the
   // ratio is 4 / (32/9) = 9/8.
   Instance in = theorem44_instance(3);
-  Ratio_result r = competitive_ratio(in, {64, Algebraic_output::none});
+  Ratio_result r = competitive_ratio(in, Solve_options{});
   EXPECT_LE(r.optimum.delivery_time.lower, Rational(32, 9));
   EXPECT_GE(r.optimum.delivery_time.upper, Rational(32, 9));
   EXPECT_TRUE(r.ratio.contains(Rational(9, 8)));

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // Enclosure soundness and accuracy against the independent MPFR reference
 // (tests/reference.hpp) on random instances with a fixed seed, a = 0 and a > 0.
 #include "reference.hpp"
@@ -133,7 +134,7 @@ TEST(RandomReference, FastPathEnclosuresContainIndependentValues) {
   for (int i = 0; i < n; ++i) {
     Two_robot_configuration c = random_configuration(g, i % 2 == 0);
     SCOPED_TRACE("instance " + std::to_string(i));
-    Solve_options options{64, Algebraic_output::none};
+    Solve_options options{};
     options.statistics = true;
     Result r = solve_two_robot(c, options);
     Reference ref = reference_two_robot(c.S, c.D, c.L, c.K, c.slow_speed, c.fast_speed, 2048);
@@ -141,7 +142,7 @@ TEST(RandomReference, FastPathEnclosuresContainIndependentValues) {
     EXPECT_TRUE(r.delivery_time.relative_width_at_most(64));
     if (r.case_label == "straight") {  // λ, M and t from balls: against MPFI
       ++straight;
-      const Result mp = solve_two_robot(c, {64, Algebraic_output::parameter});
+      const Result mp = solve_two_robot(c, describing(Algebraic_output::parameter));
       ASSERT_EQ(r.handovers.size(), 1u);
       ASSERT_EQ(mp.handovers.size(), 1u);
       auto meet = [](const Certified_number& a, const Certified_number& b) {

@@ -1,8 +1,9 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // Competitive ratios (MATH.md §5, paper Theorem 4.1) and the worst-case search.
 #include "reference.hpp"
 
 #include <ponyx/error.hpp>
-#include <ponyx/ratio.hpp>
+#include <ponyx/lab/ratio.hpp>
 
 #include <gtest/gtest.h>
 
@@ -34,7 +35,7 @@ TEST(Ratio, Theorem41NeverExceededOnRandomInstances) {
     Instance in{S, {rnd(-300, 300), rnd(-300, 300)},
                 {{"a", L, rnd(10, 200)}, {"b", {rnd(-300, 300), rnd(-300, 300)}, rnd(10, 600)}}};
     if (in.source == in.destination) continue;
-    Ratio_result r = competitive_ratio(in, {64, Algebraic_output::none});
+    Ratio_result r = competitive_ratio(in, Solve_options{});
     EXPECT_LE(R(r.ratio.lower), sup);   // a certified violation would show here
     EXPECT_GE(R(r.ratio.upper), Real(1));  // online is never better than optimal
     if (R(r.ratio.lower) > worst) worst = R(r.ratio.lower);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // SVG pictures: well-formed (tinyxml2), the expected elements per case, and
 // the handover point drawn where its coordinates say.
 #include <ponyx/solve.hpp>
@@ -13,6 +14,9 @@
 namespace ponyx {
 namespace {
 
+// The exact path with every defining polynomial (the library default is none).
+const Solve_options all_values = describing(Algebraic_output::all);
+
 std::map<std::string, std::vector<const tinyxml2::XMLElement*>> by_class(const tinyxml2::XMLDocument& doc) {
   std::map<std::string, std::vector<const tinyxml2::XMLElement*>> out;
   std::function<void(const tinyxml2::XMLElement*)> walk = [&](const tinyxml2::XMLElement* e) {
@@ -27,7 +31,7 @@ std::map<std::string, std::vector<const tinyxml2::XMLElement*>> by_class(const t
 
 TEST(Svg, TangentCaseOnTheOval) {
   Instance in{{0, 0}, {10, 0}, {{"slow", {-1, 0}, 1}, {"fast", {0, 5}, 2}}};  // MATH.md §6
-  Result r = solve(in, Method::two_robot, {64, Algebraic_output::none});
+  Result r = solve(in, Method::two_robot, Solve_options{});
   std::string svg = render_svg(in, r);
   tinyxml2::XMLDocument doc;
   ASSERT_EQ(doc.Parse(svg.c_str()), tinyxml2::XML_SUCCESS) << doc.ErrorStr();
@@ -59,7 +63,7 @@ TEST(Svg, TangentCaseOnTheOval) {
 TEST(Svg, SoloAndOnlineAreDrawnToo) {
   Instance in{{0, 0}, {5, 0}, {{"slow", {1, 1}, 1}, {"fast", {0.5, 0}, 3}}};
   for (Method m : {Method::two_robot, Method::online}) {
-    Result r = solve(in, m, {64, Algebraic_output::none});
+    Result r = solve(in, m, Solve_options{});
     tinyxml2::XMLDocument doc;
     ASSERT_EQ(doc.Parse(render_svg(in, r).c_str()), tinyxml2::XML_SUCCESS);
     auto cls = by_class(doc);
@@ -67,15 +71,15 @@ TEST(Svg, SoloAndOnlineAreDrawnToo) {
     EXPECT_EQ(cls["trajectory"].size(), 1u);
   }
   // Deterministic output.
-  Result r = solve(in, Method::two_robot);
+  Result r = solve(in, Method::two_robot, all_values);
   EXPECT_EQ(render_svg(in, r), render_svg(in, r));
 }
 
 TEST(Svg, RelayChainsAndGridRoutes) {
   Instance in{{8, 40}, {80, 65}, {{"a", {10, 20}, 5}, {"b", {30, 55}, 6}, {"c", {45, 36}, 7}}};
   for (Method m : {Method::exact, Method::grid}) {
-    Solve_options o{64, Algebraic_output::none};
-    o.epsilon_prime = Rational(1, 2);
+    Solve_options o{};
+    o.grid.epsilon_prime = Rational(1, 2);
     Result r = solve(in, m, o);
     tinyxml2::XMLDocument doc;
     ASSERT_EQ(doc.Parse(render_svg(in, r, {"a title"}).c_str()), tinyxml2::XML_SUCCESS);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // Degenerate-geometry torture suite (ctest label `torture`): exact case
 // boundaries and 1e-30 either side, collinear and coincident points, 40-digit
 // decimals, magnitudes 1e-30 .. 1e30, many robots, deep nesting, big files.
@@ -8,6 +9,7 @@
 #include <ponyx/error.hpp>
 #include <ponyx/io.hpp>
 #include <ponyx/solve.hpp>
+#include <ponyx/two_robot.hpp>
 
 #include <gtest/gtest.h>
 
@@ -160,7 +162,7 @@ TEST(Torture, ExtremeButLegalNumbersFinish) {
   Instance in = parse_instance(R"({"source":["0.)" + d + R"(",0],"destination":["1e300","1e-300"],)"
                                R"("robots":[{"position":[")" + d + R"(e-300",1],"speed":1},{"position":[1,"-)" + d + R"("],"speed":"7/3"}]})");
   auto t0 = std::chrono::steady_clock::now();
-  Result r = solve(in, Method::automatic, {64, Algebraic_output::parameter});
+  Result r = solve(in, Method::automatic, describing(Algebraic_output::parameter));
   EXPECT_LE(r.delivery_time.lower, r.delivery_time.upper);
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 60.0);
 }

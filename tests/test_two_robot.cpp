@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // The two-robot solver on reference instances, every case of MATH.md §2 and
 // the degenerate configurations. Reference values come from the paper
 // (Example 4.2), MATH.md §6 (an independent high-precision solver) and the
@@ -7,7 +8,7 @@
 #include <ponyx/io.hpp>
 #include <ponyx/solve.hpp>
 #include <ponyx/two_robot.hpp>
-#include <ponyx/validate.hpp>
+#include <ponyx/lab/validate.hpp>
 
 #include <gtest/gtest.h>
 
@@ -16,6 +17,9 @@
 
 namespace ponyx::test {
 namespace {
+
+// The exact path with every defining polynomial (the library default is none).
+const Solve_options all_values = describing(Algebraic_output::all);
 
 Instance two(Point_2 S, Point_2 D, Point_2 p0, Rational v0, Point_2 p1, Rational v1) {
   return {S, D, {{"r0", p0, v0}, {"r1", p1, v1}}};
@@ -39,7 +43,7 @@ TEST(TwoRobot, PaperExample42) {
   const char* sqrt2 = "1.414213562373095048801688724209698";
   Instance in = two(P("0", "0"), P("1", "0"), P("0", "0"),
                     q("0.414213562373095048801688724209698"), P(sqrt2, "0"), 1);
-  Solve_options o;
+  Solve_options o = all_values;
   o.bits = 200;
   Result r = solve(in, Method::two_robot, o);
   EXPECT_EQ(r.case_label, "tangent");  // KD misses the disk: the fast robot passes D
@@ -61,7 +65,7 @@ TEST(TwoRobot, PaperExample42) {
 TEST(TwoRobot, MathSection6Oval) {
   // MATH.md §6: case 3b on the oval, T = 6.720201407408..., M = (1.1509733, 0.5744729).
   Instance in = two(P("0", "0"), P("10", "0"), P("-1", "0"), 1, P("0", "5"), 2);
-  Result r = solve(in, Method::two_robot);
+  Result r = solve(in, Method::two_robot, all_values);
   EXPECT_EQ(r.case_label, "tangent");
   EXPECT_NEAR(r.delivery_time.value, 6.720201407408, 1e-12);
   EXPECT_NEAR(r.handovers[0].x.value, 1.1509733, 1e-7);
@@ -93,7 +97,7 @@ TEST(TwoRobot, EveryCase) {
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
-    Result r = solve(c.in, Method::two_robot);
+    Result r = solve(c.in, Method::two_robot, all_values);
     EXPECT_EQ(r.case_label, c.name);
     expect_matches_reference(c.in, r);
     Two_robot_configuration cfg = make_two_robot_configuration(c.in);
@@ -104,7 +108,7 @@ TEST(TwoRobot, EveryCase) {
 TEST(TwoRobot, Degenerate) {
   // S = D: time 0, nobody moves.
   {
-    Result r = solve(two(P("1", "1"), P("1", "1"), P("5", "5"), 1, P("2", "2"), 2), Method::two_robot);
+    Result r = solve(two(P("1", "1"), P("1", "1"), P("5", "5"), 1, P("2", "2"), 2), Method::two_robot, all_values);
     EXPECT_EQ(r.case_label, "source-is-destination");
     EXPECT_TRUE(r.delivery_time.exact);
     EXPECT_EQ(r.delivery_time.lower, 0);
@@ -113,7 +117,7 @@ TEST(TwoRobot, Degenerate) {
   // Equal speeds: the robot nearer to S carries alone: T = (|pS| + |SD|)/u.
   {
     Instance in = two(P("0", "0"), P("4", "0"), P("3", "4"), 2, P("0", "-1"), 2);
-    Result r = solve(in, Method::two_robot);
+    Result r = solve(in, Method::two_robot, all_values);
     EXPECT_EQ(r.chain, (std::vector<std::string>{"r1"}));
     EXPECT_TRUE(r.delivery_time.exact);
     EXPECT_EQ(r.delivery_time.lower, Rational(5, 2));
@@ -122,7 +126,7 @@ TEST(TwoRobot, Degenerate) {
   // Both robots at one point: the fast one reaches S first.
   {
     Instance in = two(P("0", "0"), P("4", "3"), P("1", "1"), 1, P("1", "1"), 2);
-    EXPECT_EQ(solve(in, Method::two_robot).case_label, "fast-solo");
+    EXPECT_EQ(solve(in, Method::two_robot, all_values).case_label, "fast-solo");
   }
   std::vector<Instance> more = {
       // fast robot at D
@@ -149,15 +153,15 @@ TEST(TwoRobot, Degenerate) {
   };
   for (std::size_t i = 0; i < more.size(); ++i) {
     SCOPED_TRACE("degenerate instance " + std::to_string(i));
-    Result r = solve(more[i], Method::two_robot);
+    Result r = solve(more[i], Method::two_robot, all_values);
     expect_matches_reference(more[i], r);
   }
   // D on line SK: KD through S is straight; otherwise the optimum is the
   // oval's vertex on the line (F is symmetric about SK; the reported y is an
   // exact 0, not an enclosure around it).
-  EXPECT_EQ(solve(more[3], Method::two_robot).case_label, "straight");
+  EXPECT_EQ(solve(more[3], Method::two_robot, all_values).case_label, "straight");
   for (std::size_t i : {5u, 6u}) {
-    Result r = solve(more[i], Method::two_robot);
+    Result r = solve(more[i], Method::two_robot, all_values);
     EXPECT_EQ(r.case_label, "tangent");
     EXPECT_TRUE(r.handovers[0].y.exact);
     EXPECT_EQ(r.handovers[0].y.lower, 0);
@@ -184,7 +188,7 @@ TEST(TwoRobot, InstanceAndConfigurationAgree) {
     Rational v1 = i % 3 == 0 ? v0 : Rational(1 + static_cast<long>(g() % 5), 2);
     v1.canonicalize();
     for (const Instance& in : {two(S, D, p0, v0, p1, v1), two(S, D, p1, v1, p0, v0)}) {
-      const Solve_options o{64, Algebraic_output::none};
+      const Solve_options o{};
       EXPECT_EQ(to_json(solve_two_robot(in, o)),
                 to_json(solve_two_robot(make_two_robot_configuration(in), o)))
           << to_json(in);
@@ -194,18 +198,18 @@ TEST(TwoRobot, InstanceAndConfigurationAgree) {
 
 TEST(TwoRobot, ScaleAndTranslationInvariance) {
   // T(lambda * I) = lambda * T(I) and T(I + t) = T(I): the enclosures must overlap.
-  Result base = solve(two(P("0", "0"), P("10", "0"), P("-1", "0"), 1, P("0", "5"), 2), Method::two_robot);
+  Result base = solve(two(P("0", "0"), P("10", "0"), P("-1", "0"), 1, P("0", "5"), 2), Method::two_robot, all_values);
   for (const char* lam : {"1e-9", "1e9"}) {
     Rational l = q(lam);
     Instance in = two(P("0", "0"), {10 * l, 0}, {-l, 0}, 1, {0, 5 * l}, 2);
-    Result r = solve(in, Method::two_robot);
+    Result r = solve(in, Method::two_robot, all_values);
     EXPECT_LE(r.delivery_time.lower, base.delivery_time.upper * l);
     EXPECT_GE(r.delivery_time.upper, base.delivery_time.lower * l);
     EXPECT_TRUE(r.delivery_time.relative_width_at_most(64));
   }
   Rational t = q("123456789.123456789");
   Instance shifted = two({t, t}, {t + 10, t}, {t - 1, t}, 1, {t, t + 5}, 2);
-  Result r = solve(shifted, Method::two_robot);
+  Result r = solve(shifted, Method::two_robot, all_values);
   EXPECT_LE(r.delivery_time.lower, base.delivery_time.upper);
   EXPECT_GE(r.delivery_time.upper, base.delivery_time.lower);
   EXPECT_LE(r.handovers[0].x.lower, base.handovers[0].x.upper + t);
@@ -215,7 +219,7 @@ TEST(TwoRobot, ScaleAndTranslationInvariance) {
 TEST(TwoRobot, BitsOption) {
   Instance in = two(P("0", "0"), P("10", "0"), P("-1", "0"), 1, P("0", "5"), 2);
   for (int bits : {8, 64, 200, 1000}) {
-    Solve_options o;
+    Solve_options o = all_values;
     o.bits = bits;
     Result r = solve(in, Method::two_robot, o);
     EXPECT_TRUE(r.delivery_time.relative_width_at_most(bits));
@@ -273,7 +277,7 @@ TEST(Predicates, SegmentTangentToDisk) {
   EXPECT_EQ(circle.squared_radius, q("225/16"));
   EXPECT_EQ(compare_arrival(c, P("0", "3")), 0);  // the tangency point: an exact tie
   EXPECT_TRUE(segment_KD_meets_region_F(c));      // touches F in one point: 3a
-  Result r = solve_two_robot(c);
+  Result r = solve_two_robot(c, all_values);
   EXPECT_EQ(r.case_label, "straight");
   EXPECT_EQ(r.delivery_time.lower, 6);  // |KD| / u_f = 10 / (5/3)
   EXPECT_TRUE(r.delivery_time.exact);
@@ -291,7 +295,7 @@ TEST(Predicates, SegmentTangentToDisk) {
   EXPECT_EQ(classify(miss), Two_robot_case::tangent);
   EXPECT_TRUE(segment_KD_meets_region_F(cross));
   EXPECT_EQ(classify(cross), Two_robot_case::straight);
-  Result rm = solve_two_robot(miss);
+  Result rm = solve_two_robot(miss, all_values);
   Reference ref = reference_two_robot(miss.S, miss.D, miss.L, miss.K, miss.slow_speed, miss.fast_speed);
   EXPECT_LE(R(rm.delivery_time.lower) - 1e-40, ref.T);
   EXPECT_GE(R(rm.delivery_time.upper) + 1e-40, ref.T);
@@ -316,7 +320,8 @@ TEST(FastPath, MathSection6AndBits) {
   // 4000 bits: more than 1000 decimal digits (the enclosures once went
   // through the input parser's literal-length limit and came back as 0).
   for (int bits : {8, 64, 200, 1000, 4000}) {
-    Solve_options o{bits, Algebraic_output::none};
+    Solve_options o;
+    o.bits = bits;
     o.statistics = true;
     Result r = solve(in, Method::two_robot, o);
     EXPECT_EQ(r.case_label, "tangent");
@@ -355,10 +360,10 @@ TEST(FastPath, AgreesWithTheExactPathOnEveryFamily) {
     SCOPED_TRACE(family);
     std::size_t family_fallbacks = 0;
     for (const Instance& in : make_family(family, 24, 99)) {
-      Solve_options o{64, Algebraic_output::none};
+      Solve_options o{};
       o.statistics = true;
       Result a = solve_two_robot(in, o);
-      Result b = solve_two_robot(in, {64, Algebraic_output::parameter});
+      Result b = solve_two_robot(in, describing(Algebraic_output::parameter));
       EXPECT_EQ(a.case_label, b.case_label);
       EXPECT_EQ(a.chain, b.chain);
       EXPECT_TRUE(overlap(a.delivery_time, b.delivery_time));
@@ -388,17 +393,17 @@ TEST(FastPath, AgreesWithTheExactPathOnEveryFamily) {
 TEST(FastPath, DegenerateInputsFallBack) {
   // D on line SK (q = 0: both sides of the oval tie): the fast path declines.
   Instance in = two(P("0", "0"), P("-3", "0"), P("1", "0"), 1, P("4", "0"), 3);
-  Solve_options o{64, Algebraic_output::none};
+  Solve_options o{};
   o.statistics = true;
   Result r = solve(in, Method::two_robot, o);
-  Result e = solve(in, Method::two_robot, {64, Algebraic_output::parameter});
+  Result e = solve(in, Method::two_robot, describing(Algebraic_output::parameter));
   EXPECT_EQ(r.case_label, e.case_label);
   EXPECT_TRUE(overlap(r.delivery_time, e.delivery_time));
   if (r.case_label == "tangent") {
     EXPECT_GT(statistic(r, "exact_fallbacks"), 0u);
   }
   // Without the option there are no statistics (the JSON output is unchanged).
-  EXPECT_TRUE(solve(in, Method::two_robot, {64, Algebraic_output::none}).statistics.empty());
+  EXPECT_TRUE(solve(in, Method::two_robot, Solve_options{}).statistics.empty());
 }
 
 }  // namespace

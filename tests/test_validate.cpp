@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // Validation runs (ctest label `validation`): the certified engine agrees with
 // itself across methods, the report's numbers are right, and adversarial
 // families make double solvers err measurably.
@@ -6,7 +7,8 @@
 #include <ponyx/batch.hpp>
 #include <ponyx/io.hpp>
 #include <ponyx/solve.hpp>
-#include <ponyx/validate.hpp>
+#include <ponyx/two_robot.hpp>
+#include <ponyx/lab/validate.hpp>
 
 #include <gtest/gtest.h>
 
@@ -23,14 +25,14 @@ TEST(Validate, EngineAgreesWithItselfAcrossMethods) {
     for (const Instance& in : make_family(family, 6, 99)) {
       // Enclosures only (the filtered fast path where it succeeds) versus
       // the exact kernel: two proofs, so the enclosures intersect.
-      Result a = solve(in, Method::two_robot, {64, Algebraic_output::none});
-      Result b = solve(in, Method::automatic, {64, Algebraic_output::parameter});
+      Result a = solve(in, Method::two_robot, Solve_options{});
+      Result b = solve(in, Method::automatic, describing(Algebraic_output::parameter));
       EXPECT_EQ(a.case_label, b.case_label);
       EXPECT_LE(a.delivery_time.lower, b.delivery_time.upper);
       EXPECT_LE(b.delivery_time.lower, a.delivery_time.upper);
       EXPECT_TRUE(a.delivery_time.relative_width_at_most(64) || a.delivery_time.exact);
       // and online never beats the optimum
-      Result on = solve(in, Method::online, {64, Algebraic_output::none});
+      Result on = solve(in, Method::online, Solve_options{});
       EXPECT_GE(on.delivery_time.upper, a.delivery_time.lower);
     }
   }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // Solves the paper's Example 4.2 through the library API and prints the
 // certified delivery time: T = 3 - sqrt(2) (up to the input rounding of sqrt 2).
 #include <ponyx/io.hpp>

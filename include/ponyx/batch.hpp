@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // Batch mode (INTERFACE.md `ponyx batch`): JSON Lines in, one result line per
 // input line out, in input order, on every core, in bounded memory.
 #ifndef PONYX_BATCH_HPP
@@ -13,7 +14,7 @@ namespace ponyx {
 
 struct Batch_options {
   Method method = Method::automatic;
-  Solve_options solve{64, Algebraic_output::none};  ///< polynomials on request only
+  Solve_options solve;  ///< polynomials on request only (the default)
   unsigned threads = 0;         ///< 0: all cores
   std::size_t shard_index = 0;  ///< process lines with (line - 1) % shard_count == shard_index
   std::size_t shard_count = 1;

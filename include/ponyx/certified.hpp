@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // Certified real numbers: a proved rational enclosure, and, for algebraic
 // values, the defining integer polynomial with an isolating interval
 // (MATH.md §3).

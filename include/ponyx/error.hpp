@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 #ifndef PONYX_ERROR_HPP
 #define PONYX_ERROR_HPP
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // Fast delivery on a weighted graph (Carvalho, Erlebach, Papadopoulos,
 // FCT 2019; MATH.md §4): k agents with start nodes and speeds carry a
 // package from s to y, handing it over at nodes or inside edges. Exact:

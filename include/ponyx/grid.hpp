@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // The paper's √2-approximation (Section 3, Algorithm 3; MATH.md §4) on an
 // implicit exact grid: the ε-grid aligned with S and D (D - S along the
 // x-axis of the grid), never materialised; fast delivery with handovers at
@@ -8,20 +9,11 @@
 
 #include <ponyx/instance.hpp>
 #include <ponyx/result.hpp>
-#include <ponyx/two_robot.hpp>
+#include <ponyx/options.hpp>
 
 #include <cstddef>
 
 namespace ponyx {
-
-struct Grid_options {
-  /// ε' of Theorem 3.2 (a time, > 0): the grid spacing is
-  /// ε = |SD| / N, N = ceil(n |SD| / (ε' v_min)) (the paper normalises v_min = 1).
-  Rational epsilon_prime = Rational(1, 10);
-  int neighbours = 4;                 ///< 4 (the paper's grid) or 8 (diagonals of length ε√2)
-  std::size_t max_nodes = 5000000;    ///< grid vertices the search may label (memory budget: ~200 bytes each)
-  bool goal_directed = true;          ///< A* with the admissible L1 (octile) / v_max bound; false: Dijkstra
-};
 
 struct Grid_stats {
   Integer N;                       ///< |SD| / ε
@@ -39,8 +31,8 @@ struct Grid_stats {
 /// the exact achieved time of the returned schedule (enclosed; its closed
 /// form is in notes), chain, handovers at exact grid points, trajectories.
 /// Throws Input_error (--max-nodes exceeded, bad options).
-Result solve_grid(const Instance& instance, const Solve_options& solve_options = {},
-                  const Grid_options& options = {}, Grid_stats* stats = nullptr);
+Result solve_grid(const Instance& instance, const Solve_options& options = {},
+                  Grid_stats* stats = nullptr);
 
 }  // namespace ponyx
 

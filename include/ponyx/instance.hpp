@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // The pony-express instance: source S, destination D, robots (MATH.md §1).
 #ifndef PONYX_INSTANCE_HPP
 #define PONYX_INSTANCE_HPP
@@ -45,6 +46,11 @@ struct Instance {
   }
   friend bool operator!=(const Instance& a, const Instance& b) { return !(a == b); }
 };
+
+/// What every solver requires beyond what the parser checks: at least one
+/// robot, speeds > 0, distinct ids. Throws Input_error naming the field
+/// (e.g. "robots[1].speed: must be positive, got -2").
+void validate_instance(const Instance& instance);
 
 }  // namespace ponyx
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // JSON instances in, JSON results out (INTERFACE.md).
 #ifndef PONYX_IO_HPP
 #define PONYX_IO_HPP
@@ -28,16 +29,6 @@ std::string to_json(const Result& result, int indent = 2);
 /// An instance as INTERFACE.md JSON, numbers as exact strings (parse_instance
 /// reads it back to the same rationals).
 std::string to_json(const Instance& instance, int indent = 2);
-
-struct Float_result;
-/// A float baseline's answer: `"certified": false`, plain doubles only.
-std::string to_json(const Float_result& result, const std::string& method, int indent = 2);
-
-struct Ratio_result;
-struct Worst_case_result;
-/// `ponyx ratio` / `ponyx worst-case` output objects.
-std::string to_json(const Ratio_result& ratio, int indent = 2);
-std::string to_json(const Worst_case_result& worst, int indent = 2);
 
 }  // namespace ponyx
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // The exact optimum for n robots (MATH.md §4, beyond the paper): an optimal
 // delivery is a relay chain with strictly increasing speeds (MATH.md §1);
 // for a fixed chain the delivery time is a convex function of the handover
@@ -13,7 +14,7 @@
 
 #include <ponyx/instance.hpp>
 #include <ponyx/result.hpp>
-#include <ponyx/two_robot.hpp>
+#include <ponyx/options.hpp>
 
 #include <cstddef>
 #include <vector>
@@ -49,12 +50,6 @@ Chain_bound solve_chain(const Instance& instance, const std::vector<std::size_t>
 Certified_number schedule_time(const Instance& instance, const std::vector<std::size_t>& chain,
                                const std::vector<Point_2>& points, int bits = 64);
 
-struct Exact_options {
-  double gap = 1e-9;              ///< target relative gap (upper - lower) / upper
-  std::size_t max_nodes = 1000000;  ///< branch-and-bound nodes (each one or two chain solves)
-  std::size_t max_robots = 1000;    ///< larger instances are refused (each node scans all robots)
-};
-
 struct Exact_stats {
   std::size_t nodes = 0;           ///< prefixes bounded
   std::size_t chains_solved = 0;   ///< fixed chains solved and certified
@@ -68,8 +63,8 @@ struct Exact_stats {
 /// budget ran out, which throws Unsupported_error), the chain and handover
 /// points are those of the best schedule found (exact points, enclosed
 /// times). `certified` is true: both bounds are proved.
-Result solve_exact(const Instance& instance, const Solve_options& solve_options = {},
-                   const Exact_options& options = {}, Exact_stats* stats = nullptr);
+Result solve_exact(const Instance& instance, const Solve_options& options = {},
+                   Exact_stats* stats = nullptr);
 
 }  // namespace ponyx
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // Exact numbers of ponyx: every input coordinate and speed is a rational.
 #ifndef PONYX_NUMBER_HPP
 #define PONYX_NUMBER_HPP

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // The online algorithm (paper Algorithm 4; MATH.md §5): every robot walks to
 // S, then to D, ignoring the others; T_on = min_i (|p_i S| + |SD|) / v_i.
 #ifndef PONYX_ONLINE_HPP
@@ -5,7 +6,7 @@
 
 #include <ponyx/instance.hpp>
 #include <ponyx/result.hpp>
-#include <ponyx/two_robot.hpp>
+#include <ponyx/options.hpp>
 
 namespace ponyx {
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // Results of the solvers (INTERFACE.md "Result").
 #ifndef PONYX_RESULT_HPP
 #define PONYX_RESULT_HPP

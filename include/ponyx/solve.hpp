@@ -1,10 +1,11 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // One entry point for every method (INTERFACE.md "Methods").
 #ifndef PONYX_SOLVE_HPP
 #define PONYX_SOLVE_HPP
 
 #include <ponyx/instance.hpp>
 #include <ponyx/result.hpp>
-#include <ponyx/two_robot.hpp>
+#include <ponyx/options.hpp>
 
 #include <string>
 
@@ -15,9 +16,8 @@ enum class Method { automatic, two_robot, exact, grid, online };
 /// Parses a method name of INTERFACE.md; throws Input_error on an unknown one.
 Method parse_method(const std::string& name);
 
-/// Validates an instance beyond what the parser checks (speeds > 0, ...).
-/// Throws Input_error naming the field.
-void validate(const Instance& instance);
+/// The checks of validate_instance (instance.hpp); solve calls it first.
+inline void validate(const Instance& instance) { validate_instance(instance); }
 
 /// Solves with the given method. `automatic` picks the best certified method
 /// available: the one-robot walk, the two-robot solver (n = 2) and the exact

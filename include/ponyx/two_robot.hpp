@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // Two robots, exactly (paper Section 2; MATH.md §2 with the errata fixed).
 //
 // Conventions: the slow robot starts at L with speed u_s, the fast one at K
@@ -7,6 +8,7 @@
 #define PONYX_TWO_ROBOT_HPP
 
 #include <ponyx/instance.hpp>
+#include <ponyx/options.hpp>
 #include <ponyx/result.hpp>
 
 #include <cstddef>
@@ -60,34 +62,6 @@ bool segment_KD_meets_region_F(const Two_robot_configuration& c);
 Two_robot_case classify(const Two_robot_configuration& c);
 
 // ---- the solver ------------------------------------------------------------
-
-/// Which values get their defining integer polynomial and isolating interval.
-enum class Algebraic_output {
-  none,       ///< enclosures only (fastest)
-  parameter,  ///< the parameter s or lambda the handover is computed from
-  all         ///< every value: times and coordinates too (resultants; large)
-};
-
-struct Solve_options {
-  int bits = 64;  ///< relative width of every enclosure <= 2^-bits
-  Algebraic_output algebraic = Algebraic_output::all;
-  /// Method `exact` (n robots): target relative gap of the certified
-  /// interval, and the branch-and-bound node budget (include/ponyx/n_robot.hpp).
-  double gap = 1e-9;
-  std::size_t max_nodes = 1000000;
-  /// Method `grid` (include/ponyx/grid.hpp): ε', 4 or 8 neighbours, and the
-  /// budget of grid vertices the search may label.
-  Rational epsilon_prime = Rational(1, 10);
-  int neighbours = 4;
-  std::size_t max_grid_nodes = 5000000;
-  /// Add the method's counters to Result::statistics (two-robot:
-  /// `exact_fallbacks`, the decisions taken by the exact kernel, CORE or
-  /// CGAL's algebraic kernel, because a double-interval filter could not
-  /// decide or polynomials were requested; `filter_evaluations`, interval
-  /// evaluations of the tangent case's proof). Methods `exact` and `grid`
-  /// always report theirs.
-  bool statistics = false;
-};
 
 /// Certified optimal delivery with two robots (every case of MATH.md §2).
 Result solve_two_robot(const Instance& instance, const Solve_options& options = {});

@@ -1,15 +1,18 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // ponyx: the command-line tool. Thin: parse arguments, call the library, print.
 // Exit status (INTERFACE.md): 0 success, 2 bad input or usage, 1 internal failure.
 #include <ponyx/batch.hpp>
-#include <ponyx/compare.hpp>
+#include <ponyx/lab/compare.hpp>
 #include <ponyx/error.hpp>
-#include <ponyx/float_solvers.hpp>
-#include <ponyx/paper_claims.hpp>
-#include <ponyx/ratio.hpp>
+#include <ponyx/lab/float_solvers.hpp>
+#include <ponyx/lab/paper_claims.hpp>
+#include <ponyx/lab/ratio.hpp>
 #include <ponyx/svg.hpp>
-#include <ponyx/validate.hpp>
+#include <ponyx/lab/json.hpp>
+#include <ponyx/lab/validate.hpp>
 #include <ponyx/io.hpp>
 #include <ponyx/solve.hpp>
+#include <ponyx/version.hpp>
 
 #include <CLI/CLI.hpp>
 
@@ -93,7 +96,7 @@ int main(int argc, char** argv) {
   mp_set_memory_functions(gmp_alloc, gmp_realloc, gmp_free);
   CLI::App app{"ponyx: certified optimal message delivery by robots with different speeds"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "ponyx 0.1.0");
+  app.set_version_flag("--version", std::string("ponyx ") + ponyx::version());
 
   std::string file, method = "auto", algebraic = "all", shard = "0/1";
   int bits = 64;
@@ -242,12 +245,12 @@ int main(int argc, char** argv) {
     };
     if (bits < 1 || bits > 10000) throw ponyx::Input_error("--bits: must be between 1 and 10000");
     auto set_method_options = [&](ponyx::Solve_options& o) {
-      o.gap = gap;
-      if (max_nodes) o.max_nodes = o.max_grid_nodes = max_nodes;
+      o.exact.gap = gap;
+      if (max_nodes) o.exact.max_nodes = o.grid.max_nodes = max_nodes;
       std::string why;
-      if (!ponyx::parse_rational(epsilon, o.epsilon_prime, why) || o.epsilon_prime <= 0)
+      if (!ponyx::parse_rational(epsilon, o.grid.epsilon_prime, why) || o.grid.epsilon_prime <= 0)
         throw ponyx::Input_error("--epsilon: expected a positive number, got '" + epsilon + "'");
-      o.neighbours = neighbours;
+      o.grid.neighbours = neighbours;
     };
     if (solve->parsed() && float_method) {
       ponyx::Instance instance = ponyx::parse_instance(read_input(file));

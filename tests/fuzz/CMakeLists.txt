@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # libFuzzer harnesses (built with -DPONYX_FUZZ=ON and clang; run by scripts/fuzz.sh).
 foreach(name fuzz_parse fuzz_solve)
   add_executable(${name} ${name}.cpp)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // libFuzzer: the instance parser on arbitrary bytes. It must either return an
 // instance or throw Input_error; anything else (crash, other exception,
 // sanitizer report, hang) is a bug. Differential: whenever the one-pass
@@ -6,7 +7,7 @@
 #include <ponyx/error.hpp>
 #include <ponyx/io.hpp>
 
-#include "internal/parse.hpp"
+#include "io/parse.hpp"
 
 #include <cstdint>
 #include <string_view>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
 // libFuzzer: parse, then solve instances of one or two robots whose numbers
 // are of moderate size (huge numbers are the parser fuzzer's business; here
 // they would only make each run slow). Every solve must succeed with sound

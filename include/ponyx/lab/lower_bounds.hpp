@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// The paper's Section 5 adversary games (lower bounds on the competitive
+// ratio of any online algorithm for two robots), modelled as the paper
+// describes them and evaluated with the engine: the optima of the
+// adversary's instances are certified (two-robot solver), the online side
+// is a minimisation over the meeting point X (NLopt, multi-start).
+#ifndef PONYX_LOWER_BOUNDS_HPP
+#define PONYX_LOWER_BOUNDS_HPP
+
+#include <ponyx/instance.hpp>
+
+namespace ponyx {
+
+struct Game_value {
+  double v = 0, alpha = 0;   ///< the adversary's parameters
+  double value = 0;          ///< min over meeting points X of the worse ratio
+  double x = 0, y = 0;       ///< the best meeting point found
+  double ratio_a = 0, ratio_b = 0;  ///< both adversary branches at X
+  double opt_a = 0, opt_b = 0;      ///< certified optima of the two instances
+  Instance instance_a, instance_b;  ///< the adversary's instances (exact)
+};
+
+/// Theorem 5.1: r_1 at S with speed 1 or 0 (unknown to r_v), r_v at K,
+/// |SK| = 1, speed v; D at |CK| (cos 2 alpha, sin 2 alpha) from the
+/// Apollonius centre C. Online: both head for X; if r_1 is not there when
+/// it would be (speed 0), r_v goes on to S, then D.
+/// T_1(X) = max(|KX|/v, |SX|) + |XD|/v,  T_0(X) = max(|KX|/v, |SX|) + (|XS| + |SD|)/v.
+Game_value speed_game(double v, double alpha);
+
+/// Theorem 5.2: r_1 (speed 1) at S, r_v (speed v) at K_1 or K_2 =
+/// (-cos beta, ±sin beta) (unknown to r_1), D on the x-axis at
+/// sqrt(1 + v^4 - 2 v^2 cos 2 alpha)/(v^2 - 1), beta from |SC| = 1/(v^2 - 1),
+/// |CD| = v^2/(v^2 - 1). Online: r_1 and r_v meet at X;
+/// T_K(X) = max(|SX|, |KX|/v) + |XD|/v. Throws Input_error when beta does
+/// not exist for (v, alpha) (cos beta = (1 - v^2 cos 2 alpha)/sqrt(1 + v^4 - 2 v^2 cos 2 alpha):
+/// it always does for v > 1 and alpha != 0) or v <= 1.
+Game_value position_game(double v, double alpha);
+
+/// The adversary's best parameters (NLopt from the paper's values and
+/// random restarts; v in (1, 4], alpha in (0, pi/2)).
+Game_value optimise_speed_game(unsigned restarts = 4);
+Game_value optimise_position_game(unsigned restarts = 4);
+
+}  // namespace ponyx
+
+#endif

@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// A reproducible check of the paper's numeric claims (issue 5): everything
+// computed by the engine, nothing copied.
+#ifndef PONYX_PAPER_CLAIMS_HPP
+#define PONYX_PAPER_CLAIMS_HPP
+
+#include <ponyx/instance.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace ponyx {
+
+/// A proved lower bound on the optimal delivery time for any number of
+/// robots: the message leaves S no earlier than the first robot arrives
+/// there, and then moves at most at the top speed:
+/// T_opt >= min_i |p_i S| / v_i + |SD| / max_i v_i. Returns a rational <= the bound.
+Rational delivery_lower_bound(const Instance& instance);
+
+/// Theorem 4.4's construction as printed: n robots on line SD (S = 0, D = 1),
+/// v_0 = 1, v_{i+1} = v_i (1 - 2^{i+2} / (2^{n+1} - 2^{i+1} - 3)), p_i = 4 v_i - 1.
+Instance theorem44_instance(int n);
+
+struct Claim {
+  std::string name;      ///< e.g. "Theorem 4.4, n = 5"
+  std::string paper;     ///< the paper's value
+  std::string computed;  ///< the engine's (certified) value or interval
+  std::string verdict;   ///< "agrees", "disagrees", "not computed yet: ..."
+};
+
+struct Paper_claims_options {
+  std::size_t random_two_robot = 10000;  ///< Theorem 4.1 instances (issue: 1e5 in the full run)
+  std::size_t random_n_robot = 200;      ///< Theorem 4.3 instances per n
+  std::uint64_t seed = 1;
+  std::size_t worst_case_trials = 5;
+  std::size_t worst_case_evaluations = 300;  ///< per restart
+  unsigned game_restarts = 4;            ///< Section 5 parameter searches
+  std::size_t algorithm1_per_family = 200;  ///< Algorithm 1 check: instances per family (3 families)
+  int theorem44_max_n = 10;                 ///< Theorem 4.4's construction for n = 3 .. this
+};
+
+std::vector<Claim> check_paper_claims(const Paper_claims_options& options);
+std::string paper_claims_markdown(const std::vector<Claim>& claims, const Paper_claims_options& options);
+
+}  // namespace ponyx
+
+#endif

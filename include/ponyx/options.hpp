@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Options of the solvers, one struct per method (docs/cli.md "Methods").
+//
+// Set fields by name; the defaults are the fast ones for a library caller
+// (no defining polynomials). The command line sets every field explicitly.
+#ifndef PONYX_OPTIONS_HPP
+#define PONYX_OPTIONS_HPP
+
+#include <ponyx/number.hpp>
+
+#include <cstddef>
+
+namespace ponyx {
+
+/// Which values get their defining integer polynomial and isolating interval.
+enum class Algebraic_output {
+  none,       ///< enclosures only (fastest; the filtered fast path of two-robot)
+  parameter,  ///< the parameter s or lambda the handover is computed from
+  all         ///< every value: times and coordinates too (resultants; degrees up to ~100)
+};
+
+/// Method `exact` (n robots, docs/math.md "n robots").
+struct Exact_options {
+  /// Target relative gap (upper - lower) / upper of the certified interval,
+  /// in (0, 1). This, not Solve_options::bits, sets the interval's width.
+  double gap = 1e-9;
+  std::size_t max_nodes = 1000000;  ///< branch-and-bound nodes (each one or two chain solves)
+  std::size_t max_robots = 1000;    ///< larger instances are refused (each node scans all robots)
+};
+
+/// Method `grid` (paper Algorithm 3, Theorem 3.2).
+struct Grid_options {
+  /// ε' of Theorem 3.2 (a time, > 0): the grid spacing is
+  /// ε = |SD| / N, N = ceil(n |SD| / (ε' v_min)) (the paper normalises v_min = 1).
+  Rational epsilon_prime = Rational(1, 10);
+  int neighbours = 4;               ///< 4 (the paper's grid) or 8 (diagonals of length ε√2)
+  std::size_t max_nodes = 5000000;  ///< grid vertices the search may label (~200 bytes each)
+  bool goal_directed = true;        ///< A* with the admissible L1 (octile) / v_max bound; false: Dijkstra
+};
+
+/// What every method reads, plus the options of the methods that have some.
+struct Solve_options {
+  /// Relative width of every enclosure of a certified value <= 2^-bits
+  /// (1..10000). Method `exact` encloses the delivery time to Exact_options::gap.
+  int bits = 64;
+  Algebraic_output algebraic = Algebraic_output::none;
+  /// Add the method's counters to Result::statistics (two-robot:
+  /// exact_fallbacks, filter_evaluations). Methods `exact` and `grid`
+  /// always report theirs.
+  bool statistics = false;
+  Exact_options exact;
+  Grid_options grid;
+};
+
+/// Default options with enclosures of relative width 2^-bits.
+inline Solve_options options_with_bits(int bits) {
+  Solve_options o;
+  o.bits = bits;
+  return o;
+}
+
+/// Default options with defining polynomials for `what`:
+/// solve(instance, Method::automatic, describing(Algebraic_output::all)).
+inline Solve_options describing(Algebraic_output what) {
+  Solve_options o;
+  o.algebraic = what;
+  return o;
+}
+
+}  // namespace ponyx
+
+#endif

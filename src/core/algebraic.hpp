@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Exact real algebraic numbers (CGAL's Algebraic_kernel_d_1 over GMP
+// integers, Descartes isolation) and small polynomial helpers.
+// Heavy header: include only from the few .cpp files that need it.
+#ifndef PONYX_INTERNAL_ALGEBRAIC_HPP
+#define PONYX_INTERNAL_ALGEBRAIC_HPP
+
+#include <ponyx/certified.hpp>
+#include <ponyx/error.hpp>
+
+#include "core/interval.hpp"
+
+#include <CGAL/Algebraic_kernel_d_1.h>
+#include <CGAL/Gmpz.h>
+#include <CGAL/Polynomial.h>
+#include <CGAL/Polynomial_traits_d.h>
+
+#include <functional>
+#include <vector>
+
+namespace ponyx::internal {
+
+using AK = CGAL::Algebraic_kernel_d_1<CGAL::Gmpz>;
+using Polynomial_1 = AK::Polynomial_1;
+using Algebraic_real_1 = AK::Algebraic_real_1;
+using Bound = AK::Bound;
+/// Bivariate integer polynomial: outer variable s (the parameter), inner x.
+using Polynomial_2 = CGAL::Polynomial<Polynomial_1>;
+
+/// Polynomial with rational coefficients, ascending powers.
+using Rational_polynomial = std::vector<Rational>;
+
+inline Rational to_rational(const Bound& b) { return Rational(b.mpq()); }
+inline Bound to_bound(const Rational& q) { return Bound(q.get_mpq_t()); }
+
+/// Primitive integer polynomial proportional to P (denominators cleared).
+Polynomial_1 to_integer_polynomial(const Rational_polynomial& P);
+/// P(alpha x + beta).
+Rational_polynomial compose_linear(const Rational_polynomial& P, const Rational& alpha,
+                                   const Rational& beta);
+std::vector<Integer> coefficients(const Polynomial_1& P);
+
+/// All real roots of P (P != 0), increasing.
+std::vector<Algebraic_real_1> real_roots(const Polynomial_1& P);
+
+/// Sign variations of P on (lo, hi) after the Moebius map onto (0, inf): an
+/// upper bound on the number of roots there with the same parity; 0 or 1 is exact.
+int descartes_variations(const Polynomial_1& P, const Rational& lo, const Rational& hi);
+enum class Isolation { none, one, unknown };
+/// Whether [lo, hi] holds no root of P, exactly one (proved), or is undecided.
+Isolation isolates_one_root(const Polynomial_1& P, const Rational& lo, const Rational& hi);
+
+/// Square-free part of Res_s(P(s), Q(x, s)): it vanishes at x whenever
+/// P(s) = 0 and Q(x, s) = 0. Zero when P and Q share a factor.
+Polynomial_1 eliminate(const Polynomial_1& P, const Polynomial_2& Q);
+
+/// Enclosure of a value at working precision `prec` (bits).
+using Enclosure_fn = std::function<Interval(mpfr_prec_t prec)>;
+
+/// Turns a provable enclosure function into a Certified_number of relative
+/// width <= 2^-bits, with decimal ends. When `P` is given (a non-zero
+/// polynomial that vanishes at the value), the enclosure is refined until it
+/// isolates one root of P, and P with that interval is the algebraic
+/// description. Values whose enclosure keeps straddling 0 are returned with
+/// the tightest absolute width reached at the precision cap.
+Certified_number certify(const Enclosure_fn& enclose, int bits,
+                         const Polynomial_1* P = nullptr);
+
+/// The root of P that `enclose` encloses (refined until unique).
+Algebraic_real_1 identify_root(const Polynomial_1& P, const Enclosure_fn& enclose);
+
+/// Interval hull of an algebraic real, refined to about `prec` bits (relative).
+Interval enclosure(const Algebraic_real_1& x, mpfr_prec_t prec);
+
+}  // namespace ponyx::internal
+
+#endif

@@ -1,0 +1,21 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Small exact helpers implemented with CORE::Expr in two_robot.cpp, so that
+// other translation units need not include CORE.
+#ifndef PONYX_INTERNAL_EXACT_HPP
+#define PONYX_INTERNAL_EXACT_HPP
+
+#include <ponyx/certified.hpp>
+
+namespace ponyx::internal {
+
+/// (√p + √q)/c certified, with the polynomial (c²x² − p − q)² − 4pq when `describe`.
+Certified_number certify_root_sum(const Rational& p, const Rational& q, const Rational& c,
+                                  int bits, bool describe);
+
+/// Exact sign of (√p1 + √q1)/c1 − (√p2 + √q2)/c2 (all p, q >= 0, c > 0).
+int compare_root_sums(const Rational& p1, const Rational& q1, const Rational& c1,
+                      const Rational& p2, const Rational& q2, const Rational& c2);
+
+}  // namespace ponyx::internal
+
+#endif

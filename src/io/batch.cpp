@@ -1,0 +1,164 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#include <ponyx/batch.hpp>
+#include <ponyx/error.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <istream>
+#include <mutex>
+#include <ostream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace ponyx {
+
+namespace {
+
+std::string error_line(std::size_t line, const std::string& message) {
+  nlohmann::json j;
+  j["line"] = line;
+  j["error"] = message;
+  return j.dump();
+}
+
+struct Line_result {
+  std::string json;
+  bool ok = false;
+  bool exact_fallback = false;
+};
+
+Line_result solve_line(const std::string& text, std::size_t line, const Batch_options& o) {
+  try {
+    if (text.find_first_not_of(" \t\r") == std::string::npos) return {error_line(line, "empty line")};
+    Result r = solve(parse_instance(text, o.limits), o.method, o.solve);
+    std::string json = to_json(r, -1);
+    bool fallback = false;
+    for (const auto& [name, count] : r.statistics) fallback |= name == "exact_fallbacks" && count > 0;
+    // {"line":N, ...}: the prefix replaces the opening brace in place
+    json.replace(0, 1, "{\"line\":" + std::to_string(line) + ",");
+    return {std::move(json), true, fallback};
+  } catch (const Input_error& e) {
+    return {error_line(line, e.what())};
+  } catch (const std::bad_alloc&) {
+    return {error_line(line, "internal error: out of memory")};
+  } catch (const std::exception& e) {
+    return {error_line(line, std::string("internal error: ") + e.what())};
+  }
+}
+
+}  // namespace
+
+Batch_stats run_batch(std::istream& in, std::ostream& out, const Batch_options& o) {
+  if (o.shard_count == 0 || o.shard_index >= o.shard_count)
+    throw Input_error("--shard: expected I/N with 0 <= I < N");
+  const unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t chunk = o.chunk_lines ? o.chunk_lines : 1024 * static_cast<std::size_t>(threads);
+  Batch_stats stats;
+  const auto start = std::chrono::steady_clock::now();
+
+  // Three chunks in flight at most: the main thread writes the previous
+  // chunk's results and reads the next chunk while the workers solve the
+  // current one, then joins them in solving it (bounded memory, input order).
+  struct Chunk {
+    std::vector<std::string> texts;
+    std::vector<std::size_t> numbers;
+    std::vector<Line_result> results;
+  };
+  bool more = true;
+  auto read = [&](Chunk& c) {
+    c.texts.clear();
+    c.numbers.clear();
+    std::string text;
+    while (more && c.texts.size() < chunk && (more = static_cast<bool>(std::getline(in, text)))) {
+      ++stats.lines;
+      if ((stats.lines - 1) % o.shard_count != o.shard_index) continue;
+      c.texts.push_back(std::move(text));
+      c.numbers.push_back(stats.lines);
+    }
+  };
+  auto write = [&](const Chunk& c) {
+    for (const Line_result& r : c.results) {
+      out << r.json << '\n';
+      ++(r.ok ? stats.solved : stats.errors);
+      stats.exact_fallbacks += r.exact_fallback;
+    }
+    out.flush();
+    if (o.progress) {
+      double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::fprintf(stderr, "\rponyx batch: %zu lines, %zu results, %zu errors, %.0f lines/s   ",
+                   stats.lines, stats.solved, stats.errors, s > 0 ? stats.lines / s : 0.0);
+    }
+  };
+  // threads − 1 persistent workers (their allocator caches and scratch stay
+  // warm) and the main thread, which reads and writes first, then solves.
+  Chunk previous, current, next;
+  std::atomic<std::size_t> index{0};
+  auto work = [&] {
+    for (std::size_t i; (i = index.fetch_add(1)) < current.texts.size();)
+      current.results[i] = solve_line(current.texts[i], current.numbers[i], o);
+  };
+  std::mutex m;
+  std::condition_variable wake, done;
+  std::size_t generation = 0, busy = 0;
+  bool stop = false;
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t)
+    pool.emplace_back([&] {
+      for (std::size_t seen = 0;;) {
+        {
+          std::unique_lock<std::mutex> lock(m);
+          wake.wait(lock, [&] { return stop || generation != seen; });
+          if (stop) return;
+          seen = generation;
+        }
+        work();
+        std::lock_guard<std::mutex> lock(m);
+        if (--busy == 0) done.notify_one();
+      }
+    });
+  struct Joiner {  // stops the pool on every exit (also by exception)
+    std::vector<std::thread>& pool;
+    std::mutex& m;
+    std::condition_variable& wake;
+    bool& stop;
+    ~Joiner() {
+      {
+        std::lock_guard<std::mutex> lock(m);
+        stop = true;
+      }
+      wake.notify_all();
+      for (std::thread& t : pool) t.join();
+    }
+  } joiner{pool, m, wake, stop};
+  read(current);
+  while (!current.texts.empty()) {
+    current.results.assign(current.texts.size(), Line_result{});
+    index = 0;
+    {
+      std::lock_guard<std::mutex> lock(m);
+      busy = pool.size();
+      ++generation;
+    }
+    wake.notify_all();
+    write(previous);  // overlapped with the workers
+    read(next);
+    work();  // the main thread joins them (alone when threads == 1)
+    {
+      std::unique_lock<std::mutex> lock(m);
+      done.wait(lock, [&] { return busy == 0; });
+    }
+    previous = std::move(current);
+    current = std::move(next);
+    next = Chunk{};
+  }
+  write(previous);
+  if (o.progress) std::fprintf(stderr, "\n");
+  return stats;
+}
+
+}  // namespace ponyx

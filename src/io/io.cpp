@@ -1,0 +1,593 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#include <ponyx/error.hpp>
+#include <ponyx/io.hpp>
+
+#include "io/json_dom.hpp"
+#include "io/parse.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <initializer_list>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+
+namespace ponyx {
+
+namespace {
+
+using nlohmann::json;
+
+// A JSON value that keeps number literals as text (their exact value).
+struct Node {
+  enum Kind { null, boolean, number, string, array, object } kind = null;
+  std::string text;  // number literal or string
+  std::vector<std::unique_ptr<Node>> items;
+  std::vector<std::pair<std::string, std::unique_ptr<Node>>> members;
+};
+
+const char* kind_name(Node::Kind k) {
+  switch (k) {
+    case Node::null: return "null";
+    case Node::boolean: return "a boolean";
+    case Node::number: return "a number";
+    case Node::string: return "a string";
+    case Node::array: return "an array";
+    case Node::object: return "an object";
+  }
+  return "?";
+}
+
+// nlohmann's SAX parser is iterative; we build the tree with an explicit
+// stack and a depth limit, so deep nesting is an error, never a stack overflow.
+class Tree_builder : public json::json_sax_t {
+ public:
+  explicit Tree_builder(std::size_t max_depth) : max_depth_(max_depth) {}
+  std::unique_ptr<Node> root;
+  std::string error;
+
+  bool null() override { return leaf(Node::null, ""); }
+  bool boolean(bool b) override { return leaf(Node::boolean, b ? "true" : "false"); }
+  bool number_integer(number_integer_t v) override { return leaf(Node::number, std::to_string(v)); }
+  bool number_unsigned(number_unsigned_t v) override { return leaf(Node::number, std::to_string(v)); }
+  bool number_float(number_float_t, const string_t& s) override { return leaf(Node::number, s); }
+  bool string(string_t& s) override { return leaf(Node::string, s); }
+  bool binary(binary_t&) override { return fail("binary values are not JSON text"); }
+  bool start_object(std::size_t) override { return open(Node::object); }
+  bool key(string_t& k) override {
+    stack_.back()->members.emplace_back(k, nullptr);
+    return true;
+  }
+  bool end_object() override { stack_.pop_back(); return true; }
+  bool start_array(std::size_t) override { return open(Node::array); }
+  bool end_array() override { stack_.pop_back(); return true; }
+  bool parse_error(std::size_t pos, const std::string&, const nlohmann::detail::exception& e) override {
+    error = "malformed JSON at byte " + std::to_string(pos) + ": " + strip(e.what());
+    return false;
+  }
+
+ private:
+  static std::string strip(const std::string& w) {
+    auto p = w.find("] ");
+    return p == std::string::npos ? w : w.substr(p + 2);
+  }
+  bool fail(const std::string& m) { error = m; return false; }
+  Node* attach(std::unique_ptr<Node> n) {
+    Node* raw = n.get();
+    if (stack_.empty()) {
+      root = std::move(n);
+    } else if (stack_.back()->kind == Node::array) {
+      stack_.back()->items.push_back(std::move(n));
+    } else {
+      stack_.back()->members.back().second = std::move(n);
+    }
+    return raw;
+  }
+  bool leaf(Node::Kind k, std::string text) {
+    auto n = std::make_unique<Node>();
+    n->kind = k;
+    n->text = std::move(text);
+    attach(std::move(n));
+    return true;
+  }
+  bool open(Node::Kind k) {
+    if (stack_.size() >= max_depth_)
+      return fail("JSON nested deeper than " + std::to_string(max_depth_) + " levels");
+    auto n = std::make_unique<Node>();
+    n->kind = k;
+    stack_.push_back(attach(std::move(n)));
+    return true;
+  }
+  std::size_t max_depth_;
+  std::vector<Node*> stack_;
+};
+
+[[noreturn]] void bad(const std::string& field, const std::string& what) {
+  throw Input_error(field + ": " + what);
+}
+
+const Node* member(const Node& obj, const std::string& name) {
+  for (const auto& m : obj.members)
+    if (m.first == name) return m.second.get();
+  return nullptr;
+}
+
+// Members in order of the first offence: an unknown name, or a repeated one
+// (a few members: pairwise, no allocation).
+void check_keys(const Node& obj, const std::string& field,
+                std::initializer_list<std::string_view> allowed) {
+  for (std::size_t i = 0; i < obj.members.size(); ++i) {
+    const std::string& name = obj.members[i].first;
+    if (std::find(allowed.begin(), allowed.end(), name) == allowed.end())
+      bad(field.empty() ? name : field + "." + name, "unknown field");
+    for (std::size_t j = 0; j < i; ++j)
+      if (obj.members[j].first == name) bad(field.empty() ? name : field + "." + name, "duplicate field");
+  }
+}
+
+// A value's name in messages, field + a + b, built on errors only.
+struct Name {
+  const std::string& field;
+  const char* a = "";
+  const char* b = "";
+  std::string str() const { return field + a + b; }
+};
+
+Rational number(const Node* n, const Name& name, const Number_limits& limits) {
+  if (!n) bad(name.str(), "missing");
+  if (n->kind != Node::number && n->kind != Node::string)
+    bad(name.str(), "expected a number or a numeric string, got " + std::string(kind_name(n->kind)));
+  Rational q;
+  std::string why;
+  if (!parse_rational(n->text, q, why, limits)) bad(name.str(), why);
+  return q;
+}
+
+Point_2 point(const Node* n, const std::string& field, const char* suffix,
+              const Number_limits& limits) {
+  if (!n) bad(field + suffix, "missing");
+  if (n->kind != Node::array)
+    bad(field + suffix, "expected [x, y], got " + std::string(kind_name(n->kind)));
+  if (n->items.size() != 2)
+    bad(field + suffix, "expected [x, y] (2 coordinates), got " + std::to_string(n->items.size()));
+  return {number(n->items[0].get(), Name{field, suffix, "[0]"}, limits),
+          number(n->items[1].get(), Name{field, suffix, "[1]"}, limits)};
+}
+
+// ---- the common case in one pass ------------------------------------------
+// An instance of the plain shape (the keys source, destination, robots; robots
+// with id, position, speed; numbers without exponent, strings without escapes
+// or non-ASCII bytes; no other keys) is read straight into an Instance. On
+// anything else, valid or not, it answers nullopt and the tree parser below
+// decides, with its messages: this path never rejects and never accepts what
+// the tree parser would reject (tests/test_io.cpp and the fuzzer compare them).
+class Plain_reader {
+ public:
+  Plain_reader(std::string_view t, const Parse_limits& l) : t_(t), limits_(l) {}
+
+  std::optional<Instance> read() {
+    if (limits_.max_depth < 4) return std::nullopt;  // the tree parser's depth limit applies
+    Instance in;
+    bool source = false, destination = false, robots = false;
+    if (!expect('{')) return std::nullopt;
+    do {
+      std::string_view key;
+      if (!string(key) || !expect(':')) return std::nullopt;
+      if (key == "source" && !source) {
+        if (!point(in.source)) return std::nullopt;
+        source = true;
+      } else if (key == "destination" && !destination) {
+        if (!point(in.destination)) return std::nullopt;
+        destination = true;
+      } else if (key == "robots" && !robots) {
+        if (!robot_list(in.robots)) return std::nullopt;
+        robots = true;
+      } else {
+        return std::nullopt;
+      }
+    } while (expect(','));
+    if (!expect('}') || !source || !destination || !robots) return std::nullopt;
+    skip_space();
+    if (i_ != t_.size()) return std::nullopt;
+    return in;
+  }
+
+ private:
+  void skip_space() {
+    while (i_ < t_.size() && (t_[i_] == ' ' || t_[i_] == '\t' || t_[i_] == '\n' || t_[i_] == '\r')) ++i_;
+  }
+  bool expect(char c) {
+    skip_space();
+    if (i_ < t_.size() && t_[i_] == c) {
+      ++i_;
+      return true;
+    }
+    return false;
+  }
+  // A string without escapes, control characters or non-ASCII bytes.
+  bool string(std::string_view& out) {
+    if (!expect('"')) return false;
+    const std::size_t start = i_;
+    for (; i_ < t_.size(); ++i_) {
+      const auto c = static_cast<unsigned char>(t_[i_]);
+      if (c == '"') {
+        out = t_.substr(start, i_ - start);
+        ++i_;
+        return true;
+      }
+      if (c == '\\' || c < 0x20 || c >= 0x80) return false;
+    }
+    return false;
+  }
+  // A JSON number without exponent (so within the double range, as the tree
+  // parser's lexer requires), or a string; its exact value.
+  bool number(Rational& out) {
+    skip_space();
+    std::string_view text;
+    if (i_ < t_.size() && t_[i_] == '"') {
+      if (!string(text)) return false;
+    } else {
+      const std::size_t start = i_;
+      if (i_ < t_.size() && t_[i_] == '-') ++i_;
+      if (i_ >= t_.size() || !std::isdigit(static_cast<unsigned char>(t_[i_]))) return false;
+      if (t_[i_] == '0') {
+        ++i_;
+      } else {
+        while (i_ < t_.size() && std::isdigit(static_cast<unsigned char>(t_[i_]))) ++i_;
+      }
+      if (i_ < t_.size() && t_[i_] == '.') {
+        ++i_;
+        const std::size_t frac = i_;
+        while (i_ < t_.size() && std::isdigit(static_cast<unsigned char>(t_[i_]))) ++i_;
+        if (i_ == frac) return false;
+      }
+      if (i_ < t_.size() && (t_[i_] == 'e' || t_[i_] == 'E')) return false;
+      text = t_.substr(start, i_ - start);
+      if (text.size() > 300) return false;
+    }
+    std::string why;
+    return parse_rational(text, out, why, limits_.numbers);
+  }
+  bool point(Point_2& p) {
+    return expect('[') && number(p.x) && expect(',') && number(p.y) && expect(']');
+  }
+  bool robot_list(std::vector<Robot>& robots) {
+    if (!expect('[')) return false;
+    do {
+      if (robots.size() >= limits_.max_robots || robots.size() >= 16) return false;
+      Robot r;
+      bool id = false, position = false, speed = false;
+      if (!expect('{')) return false;
+      do {
+        std::string_view key;
+        if (!string(key) || !expect(':')) return false;
+        if (key == "id" && !id) {
+          std::string_view v;
+          if (!string(v) || v.empty()) return false;
+          r.id = v;
+          id = true;
+        } else if (key == "position" && !position) {
+          if (!point(r.position)) return false;
+          position = true;
+        } else if (key == "speed" && !speed) {
+          if (!number(r.speed) || r.speed <= 0) return false;
+          speed = true;
+        } else {
+          return false;
+        }
+      } while (expect(','));
+      if (!expect('}') || !position || !speed) return false;
+      if (!id) r.id = "r" + std::to_string(robots.size());
+      robots.push_back(std::move(r));
+      std::set<std::string> unused;  // at most 16 robots: compared pairwise
+      if (internal::repeats_earlier_id(robots, robots.size() - 1, robots.size(), unused))
+        return false;
+    } while (expect(','));
+    return expect(']');
+  }
+
+  std::string_view t_;
+  const Parse_limits& limits_;
+  std::size_t i_ = 0;
+};
+
+}  // namespace
+
+std::optional<Instance> internal::parse_plain_instance(std::string_view text,
+                                                      const Parse_limits& limits) {
+  if (text.size() > limits.max_bytes) return std::nullopt;
+  return Plain_reader(text, limits).read();
+}
+
+Instance parse_instance(std::string_view text, const Parse_limits& limits) {
+  if (std::optional<Instance> plain = internal::parse_plain_instance(text, limits)) return *plain;
+  return internal::parse_instance_tree(text, limits);
+}
+
+Instance internal::parse_instance_tree(std::string_view text, const Parse_limits& limits) {
+  if (text.size() > limits.max_bytes)
+    throw Input_error("input: larger than " + std::to_string(limits.max_bytes) + " bytes");
+  Tree_builder tb(limits.max_depth);
+  bool ok = json::sax_parse(text.begin(), text.end(), &tb, json::input_format_t::json, true);
+  if (!ok || !tb.root)
+    throw Input_error("input: " + (tb.error.empty() ? std::string("malformed JSON") : tb.error));
+  const Node& root = *tb.root;
+  if (root.kind != Node::object)
+    throw Input_error("input: expected a JSON object, got " + std::string(kind_name(root.kind)));
+  check_keys(root, "", {"source", "destination", "robots", "name", "comment", "meta"});
+
+  Instance in;
+  in.source = point(member(root, "source"), "source", "", limits.numbers);
+  in.destination = point(member(root, "destination"), "destination", "", limits.numbers);
+  const Node* robots = member(root, "robots");
+  if (!robots) bad("robots", "missing");
+  if (robots->kind != Node::array)
+    bad("robots", "expected an array, got " + std::string(kind_name(robots->kind)));
+  if (robots->items.empty()) bad("robots", "at least one robot is required");
+  if (robots->items.size() > limits.max_robots)
+    bad("robots", "more than " + std::to_string(limits.max_robots) + " robots");
+  std::set<std::string> ids;  // see repeats_earlier_id
+  for (std::size_t i = 0; i < robots->items.size(); ++i) {
+    const std::string field = "robots[" + std::to_string(i) + "]";
+    const Node& r = *robots->items[i];
+    if (r.kind != Node::object) bad(field, "expected an object, got " + std::string(kind_name(r.kind)));
+    check_keys(r, field, {"id", "position", "speed", "name", "comment"});
+    Robot& robot = in.robots.emplace_back();
+    if (const Node* id = member(r, "id")) {
+      if (id->kind != Node::string) bad(field + ".id", "expected a string");
+      if (id->text.empty()) bad(field + ".id", "must not be empty");
+      robot.id = id->text;
+    } else {
+      robot.id = "r" + std::to_string(i);
+    }
+    if (internal::repeats_earlier_id(in.robots, i, robots->items.size(), ids))
+      bad(field + ".id", "duplicate id '" + robot.id + "'");
+    robot.position = point(member(r, "position"), field, ".position", limits.numbers);
+    robot.speed = number(member(r, "speed"), Name{field, ".speed"}, limits.numbers);
+    if (robot.speed <= 0)
+      bad(field + ".speed", "must be positive, got " + to_exact_string(robot.speed));
+  }
+  return in;
+}
+
+json internal::certified_json(const Certified_number& c) {
+  json j;
+  j["value"] = c.value;
+  j["lower"] = to_exact_string(c.lower);
+  j["upper"] = to_exact_string(c.upper);
+  if (c.algebraic) {
+    json coeffs = json::array();
+    for (const Integer& z : c.algebraic->coefficients) coeffs.push_back(z.get_str());
+    j["algebraic"] = {{"polynomial", coeffs},
+                      {"isolating_interval",
+                       {to_exact_string(c.algebraic->lower), to_exact_string(c.algebraic->upper)}}};
+  }
+  return j;
+}
+namespace {
+using internal::result_json;
+json to_json(const Certified_number& c) { return internal::certified_json(c); }
+}  // namespace
+
+namespace {
+// ---- the compact form written directly (batch: one line per instance) ----
+// Byte for byte what result_json(r).dump(-1) prints (tests/test_io.cpp checks
+// it on every case): nlohmann::json objects are std::maps, so keys are written
+// in sorted order; numbers through nlohmann's own shortest round-trip
+// formatting; strings that would need escaping (or UTF-8 checks) through
+// nlohmann itself.
+class Compact_writer {
+ public:
+  explicit Compact_writer(std::string& out) : out_(out) {}
+
+  // Containers: a value inside one is preceded by a comma unless it is the
+  // first (key() and item() write it).
+  void open(char c) {
+    out_ += c;
+    first_[++depth_] = true;
+  }
+  void close(char c) {
+    out_ += c;
+    --depth_;
+  }
+  void item() {
+    if (!first_[depth_]) out_ += ',';
+    first_[depth_] = false;
+  }
+  void key(const char* k) {  // keys here are plain ASCII
+    item();
+    out_ += '"';
+    out_ += k;
+    out_ += "\":";
+  }
+
+  void string(const std::string& s) {
+    for (const char c : s) {
+      const auto u = static_cast<unsigned char>(c);
+      if (u < 0x20 || u >= 0x80 || c == '"' || c == '\\') {
+        out_ += json(s).dump();
+        return;
+      }
+    }
+    out_ += '"';
+    out_ += s;
+    out_ += '"';
+  }
+  void number(double x) {
+    if (!std::isfinite(x)) {
+      out_ += "null";
+      return;
+    }
+    char buffer[64];
+    const char* end = nlohmann::detail::to_chars(buffer, buffer + sizeof buffer, x);
+    out_.append(buffer, static_cast<std::size_t>(end - buffer));
+  }
+  void strings(const std::vector<std::string>& v) {
+    open('[');
+    for (const std::string& x : v) {
+      item();
+      string(x);
+    }
+    close(']');
+  }
+  void certified(const Certified_number& c) {  // keys: algebraic, lower, upper, value
+    open('{');
+    if (c.algebraic) {
+      key("algebraic");
+      open('{');
+      key("isolating_interval");
+      strings({to_exact_string(c.algebraic->lower), to_exact_string(c.algebraic->upper)});
+      key("polynomial");
+      open('[');
+      for (const Integer& z : c.algebraic->coefficients) {
+        item();
+        string(z.get_str());
+      }
+      close(']');
+      close('}');
+    }
+    key("lower");
+    string(to_exact_string(c.lower));
+    key("upper");
+    string(to_exact_string(c.upper));
+    key("value");
+    number(c.value);
+    close('}');
+  }
+  // Result keys in sorted order: case, certified, chain, delivery_time,
+  // guarantee, handovers, method, notes, parameter, relative_gap, statistics
+  // (trajectories: the DOM path).
+  void result(const Result& r) {
+    open('{');
+    key("case");
+    string(r.case_label);
+    key("certified");
+    out_ += r.certified ? "true" : "false";
+    key("chain");
+    strings(r.chain);
+    key("delivery_time");
+    certified(r.delivery_time);
+    if (!r.guarantee.empty()) {
+      key("guarantee");
+      string(r.guarantee);
+    }
+    key("handovers");
+    open('[');
+    for (const Handover& h : r.handovers) {  // keys: from, point, time, to
+      item();
+      open('{');
+      key("from");
+      string(h.from);
+      key("point");
+      open('{');
+      key("x");
+      certified(h.x);
+      key("y");
+      certified(h.y);
+      close('}');
+      key("time");
+      certified(h.time);
+      key("to");
+      string(h.to);
+      close('}');
+    }
+    close(']');
+    key("method");
+    string(r.method);
+    if (!r.notes.empty()) {
+      key("notes");
+      strings(r.notes);
+    }
+    if (r.parameter) {  // keys: name, value
+      key("parameter");
+      open('{');
+      key("name");
+      string(r.parameter_name);
+      key("value");
+      certified(*r.parameter);
+      close('}');
+    }
+    if (r.relative_gap) {
+      key("relative_gap");
+      number(*r.relative_gap);
+    }
+    if (!r.statistics.empty()) {  // a map: sorted, a repeated name keeps its last count
+      std::map<std::string, std::size_t> st;
+      for (const auto& [name, count] : r.statistics) st[name] = count;
+      key("statistics");
+      open('{');
+      for (const auto& [name, count] : st) {
+        item();
+        string(name);
+        out_ += ':';
+        out_ += std::to_string(count);
+      }
+      close('}');
+    }
+    close('}');
+  }
+
+ private:
+  std::string& out_;
+  bool first_[8] = {};  // per open container (the result nests 5 deep)
+  int depth_ = 0;
+};
+}  // namespace
+
+std::string to_json(const Result& r, int indent) {
+  if (indent >= 0 || !r.trajectories.empty()) return result_json(r).dump(indent);
+  std::string out;
+  out.reserve(768);  // a tangent line is ~650 bytes (reserving 1000 measured 15-40 % slower)
+  Compact_writer(out).result(r);
+  return out;
+}
+
+json internal::instance_json(const Instance& in) {
+  auto pt = [](const Point_2& p) { return json::array({to_exact_string(p.x), to_exact_string(p.y)}); };
+  json robots = json::array();
+  for (const Robot& r : in.robots)
+    robots.push_back({{"id", r.id}, {"position", pt(r.position)}, {"speed", to_exact_string(r.speed)}});
+  return {{"source", pt(in.source)}, {"destination", pt(in.destination)}, {"robots", robots}};
+}
+
+std::string to_json(const Instance& in, int indent) { return internal::instance_json(in).dump(indent); }
+json internal::result_json(const Result& r) {
+  json j;
+  j["method"] = r.method;
+  j["certified"] = r.certified;
+  j["case"] = r.case_label;
+  j["delivery_time"] = to_json(r.delivery_time);
+  j["chain"] = r.chain;
+  json hs = json::array();
+  for (const Handover& h : r.handovers)
+    hs.push_back({{"from", h.from}, {"to", h.to}, {"time", to_json(h.time)},
+                  {"point", {{"x", to_json(h.x)}, {"y", to_json(h.y)}}}});
+  j["handovers"] = hs;
+  if (r.parameter)
+    j["parameter"] = {{"name", r.parameter_name}, {"value", to_json(*r.parameter)}};
+  if (r.relative_gap) j["relative_gap"] = *r.relative_gap;
+  if (!r.guarantee.empty()) j["guarantee"] = r.guarantee;
+  if (!r.trajectories.empty()) {
+    json ts = json::array();
+    for (const Trajectory& t : r.trajectories) {
+      json w = json::array();
+      for (const Waypoint& p : t.waypoints)
+        w.push_back({{"x", to_exact_string(p.point.x)}, {"y", to_exact_string(p.point.y)},
+                     {"time", to_json(p.time)}});
+      ts.push_back({{"robot", t.robot}, {"waypoints", w}});
+    }
+    j["trajectories"] = ts;
+  }
+  if (!r.statistics.empty()) {
+    json st = json::object();
+    for (const auto& [name, count] : r.statistics) st[name] = count;
+    j["statistics"] = st;
+  }
+  if (!r.notes.empty()) j["notes"] = r.notes;
+  return j;
+}
+
+}  // namespace ponyx

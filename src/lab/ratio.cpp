@@ -1,0 +1,129 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#include <ponyx/error.hpp>
+#include <ponyx/online.hpp>
+#include <ponyx/lab/ratio.hpp>
+#include <ponyx/solve.hpp>
+
+#include <nlopt.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace ponyx {
+
+Ratio_result competitive_ratio(const Instance& in, const Solve_options& options) {
+  if (in.source == in.destination)
+    throw Input_error("ratio: undefined when source = destination (both times are 0)");
+  Solve_options finer = options;
+  finer.bits = options.bits + 2;  // the quotient's width is about the sum of both
+  Ratio_result r;
+  r.online = solve_online(in, finer);
+  r.optimum = solve(in, Method::automatic, finer);
+  const Certified_number& on = r.online.delivery_time;
+  const Certified_number& opt = r.optimum.delivery_time;
+  if (opt.lower <= 0) throw Internal_error("ratio: optimum enclosure touches 0");
+  r.ratio = Certified_number::from_bounds(on.lower / opt.upper, on.upper / opt.lower, options.bits);
+  return r;
+}
+
+namespace {
+
+// x = (a, phi, r_1, theta_1, log v_1, ...): robot 0 (speed 1) at a (cos phi,
+// sin phi), robot i >= 1 (speed v_i) at r_i (cos theta_i, sin theta_i).
+// Polar coordinates put the extremal configurations (a = 0: a robot at S;
+// theta = 0: D on line SK, as in Example 4.2) on bounds or in reach. Two
+// robots keep the names slow and fast.
+Instance make_instance(const std::vector<double>& x) {
+  Instance in;
+  in.source = {0, 0};
+  in.destination = {1, 0};
+  const std::size_t n = 1 + (x.size() - 2) / 3;
+  in.robots.push_back({n == 2 ? "slow" : "r0", {exact_rational(x[0] * std::cos(x[1])), exact_rational(x[0] * std::sin(x[1]))}, 1});
+  for (std::size_t i = 1; i < n; ++i) {
+    const double* y = &x[2 + 3 * (i - 1)];
+    in.robots.push_back({n == 2 ? "fast" : "r" + std::to_string(i),
+                         {exact_rational(y[0] * std::cos(y[1])), exact_rational(y[0] * std::sin(y[1]))},
+                         exact_rational(std::exp(y[2]))});
+  }
+  return in;
+}
+
+}  // namespace
+
+Worst_case_result worst_case_search(const Worst_case_options& o) {
+  if (o.robots < 2 || o.robots > 8)
+    throw Input_error("--robots: must be between 2 and 8 (each evaluation is an exact solve)");
+  if (o.trials == 0 || o.trials > 1000000) throw Input_error("--trials: must be between 1 and 10^6");
+  if (o.evaluations == 0 || o.evaluations > 1000000)
+    throw Input_error("--evaluations: must be between 1 and 10^6");
+  Solve_options quick;
+  quick.bits = 24;
+  std::size_t evaluations = 0;
+  auto ratio_of = [&](const std::vector<double>& x) {
+    ++evaluations;
+    return competitive_ratio(make_instance(x), quick).ratio.value;
+  };
+  const double pi = std::acos(-1.0);
+  std::vector<double> lo{0, -pi}, hi{3, pi};
+  for (std::size_t i = 1; i < o.robots; ++i) {
+    lo.insert(lo.end(), {0, -pi, 0.0});
+    hi.insert(hi.end(), {4, pi, 3.0});
+  }
+  const std::size_t dim = lo.size();
+  std::mt19937_64 g(o.seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<double> best_x;
+  double best = -1;
+  // Much of instance space is a plateau at ratio 1 (the online robot is
+  // optimal), where a local method cannot start: each restart begins at the
+  // best of 64 random samples.
+  for (std::size_t t = 0; t < o.trials; ++t) {
+    std::vector<double> x(dim), sample(dim);
+    double start = -1;
+    for (int k = 0; k < 64; ++k) {
+      for (std::size_t i = 0; i < dim; ++i) sample[i] = lo[i] + (hi[i] - lo[i]) * u(g);
+      double v = ratio_of(sample);
+      if (v > start) {
+        start = v;
+        x = sample;
+      }
+    }
+    nlopt::opt opt(nlopt::LN_BOBYQA, static_cast<unsigned>(dim));
+    opt.set_lower_bounds(lo);
+    opt.set_upper_bounds(hi);
+    opt.set_initial_step(0.25);
+    opt.set_maxeval(static_cast<int>(o.evaluations));
+    opt.set_xtol_rel(1e-10);
+    opt.set_max_objective(
+        [](const std::vector<double>& x, std::vector<double>&, void* data) {
+          return (*static_cast<decltype(ratio_of)*>(data))(x);
+        },
+        &ratio_of);
+    double value = 0;
+    try {
+      opt.optimize(x, value);
+    } catch (const std::exception&) {  // roundoff-limited or forced stop: keep x
+      value = ratio_of(x);
+    }
+    if (value > best) {
+      best = value;
+      best_x = x;
+    }
+  }
+  // The reported instance has 15-digit decimals (readable); its ratio is
+  // certified for exactly those numbers.
+  Worst_case_result r;
+  r.instance = make_instance(best_x);
+  for (Robot& rb : r.instance.robots) {
+    for (Rational* c : {&rb.position.x, &rb.position.y, &rb.speed}) {
+      std::string why;
+      parse_rational(to_directed_decimal(*c, 15, true), *c, why);
+    }
+  }
+  r.ratio = competitive_ratio(r.instance);
+  r.evaluations = evaluations;
+  return r;
+}
+
+}  // namespace ponyx

@@ -1,0 +1,525 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Algorithm 3 on an implicit exact grid (include/ponyx/grid.hpp).
+//
+// Units. Grid coordinates: S = (0, 0), D = (N, 0), one unit = ε = |SD|/N;
+// the grid point (i, j) is S + (i (D - S) + j (D - S)^perp)/N, a rational
+// point, and a robot's grid coordinates N <p - S, D - S>/|SD|^2, ... are
+// rational too. Time: a tick is ε/M with M = lcm of the speeds' numerators,
+// so one unit at speed v_j = p_j/q_j takes c_j = M q_j/p_j ticks, an
+// integer; a diagonal (8-neighbour grid) takes c_j √2. Every time in the
+// search is A + B √2 ticks with integers A, B (B = 0 on the 4-neighbour
+// grid), compared exactly: sign(x + y √2) from the signs of x, y and of
+// x^2 - 2 y^2. 64-bit integers (squares in 128) when the largest possible
+// time fits, GMP integers otherwise.
+#include <ponyx/error.hpp>
+#include <ponyx/grid.hpp>
+
+#include "core/interval.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <queue>
+
+namespace ponyx {
+namespace {
+
+using internal::Interval;
+
+__extension__ typedef __int128 int128;  // GCC/Clang; squares of 62-bit values
+__extension__ typedef unsigned __int128 uint128;
+
+int sign_sqrt2(std::int64_t x, std::int64_t y) {
+  if (x >= 0 && y >= 0) return (x > 0 || y > 0) ? 1 : 0;
+  if (x <= 0 && y <= 0) return -1;
+  int128 xx = static_cast<int128>(x) * x, yy = 2 * static_cast<int128>(y) * y;
+  int s = xx > yy ? 1 : xx < yy ? -1 : 0;
+  return x > 0 ? s : -s;
+}
+Integer to_integer(int128 x);
+// 128-bit times: exact signs of same-sign pairs, a long-double filter for
+// the rest (|error| <= (|x| + |y| √2) 2^-60 covers the conversions, the
+// product and the sum), GMP integers when the filter cannot decide.
+int sign_sqrt2(const Integer& x, const Integer& y);
+int sign_sqrt2(int128 x, int128 y) {
+  if (x >= 0 && y >= 0) return (x > 0 || y > 0) ? 1 : 0;
+  if (x <= 0 && y <= 0) return -1;
+  const long double r2 = 1.41421356237309504880L;
+  long double fx = static_cast<long double>(x), fy = static_cast<long double>(y);
+  long double v = fx + fy * r2, bound = (std::fabs(fx) + std::fabs(fy) * r2) * 0x1p-60L;
+  if (v > bound) return 1;
+  if (v < -bound) return -1;
+  return sign_sqrt2(to_integer(x), to_integer(y));
+}
+int sign_sqrt2(const Integer& x, const Integer& y) {
+  int sx = sgn(x), sy = sgn(y);
+  if (sx >= 0 && sy >= 0) return (sx > 0 || sy > 0) ? 1 : 0;
+  if (sx <= 0 && sy <= 0) return -1;
+  Integer xx = x * x, yy = 2 * y * y;
+  int s = cmp(xx, yy) > 0 ? 1 : cmp(xx, yy) < 0 ? -1 : 0;
+  return sx > 0 ? s : -s;
+}
+
+template <class Int>
+struct Time {
+  Int a = 0, b = 0;  // a + b √2 ticks
+  friend Time operator+(const Time& p, const Time& q) { return {Int(p.a + q.a), Int(p.b + q.b)}; }
+  friend bool operator<(const Time& p, const Time& q) {
+    return p.b == q.b ? p.a < q.a : sign_sqrt2(Int(p.a - q.a), Int(p.b - q.b)) < 0;
+  }
+  friend bool operator<=(const Time& p, const Time& q) {
+    return p.b == q.b ? p.a <= q.a : sign_sqrt2(Int(p.a - q.a), Int(p.b - q.b)) <= 0;
+  }
+};
+
+static_assert(sizeof(long) == sizeof(std::int64_t), "LP64: GMP's signed long is 64 bits");
+Integer to_integer(std::int64_t x) { return Integer(static_cast<long>(x)); }
+Integer to_integer(int128 x) {
+  bool neg = x < 0;
+  uint128 u = neg ? -static_cast<uint128>(x) : static_cast<uint128>(x);
+  Integer hi(std::to_string(static_cast<std::uint64_t>(u >> 64))), lo(std::to_string(static_cast<std::uint64_t>(u)));
+  Integer r = (hi << 64) + lo;
+  return neg ? Integer(-r) : r;
+}
+Integer to_integer(const Integer& x) { return x; }
+template <class Int>
+Int from_integer(const Integer& x);
+template <>
+std::int64_t from_integer<std::int64_t>(const Integer& x) {
+  return static_cast<std::int64_t>(x.get_si());  // callers checked the range
+}
+template <>
+Integer from_integer<Integer>(const Integer& x) {
+  return x;
+}
+template <>
+int128 from_integer<int128>(const Integer& x) {
+  Integer a = abs(x);
+  Integer hi = a >> 64, lo = a - (hi << 64);
+  int128 r = (static_cast<int128>(std::stoull(hi.get_str())) << 64) + static_cast<int128>(std::stoull(lo.get_str()));
+  return sgn(x) < 0 ? -r : r;
+}
+
+Integer floor_of(const Rational& q) {
+  Integer r;
+  mpz_fdiv_q(r.get_mpz_t(), q.get_num_mpz_t(), q.get_den_mpz_t());
+  return r;
+}
+Integer ceil_of(const Rational& q) {
+  Integer r;
+  mpz_cdiv_q(r.get_mpz_t(), q.get_num_mpz_t(), q.get_den_mpz_t());
+  return r;
+}
+// The grid frame of S and D with N units on SD.
+struct Frame {
+  Point_2 S;
+  Rational dx, dy, d2;  // D - S and |SD|^2
+  Integer N;
+  Point_2 point(const Rational& i, const Rational& j) const {
+    return {S.x + (i * dx - j * dy) / N, S.y + (i * dy + j * dx) / N};
+  }
+  Rational gx(const Point_2& p) const { return N * ((p.x - S.x) * dx + (p.y - S.y) * dy) / d2; }
+  Rational gy(const Point_2& p) const { return N * (-(p.x - S.x) * dy + (p.y - S.y) * dx) / d2; }
+};
+
+struct Node {
+  std::int64_t i, j;
+};
+
+// The (integer) grid distance in units: L1 (4-neighbour) or octile (8):
+// (straight units, diagonal units).
+std::pair<std::int64_t, std::int64_t> grid_distance(Node p, Node q, int neighbours) {
+  std::int64_t di = p.i > q.i ? p.i - q.i : q.i - p.i, dj = p.j > q.j ? p.j - q.j : q.j - p.j;
+  if (neighbours == 4) return {di + dj, 0};
+  std::int64_t lo = std::min(di, dj), hi = std::max(di, dj);
+  return {hi - lo, lo};
+}
+
+struct Robot_data {
+  std::size_t index;  // into instance.robots
+  Node vertex;        // after the snap
+  Rational gx, gy;    // grid coordinates of the start
+  Rational sigma;     // snap length (units, axis-parallel)
+  Integer c, R;       // ticks per unit; release tick
+  int rank;           // speed rank (equal speeds, equal rank)
+};
+
+// Vertex -> first label: open addressing with linear probing (keys are
+// vertex numbers + 1, 0 is empty); memory proportional to the vertices the
+// search touches.
+class Vertex_map {
+ public:
+  Vertex_map() : keys_(1 << 12, 0), values_(1 << 12, 0) {}
+  // The slot of `key`, inserted with `fill` when new; `fresh` tells which.
+  std::uint32_t& find(std::uint64_t key, std::uint32_t fill, bool& fresh) {
+    if (2 * (size_ + 1) > keys_.size()) grow();
+    std::size_t mask = keys_.size() - 1, h = hash(key) & mask;
+    while (keys_[h] != 0 && keys_[h] != key + 1) h = (h + 1) & mask;
+    fresh = keys_[h] == 0;
+    if (fresh) {
+      keys_[h] = key + 1;
+      values_[h] = fill;
+      ++size_;
+    }
+    return values_[h];
+  }
+
+ private:
+  static std::size_t hash(std::uint64_t k) {
+    k ^= k >> 33;
+    k *= 0xff51afd7ed558ccdULL;
+    k ^= k >> 33;
+    return static_cast<std::size_t>(k);
+  }
+  void grow() {
+    std::vector<std::uint64_t> keys(keys_.size() * 2, 0);
+    std::vector<std::uint32_t> values(keys.size(), 0);
+    std::size_t mask = keys.size() - 1;
+    for (std::size_t i = 0; i < keys_.size(); ++i)
+      if (keys_[i] != 0) {
+        std::size_t h = hash(keys_[i] - 1) & mask;
+        while (keys[h] != 0) h = (h + 1) & mask;
+        keys[h] = keys_[i];
+        values[h] = values_[i];
+      }
+    keys_.swap(keys);
+    values_.swap(values);
+  }
+  std::vector<std::uint64_t> keys_;
+  std::vector<std::uint32_t> values_;
+  std::size_t size_ = 0;
+};
+
+template <class Int>
+class Search {
+ public:
+  struct Label {
+    Time<Int> t;
+    Node at;
+    std::uint32_t carrier;  // index into robots
+    std::uint32_t pred;     // label index, or kNone
+    std::uint32_t next;     // next label at the same vertex
+    bool dead = false, settled = false;
+  };
+  static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+
+  Search(const std::vector<Robot_data>& robots, Node box_lo, Node box_hi, std::int64_t N,
+         const Grid_options& o, Grid_stats& stats)
+      : robots_(robots), lo_(box_lo), hi_(box_hi), N_(N), o_(o), stats_(stats) {
+    for (const Robot_data& r : robots) {
+      c_.push_back(from_integer<Int>(r.c));
+      R_.push_back(from_integer<Int>(r.R));
+    }
+    c_min_ = *std::min_element(c_.begin(), c_.end());
+  }
+
+  // Returns the goal label (at D) or kNone.
+  std::uint32_t run() {
+    using Entry = std::pair<Time<Int>, std::uint32_t>;  // priority, label
+    auto later = [](const Entry& p, const Entry& q) { return q.first < p.first; };
+    std::priority_queue<Entry, std::vector<Entry>, decltype(later)> open(later);
+    for (std::uint32_t r = 0; r < robots_.size(); ++r) offer({0, 0}, r, arrival(r, {0, 0}), kNone, open);
+    const int steps = o_.neighbours;
+    static const int di[8] = {1, -1, 0, 0, 1, 1, -1, -1}, dj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+    while (!open.empty()) {
+      std::uint32_t l = open.top().second;
+      open.pop();
+      if (pool_[l].dead || pool_[l].settled) continue;
+      pool_[l].settled = true;
+      ++stats_.labels_settled;
+      const Label cur = pool_[l];
+      if (cur.at.i == N_ && cur.at.j == 0) return l;
+      // Hand over to a faster robot r. Waiting at u for r (a_r(u) > t) is
+      // needed only when the carrier, one step towards r along r's shortest
+      // path into u (a vertex m with a_r(m) = a_r(u) - l c_r), would get
+      // there after r: a_r(u) < t + l (c + c_r), l <= √2. Otherwise the
+      // handover at m, then r's step to u, reaches the same label (u, r,
+      // a_r(u)) or a dominating one, so this label is left out.
+      for (std::uint32_t r = 0; r < robots_.size(); ++r)
+        if (robots_[r].rank > robots_[cur.carrier].rank) {
+          Time<Int> a = arrival(r, cur.at);
+          if (cur.t < a && !(cur.at.i == robots_[r].vertex.i && cur.at.j == robots_[r].vertex.j)) {
+            Int both = Int(c_[cur.carrier] + c_[r]);
+            Time<Int> reach = steps == 4 ? Time<Int>{both, 0} : Time<Int>{0, both};
+            if (!(a < cur.t + reach)) continue;
+          }
+          offer(cur.at, r, cur.t < a ? a : cur.t, l, open);
+        }
+      for (int s = 0; s < steps; ++s) {
+        Node w{cur.at.i + di[s], cur.at.j + dj[s]};
+        Time<Int> step = s < 4 ? Time<Int>{c_[cur.carrier], 0} : Time<Int>{0, c_[cur.carrier]};
+        offer(w, cur.carrier, cur.t + step, l, open);
+      }
+    }
+    return kNone;
+  }
+
+  const Label& label(std::uint32_t l) const { return pool_[l]; }
+  Time<Int> arrival(std::uint32_t r, Node at) const {
+    auto [straight, diagonal] = grid_distance(robots_[r].vertex, at, o_.neighbours);
+    return {Int(R_[r] + c_[r] * Int(straight)), Int(c_[r] * Int(diagonal))};
+  }
+
+ private:
+  Time<Int> priority(std::uint32_t l) const {
+    const Label& x = pool_[l];
+    if (!o_.goal_directed) return x.t;
+    auto [straight, diagonal] = grid_distance(x.at, {N_, 0}, o_.neighbours);
+    return x.t + Time<Int>{Int(c_min_ * Int(straight)), Int(c_min_ * Int(diagonal))};
+  }
+  std::uint64_t key(Node n) const {
+    return static_cast<std::uint64_t>(n.i - lo_.i) * static_cast<std::uint64_t>(hi_.j - lo_.j + 1) +
+           static_cast<std::uint64_t>(n.j - lo_.j);
+  }
+  template <class Queue>
+  void offer(Node at, std::uint32_t carrier, const Time<Int>& t, std::uint32_t pred, Queue& open) {
+    if (at.i < lo_.i || at.i > hi_.i || at.j < lo_.j || at.j > hi_.j) return;
+    bool fresh = false;
+    std::uint32_t& head = head_.find(key(at), kNone, fresh);
+    if (fresh && ++stats_.nodes_labelled > o_.max_nodes)
+      throw Input_error("grid: the search needs more than --max-nodes=" + std::to_string(o_.max_nodes) +
+                        " grid vertices (N = " + std::to_string(N_) +
+                        "); raise --max-nodes or --epsilon");
+    const int rank = robots_[carrier].rank;
+    // Pareto front per vertex: a label is dominated by one at least as
+    // fast that is there no later.
+    for (std::uint32_t x = head; x != kNone; x = pool_[x].next) {
+      Label& other = pool_[x];
+      if (other.dead) continue;
+      if (robots_[other.carrier].rank >= rank && other.t <= t) return;
+      if (!other.settled && robots_[other.carrier].rank <= rank && t <= other.t) other.dead = true;
+    }
+    if (pool_.size() >= kNone - 1) throw Input_error("grid: too many labels");
+    pool_.push_back({t, at, carrier, pred, head});
+    head = static_cast<std::uint32_t>(pool_.size() - 1);
+    open.push({priority(head), head});
+  }
+
+  const std::vector<Robot_data>& robots_;
+  Node lo_, hi_;
+  std::int64_t N_;
+  const Grid_options& o_;
+  Grid_stats& stats_;
+  std::vector<Int> c_, R_;
+  Int c_min_;
+  // Labels in blocks of 2^16: growing never moves (or copies) them.
+  struct Pool {
+    std::vector<std::unique_ptr<Label[]>> blocks;
+    std::size_t n = 0;
+    Label& operator[](std::uint32_t i) { return blocks[i >> 16][i & 0xffff]; }
+    const Label& operator[](std::uint32_t i) const { return blocks[i >> 16][i & 0xffff]; }
+    std::size_t size() const { return n; }
+    void push_back(const Label& l) {
+      if ((n & 0xffff) == 0) blocks.emplace_back(new Label[1 << 16]);
+      (*this)[static_cast<std::uint32_t>(n++)] = l;
+    }
+  } pool_;
+  Vertex_map head_;
+};
+
+// Real time of A + B√2 ticks (plus a rational number of ticks q):
+// (A + B √2 + q) ε / M with ε = |SD| / N.
+Certified_number real_time(const Integer& A, const Integer& B, const Rational& q, const Frame& f,
+                           const Integer& M, int bits) {
+  const mpfr_prec_t p = bits + 64;
+  Interval sqrt2 = sqrt_nonneg(Interval(Rational(2), p));
+  Interval ticks = Interval(Rational(A) + q, p) + Interval(Rational(B), p) * sqrt2;
+  Interval t = ticks * sqrt_nonneg(Interval(f.d2, p)) / Interval(Rational(M * f.N), p);
+  if (B == 0 && q == 0 && A == 0) return Certified_number::from_rational(0);
+  return Certified_number::from_bounds(t.lower(), t.upper(), bits);
+}
+
+template <class Int>
+Result run_grid(const Instance& in, const Solve_options& so, const Grid_options& o, Grid_stats& stats,
+                const Frame& f, std::vector<Robot_data>& robots, Node lo, Node hi, const Integer& M) {
+  const std::int64_t N = from_integer<std::int64_t>(f.N);
+  Search<Int> search(robots, lo, hi, N, o, stats);
+  std::uint32_t goal = search.run();
+  if (goal == Search<Int>::kNone) throw Internal_error("grid: D not reached");
+  // The labels from S to D.
+  std::vector<std::uint32_t> path;
+  for (std::uint32_t l = goal; l != Search<Int>::kNone; l = search.label(l).pred) path.push_back(l);
+  std::reverse(path.begin(), path.end());
+
+  Result r;
+  r.method = "grid";
+  r.certified = false;
+  r.case_label = "grid-" + std::to_string(o.neighbours);
+  auto time_of = [&](const Time<Int>& t, const Rational& extra = 0) {
+    return real_time(to_integer(t.a), to_integer(t.b), extra, f, M, so.bits);
+  };
+  auto vertex_point = [&](Node n) { return f.point(Rational(to_integer(n.i)), Rational(to_integer(n.j))); };
+  // Each carrier's trajectory: start -> corner -> vertex (snap), walk the
+  // grid to the pick-up vertex, then carry along the package's route.
+  struct Stretch {
+    std::uint32_t carrier;
+    std::vector<std::uint32_t> labels;  // consecutive labels carried by it
+  };
+  std::vector<Stretch> stretches;
+  for (std::uint32_t l : path) {
+    const auto& x = search.label(l);
+    if (stretches.empty() || stretches.back().carrier != x.carrier) stretches.push_back({x.carrier, {}});
+    stretches.back().labels.push_back(l);
+  }
+  for (std::size_t s = 0; s < stretches.size(); ++s) {
+    const Stretch& st = stretches[s];
+    const Robot_data& rd = robots[st.carrier];
+    const Robot& robot = in.robots[rd.index];
+    r.chain.push_back(robot.id);
+    if (s > 0) {
+      const auto& first = search.label(st.labels.front());
+      Handover h;
+      h.from = in.robots[robots[stretches[s - 1].carrier].index].id;
+      h.to = robot.id;
+      h.time = time_of(first.t);
+      Point_2 p = vertex_point(first.at);
+      h.x = Certified_number::from_rational(p.x);
+      h.y = Certified_number::from_rational(p.y);
+      r.handovers.push_back(h);
+    }
+    Trajectory tr;
+    tr.robot = robot.id;
+    tr.waypoints.push_back({robot.position, Certified_number::from_rational(0)});
+    Rational cx = Rational(to_integer(rd.vertex.i)), cy = Rational(to_integer(rd.vertex.j));
+    Rational ticks_corner = Rational(abs(rd.gx - cx)) * Rational(rd.c);
+    tr.waypoints.push_back({f.point(cx, rd.gy), real_time(0, 0, ticks_corner, f, M, so.bits)});
+    tr.waypoints.push_back({vertex_point(rd.vertex), real_time(0, 0, rd.sigma * Rational(rd.c), f, M, so.bits)});
+    // Walk to the pick-up vertex: diagonal steps first (8-neighbour), then
+    // straight; the robot leaves its vertex at its release tick R.
+    Node from = rd.vertex, to = search.label(st.labels.front()).at;
+    tr.waypoints.push_back({vertex_point(from), real_time(rd.R, 0, 0, f, M, so.bits)});
+    if (from.i != to.i || from.j != to.j) {
+      std::int64_t di = to.i - from.i, dj = to.j - from.j;
+      Node corner = from;
+      if (o.neighbours == 8) {
+        std::int64_t d = std::min(di < 0 ? -di : di, dj < 0 ? -dj : dj);
+        corner = {from.i + (di < 0 ? -d : d), from.j + (dj < 0 ? -d : d)};
+      } else {
+        corner = {to.i, from.j};
+      }
+      if ((corner.i != from.i || corner.j != from.j) && (corner.i != to.i || corner.j != to.j))
+        tr.waypoints.push_back({vertex_point(corner), time_of(search.arrival(st.carrier, corner))});
+      tr.waypoints.push_back({vertex_point(to), time_of(search.arrival(st.carrier, to))});
+    }
+    // Carry: consecutive labels of a stretch are unit steps without waiting
+    // (uniform motion), so only the turns are kept.
+    for (std::size_t k = 0; k < st.labels.size(); ++k) {
+      const auto& x = search.label(st.labels[k]);
+      if (k > 0 && k + 1 < st.labels.size()) {
+        const auto& p = search.label(st.labels[k - 1]).at;
+        const auto& q = search.label(st.labels[k + 1]).at;
+        if (x.at.i - p.i == q.i - x.at.i && x.at.j - p.j == q.j - x.at.j) continue;
+      }
+      tr.waypoints.push_back({vertex_point(x.at), time_of(x.t)});
+    }
+    if (s + 1 < stretches.size()) {  // it hands over at the next stretch's first vertex
+      const auto& nx = search.label(stretches[s + 1].labels.front());
+      tr.waypoints.push_back({vertex_point(nx.at), time_of(nx.t)});
+    }
+    // Drop exact repetitions (a zero-length snap or walk).
+    std::vector<Waypoint> kept;
+    for (const Waypoint& w : tr.waypoints)
+      if (kept.empty() || !(kept.back().point == w.point && kept.back().time.lower == w.time.lower &&
+                            kept.back().time.upper == w.time.upper))
+        kept.push_back(w);
+    tr.waypoints = std::move(kept);
+    r.trajectories.push_back(std::move(tr));
+  }
+  const auto& g = search.label(goal);
+  r.delivery_time = time_of(g.t);
+  const Integer A = to_integer(g.t.a), B = to_integer(g.t.b);
+  r.notes.push_back("achieved time exactly (" + A.get_str() + " + " + B.get_str() + " sqrt 2) |SD| / " +
+                    Integer(M * f.N).get_str() + ", |SD|^2 = " + to_exact_string(f.d2));
+  r.notes.push_back("grid N = " + f.N.get_str() + " units on SD, spacing |SD|/N");
+  return r;
+}
+
+}  // namespace
+
+Result solve_grid(const Instance& in, const Solve_options& so, Grid_stats* stats_out) {
+  const Grid_options& o = so.grid;
+  if (in.robots.empty()) throw Input_error("robots: at least one robot is required");
+  if (o.neighbours != 4 && o.neighbours != 8) throw Input_error("--neighbours: must be 4 or 8");
+  if (!(o.epsilon_prime > 0)) throw Input_error("--epsilon: must be positive");
+  if (o.max_nodes == 0) throw Input_error("--max-nodes: must be positive");
+  Grid_stats stats;
+  if (in.source == in.destination) {
+    Result r;
+    r.method = "grid";
+    r.certified = false;
+    r.case_label = "source-is-destination";
+    r.delivery_time = Certified_number::from_rational(0);
+    if (stats_out) *stats_out = stats;
+    return r;
+  }
+  Frame f;
+  f.S = in.source;
+  f.dx = in.destination.x - in.source.x;
+  f.dy = in.destination.y - in.source.y;
+  f.d2 = f.dx * f.dx + f.dy * f.dy;
+  Rational vmin = in.robots[0].speed;
+  for (const Robot& r : in.robots) vmin = std::min(vmin, r.speed);
+  // N = ceil(n |SD| / (ε' v_min)) = the least integer whose square is >= x^2.
+  const Rational x2 = Rational(in.robots.size() * in.robots.size()) * f.d2 / (o.epsilon_prime * o.epsilon_prime * vmin * vmin);
+  Integer N;
+  mpz_sqrt(N.get_mpz_t(), floor_of(x2).get_mpz_t());
+  while (Rational(N * N) < x2) ++N;
+  if (N == 0) N = 1;
+  if (N > Integer("1000000000000")) throw Input_error("grid: N = " + N.get_str() + " units on SD is too fine; raise --epsilon");
+  f.N = N;
+  stats.N = N;
+
+  // Speeds p/q: M = lcm of the p, c_j = M q_j / p_j ticks per unit.
+  Integer M = 1;
+  for (const Robot& r : in.robots) mpz_lcm(M.get_mpz_t(), M.get_mpz_t(), r.speed.get_num_mpz_t());
+  std::vector<Rational> speeds;
+  for (const Robot& r : in.robots) speeds.push_back(r.speed);
+  std::sort(speeds.begin(), speeds.end());
+  speeds.erase(std::unique(speeds.begin(), speeds.end()), speeds.end());
+  std::vector<Robot_data> robots;
+  Integer ilo = 0, ihi = N, jlo = 0, jhi = 0;
+  for (std::size_t i = 0; i < in.robots.size(); ++i) {
+    const Robot& rb = in.robots[i];
+    Robot_data d;
+    d.index = i;
+    d.gx = f.gx(rb.position);
+    d.gy = f.gy(rb.position);
+    Integer vi = floor_of(d.gx + Rational(1, 2)), vj = floor_of(d.gy + Rational(1, 2));  // nearest vertex
+    d.sigma = abs(d.gx - Rational(vi)) + abs(d.gy - Rational(vj));
+    d.c = M * Integer(rb.speed.get_den()) / Integer(rb.speed.get_num());
+    d.R = ceil_of(d.sigma * Rational(d.c));
+    d.rank = static_cast<int>(std::lower_bound(speeds.begin(), speeds.end(), rb.speed) - speeds.begin());
+    ilo = std::min(ilo, vi), ihi = std::max(ihi, vi), jlo = std::min(jlo, vj), jhi = std::max(jhi, vj);
+    const Integer lim("1000000000000");
+    if (abs(vi) > lim || abs(vj) > lim) throw Input_error("grid: a robot lies too far from S and D for this spacing");
+    d.vertex = {from_integer<std::int64_t>(vi), from_integer<std::int64_t>(vj)};
+    robots.push_back(d);
+  }
+  stats.box_nodes = (ihi - ilo + 1) * (jhi - jlo + 1);
+  Node lo{from_integer<std::int64_t>(ilo), from_integer<std::int64_t>(jlo)};
+  Node hi{from_integer<std::int64_t>(ihi), from_integer<std::int64_t>(jhi)};
+  // The largest time any label can hold: a release plus a walk across the box
+  // and back (ticks); 64-bit arithmetic when 4x that fits in 62 bits.
+  Integer span = 2 * ((ihi - ilo) + (jhi - jlo) + 4), worst = 0;
+  for (const Robot_data& d : robots) worst = std::max(worst, Integer(d.R + d.c * span));
+  const bool fits64 = 4 * worst < (Integer(1) << 62), fits128 = 4 * worst < (Integer(1) << 124);
+  stats.big_integers = !fits128;
+  Result r = fits64    ? run_grid<std::int64_t>(in, so, o, stats, f, robots, lo, hi, M)
+             : fits128 ? run_grid<int128>(in, so, o, stats, f, robots, lo, hi, M)
+                       : run_grid<Integer>(in, so, o, stats, f, robots, lo, hi, M);
+  const std::string eps = to_exact_string(o.epsilon_prime);
+  r.guarantee = o.neighbours == 4
+                    ? "T <= sqrt(2) T_opt + " + eps + " (paper Theorem 3.2, epsilon' = " + eps + ")"
+                    : "T <= sqrt(4 - 2 sqrt 2) T_opt + " + eps +
+                          " (Theorem 3.2's argument with the octile metric, stretch 1.0824; epsilon' = " + eps + ")";
+  r.statistics = {{"grid_units_on_SD", static_cast<std::size_t>(from_integer<std::int64_t>(N))},
+                  {"nodes_labelled", stats.nodes_labelled},
+                  {"labels_settled", stats.labels_settled},
+                  {"big_integers", stats.big_integers ? 1u : 0u}};
+  if (stats_out) *stats_out = stats;
+  return r;
+}
+
+}  // namespace ponyx

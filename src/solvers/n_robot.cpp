@@ -1,0 +1,772 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Exact n-robot optimum (MATH.md §4): fixed-chain convex programs solved by
+// a barrier method, certified in rational arithmetic, and a best-first
+// branch and bound over relay chains.
+//
+// Fixed chain c_1..c_k (speeds w_1 < ... < w_k), handover points M_1..M_{k-1},
+// M_0 = S, M_k = D. Unrolling the recursion of MATH.md §4
+//   h_0 = |p_1 S|/w_1,  h_j = max(h_{j-1} + |M_{j-1} M_j|/w_j, |p_{j+1} M_j|/w_{j+1}),
+//   T = h_{k-1} + |M_{k-1} D|/e_k
+// (e_j = w_j, except that a prefix bound lets the last leg run at e_k >= w_k)
+// gives T = max_{i=0..k-1} f_i with
+//   f_i(M) = |p_{i+1} M_i|/w_{i+1} + sum_{j>i} |M_{j-1} M_j|/e_j,      (*)
+// a maximum of sums of norms: convex. Lagrangian certificate: for weights
+// lambda_i >= 0 and vectors y_j (chain legs), u_i (pendant legs) with
+//   u_i = y_{i+1} - y_i,  |u_i| <= lambda_i/w_{i+1},  |y_j| <= Lambda_j/e_j,
+//   Lambda_j = sum_{i<j} lambda_i,
+// Cauchy–Schwarz gives for every M:
+//   (sum lambda) T(M) >= sum lambda_i f_i(M) >= lambda_0 |p_1 S|/w_1 + <y_k, D - S>
+//                        - sum_{i>=1} <u_i, p_{i+1} - S>,
+// so the right side divided by sum lambda is a lower bound. The barrier
+// method's dual supplies (lambda, y); u is then computed exactly and lambda
+// repaired upwards until every inequality holds exactly.
+#include <ponyx/error.hpp>
+#include <ponyx/n_robot.hpp>
+
+#include "core/interval.hpp"
+
+#include <Eigen/Dense>
+#include <mpfr.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <queue>
+
+namespace ponyx {
+namespace {
+
+using internal::Interval;
+using LD = long double;
+constexpr mpfr_prec_t kPrec = 128;
+
+// ---- exact helpers --------------------------------------------------------
+
+Rational exact_of(LD x) {
+  mpfr_t f;
+  mpfr_init2(f, std::numeric_limits<LD>::digits);
+  mpfr_set_ld(f, x, MPFR_RNDN);  // exact: same precision
+  Rational q;
+  mpfr_get_q(q.get_mpq_t(), f);
+  mpfr_clear(f);
+  return q;
+}
+
+LD to_ld(const Rational& q) {
+  mpfr_t f;
+  mpfr_init2(f, std::numeric_limits<LD>::digits);
+  mpfr_set_q(f, q.get_mpq_t(), MPFR_RNDN);
+  LD x = mpfr_get_ld(f, MPFR_RNDN);
+  mpfr_clear(f);
+  return x;
+}
+
+// A rational bound of sqrt(q), q >= 0: above when `up`, else below.
+Rational sqrt_bound(const Rational& q, bool up) {
+  Interval r = sqrt_nonneg(Interval(q, kPrec));
+  return up ? r.upper() : r.lower();
+}
+
+Interval norm(const Point_2& a, const Point_2& b, mpfr_prec_t prec) {
+  return sqrt_nonneg(Interval(squared_distance(a, b), prec));
+}
+
+// A chain in a frame: positions q (robot j at q[j]), speeds w, leg speeds
+// e (e[j-1] for leg j = 1..k), source S and destination D.
+struct Chain_data {
+  Point_2 S, D;
+  std::vector<Point_2> q;
+  std::vector<Rational> w, e;
+  std::size_t k() const { return q.size(); }
+};
+
+// The handover times h_0..h_{k-1} and T of the schedule through M (k-1 points),
+// enclosed (the recursion of MATH.md §4; waiting allowed).
+std::vector<Interval> schedule_intervals(const Chain_data& c, const std::vector<Point_2>& M,
+                                         mpfr_prec_t prec) {
+  const std::size_t k = c.k();
+  std::vector<Interval> h;
+  h.push_back(norm(c.q[0], c.S, prec) / Interval(c.w[0], prec));
+  for (std::size_t j = 1; j < k; ++j) {
+    const Point_2& from = j == 1 ? c.S : M[j - 2];
+    Interval carried = h.back() + norm(from, M[j - 1], prec) / Interval(c.e[j - 1], prec);
+    Interval arrives = norm(c.q[j], M[j - 1], prec) / Interval(c.w[j], prec);
+    h.push_back(max(carried, arrives));
+  }
+  const Point_2& last = k == 1 ? c.S : M[k - 2];
+  h.push_back(h.back() + norm(last, c.D, prec) / Interval(c.e[k - 1], prec));
+  return h;
+}
+
+// ---- the barrier method for (*) in long double ----------------------------
+//
+// Variables x = (M_1..M_{k-1}, dp_1..dp_{k-1}, dc_1..dc_k, t): the pendant
+// and chain leg lengths as second-order-cone variables dp_i >= |M_i - q_i|,
+// dc_j >= |M_j - M_{j-1}|, and the epigraph t >= f_i, f_i linear in d.
+// Barrier  s t - sum log(t - f_i) - sum log(d^2 - |z|^2),  parameter
+// nu = k + 2 (2k - 1); the central point for s is within nu/s of optimal.
+
+struct Barrier_solution {
+  std::vector<LD> mx, my;      ///< handover points (frame)
+  std::vector<LD> lambda;      ///< k weights (sum ~ 1)
+  std::vector<LD> yx, yy;      ///< k chain-leg duals
+  std::vector<int> snap;       ///< per point: -2 free, -1 at S, k at D, m at robot m's start
+  LD value = 0;                ///< t at the end
+};
+
+class Chain_barrier {
+ public:
+  explicit Chain_barrier(const Chain_data& c) : k_(static_cast<int>(c.k())) {
+    for (std::size_t j = 0; j < c.k(); ++j) {
+      qx_.push_back(to_ld(c.q[j].x - c.S.x));
+      qy_.push_back(to_ld(c.q[j].y - c.S.y));
+      w_.push_back(to_ld(c.w[j]));
+      e_.push_back(to_ld(c.e[j]));
+    }
+    Dx_ = to_ld(c.D.x - c.S.x);
+    Dy_ = to_ld(c.D.y - c.S.y);
+    c0_ = std::sqrt(qx_[0] * qx_[0] + qy_[0] * qy_[0]) / w_[0];
+    N_ = 4 * k_ - 2;
+    // slacks g = B x - g0
+    B_ = Mat::Zero(k_, N_);
+    for (int i = 0; i < k_; ++i) {
+      B_(i, N_ - 1) = 1;
+      if (i >= 1) B_(i, dp(i)) = -1 / w_[i];
+      for (int j = i + 1; j <= k_; ++j) B_(i, dc(j)) = -1 / e_[j - 1];
+    }
+    for (int i = 1; i < k_; ++i) cones_.push_back({dp(i), m(i), -1, -qx_[i], -qy_[i]});
+    for (int j = 1; j <= k_; ++j)
+      cones_.push_back({dc(j), j <= k_ - 1 ? m(j) : -1, j - 1 >= 1 ? m(j - 1) : -1,
+                        j == k_ ? Dx_ : 0, j == k_ ? Dy_ : 0});
+  }
+
+  Barrier_solution solve() {
+    Vec x = Vec::Zero(N_);
+    for (int i = 1; i < k_; ++i) {
+      x(m(i)) = Dx_ * i / k_;
+      x(m(i) + 1) = Dy_ * i / k_;
+    }
+    for (const Cone& c : cones_) {
+      LD zx, zy;
+      z(c, x, zx, zy);
+      x(c.d) = std::sqrt(zx * zx + zy * zy) + 1;
+    }
+    LD fmax = -std::numeric_limits<LD>::infinity();
+    for (int i = 0; i < k_; ++i) fmax = std::max(fmax, -(slack_row(i, x) - x(N_ - 1)));
+    x(N_ - 1) = fmax + 1;
+    const LD nu = k_ + 2 * static_cast<LD>(cones_.size());
+    LD s = 1;
+    for (int outer = 0; outer < 60; ++outer) {
+      center(x, s);
+      if (nu / s <= 1e-11L * std::max<LD>(x(N_ - 1), 1e-300L)) break;
+      s *= 8;
+    }
+    Barrier_solution r;
+    r.snap.assign(k_ - 1, -2);
+    for (int i = 1; i < k_; ++i) {
+      r.mx.push_back(x(m(i)));
+      r.my.push_back(x(m(i) + 1));
+    }
+    for (int i = 0; i < k_; ++i) r.lambda.push_back(1 / (s * slack_row(i, x)));
+    for (std::size_t c = k_ - 1; c < cones_.size(); ++c) {
+      LD zx, zy;
+      z(cones_[c], x, zx, zy);
+      LD psi = x(cones_[c].d) * x(cones_[c].d) - zx * zx - zy * zy;
+      r.yx.push_back(2 * zx / (s * psi));
+      r.yy.push_back(2 * zy / (s * psi));
+    }
+    r.value = x(N_ - 1);
+    return r;
+  }
+
+  /// Newton's method on the KKT system of (*), on the structure the barrier
+  /// found: legs of length ~0 are collapsed (a run of coinciding points is
+  /// one point; a point at S, at D or at the start of the robot taking over
+  /// there is fixed), pieces with weight ~0 dropped. Unknowns: the free
+  /// points, the active weights lambda_A and t; equations: f_i(M) = t
+  /// (i in A), sum lambda = 1, and per free run a..b the stationarity
+  ///   sum_{m=a..b} lambda_m/w_m n'_m + Lambda_a/e_a n_a - Lambda_{b+1}/e_{b+1} n_{b+1} = 0
+  /// (n_j: unit vector of leg j; n'_m: of the pendant leg q_m -> M_m).
+  /// It sharpens the central point (duals accurate to ~sqrt(eps)) to ~eps.
+  /// Duals: y_j = Lambda_j/e_j n_j on legs of positive length; on collapsed
+  /// legs they follow from u_m = y_{m+1} - y_m = lambda_m/w_m n'_m where the
+  /// pendant leg has positive length, else 0 (the certificate checks and
+  /// repairs whatever it is given). Returns false, leaving `r` alone, when
+  /// Newton does not converge or a weight turns negative.
+  bool polish(Barrier_solution& r) const {
+    const int k = k_;
+    const LD tau = 1e-7L;
+    auto bx = [&](int j) { return j == 0 ? LD(0) : j == k ? Dx_ : r.mx[j - 1]; };
+    auto by = [&](int j) { return j == 0 ? LD(0) : j == k ? Dy_ : r.my[j - 1]; };
+    std::vector<char> leg_zero(k + 1, 0), pend_zero(k, 0);
+    for (int j = 1; j <= k; ++j) leg_zero[j] = std::hypot(bx(j) - bx(j - 1), by(j) - by(j - 1)) < tau;
+    for (int m = 1; m < k; ++m) pend_zero[m] = std::hypot(bx(m) - qx_[m], by(m) - qy_[m]) < tau;
+    // Runs of coinciding points; each is fixed (at S, D or a robot) or free.
+    std::vector<int> run(k + 1, 0);
+    for (int j = 1; j <= k; ++j) run[j] = run[j - 1] + (leg_zero[j] ? 0 : 1);
+    const int runs = run[k] + 1;
+    std::vector<int> snap(runs, -2), var(runs, -1);  // snap: -1 S, k D, m robot m
+    for (int j = 0; j <= k; ++j) {
+      int c = run[j];
+      if (j == 0) snap[c] = -1;
+      else if (j == k && snap[c] == -2) snap[c] = k;
+      else if (j < k && pend_zero[j] && snap[c] == -2) snap[c] = j;
+    }
+    int free_points = 0;
+    for (int c = 0; c < runs; ++c)
+      if (snap[c] == -2) var[c] = free_points++;
+    LD lmax = *std::max_element(r.lambda.begin(), r.lambda.end());
+    std::vector<int> A, slot(k, -1);
+    for (int i = 0; i < k; ++i)
+      if (r.lambda[i] > 1e-7L * lmax) slot[i] = static_cast<int>(A.size()), A.push_back(i);
+    const int nA = static_cast<int>(A.size()), n = 2 * free_points + nA + 1;
+    Vec u(n);
+    for (int j = 1; j < k; ++j)
+      if (var[run[j]] >= 0) u(2 * var[run[j]]) = bx(j), u(2 * var[run[j]] + 1) = by(j);
+    for (int a = 0; a < nA; ++a) u(2 * free_points + a) = r.lambda[A[a]];
+    u(n - 1) = r.value;
+
+    auto px = [&](const Vec& v, int j) {
+      int c = run[j];
+      if (var[c] >= 0) return v(2 * var[c]);
+      return snap[c] == -1 ? LD(0) : snap[c] == k ? Dx_ : qx_[snap[c]];
+    };
+    auto py = [&](const Vec& v, int j) {
+      int c = run[j];
+      if (var[c] >= 0) return v(2 * var[c] + 1);
+      return snap[c] == -1 ? LD(0) : snap[c] == k ? Dy_ : qy_[snap[c]];
+    };
+    struct Leg { LD nx = 0, ny = 0, len = 0; };
+    std::vector<Leg> ch(k + 1), pe(k);
+    auto weight = [&](const Vec& v, int i) { return slot[i] < 0 ? LD(0) : v(2 * free_points + slot[i]); };
+    auto Lambda = [&](const Vec& v, int j) {  // sum of lambda_i, i < j
+      LD s = 0;
+      for (int i = 0; i < j && i < k; ++i) s += weight(v, i);
+      return s;
+    };
+    auto geometry = [&](const Vec& v) {
+      for (int j = 1; j <= k; ++j) {
+        LD zx = px(v, j) - px(v, j - 1), zy = py(v, j) - py(v, j - 1), l = std::hypot(zx, zy);
+        ch[j] = {l > 0 ? zx / l : 0, l > 0 ? zy / l : 0, l};
+      }
+      for (int m = 1; m < k; ++m) {
+        LD zx = px(v, m) - qx_[m], zy = py(v, m) - qy_[m], l = std::hypot(zx, zy);
+        pe[m] = {l > 0 ? zx / l : 0, l > 0 ? zy / l : 0, l};
+      }
+    };
+    auto residual = [&](const Vec& v, Vec& F) {
+      geometry(v);
+      F.setZero(n);
+      for (int j = 1; j < k; ++j) {  // free runs: a = first point, b = last
+        int c = run[j];
+        if (var[c] < 0 || run[j - 1] == c) continue;
+        int a = j, b = j;
+        while (b + 1 < k && run[b + 1] == c) ++b;
+        LD gx = 0, gy = 0;
+        for (int m = a; m <= b; ++m) {
+          if (pe[m].len < tau && slot[m] >= 0) return false;
+          gx += weight(v, m) / w_[m] * pe[m].nx;
+          gy += weight(v, m) / w_[m] * pe[m].ny;
+        }
+        if (ch[a].len < tau || ch[b + 1].len < tau) return false;
+        LD in = Lambda(v, a) / e_[a - 1], out = Lambda(v, b + 1) / e_[b];
+        F(2 * var[c]) = gx + in * ch[a].nx - out * ch[b + 1].nx;
+        F(2 * var[c] + 1) = gy + in * ch[a].ny - out * ch[b + 1].ny;
+      }
+      for (int a = 0; a < nA; ++a) {
+        int i = A[a];
+        LD f = i == 0 ? c0_ : pe[i].len / w_[i];
+        for (int j = i + 1; j <= k; ++j) f += ch[j].len / e_[j - 1];
+        F(2 * free_points + a) = f - v(n - 1);
+      }
+      LD sum = -1;
+      for (int a = 0; a < nA; ++a) sum += v(2 * free_points + a);
+      F(n - 1) = sum;
+      return true;
+    };
+    Vec F(n), Fp(n), Fm(n);
+    if (!residual(u, F)) return false;
+    for (int it = 0; it < 30 && F.norm() > 1e-18L; ++it) {
+      Mat J(n, n);  // central differences: F is smooth where no leg is ~0
+      for (int c = 0; c < n; ++c) {
+        LD h = 1e-8L * std::max<LD>(1, std::abs(u(c)));
+        Vec up = u, um = u;
+        up(c) += h;
+        um(c) -= h;
+        if (!residual(up, Fp) || !residual(um, Fm)) return false;
+        J.col(c) = (Fp - Fm) / (2 * h);
+      }
+      // Minimum-norm steps: weights of pieces that coincide on a collapsed
+      // structure are not unique (any split is a valid dual).
+      Vec next = u - Eigen::CompleteOrthogonalDecomposition<Mat>(J).solve(F);
+      Vec Fn(n);
+      if (!residual(next, Fn) || !(Fn.norm() < F.norm())) break;
+      u = next;
+      F = Fn;
+    }
+    residual(u, F);
+    if (!(F.norm() <= 1e-14L)) return false;
+    for (int q = 0; q < nA; ++q)
+      if (!(u(2 * free_points + q) > 0)) return false;
+    geometry(u);
+    for (int j = 1; j < k; ++j) {
+      r.mx[j - 1] = px(u, j);
+      r.my[j - 1] = py(u, j);
+      r.snap[j - 1] = var[run[j]] >= 0 ? -2 : snap[run[j]];
+    }
+    for (int i = 0; i < k; ++i) r.lambda[i] = weight(u, i);
+    std::vector<char> known(k + 1, 0);
+    for (int j = 1; j <= k; ++j) {
+      LD s = Lambda(u, j) / e_[j - 1];
+      known[j] = !leg_zero[j];
+      r.yx[j - 1] = known[j] ? s * ch[j].nx : 0;
+      r.yy[j - 1] = known[j] ? s * ch[j].ny : 0;
+    }
+    for (int m = 1; m < k; ++m)  // forward: y_{m+1} = y_m + u_m
+      if (!known[m + 1] && known[m] && !pend_zero[m]) {
+        r.yx[m] = r.yx[m - 1] + r.lambda[m] / w_[m] * pe[m].nx;
+        r.yy[m] = r.yy[m - 1] + r.lambda[m] / w_[m] * pe[m].ny;
+        known[m + 1] = 1;
+      }
+    for (int m = k - 1; m >= 1; --m)  // backward: y_m = y_{m+1} - u_m
+      if (!known[m] && known[m + 1] && !pend_zero[m]) {
+        r.yx[m - 1] = r.yx[m] - r.lambda[m] / w_[m] * pe[m].nx;
+        r.yy[m - 1] = r.yy[m] - r.lambda[m] / w_[m] * pe[m].ny;
+        known[m] = 1;
+      }
+    // Duals still open (collapsed legs between collapsed pendants): find
+    // values in the intersection of their balls by alternating projections
+    //   |y_j| <= Lambda_j/e_j,  |y_{m+1} - y_m - c_m| <= rho_m,
+    // c_m = lambda_m/w_m n'_m, rho_m = 0 on pendant legs of positive length,
+    // c_m = 0, rho_m = lambda_m/w_m on collapsed ones.
+    std::vector<char> open(k + 1, 0);
+    bool any = false;
+    for (int j = 1; j <= k; ++j) any = any || (open[j] = !known[j]);
+    for (int sweep = 0; any && sweep < 400; ++sweep) {
+      for (int j = 1; j <= k; ++j)
+        if (open[j]) {
+          LD rad = Lambda(u, j) / e_[j - 1], len = std::hypot(r.yx[j - 1], r.yy[j - 1]);
+          if (len > rad) r.yx[j - 1] *= rad / len, r.yy[j - 1] *= rad / len;
+        }
+      for (int m = 1; m < k; ++m) {
+        if (!open[m] && !open[m + 1]) continue;
+        LD rho = pend_zero[m] ? r.lambda[m] / w_[m] : 0;
+        LD cx = pend_zero[m] ? 0 : r.lambda[m] / w_[m] * pe[m].nx;
+        LD cy = pend_zero[m] ? 0 : r.lambda[m] / w_[m] * pe[m].ny;
+        LD dx = r.yx[m] - r.yx[m - 1] - cx, dy = r.yy[m] - r.yy[m - 1] - cy;
+        LD len = std::hypot(dx, dy);
+        if (len <= rho) continue;
+        LD ex = (len - rho) / len * dx, ey = (len - rho) / len * dy;
+        LD share = open[m] && open[m + 1] ? LD(0.5) : LD(1);
+        if (open[m + 1]) r.yx[m] -= share * ex, r.yy[m] -= share * ey;
+        if (open[m]) r.yx[m - 1] += share * ex, r.yy[m - 1] += share * ey;
+      }
+    }
+    r.value = u(n - 1);
+    return true;
+  }
+
+ private:
+  using Vec = Eigen::Matrix<LD, Eigen::Dynamic, 1>;
+  using Mat = Eigen::Matrix<LD, Eigen::Dynamic, Eigen::Dynamic>;
+  struct Cone {
+    int d, plus, minus;  // z = x[plus..] - x[minus..] + (cx, cy)
+    LD cx, cy;
+  };
+  int m(int i) const { return 2 * (i - 1); }
+  int dp(int i) const { return 2 * (k_ - 1) + (i - 1); }
+  int dc(int j) const { return 3 * (k_ - 1) + (j - 1); }
+
+  LD slack_row(int i, const Vec& x) const {
+    return B_.row(i).dot(x) - (i == 0 ? c0_ : 0);
+  }
+  void z(const Cone& c, const Vec& x, LD& zx, LD& zy) const {
+    zx = c.cx;
+    zy = c.cy;
+    if (c.plus >= 0) zx += x(c.plus), zy += x(c.plus + 1);
+    if (c.minus >= 0) zx -= x(c.minus), zy -= x(c.minus + 1);
+  }
+  // The barrier value, +inf outside the domain.
+  LD phi(const Vec& x, LD s) const {
+    LD v = s * x(N_ - 1);
+    for (int i = 0; i < k_; ++i) {
+      LD g = slack_row(i, x);
+      if (!(g > 0)) return std::numeric_limits<LD>::infinity();
+      v -= std::log(g);
+    }
+    for (const Cone& c : cones_) {
+      LD zx, zy;
+      z(c, x, zx, zy);
+      LD d = x(c.d), psi = d * d - zx * zx - zy * zy;
+      if (!(d > 0) || !(psi > 0)) return std::numeric_limits<LD>::infinity();
+      v -= std::log(psi);
+    }
+    return v;
+  }
+  // Damped Newton to the central point of parameter s.
+  void center(Vec& x, LD s) const {
+    for (int it = 0; it < 80; ++it) {
+      Vec g = Vec::Zero(N_);
+      Mat H = Mat::Zero(N_, N_);
+      g(N_ - 1) = s;
+      Vec inv(k_);
+      for (int i = 0; i < k_; ++i) inv(i) = 1 / slack_row(i, x);
+      g -= B_.transpose() * inv;
+      H += B_.transpose() * inv.array().square().matrix().asDiagonal() * B_;
+      for (const Cone& c : cones_) {
+        LD zx, zy;
+        z(c, x, zx, zy);
+        LD d = x(c.d), psi = d * d - zx * zx - zy * zy;
+        // grad psi: d -> 2d, plus -> -2z, minus -> +2z; hess psi: 2 on d, -2 I (plus, minus)
+        Vec gp = Vec::Zero(N_);
+        gp(c.d) = 2 * d;
+        if (c.plus >= 0) gp(c.plus) = -2 * zx, gp(c.plus + 1) = -2 * zy;
+        if (c.minus >= 0) gp(c.minus) = 2 * zx, gp(c.minus + 1) = 2 * zy;
+        g -= gp / psi;
+        H += gp * gp.transpose() / (psi * psi);
+        H(c.d, c.d) -= 2 / psi;
+        for (int a : {c.plus, c.minus})
+          if (a >= 0) H(a, a) += 2 / psi, H(a + 1, a + 1) += 2 / psi;
+        if (c.plus >= 0 && c.minus >= 0) {
+          H(c.plus, c.minus) -= 2 / psi, H(c.minus, c.plus) -= 2 / psi;
+          H(c.plus + 1, c.minus + 1) -= 2 / psi, H(c.minus + 1, c.plus + 1) -= 2 / psi;
+        }
+      }
+      Vec step = H.ldlt().solve(-g);
+      LD decrement = -g.dot(step);
+      if (!std::isfinite(static_cast<double>(decrement)) || decrement < 1e-24L) return;
+      LD f0 = phi(x, s), a = 1;
+      while (a > 1e-30L) {
+        LD f1 = phi(x + a * step, s);
+        if (f1 <= f0 - 0.25L * a * decrement) break;
+        a /= 2;
+      }
+      if (a <= 1e-30L) return;
+      x += a * step;
+      if (decrement < 1e-20L) return;
+    }
+  }
+
+  int k_, N_;
+  std::vector<LD> qx_, qy_, w_, e_;
+  LD Dx_, Dy_, c0_;
+  Mat B_;
+  std::vector<Cone> cones_;
+};
+
+// ---- the certificate ---------------------------------------------------------
+
+// The exact lower bound of the header comment from the barrier's dual.
+Rational certified_lower_bound(const Chain_data& c, const Barrier_solution& b) {
+  const std::size_t k = c.k();
+  auto finite = [](LD v) { return std::isfinite(static_cast<double>(v)); };
+  std::vector<Rational> lambda(k), yx(k), yy(k);
+  for (std::size_t i = 0; i < k; ++i) {
+    lambda[i] = finite(b.lambda[i]) && b.lambda[i] > 0 ? exact_of(b.lambda[i]) : Rational(0);
+    bool ok = finite(b.yx[i]) && finite(b.yy[i]);
+    yx[i] = ok ? exact_of(b.yx[i]) : Rational(0);
+    yy[i] = ok ? exact_of(b.yy[i]) : Rational(0);
+  }
+  if (std::all_of(lambda.begin(), lambda.end(), [](const Rational& l) { return l == 0; }))
+    lambda[0] = 1;  // keeps sum lambda > 0
+  Rational L = yx[k - 1] * (c.D.x - c.S.x) + yy[k - 1] * (c.D.y - c.S.y);
+  for (std::size_t i = 1; i < k; ++i) {
+    Rational ux = yx[i] - yx[i - 1], uy = yy[i] - yy[i - 1];  // u_i = y_{i+1} - y_i
+    L -= ux * (c.q[i].x - c.S.x) + uy * (c.q[i].y - c.S.y);
+    Rational need = c.w[i] * sqrt_bound(ux * ux + uy * uy, true);
+    if (lambda[i] < need) lambda[i] = need;
+  }
+  Rational Lambda = 0;
+  for (std::size_t j = 1; j <= k; ++j) {  // leg j: Lambda_j = lambda_0 + ... + lambda_{j-1}
+    Lambda += lambda[j - 1];
+    Rational need = c.e[j - 1] * sqrt_bound(yx[j - 1] * yx[j - 1] + yy[j - 1] * yy[j - 1], true);
+    if (Lambda < need) {
+      lambda[j - 1] += need - Lambda;
+      Lambda = need;
+    }
+  }
+  Rational c0 = sqrt_bound(squared_distance(c.q[0], c.S), false) / c.w[0];
+  return (lambda[0] * c0 + L) / Lambda;
+}
+
+Chain_data make_chain_data(const Instance& in, const std::vector<std::size_t>& chain,
+                           const Rational& last_leg_speed) {
+  if (chain.empty()) throw Input_error("chain: at least one robot");
+  Chain_data c;
+  c.S = in.source;
+  c.D = in.destination;
+  for (std::size_t j = 0; j < chain.size(); ++j) {
+    if (chain[j] >= in.robots.size())
+      throw Input_error("chain[" + std::to_string(j) + "]: no robot " + std::to_string(chain[j]));
+    const Robot& r = in.robots[chain[j]];
+    if (j > 0 && !(c.w.back() < r.speed))
+      throw Input_error("chain: speeds must increase strictly (MATH.md §1)");
+    c.q.push_back(r.position);
+    c.w.push_back(r.speed);
+  }
+  c.e = c.w;
+  if (last_leg_speed != 0) {
+    if (last_leg_speed < c.w.back())
+      throw Input_error("chain: last_leg_speed below the last robot's speed");
+    c.e.back() = last_leg_speed;
+  }
+  return c;
+}
+
+// Frame: translate S to the origin and scale lengths by l and speeds by vs
+// (exact rationals), so the floating-point solve sees O(1) data at any
+// magnitude; times scale by l/vs.
+struct Frame {
+  Point_2 S;
+  Rational l = 1, vs = 1;
+  Point_2 to_local(const Point_2& p) const { return {(p.x - S.x) / l, (p.y - S.y) / l}; }
+  Point_2 to_global(const Point_2& p) const { return {S.x + l * p.x, S.y + l * p.y}; }
+};
+
+Chain_bound solve_chain_data(const Chain_data& g, const std::vector<std::size_t>& chain) {
+  const std::size_t k = g.k();
+  Chain_bound r;
+  r.chain = chain;
+  if (k == 1) {  // no variable: T = (|p S| + |S D|) / e_1
+    r.lower = (sqrt_bound(squared_distance(g.q[0], g.S), false) +
+               sqrt_bound(squared_distance(g.S, g.D), false)) / g.e[0];
+    r.upper = (sqrt_bound(squared_distance(g.q[0], g.S), true) +
+               sqrt_bound(squared_distance(g.S, g.D), true)) / g.e[0];
+    r.value = to_nearest_double(r.upper);
+    return r;
+  }
+  Frame f;
+  f.S = g.S;
+  Rational l = 0;
+  auto widen = [&](const Point_2& p) {
+    for (Rational d : {p.x - g.S.x, p.y - g.S.y}) l = std::max(l, Rational(abs(d)));
+  };
+  widen(g.D);
+  for (const Point_2& p : g.q) widen(p);
+  if (l == 0) {  // everyone at S = D
+    r.points.assign(k - 1, g.S);
+    return r;
+  }
+  f.l = l;
+  f.vs = *std::max_element(g.e.begin(), g.e.end());
+  Chain_data local;
+  local.S = {0, 0};
+  local.D = f.to_local(g.D);
+  for (const Point_2& p : g.q) local.q.push_back(f.to_local(p));
+  for (const Rational& v : g.w) local.w.push_back(v / f.vs);
+  for (const Rational& v : g.e) local.e.push_back(v / f.vs);
+
+  Chain_barrier barrier(local);
+  Barrier_solution b = barrier.solve();
+  // Both the central point and its KKT polish are certified; the better
+  // bound of each side is kept (each one is proved on its own).
+  std::vector<Barrier_solution> candidates{b};
+  if (barrier.polish(b)) candidates.push_back(b);
+  bool first = true;
+  std::vector<Point_2> best_points;
+  Rational lower, upper;
+  for (const Barrier_solution& c : candidates) {
+    std::vector<Point_2> M;
+    for (std::size_t j = 0; j + 1 < k; ++j) {
+      const int at = c.snap[j];
+      bool ok = std::isfinite(static_cast<double>(c.mx[j])) && std::isfinite(static_cast<double>(c.my[j]));
+      M.push_back(at == -1                          ? local.S
+                  : at == static_cast<int>(k)       ? local.D
+                  : at >= 0                         ? local.q[static_cast<std::size_t>(at)]
+                  : ok ? Point_2{exact_of(c.mx[j]), exact_of(c.my[j])}
+                       : Point_2{0, 0});
+    }
+    Rational lo = certified_lower_bound(local, c);
+    Rational hi = schedule_intervals(local, M, kPrec).back().upper();
+    if (first || lo > lower) lower = lo;
+    if (first || hi < upper) upper = hi, best_points = M;
+    first = false;
+  }
+  const Rational time_scale = f.l / f.vs;
+  r.lower = lower * time_scale;
+  r.upper = upper * time_scale;
+  if (r.lower > r.upper) throw Internal_error("chain: certified lower bound above a schedule");
+  for (const Point_2& p : best_points) r.points.push_back(f.to_global(p));
+  r.value = to_nearest_double(r.upper);
+  return r;
+}
+
+}  // namespace
+
+Chain_bound solve_chain(const Instance& in, const std::vector<std::size_t>& chain,
+                        const Chain_options& options) {
+  return solve_chain_data(make_chain_data(in, chain, options.last_leg_speed), chain);
+}
+
+Certified_number schedule_time(const Instance& in, const std::vector<std::size_t>& chain,
+                               const std::vector<Point_2>& points, int bits) {
+  Chain_data c = make_chain_data(in, chain, 0);
+  if (points.size() + 1 != chain.size())
+    throw Input_error("schedule: need one handover point fewer than robots");
+  Interval T = schedule_intervals(c, points, bits + 64).back();
+  return Certified_number::from_bounds(T.lower(), T.upper(), bits);
+}
+
+Result solve_exact(const Instance& in, const Solve_options& so, Exact_stats* stats_out) {
+  const Exact_options& o = so.exact;
+  if (in.robots.empty()) throw Input_error("robots: at least one robot is required");
+  for (std::size_t i = 0; i < in.robots.size(); ++i)
+    if (in.robots[i].speed <= 0)
+      throw Input_error("robots[" + std::to_string(i) + "].speed: must be positive");
+  if (!(o.gap > 0 && o.gap < 1)) throw Input_error("--gap: must be in (0, 1)");
+  if (o.max_nodes == 0) throw Input_error("--max-nodes: must be positive");
+  const std::size_t n = in.robots.size();
+  if (n > o.max_robots)
+    throw Unsupported_error("exact: " + std::to_string(n) + " robots, more than the limit of " +
+                            std::to_string(o.max_robots) + " (method exact; use --method online or grid)");
+  if (in.source == in.destination) {  // the message is at D at time 0: no robot moves
+    Result r;
+    r.method = "exact";
+    r.case_label = "source-is-destination";
+    r.delivery_time = Certified_number::from_rational(0);
+    r.relative_gap = 0.0;
+    return r;
+  }
+  // A prefix ending at robot i is extended only by faster robots, so the
+  // message then moves at most at v_max (the fastest speed of all, which is
+  // v_i itself when i is a fastest robot).
+  Rational v_max = in.robots[0].speed;
+  for (const Robot& r : in.robots) v_max = std::max(v_max, r.speed);
+  struct Node {
+    Chain_bound bound;  // prefix bound (last leg at `beyond`): covers every extension
+    bool is_chain;      // no faster robot: the bound is the chain's own
+  };
+  auto later = [](const Node& a, const Node& b) { return a.bound.value > b.bound.value; };
+  std::priority_queue<Node, std::vector<Node>, decltype(later)> open(later);
+  Exact_stats stats;
+  auto bound_of = [&](const std::vector<std::size_t>& prefix) {
+    const std::size_t last = prefix.back();
+    Chain_data d = make_chain_data(in, prefix, v_max);
+    Node node{solve_chain_data(d, prefix), v_max == in.robots[last].speed};
+    node.bound.value = to_nearest_double(node.bound.lower);
+    ++stats.chains_solved;
+    stats.max_chain = std::max(stats.max_chain, prefix.size());
+    return node;
+  };
+  std::optional<Chain_bound> best;
+  std::optional<Rational> lower;  // min of the bounds of every set of chains closed so far
+  auto close = [&](const Rational& b) {
+    if (!lower || b < *lower) lower = b;
+  };
+  const Rational gap = exact_rational(o.gap);
+  auto settled = [&](const Rational& b) { return best && b >= best->upper * (1 - gap); };
+
+  for (std::size_t i = 0; i < n; ++i) open.push(bound_of({i}));
+  while (!open.empty()) {
+    Node node = open.top();
+    if (settled(node.bound.lower)) break;
+    open.pop();
+    if (++stats.nodes > o.max_nodes)
+      throw Unsupported_error("exact: more than " + std::to_string(o.max_nodes) +
+                              " branch-and-bound nodes (raise --max-nodes)");
+    const std::vector<std::size_t>& prefix = node.bound.chain;
+    // A lower bound for every chain extending `prefix` by robot j, from two
+    // facts only: the message leaves S at t_S (the first carrier's arrival)
+    // and moves at most at v_P (the prefix's fastest) until j takes it at
+    // some M, at a time >= |p_j M|/v_j; then at most at v_max. With
+    // sigma = |SM|, |p_j M| >= |p_j S| - sigma and |MD| >= |SD| - sigma:
+    //   T >= min_sigma max(a - sigma/v_j, t_S + sigma/v_P) + (|SD| - sigma)/v_max,
+    // a = |p_j S|/v_j, attained where the two branches cross. Also
+    // T >= |p_j D|/v_max (j itself, or what it hands on, must reach D).
+    // Interval arithmetic keeps it a proof.
+    auto cheap_bound = [&](std::size_t j) {
+      const mpfr_prec_t p = 64;
+      const Robot& first = in.robots[prefix.front()];
+      Interval vj(in.robots[j].speed, p), vP(in.robots[prefix.back()].speed, p), vm(v_max, p);
+      Interval tS = norm(first.position, in.source, p) / Interval(first.speed, p);
+      Interval a = norm(in.robots[j].position, in.source, p) / vj;
+      Interval SD = norm(in.source, in.destination, p);
+      Interval one(Rational(1), p);
+      Rational b2 = (norm(in.robots[j].position, in.destination, p) / vm).lower();
+      Interval gap_ab = a - tS;
+      if (!certainly_less(Interval(Rational(0), p), gap_ab)) return b2;
+      Interval sigma = gap_ab / (one / vj + one / vP);
+      Interval b1 = tS + sigma * (one / vP - one / vm) + SD / vm;
+      return std::max(b1.lower(), b2);
+    };
+    Chain_bound chain = node.is_chain ? node.bound : solve_chain(in, prefix);
+    if (!node.is_chain) ++stats.chains_solved;
+    if (!best || chain.upper < best->upper) best = chain;
+    close(chain.lower);
+    for (std::size_t j = 0; j < n; ++j) {
+      if (!(in.robots[prefix.back()].speed < in.robots[j].speed)) continue;
+      if (best) {  // a cheap certified bound first: most children end here
+        Rational cheap = cheap_bound(j);
+        if (settled(cheap)) {
+          ++stats.pruned;
+          ++stats.pruned_cheaply;
+          close(std::max(cheap, node.bound.lower));
+          continue;
+        }
+      }
+      std::vector<std::size_t> child = prefix;
+      child.push_back(j);
+      Node c = bound_of(child);
+      if (settled(c.bound.lower)) {
+        ++stats.pruned;
+        close(c.bound.lower);
+      } else {
+        open.push(std::move(c));
+      }
+    }
+  }
+  for (; !open.empty(); open.pop()) {
+    ++stats.pruned;
+    close(open.top().bound.lower);
+  }
+  if (!best || !lower) throw Internal_error("exact: no chain solved");
+  if (stats_out) *stats_out = stats;
+
+  // A carrier whose leg has length exactly 0 (it takes the message and hands
+  // it on at once, at S or at D) is dropped: the robot after it (or none,
+  // at D) takes over at the same place and time, so T does not grow.
+  Chain_bound b = *best;
+  for (bool again = true; again && b.chain.size() > 1;) {
+    again = false;
+    const std::size_t k = b.chain.size();
+    for (std::size_t j = 1; j <= k && !again; ++j) {
+      const Point_2& from = j == 1 ? in.source : b.points[j - 2];
+      const Point_2& to = j == k ? in.destination : b.points[j - 1];
+      if (from != to) continue;
+      Chain_bound shorter = b;
+      shorter.chain.erase(shorter.chain.begin() + static_cast<long>(j - 1));
+      shorter.points.erase(shorter.points.begin() + static_cast<long>(j == 1 ? 0 : j - 2));
+      Chain_data d = make_chain_data(in, shorter.chain, 0);
+      shorter.upper = schedule_intervals(d, shorter.points, kPrec).back().upper();
+      if (shorter.upper <= b.upper) b = shorter, again = true;
+    }
+  }
+  Result r;
+  r.method = "exact";
+  r.certified = true;
+  r.case_label = b.chain.size() == 1 ? "solo" : "relay-chain";
+  Rational lo = std::min(*lower, b.upper);
+  r.delivery_time = Certified_number::from_bounds(lo, b.upper, so.bits);
+  Chain_data d = make_chain_data(in, b.chain, 0);
+  std::vector<Interval> h = schedule_intervals(d, b.points, so.bits + 64);
+  for (std::size_t j = 0; j < b.chain.size(); ++j) r.chain.push_back(in.robots[b.chain[j]].id);
+  for (std::size_t j = 0; j + 1 < b.chain.size(); ++j) {
+    Handover ho;
+    ho.from = in.robots[b.chain[j]].id;
+    ho.to = in.robots[b.chain[j + 1]].id;
+    ho.time = Certified_number::from_bounds(h[j + 1].lower(), h[j + 1].upper(), so.bits);
+    ho.x = Certified_number::from_rational(b.points[j].x);
+    ho.y = Certified_number::from_rational(b.points[j].y);
+    r.handovers.push_back(ho);
+  }
+  r.relative_gap = b.upper == 0 ? 0.0 : to_nearest_double((b.upper - lo) / b.upper);
+  r.statistics = {{"nodes", stats.nodes},
+                  {"chains_solved", stats.chains_solved},
+                  {"pruned", stats.pruned},
+                  {"pruned_cheaply", stats.pruned_cheaply},
+                  {"longest_prefix", stats.max_chain}};
+  return r;
+}
+
+}  // namespace ponyx
