@@ -7,7 +7,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(g++ make cmake libcgal-dev libgmp-dev libmpfr-dev libmpfi-dev libboost-dev
-          nlohmann-json3-dev libcli11-dev libgtest-dev libnlopt-cxx-dev libbenchmark-dev libtinyxml2-dev libeigen3-dev)
+          nlohmann-json3-dev libcli11-dev libgtest-dev libnlopt-cxx-dev libbenchmark-dev libtinyxml2-dev libeigen3-dev
+          pkgconf python3 python3-jsonschema)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -67,3 +67,20 @@ target_link_libraries(test_n_robot PRIVATE NLopt::nlopt)
 ponyx_test(test_graph_delivery unit test_graph_delivery.cpp)
 
 ponyx_test(test_grid validation test_grid.cpp)
+
+# The layer rule (docs/architecture.md) on the source tree, and on a small
+# tree that breaks it (the check must name the upward includes).
+add_test(NAME layering
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+add_test(NAME layering_rejects_upward_includes
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/layering/upward
+          -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+set_tests_properties(layering layering_rejects_upward_includes PROPERTIES LABELS unit)
+set_tests_properties(layering_rejects_upward_includes PROPERTIES PASS_REGULAR_EXPRESSION
+  "number.hpp \\(layer core\\) includes a header of the higher layer solvers[^\n]*\n[^\n]*upward.cpp \\(layer core\\) includes a header of the higher layer io")
+# The core library does not link the lab's optimiser.
+if(BUILD_SHARED_LIBS)
+  add_test(NAME core_library_links_no_nlopt
+    COMMAND sh -c "readelf -d \"$1\" | grep -q NEEDED && ! readelf -d \"$1\" | grep -qi nlopt" sh $<TARGET_FILE:ponyx>)
+  set_tests_properties(core_library_links_no_nlopt PROPERTIES LABELS unit)
+endif()

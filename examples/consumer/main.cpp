@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 // Solves the paper's Example 4.2 through the library API and prints the
 // certified delivery time: T = 3 - sqrt(2) (up to the input rounding of sqrt 2).
-#include <ponyx/io.hpp>
-#include <ponyx/solve.hpp>
+#include <ponyx/ponyx.hpp>
 
 #include <iostream>
 
@@ -13,6 +12,6 @@ int main() {
                {"id": "fast", "position": ["1.414213562373095048801688724209698", 0], "speed": 1}]})");
   ponyx::Result r = ponyx::solve(in, ponyx::Method::automatic);
   std::cout << r.case_label << " " << ponyx::to_exact_string(r.delivery_time.lower) << " "
-            << ponyx::to_exact_string(r.delivery_time.upper) << "\n";
+            << ponyx::to_exact_string(r.delivery_time.upper) << " ponyx " << ponyx::version() << "\n";
   return r.delivery_time.lower < r.delivery_time.upper ? 0 : 1;
 }

@@ -2,7 +2,7 @@
 #include <ponyx/error.hpp>
 #include <ponyx/online.hpp>
 
-#include "core/exact.hpp"
+#include "solvers/root_sums.hpp"
 #include "core/interval.hpp"
 
 

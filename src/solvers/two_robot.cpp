@@ -9,7 +9,7 @@
 #include <ponyx/two_robot.hpp>
 
 #include "core/algebraic.hpp"
-#include "core/exact.hpp"
+#include "solvers/root_sums.hpp"
 #include "solvers/frame.hpp"
 #include "core/interval.hpp"
 #include "solvers/two_robot_fast.hpp"

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// Small exact helpers implemented with CORE::Expr in two_robot.cpp, so that
-// other translation units need not include CORE.
-#ifndef PONYX_INTERNAL_EXACT_HPP
-#define PONYX_INTERNAL_EXACT_HPP
+// Sums of square roots, exactly: implemented with CORE::Expr in two_robot.cpp,
+// so that the other solvers (online.cpp) need not include CORE.
+#ifndef PONYX_SOLVERS_ROOT_SUMS_HPP
+#define PONYX_SOLVERS_ROOT_SUMS_HPP
 
 #include <ponyx/certified.hpp>
 
