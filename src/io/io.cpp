@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 #include <ponyx/error.hpp>
 #include <ponyx/io.hpp>
+#include <ponyx/version.hpp>
 
 #include "io/json_dom.hpp"
 #include "io/parse.hpp"
@@ -514,6 +515,8 @@ class Compact_writer {
       key("relative_gap");
       number(*r.relative_gap);
     }
+    key("schema_version");
+    out_ += std::to_string(result_schema_version);
     if (!r.statistics.empty()) {  // a map: sorted, a repeated name keeps its last count
       std::map<std::string, std::size_t> st;
       for (const auto& [name, count] : r.statistics) st[name] = count;
@@ -569,6 +572,7 @@ json internal::result_json(const Result& r) {
   if (r.parameter)
     j["parameter"] = {{"name", r.parameter_name}, {"value", to_json(*r.parameter)}};
   if (r.relative_gap) j["relative_gap"] = *r.relative_gap;
+  j["schema_version"] = result_schema_version;
   if (!r.guarantee.empty()) j["guarantee"] = r.guarantee;
   if (!r.trajectories.empty()) {
     json ts = json::array();

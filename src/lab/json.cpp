@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 #include <ponyx/lab/json.hpp>
 
+#include <ponyx/version.hpp>
+
 #include "io/json_dom.hpp"
 
 #include <cmath>
@@ -13,12 +15,14 @@ namespace {
 json ratio_json(const Ratio_result& r) {
   return {{"ratio", internal::certified_json(r.ratio)},
           {"online", internal::result_json(r.online)},
-          {"optimum", internal::result_json(r.optimum)}};
+          {"optimum", internal::result_json(r.optimum)},
+          {"schema_version", result_schema_version}};
 }
 }  // namespace
 
 std::string to_json(const Float_result& f, const std::string& method, int indent) {
-  json j{{"method", method}, {"certified", false}, {"ok", f.ok}};
+  json j{{"method", method}, {"certified", false}, {"ok", f.ok},
+         {"schema_version", result_schema_version}};
   if (!f.ok) {
     j["failure"] = f.failure;
     return j.dump(indent);
