@@ -6,6 +6,7 @@ function(ponyx_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE ponyx::lab GTest::gtest GTest::gtest_main mpfr gmp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE PONYX_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   target_compile_options(${name} PRIVATE ${PONYX_WARN_FLAGS})
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -35,7 +36,6 @@ if(PONYX_SANITIZE)
 endif()
 target_compile_definitions(test_cli PRIVATE
   PONYX_CLI="$<TARGET_FILE:ponyx_cli>"
-  PONYX_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   PONYX_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 add_dependencies(test_cli ponyx_cli)
 
@@ -50,12 +50,10 @@ endif()
 
 ponyx_test(test_batch unit test_batch.cpp)
 target_link_libraries(test_batch PRIVATE nlohmann_json::nlohmann_json)
-target_compile_definitions(test_batch PRIVATE PONYX_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 ponyx_test(test_validate validation test_validate.cpp)
 target_link_libraries(test_validate PRIVATE nlohmann_json::nlohmann_json)
-target_compile_definitions(test_validate PRIVATE PONYX_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
-                                                 PONYX_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+target_compile_definitions(test_validate PRIVATE PONYX_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 
 find_package(tinyxml2 REQUIRED)
 ponyx_test(test_svg unit test_svg.cpp)

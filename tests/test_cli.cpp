@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -52,21 +53,22 @@ TEST(Cli, SolvesBundledExample) {
   EXPECT_NEAR(j["handovers"][0]["point"]["x"]["value"].get<double>(), std::sqrt(2.0) - 1, 1e-15);
 }
 
-// Every bundled instance with an expected result in data/expected agrees
-// with it: same case, same chain, and overlapping enclosures.
-TEST(Cli, BundledInstancesMatchExpected) {
-  for (const char* name : {"example-4-2", "math-6-oval", "fast-solo", "slow-solo", "straight-tangency",
-                           "single-robot", "source-is-destination"}) {
+// Every bundled instance has its result in data/expected, and `ponyx solve`
+// prints it byte for byte (a change of output is a change of that file:
+// scripts/update-expected.sh; the values' correctness is checked elsewhere,
+// see data/expected/README.md).
+TEST(Cli, BundledInstancesMatchExpectedByteForByte) {
+  std::size_t compared = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(data("instances"))) {
+    if (entry.path().extension() != ".json") continue;
+    const std::string name = entry.path().filename().string();
     SCOPED_TRACE(name);
-    Cli_run r = run("solve " + data(std::string("instances/") + name + ".json"));
+    Cli_run r = run("solve " + entry.path().string());
     ASSERT_EQ(r.status, 0) << r.err;
-    auto got = nlohmann::json::parse(r.out);
-    auto want = nlohmann::json::parse(slurp(data(std::string("expected/") + name + ".json")));
-    EXPECT_EQ(got["case"], want["case"]);
-    EXPECT_EQ(got["chain"], want["chain"]);
-    EXPECT_EQ(got["delivery_time"]["lower"], want["delivery_time"]["lower"]);
-    EXPECT_EQ(got["delivery_time"]["upper"], want["delivery_time"]["upper"]);
+    EXPECT_EQ(r.out, slurp(data("expected/" + name)));
+    ++compared;
   }
+  EXPECT_GE(compared, 7u);
 }
 
 TEST(Cli, StdinBitsAndMethods) {

@@ -223,7 +223,7 @@ TEST(NRobot, ThreeToSixRobotsAgreeWithExhaustiveChainEnumeration) {
       double lo = d(ex.delivery_time.lower), hi = d(ex.delivery_time.upper);
       EXPECT_LE(lo, ref * (1 + 1e-12)) << n << "/" << trial;   // lower bound is sound
       EXPECT_LE(hi, ref * (1 + 1e-9)) << n << "/" << trial;    // optimal among all chains
-      EXPECT_GE(hi, ref * (1 - 1e-6)) << n << "/" << trial;    // the paths agree
+      EXPECT_GE(hi, ref * (1 - 1e-9)) << n << "/" << trial;    // the paths agree
       EXPECT_LE(*ex.relative_gap, 1e-9);
       multi += ex.chain.size() >= 3;
     }
@@ -282,7 +282,7 @@ TEST(NRobot, PublicPeerValueIsBeaten) {
   EXPECT_LE(*r.relative_gap, 1e-9);
   EXPECT_TRUE(r.certified);
   // The enumeration finds the same optimum independently.
-  EXPECT_NEAR(enumerate_chains(in), r.delivery_time.value, 1e-6);
+  EXPECT_NEAR(enumerate_chains(in), r.delivery_time.value, 1e-9 * r.delivery_time.value);
 }
 
 TEST(NRobot, DegenerateInputs) {
@@ -294,7 +294,7 @@ TEST(NRobot, DegenerateInputs) {
   auto exact = [&](const Instance& in) { return solve_exact(in, quick); };
   auto matches_enumeration = [&](const Instance& in) {
     Result r = exact(in);
-    EXPECT_NEAR(d(r.delivery_time.upper), enumerate_chains(in), 1e-7) << to_json(in);
+    EXPECT_NEAR(d(r.delivery_time.upper), enumerate_chains(in), 1e-9 * d(r.delivery_time.upper)) << to_json(in);
     EXPECT_LE(*r.relative_gap, 1e-9);
     return r;
   };
@@ -374,7 +374,7 @@ TEST(NRobot, ChainSolverBoundsAndSchedule) {
   EXPECT_LE(d(b.upper - b.lower), 1e-12 * d(b.upper));
   Certified_number T = schedule_time(in, order, b.points);
   EXPECT_TRUE(T.contains(b.upper) || T.upper <= b.upper);
-  EXPECT_NEAR(d(b.upper), minimise_chain(in, order), 1e-6 * d(b.upper));
+  EXPECT_NEAR(d(b.upper), minimise_chain(in, order), 1e-9 * d(b.upper));
   // A prefix bound (last leg at a faster speed) is below the chain's value.
   Chain_bound relaxed = solve_chain(in, order, {in.robots[order[3]].speed * 2});
   EXPECT_LT(relaxed.upper, b.lower);

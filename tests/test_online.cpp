@@ -5,6 +5,8 @@
 #include <ponyx/online.hpp>
 #include <ponyx/solve.hpp>
 
+#include "fixtures.hpp"
+
 #include <gtest/gtest.h>
 
 #include <random>
@@ -17,8 +19,8 @@ const Solve_options all_values = describing(Algebraic_output::all);
 
 TEST(Online, PaperExample42AndItsRatio) {
   // MATH.md §5: T_on = 1 + √2, T_opt = 3 − √2, ratio (5 + 4√2)/7.
-  Rational r2 = q("1.414213562373095048801688724209698");
-  Instance in{{0, 0}, {1, 0}, {{"slow", {0, 0}, r2 - 1}, {"fast", {r2, 0}, 1}}};
+  const Instance in = bundled_instance("example-4-2");
+  const Rational r2 = in.robots[1].position.x;  // √2 to 30 digits
   Result on = solve(in, Method::online, all_values);
   // √2 is truncated in the input, so |KS| + |SD| = r2 + 1 exactly, and it beats
   // the slow robot's 1/(r2 − 1) by about 1e-33: decided exactly.

@@ -5,6 +5,8 @@
 #include <ponyx/error.hpp>
 #include <ponyx/lab/ratio.hpp>
 
+#include "fixtures.hpp"
+
 #include <gtest/gtest.h>
 
 #include <random>
@@ -15,11 +17,7 @@ namespace {
 const Real sup = (5 + 4 * sqrt(Real(2))) / 7;  // Theorem 4.1
 
 TEST(Ratio, Example42AttainsTheSupremum) {
-  Rational r2;
-  std::string why;
-  ASSERT_TRUE(parse_rational("1.414213562373095048801688724209698", r2, why));
-  Instance in{{0, 0}, {1, 0}, {{"slow", {0, 0}, r2 - 1}, {"fast", {r2, 0}, 1}}};
-  Ratio_result r = competitive_ratio(in);
+  Ratio_result r = competitive_ratio(bundled_instance("example-4-2"));
   EXPECT_LT(abs(R(r.ratio.lower) - sup), 1e-18);  // up to the rounding of sqrt 2 in the input
   EXPECT_LT(abs(R(r.ratio.upper) - sup), 1e-18);
   EXPECT_TRUE(r.ratio.relative_width_at_most(64));

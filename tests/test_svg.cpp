@@ -4,6 +4,8 @@
 #include <ponyx/solve.hpp>
 #include <ponyx/svg.hpp>
 
+#include "fixtures.hpp"
+
 #include <gtest/gtest.h>
 #include <tinyxml2.h>
 
@@ -30,7 +32,7 @@ std::map<std::string, std::vector<const tinyxml2::XMLElement*>> by_class(const t
 }
 
 TEST(Svg, TangentCaseOnTheOval) {
-  Instance in{{0, 0}, {10, 0}, {{"slow", {-1, 0}, 1}, {"fast", {0, 5}, 2}}};  // MATH.md §6
+  Instance in = test::bundled_instance("math-6-oval");  // docs/math.md §6
   Result r = solve(in, Method::two_robot, Solve_options{});
   std::string svg = render_svg(in, r);
   tinyxml2::XMLDocument doc;

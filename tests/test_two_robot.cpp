@@ -10,6 +10,8 @@
 #include <ponyx/two_robot.hpp>
 #include <ponyx/lab/validate.hpp>
 
+#include "fixtures.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -40,14 +42,12 @@ void expect_matches_reference(const Instance& in, const Result& r) {
 TEST(TwoRobot, PaperExample42) {
   // Paper Example 4.2 / MATH.md §5 with sqrt 2 to 30 digits:
   // T = 3 - sqrt 2, handover (sqrt 2 - 1, 0) at time 1, up to the input rounding.
-  const char* sqrt2 = "1.414213562373095048801688724209698";
-  Instance in = two(P("0", "0"), P("1", "0"), P("0", "0"),
-                    q("0.414213562373095048801688724209698"), P(sqrt2, "0"), 1);
+  Instance in = bundled_instance("example-4-2");
   Solve_options o = all_values;
   o.bits = 200;
   Result r = solve(in, Method::two_robot, o);
   EXPECT_EQ(r.case_label, "tangent");  // KD misses the disk: the fast robot passes D
-  EXPECT_EQ(r.chain, (std::vector<std::string>{"r0", "r1"}));
+  EXPECT_EQ(r.chain, (std::vector<std::string>{"slow", "fast"}));
   Real T = 3 - sqrt(Real(2));
   EXPECT_LT(abs(R(r.delivery_time.lower) - T), 1e-29);
   EXPECT_LT(abs(R(r.delivery_time.upper) - T), 1e-29);
@@ -64,7 +64,7 @@ TEST(TwoRobot, PaperExample42) {
 
 TEST(TwoRobot, MathSection6Oval) {
   // MATH.md §6: case 3b on the oval, T = 6.720201407408..., M = (1.1509733, 0.5744729).
-  Instance in = two(P("0", "0"), P("10", "0"), P("-1", "0"), 1, P("0", "5"), 2);
+  Instance in = bundled_instance("math-6-oval");
   Result r = solve(in, Method::two_robot, all_values);
   EXPECT_EQ(r.case_label, "tangent");
   EXPECT_NEAR(r.delivery_time.value, 6.720201407408, 1e-12);
@@ -198,7 +198,7 @@ TEST(TwoRobot, InstanceAndConfigurationAgree) {
 
 TEST(TwoRobot, ScaleAndTranslationInvariance) {
   // T(lambda * I) = lambda * T(I) and T(I + t) = T(I): the enclosures must overlap.
-  Result base = solve(two(P("0", "0"), P("10", "0"), P("-1", "0"), 1, P("0", "5"), 2), Method::two_robot, all_values);
+  Result base = solve(bundled_instance("math-6-oval"), Method::two_robot, all_values);
   for (const char* lam : {"1e-9", "1e9"}) {
     Rational l = q(lam);
     Instance in = two(P("0", "0"), {10 * l, 0}, {-l, 0}, 1, {0, 5 * l}, 2);
@@ -217,7 +217,7 @@ TEST(TwoRobot, ScaleAndTranslationInvariance) {
 }
 
 TEST(TwoRobot, BitsOption) {
-  Instance in = two(P("0", "0"), P("10", "0"), P("-1", "0"), 1, P("0", "5"), 2);
+  Instance in = bundled_instance("math-6-oval");
   for (int bits : {8, 64, 200, 1000}) {
     Solve_options o = all_values;
     o.bits = bits;
@@ -316,7 +316,7 @@ bool overlap(const Certified_number& a, const Certified_number& b) {
 
 TEST(FastPath, MathSection6AndBits) {
   // MATH.md §6 through the fast path (enclosures only), at several widths.
-  Instance in = two(P("0", "0"), P("10", "0"), P("-1", "0"), 1, P("0", "5"), 2);
+  Instance in = bundled_instance("math-6-oval");
   // 4000 bits: more than 1000 decimal digits (the enclosures once went
   // through the input parser's literal-length limit and came back as 0).
   for (int bits : {8, 64, 200, 1000, 4000}) {
@@ -355,9 +355,13 @@ TEST(FastPath, AgreesWithTheExactPathOnEveryFamily) {
   // Both paths are proofs, so their enclosures must intersect; they share
   // the case predicates' formulas but not the minimiser (polynomial roots
   // versus interval Newton and branch and bound).
-  std::size_t tangent = 0, fast = 0;
+  std::size_t tangent = 0, fast = 0, regular_tangent = 0, regular_fast = 0;
   for (const std::string& family : validation_families()) {
     SCOPED_TRACE(family);
+    // Degenerate by construction: a kink (D on the boundary of F), a quartic
+    // minimum (KD tangent to F), an axis point (D near line SK).
+    const bool degenerate =
+        family == "slow-solo-boundary" || family == "tangency" || family == "near-line";
     std::size_t family_fallbacks = 0;
     for (const Instance& in : make_family(family, 24, 99)) {
       Solve_options o{};
@@ -375,33 +379,52 @@ TEST(FastPath, AgreesWithTheExactPathOnEveryFamily) {
       EXPECT_TRUE(overlap(a.handovers[0].time, b.handovers[0].time));
       EXPECT_TRUE(overlap(*a.parameter, *b.parameter));
       if (a.case_label == "tangent") {
+        const bool by_fast_path = statistic(a, "exact_fallbacks") == 0;
         ++tangent;
-        if (statistic(a, "exact_fallbacks") == 0) ++fast;
-        else ++family_fallbacks;
+        fast += by_fast_path;
+        family_fallbacks += !by_fast_path;
+        if (!degenerate) {
+          ++regular_tangent;
+          regular_fast += by_fast_path;
+        }
       }
     }
-    // Degenerate by construction: a kink (D on the boundary of F), a quartic
-    // minimum (KD tangent to F), an axis point (D near line SK).
-    if (family != "slow-solo-boundary" && family != "tangency" && family != "near-line") {
+    if (!degenerate) {
       EXPECT_LE(family_fallbacks, 1u);
     }
   }
-  std::cout << "  tangent: " << tangent << ", by the fast path: " << fast << "\n";
-  EXPECT_GT(fast, tangent / 2);
+  std::cout << "  tangent: " << tangent << ", by the fast path: " << fast << "; outside the degenerate families "
+            << regular_fast << " of " << regular_tangent << "\n";
+  // Outside the degenerate families the fast path decides (at most one
+  // fallback a family, above); the sample must hold enough tangent cases.
+  EXPECT_GE(regular_tangent, 80u);
+  EXPECT_GE(regular_fast * 100, regular_tangent * 95);
 }
 
 TEST(FastPath, DegenerateInputsFallBack) {
-  // D on line SK (q = 0: both sides of the oval tie): the fast path declines.
-  Instance in = two(P("0", "0"), P("-3", "0"), P("1", "0"), 1, P("4", "0"), 3);
+  // D on line SK behind the oval's vertex (q = 0: both sides of the oval tie):
+  // S = (0,0), L = (0,1) (a = 1, slow speed 1), K = (10,0) at speed 3, D = (5,0).
+  // The oval meets the axis towards K at s+ = (k - va)/(v + 1) = 7/4, segment
+  // KD = [5, 10] misses F, so the case is 3b with the optimum at M = (7/4, 0):
+  // both arrive at 11/4, T = 11/4 + (5 - 7/4)/3 = 23/6 (by hand).
+  Instance in = two(P("0", "0"), P("5", "0"), P("0", "1"), 1, P("10", "0"), 3);
   Solve_options o{};
   o.statistics = true;
   Result r = solve(in, Method::two_robot, o);
   Result e = solve(in, Method::two_robot, describing(Algebraic_output::parameter));
-  EXPECT_EQ(r.case_label, e.case_label);
+  ASSERT_EQ(r.case_label, "tangent");
+  EXPECT_EQ(e.case_label, "tangent");
+  EXPECT_GT(statistic(r, "exact_fallbacks"), 0u);  // the fast path declined
   EXPECT_TRUE(overlap(r.delivery_time, e.delivery_time));
-  if (r.case_label == "tangent") {
-    EXPECT_GT(statistic(r, "exact_fallbacks"), 0u);
-  }
+  EXPECT_LE(r.delivery_time.lower, Rational(23, 6));
+  EXPECT_GE(r.delivery_time.upper, Rational(23, 6));
+  // D on line SK through S (case 3a): both paths agree as well.
+  Instance straight = two(P("0", "0"), P("-3", "0"), P("1", "0"), 1, P("4", "0"), 3);
+  Result rs = solve(straight, Method::two_robot, o);
+  Result es = solve(straight, Method::two_robot, describing(Algebraic_output::parameter));
+  EXPECT_EQ(rs.case_label, "straight");
+  EXPECT_EQ(rs.case_label, es.case_label);
+  EXPECT_TRUE(overlap(rs.delivery_time, es.delivery_time));
   // Without the option there are no statistics (the JSON output is unchanged).
   EXPECT_TRUE(solve(in, Method::two_robot, Solve_options{}).statistics.empty());
 }

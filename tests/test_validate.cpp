@@ -10,6 +10,8 @@
 #include <ponyx/two_robot.hpp>
 #include <ponyx/lab/validate.hpp>
 
+#include "fixtures.hpp"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -41,12 +43,7 @@ TEST(Validate, EngineAgreesWithItselfAcrossMethods) {
 TEST(Validate, ReportNumbersAreRight) {
   // Example 4.2 (sqrt 2 to 30 digits) and MATH.md §6, checked by hand against
   // the MPFR reference: the report's error is |T_float - T| / T.
-  Rational r2;
-  std::string why;
-  ASSERT_TRUE(parse_rational("1.414213562373095048801688724209698", r2, why));
-  std::vector<Instance> in = {
-      {{0, 0}, {1, 0}, {{"slow", {0, 0}, r2 - 1}, {"fast", {r2, 0}, 1}}},
-      {{0, 0}, {10, 0}, {{"slow", {-1, 0}, 1}, {"fast", {0, 5}, 2}}}};
+  std::vector<Instance> in = {bundled_instance("example-4-2"), bundled_instance("math-6-oval")};
   Validation_report rep = validate(in, "float-sampling", "hand-checked");
   ASSERT_EQ(rep.records.size(), 2u);
   for (const Validation_record& r : rep.records) {
