@@ -59,6 +59,16 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_G
   set(PONYX_CGAL_WARN_FLAGS -Wno-use-after-free)
 endif()
 
+# The settings every library target of ponyx builds with: the private
+# headers next to the sources, MPFI, the same CGAL defines in every
+# translation unit, directed-rounding hygiene, the warnings.
+function(ponyx_library_settings target)
+  target_include_directories(${target} PRIVATE ${MPFI_INCLUDE_DIR} ${PROJECT_SOURCE_DIR}/src)
+  target_compile_definitions(${target} PRIVATE CGAL_USE_MPFI)
+  target_compile_options(${target} PRIVATE ${PONYX_FP_FLAGS} ${PONYX_WARN_FLAGS} ${PONYX_CGAL_WARN_FLAGS})
+  set_target_properties(${target} PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+endfunction()
+
 # --- the library: layers core <- solvers <- solve <- io (docs/architecture.md) ---
 # CGAL, CORE, MPFI stay private: the public headers need only GMP's C++ types.
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/ponyx/version.hpp @ONLY)
@@ -84,15 +94,12 @@ target_include_directories(ponyx PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_include_directories(ponyx PRIVATE ${MPFI_INCLUDE_DIR} src)
+ponyx_library_settings(ponyx)
 target_compile_features(ponyx PUBLIC cxx_std_17)
 target_link_libraries(ponyx
   PUBLIC gmpxx gmp
   PRIVATE CGAL::CGAL CGAL::CGAL_Core nlohmann_json::nlohmann_json ${MPFI_LIBRARY} mpfr
           Threads::Threads Eigen3::Eigen)
-target_compile_definitions(ponyx PRIVATE CGAL_USE_MPFI)
-target_compile_options(ponyx PRIVATE ${PONYX_FP_FLAGS} ${PONYX_WARN_FLAGS} ${PONYX_CGAL_WARN_FLAGS})
-set_target_properties(ponyx PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 # --- the lab: research tools above the library (float baselines, validation
 # campaigns, ratios and worst-case search, paper claims, lower bounds). NLopt
@@ -106,13 +113,11 @@ add_library(ponyx_lab
   src/lab/lower_bounds.cpp
   src/lab/json.cpp)
 add_library(ponyx::lab ALIAS ponyx_lab)
-set_target_properties(ponyx_lab PROPERTIES EXPORT_NAME lab VERSION ${PROJECT_VERSION} SOVERSION 0)
-target_include_directories(ponyx_lab PRIVATE ${MPFI_INCLUDE_DIR} src)
+ponyx_library_settings(ponyx_lab)
+set_target_properties(ponyx_lab PROPERTIES EXPORT_NAME lab)
 target_link_libraries(ponyx_lab
   PUBLIC ponyx
   PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json ${MPFI_LIBRARY} mpfr NLopt::nlopt Eigen3::Eigen)
-target_compile_definitions(ponyx_lab PRIVATE CGAL_USE_MPFI)
-target_compile_options(ponyx_lab PRIVATE ${PONYX_FP_FLAGS} ${PONYX_WARN_FLAGS} ${PONYX_CGAL_WARN_FLAGS})
 
 # --- the command-line tool (thin: parse, call the library, print) ----------
 add_executable(ponyx_cli src/cli/main.cpp)

@@ -2,6 +2,8 @@
 #include <ponyx/svg.hpp>
 #include <ponyx/two_robot.hpp>
 
+#include "solvers/oval.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
@@ -59,7 +61,7 @@ std::string render_svg(const Instance& in, const Result& r, const Svg_options& o
   std::vector<P> all{S, D};
   for (const Robot& rb : in.robots) all.push_back(pt(rb.position));
 
-  // Boundary of F for two robots (MATH.md §2.2, s-parametrisation, in double).
+  // Boundary of F for two robots (docs/math.md §2.2, its polar form, in double).
   std::vector<P> boundary;
   P L{}, K{};
   double v = 1;
@@ -74,8 +76,8 @@ std::string render_svg(const Instance& in, const Result& r, const Svg_options& o
       const P e{(K.x - S.x) / k, (K.y - S.y) / k};
       for (int i = 0; i <= 360; ++i) {  // polar around S: r(th) solves |KM| = v(a + r)
         double th = 2 * M_PI * i / 360, ux = std::cos(th), uy = std::sin(th);
-        double b = k * (e.x * ux + e.y * uy) + v * v * a, cc = k * k - v * v * a * a;
-        double rr = cc / (b + std::sqrt(b * b + (v * v - 1) * cc));
+        const double rr = internal::oval::polar_radius(k * (e.x * ux + e.y * uy), k * k, v, a,
+                                                       [](double x) { return std::sqrt(x); });
         boundary.push_back({S.x + rr * ux, S.y + rr * uy});
       }
       all.insert(all.end(), boundary.begin(), boundary.end());

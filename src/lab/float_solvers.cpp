@@ -2,6 +2,7 @@
 #include <ponyx/error.hpp>
 #include <ponyx/lab/float_solvers.hpp>
 
+#include "solvers/oval.hpp"
 #include "solvers/two_robot_fast.hpp"
 
 #include <nlopt.hpp>
@@ -138,8 +139,8 @@ Float_result float_sampling(const Instance& in, int samples) {
   const double k2 = e.x * e.x + e.y * e.y;
   auto meet = [&](double th) {  // the boundary of F at angle th around S
     V2 u{std::cos(th), std::sin(th)};
-    double b = e.x * u.x + e.y * u.y + v * v * a, c = k2 - v * v * a * a;
-    double rr = c / (b + std::sqrt(b * b + (v * v - 1) * c));
+    const double rr = internal::oval::polar_radius(e.x * u.x + e.y * u.y, k2, v, a,
+                                                   [](double x) { return std::sqrt(x); });
     return f.S + rr * u;
   };
   auto cost = [&](double th) {

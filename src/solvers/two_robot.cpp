@@ -11,6 +11,7 @@
 #include "core/algebraic.hpp"
 #include "solvers/root_sums.hpp"
 #include "solvers/frame.hpp"
+#include "solvers/oval.hpp"
 #include "core/interval.hpp"
 #include "solvers/two_robot_fast.hpp"
 #include "solvers/two_robot_formulas.hpp"
@@ -99,18 +100,20 @@ struct Oval_point {
 Oval_point oval_point(const Frame& f, const Interval& s, bool on_axis, int side,
                       mpfr_prec_t prec) {
   Interval_ops o{prec};
-  Interval a = o.sqrt(o(f.A));
-  Interval as = a + s;
-  Interval alpha = (o(f.k2) + s * s - o(f.v2) * as * as) / o(2 * f.k2);
+  auto root = [&o](const Interval& x) { return o.sqrt(x); };
+  const Interval a = o.sqrt(o(f.A));
+  const Interval as = a + s;
+  const Interval alpha =
+      internal::oval::alpha_from_definition(o(f.k2), s * s, o(f.v2) * as * as, o(2 * f.k2));
   Interval beta = on_axis ? o(Rational(0))
-                          : o.sqrt(s * s / o(f.k2) - alpha * alpha);  // β² ≥ 0 on [s+, s−]
+                          : internal::oval::abs_beta(s * s / o(f.k2), alpha, root);  // β² ≥ 0 on [s+, s−]
   if (side < 0) beta = -beta;
-  Interval x = o(f.S.x) + alpha * o(f.ex) - beta * o(f.ey);
-  Interval y = o(f.S.y) + alpha * o(f.ey) + beta * o(f.ex);
-  // |MD|² = s² − 2(α p + β q) + W
-  Interval g = o.sqrt(s * s - o(Rational(2)) * (alpha * o(f.p) + beta * o(f.q)) + o(f.W));
-  Interval fv = o(f.v) * as + g;
-  return {s, alpha, beta, x, y, fv, fv / o(f.uf), as / o(f.us)};
+  const internal::oval::Point<Interval> M =
+      internal::oval::point(o(f.S.x), o(f.S.y), o(f.ex), o(f.ey), alpha, beta);
+  const Interval g = internal::oval::distance_to_D_by_cosines(s * s, alpha, beta, o(f.p), o(f.q),
+                                                              o(f.W), o(Rational(2)), root);
+  const Interval fv = o(f.v) * as + g;
+  return {s, alpha, beta, M.x, M.y, fv, fv / o(f.uf), as / o(f.us)};
 }
 
 std::optional<Rational> exact_sqrt(const Rational& x) {

@@ -9,6 +9,7 @@
 
 #include "core/ball_decimal.hpp"
 #include "core/double_double.hpp"
+#include "solvers/oval.hpp"
 #include "solvers/two_robot_formulas.hpp"
 
 #include <CGAL/Interval_nt.h>
@@ -174,15 +175,21 @@ struct Oval_f {
         c0((k2_ - v_ * v_ * a_ * a_) / (2 * k2_)), c1(-v_ * v_ * a_ / k2_),
         c2((1 - v_ * v_) / (2 * k2_)), p(p_), q(q_), sd(std::sqrt((p_ * p_ + q_ * q_) / k2_)) {}
 
+  static T root(const T& x) { return sqrt_nn(x); }
+  T alpha(const T& s, const T& s2) const { return oval::alpha(c0, c1, c2, s, s2); }
+  T abs_beta(const T& s2, const T& alpha) const { return oval::abs_beta(s2 * inv_k2, alpha, root); }
+  T distance_to_D(const T& alpha, const T& beta) const {
+    return oval::distance_to_D(alpha, beta, k2, inv_k2, p, q, root);
+  }
+
   T value(const T& s) const {
     T s2 = s * s;
-    T alpha = c0 + c1 * s + c2 * s2;
-    return value(s, alpha, sqrt_nn(s2 * inv_k2 - alpha * alpha));
+    T al = alpha(s, s2);
+    return value(s, al, abs_beta(s2, al));
   }
   /// f at s from α(s) and β(s) >= 0 already computed.
   T value(const T& s, const T& alpha, const T& beta) const {
-    T x = alpha * k2 - p, y = beta * k2 - q;
-    return v * (a + s) + sqrt_nn((x * x + y * y) * inv_k2);
+    return v * (a + s) + distance_to_D(alpha, beta);
   }
   // f(s) − v·a − |SD|, from two forms whose enclosures are intersected:
   // v s + (|MD| − |SD|), tight where D is near the oval (|MD| as a sum of
@@ -191,11 +198,10 @@ struct Oval_f {
   // the fast-solo boundary f varies by far less than f itself).
   T excess(const T& s) const {
     T s2 = s * s;
-    T alpha = c0 + c1 * s + c2 * s2;
-    T beta = sqrt_nn(s2 * inv_k2 - alpha * alpha);
-    T x = alpha * k2 - p, y = beta * k2 - q;
-    T md = sqrt_nn((x * x + y * y) * inv_k2);
-    T vs = v * s, apbq = alpha * p + beta * q;
+    T al = alpha(s, s2);
+    T beta = abs_beta(s2, al);
+    T md = distance_to_D(al, beta);
+    T vs = v * s, apbq = al * p + beta * q;
     return intersect(vs + (md - sd), vs + (s2 - (apbq + apbq)) / (md + sd));
   }
   Jet<T> jet(const T& s) const {
@@ -210,11 +216,11 @@ struct Oval_f {
   // f'(s) alone: with x = αk² − p, y = βk² − q, f' = v + (xα' + yβ')/|MD|.
   T slope(const T& s) const {
     T s2 = s * s;
-    T alpha = c0 + c1 * s + c2 * s2, dalpha = c1 + (c2 + c2) * s;
-    T beta = sqrt_nn(s2 * inv_k2 - alpha * alpha);
-    T dbeta = (s * inv_k2 - alpha * dalpha) / beta;  // B'/(2β)
-    T x = alpha * k2 - p, y = beta * k2 - q;
-    return v + (x * dalpha + y * dbeta) / sqrt_nn((x * x + y * y) * inv_k2);
+    T al = alpha(s, s2), dalpha = oval::alpha_slope(c1, c2, s);
+    T beta = abs_beta(s2, al);
+    T dbeta = (s * inv_k2 - al * dalpha) / beta;  // B'/(2β)
+    T x = al * k2 - p, y = beta * k2 - q;
+    return v + (x * dalpha + y * dbeta) / distance_to_D(al, beta);
   }
 };
 
@@ -372,9 +378,8 @@ std::optional<Double_oval_point> double_tangent_minimiser(double a, double v, do
   if (!(sp < sm)) return std::nullopt;
   const std::optional<double> s = guess_minimiser(F, sp, sm);
   if (!s) return std::nullopt;
-  const double alpha = F.c0 + F.c1 * *s + F.c2 * *s * *s;
-  const double beta = sqrt_nn(*s * *s * F.inv_k2 - alpha * alpha);
-  return Double_oval_point{*s, alpha, beta, F.value(*s)};
+  const double alpha = F.alpha(*s, *s * *s);
+  return Double_oval_point{*s, alpha, F.abs_beta(*s * *s, alpha), F.value(*s)};
 }
 
 std::optional<bool> filtered_slow_solo(const Frame& f) {
@@ -474,12 +479,11 @@ Oval_f<Interval> mpfi_oval(const Frame& f, int side, mpfr_prec_t prec) {
 template <class N, class Conv>
 Tangent_values<N> handover_at(const Oval_f<N>& F, const Frame& f, int side, const N& s, Conv c) {
   const N s2 = s * s;
-  const N alpha = F.c0 + F.c1 * s + F.c2 * s2;
-  const N root = sqrt_nn(s2 * F.inv_k2 - alpha * alpha);  // |β|
+  const N alpha = F.alpha(s, s2);
+  const N root = F.abs_beta(s2, alpha);  // |β|
   const N beta = side < 0 ? -root : root;
-  const N ex = c(f.ex), ey = c(f.ey);
-  return {s, c(f.S.x) + alpha * ex - beta * ey, c(f.S.y) + alpha * ey + beta * ex,
-          F.value(s, alpha, root) / c(f.uf), (F.a + s) / c(f.us)};
+  oval::Point<N> M = oval::point(c(f.S.x), c(f.S.y), c(f.ex), c(f.ey), alpha, beta);
+  return {s, std::move(M.x), std::move(M.y), F.value(s, alpha, root) / c(f.uf), (F.a + s) / c(f.us)};
 }
 
 Interval refine(const Oval_f<Interval>& F, const Tangent_isolation& iso, mpfr_prec_t prec) {
