@@ -82,3 +82,19 @@ if(BUILD_SHARED_LIBS)
     COMMAND sh -c "readelf -d \"$1\" | grep -q NEEDED && ! readelf -d \"$1\" | grep -qi nlopt" sh $<TARGET_FILE:ponyx>)
   set_tests_properties(core_library_links_no_nlopt PROPERTIES LABELS unit)
 endif()
+
+# Every output the CLI gives on the bundled data, and every bundled instance
+# and expected result, against the JSON Schemas of docs/schema (and what a
+# schema cannot say: lower <= upper, handovers along the chain, line order).
+# Debian's python3 with python3-jsonschema (scripts/setup.sh) first.
+find_program(PONYX_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(PONYX_PYTHON3 python3)
+if(PONYX_PYTHON3)
+  add_test(NAME json_schemas
+    COMMAND ${PONYX_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check_schemas.py
+            --cli $<TARGET_FILE:ponyx_cli> --data ${PROJECT_SOURCE_DIR}/data
+            --schemas ${PROJECT_SOURCE_DIR}/docs/schema --tmp ${CMAKE_CURRENT_BINARY_DIR}/schema-tmp)
+  set_tests_properties(json_schemas PROPERTIES LABELS unit TIMEOUT 300)
+else()
+  message(WARNING "python3 not found: the json_schemas test is not registered")
+endif()

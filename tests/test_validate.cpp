@@ -91,7 +91,7 @@ TEST(Validate, AdversarialFamiliesMakeDoublesErr) {
 
 TEST(Validate, StoredCertifiedResultsReproduce) {
   // data/validation: fixed instance sets and their certified results (made by
-  // `ponyx generate` + `ponyx batch`); a run must reproduce them exactly.
+  // `ponyx generate` + `ponyx batch`); a run must reproduce them byte for byte.
   for (const char* family : {"uniform", "tangency", "near-line", "slow-solo-boundary", "large-offset"}) {
     SCOPED_TRACE(family);
     std::string base = std::string(PONYX_DATA_DIR) + "/validation/" + family;
@@ -104,10 +104,7 @@ TEST(Validate, StoredCertifiedResultsReproduce) {
     std::size_t n = 0;
     while (std::getline(want, w)) {
       ASSERT_TRUE(static_cast<bool>(std::getline(got, g)));
-      auto jg = nlohmann::json::parse(g), jw = nlohmann::json::parse(w);
-      EXPECT_EQ(jg["case"], jw["case"]);
-      EXPECT_EQ(jg["delivery_time"]["lower"], jw["delivery_time"]["lower"]);
-      EXPECT_EQ(jg["delivery_time"]["upper"], jw["delivery_time"]["upper"]);
+      EXPECT_EQ(g, w) << "line " << n + 1;  // byte for byte
       ++n;
     }
     EXPECT_EQ(n, 25u);
