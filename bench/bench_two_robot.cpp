@@ -32,7 +32,7 @@ void run_certified(benchmark::State& state, ponyx::Algebraic_output level) {
 
 void BM_TwoRobotCertified(benchmark::State& state) {
   run_certified(state, ponyx::Algebraic_output::none);
-  // The exact-kernel fallback rate over the 10^4 instances (issue 8's goal: < 0.1 %).
+  // The exact-kernel fallback rate over the 10^4 instances (goal: < 0.1 %).
   static const double rate = [] {
     std::size_t with_fallback = 0;
     for (const ponyx::Instance& in : instances()) {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 // The ponyx command line on the bundled data and on every kind of bad input
-// (INTERFACE.md: exit 0 success, 2 bad input or usage with a message on stderr).
+// (docs/cli.md: exit 0 success, 2 bad input or usage with a message on stderr).
 #include <ponyx/version.hpp>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

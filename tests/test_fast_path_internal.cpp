@@ -37,7 +37,7 @@ double f_double(const Arc& c, double s) {
   return c.v * (c.a + s) + std::sqrt((x * x + y * y) / k2);
 }
 
-// The same in 120-digit reals (MATH.md §2.2, written independently of the solver).
+// The same in 120-digit reals (docs/math.md §2.2, written independently of the solver).
 Real f_real(const Rational& k, const Rational& dx, const Rational& dy, const Rational& v,
             const Rational& a, const Real& s) {
   const Real K = R(k), Dx = R(dx), Dy = R(dy), V = R(v), A = R(a);
@@ -175,7 +175,7 @@ TEST(DecimalBound, AgreesWithRationalRoundingAndMpfr) {
 }
 
 // The frame's integer construction over one denominator against plain
-// rational arithmetic (MATH.md §2.2's definitions), on decimal, fractional
+// rational arithmetic (docs/math.md §2.2's definitions), on decimal, fractional
 // and mixed coordinates.
 TEST(Frame, CommonDenominatorMatchesRationalArithmetic) {
   std::mt19937_64 g(31);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// Exact numbers and instance parsing (INTERFACE.md "Instance").
+// Exact numbers and instance parsing (docs/cli.md "The instance").
 #include <ponyx/error.hpp>
 #include <ponyx/io.hpp>
 

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// The exact n-robot solver (MATH.md §4) against independent paths:
-//  - n = 2: the certified two-robot solver (MATH.md §2, a different method);
+// The exact n-robot solver (docs/math.md §4) against independent paths:
+//  - n = 2: the certified two-robot solver (docs/math.md §2, a different method);
 //  - n = 3..6: exhaustive enumeration of every relay chain, each minimised by
 //    NLopt's derivative-free Sbplx on the delivery-time recursion in double
 //    from several starts (no barrier, no duality, no branch and bound);
 //  - the chain lemma: orders with decreasing speeds never beat the optimum;
-//  - degenerate inputs and the public peer value of issue 4.
+//  - degenerate inputs and a public grid-DP peer's reported value.
 #include <ponyx/error.hpp>
 #include <ponyx/io.hpp>
 #include <ponyx/n_robot.hpp>
@@ -39,7 +39,7 @@ Instance random_instance(std::mt19937_64& g, std::size_t n) {
 }
 
 // The delivery time of an ordered chain (any order) through handover points
-// x = (M_1, ..., M_{k-1}), in double, straight from the model of MATH.md §1:
+// x = (M_1, ..., M_{k-1}), in double, straight from the model of docs/math.md §1:
 // the next robot walks to M_j, the message waits for it.
 double chain_time(const Instance& in, const std::vector<std::size_t>& c, const double* x) {
   auto px = [&](std::size_t j) { return d(in.robots[c[j]].position.x); };
@@ -56,7 +56,7 @@ double chain_time(const Instance& in, const std::vector<std::size_t>& c, const d
   return t + std::hypot(d(in.destination.x) - cx, d(in.destination.y) - cy) / v(c.size() - 1);
 }
 
-// The unrolled form of MATH.md §4 (T = max_i f_i, src/n_robot.cpp (*)):
+// The unrolled form of docs/math.md §4 (T = max_i f_i, src/n_robot.cpp (*)):
 // f_i = |p_{i+1} M_i|/v_{i+1} + sum_{j>i} |M_{j-1} M_j|/v_j, with gradients.
 // The test checks it against chain_time before using it.
 double piece(const Instance& in, const std::vector<std::size_t>& c, std::size_t i, const double* x,
@@ -157,7 +157,7 @@ double minimise_chain(const Instance& in, const std::vector<std::size_t>& c) {
   return std::min(best, chain_time(in, c, y.data()));  // an achieved schedule either way
 }
 
-// Every chain with strictly increasing speeds (MATH.md §1), by subset.
+// Every chain with strictly increasing speeds (docs/math.md §1), by subset.
 double enumerate_chains(const Instance& in) {
   std::vector<std::size_t> order(in.robots.size());
   std::iota(order.begin(), order.end(), 0);
@@ -271,7 +271,7 @@ TEST(NRobot, ChainLemmaNoOrderWithDecreasingSpeedsWins) {
 }
 
 TEST(NRobot, PublicPeerValueIsBeaten) {
-  // Issue 4: a grid-sampled dynamic program reports 13.1487 for this instance.
+  // A public grid-sampled dynamic program reports 13.1487 for this instance.
   Instance in;
   in.source = {8, 40};
   in.destination = {80, 65};

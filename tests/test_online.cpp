@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// Algorithm 4 (MATH.md §5): T_on = min_i (|p_i S| + |SD|) / v_i, exactly.
+// Algorithm 4 (docs/math.md §5): T_on = min_i (|p_i S| + |SD|) / v_i, exactly.
 #include "reference.hpp"
 
 #include <ponyx/online.hpp>
@@ -18,7 +18,7 @@ namespace {
 const Solve_options all_values = describing(Algebraic_output::all);
 
 TEST(Online, PaperExample42AndItsRatio) {
-  // MATH.md §5: T_on = 1 + √2, T_opt = 3 − √2, ratio (5 + 4√2)/7.
+  // docs/math.md §5: T_on = 1 + √2, T_opt = 3 − √2, ratio (5 + 4√2)/7.
   const Instance in = bundled_instance("example-4-2");
   const Rational r2 = in.robots[1].position.x;  // √2 to 30 digits
   Result on = solve(in, Method::online, all_values);

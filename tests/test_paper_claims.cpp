@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// The paper-claims report (issue 5): computed verdicts, checked.
+// The paper-claims report: computed verdicts, checked.
 #include <ponyx/online.hpp>
 #include <ponyx/error.hpp>
 #include <ponyx/lab/lower_bounds.hpp>

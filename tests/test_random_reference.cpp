@@ -124,7 +124,7 @@ TEST(RandomReference, EnclosuresContainIndependentValues) {
     EXPECT_GT(seen[k], 0) << "no random instance of case " << k;
 }
 
-// The filtered fast path (enclosures only: Algebraic_output::none, issue 8)
+// The filtered fast path (enclosures only: Algebraic_output::none)
 // against the same independent reference: interval Newton on f' and the
 // branch and bound share no code with the exact path's polynomials.
 TEST(RandomReference, FastPathEnclosuresContainIndependentValues) {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// Competitive ratios (MATH.md §5, paper Theorem 4.1) and the worst-case search.
+// Competitive ratios (docs/math.md §5, paper Theorem 4.1) and the worst-case search.
 #include "reference.hpp"
 
 #include <ponyx/error.hpp>

@@ -103,7 +103,7 @@ TEST(Torture, LongDecimalsAndMagnitudes) {
                     q("1.4142135623730950488016887242096980785697"),
                     P("1.6180339887498948482045868343656381177203", "-1.2020569031595942853997381615114499907650"),
                     q("2.2360679774997896964091736687312762354406")));
-  // the MATH.md §6 instance at scales 1e-30 and 1e30, and offset by 1e30
+  // the docs/math.md §6 instance at scales 1e-30 and 1e30, and offset by 1e30
   for (const char* scale : {"1e-30", "1e30"}) {
     Rational l = q(scale);
     solve_checked(cfg({0, 0}, {10 * l, 0}, {-l, 0}, 1, {0, 5 * l}, 2));

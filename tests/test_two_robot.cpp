@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// The two-robot solver on reference instances, every case of MATH.md §2 and
+// The two-robot solver on reference instances, every case of docs/math.md §2 and
 // the degenerate configurations. Reference values come from the paper
-// (Example 4.2), MATH.md §6 (an independent high-precision solver) and the
+// (Example 4.2), docs/math.md §6 (an independent high-precision solver) and the
 // MPFR brute force of tests/reference.hpp.
 #include "reference.hpp"
 
@@ -40,7 +40,7 @@ void expect_matches_reference(const Instance& in, const Result& r) {
 }
 
 TEST(TwoRobot, PaperExample42) {
-  // Paper Example 4.2 / MATH.md §5 with sqrt 2 to 30 digits:
+  // Paper Example 4.2 / docs/math.md §5 with sqrt 2 to 30 digits:
   // T = 3 - sqrt 2, handover (sqrt 2 - 1, 0) at time 1, up to the input rounding.
   Instance in = bundled_instance("example-4-2");
   Solve_options o = all_values;
@@ -63,7 +63,7 @@ TEST(TwoRobot, PaperExample42) {
 }
 
 TEST(TwoRobot, MathSection6Oval) {
-  // MATH.md §6: case 3b on the oval, T = 6.720201407408..., M = (1.1509733, 0.5744729).
+  // docs/math.md §6: case 3b on the oval, T = 6.720201407408..., M = (1.1509733, 0.5744729).
   Instance in = bundled_instance("math-6-oval");
   Result r = solve(in, Method::two_robot, all_values);
   EXPECT_EQ(r.case_label, "tangent");
@@ -253,7 +253,7 @@ TEST(Predicates, ArrivalAndRegionF) {
 
 TEST(Predicates, CaseBoundaryExactVersusDouble) {
   // |KS| = 3 |LS| exactly (K = 3 L) and v = 3: the fast robot reaches S exactly
-  // when the slow one does, so MATH.md §2 item 1 (<=) applies: fast-solo.
+  // when the slow one does, so docs/math.md §2 item 1 (<=) applies: fast-solo.
   Two_robot_configuration c{P("0", "0"), P("5", "5"), P("0.2", "0.7"), P("0.6", "2.1"), 1, 3, "s", "f"};
   EXPECT_TRUE(fast_solo_is_optimal(c));
   EXPECT_EQ(classify(c), Two_robot_case::fast_solo);
@@ -301,7 +301,7 @@ TEST(Predicates, SegmentTangentToDisk) {
   EXPECT_GE(R(rm.delivery_time.upper) + 1e-40, ref.T);
 }
 
-// ---- the filtered fast path (issue 8) ----------------------------------
+// ---- the filtered fast path ----------------------------------------------
 
 std::size_t statistic(const Result& r, const std::string& name) {
   for (const auto& [key, count] : r.statistics)
@@ -315,7 +315,7 @@ bool overlap(const Certified_number& a, const Certified_number& b) {
 }
 
 TEST(FastPath, MathSection6AndBits) {
-  // MATH.md §6 through the fast path (enclosures only), at several widths.
+  // docs/math.md §6 through the fast path (enclosures only), at several widths.
   Instance in = bundled_instance("math-6-oval");
   // 4000 bits: more than 1000 decimal digits (the enclosures once went
   // through the input parser's literal-length limit and came back as 0).

@@ -41,7 +41,7 @@ TEST(Validate, EngineAgreesWithItselfAcrossMethods) {
 }
 
 TEST(Validate, ReportNumbersAreRight) {
-  // Example 4.2 (sqrt 2 to 30 digits) and MATH.md §6, checked by hand against
+  // Example 4.2 (sqrt 2 to 30 digits) and docs/math.md §6, checked by hand against
   // the MPFR reference: the report's error is |T_float - T| / T.
   std::vector<Instance> in = {bundled_instance("example-4-2"), bundled_instance("math-6-oval")};
   Validation_report rep = validate(in, "float-sampling", "hand-checked");

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// Batch mode (INTERFACE.md `ponyx batch`): JSON Lines in, one result line per
+// Batch mode (docs/cli.md `ponyx batch`): JSON Lines in, one result line per
 // input line out, in input order, on every core, in bounded memory.
 #ifndef PONYX_BATCH_HPP
 #define PONYX_BATCH_HPP

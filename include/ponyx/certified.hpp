@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 // Certified real numbers: a proved rational enclosure, and, for algebraic
 // values, the defining integer polynomial with an isolating interval
-// (MATH.md §3).
+// (docs/math.md §3).
 #ifndef PONYX_CERTIFIED_HPP
 #define PONYX_CERTIFIED_HPP
 

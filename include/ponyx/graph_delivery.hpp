@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 // Fast delivery on a weighted graph (Carvalho, Erlebach, Papadopoulos,
-// FCT 2019; MATH.md §4): k agents with start nodes and speeds carry a
+// FCT 2019; docs/math.md §4): k agents with start nodes and speeds carry a
 // package from s to y, handing it over at nodes or inside edges. Exact:
 // rational lengths and speeds, every comparison in Q.
 #ifndef PONYX_GRAPH_DELIVERY_HPP
@@ -64,7 +64,7 @@ struct Graph_delivery_options {
 /// Earliest delivery. With a_j(u) = release_j + dist(start_j, u)/v_j, a
 /// Dijkstra over package states (node u, carrier c) in order of time (FIFO):
 /// at u the package passes to a strictly faster agent j at max(E, a_j(u))
-/// (relay-chain lemma, MATH.md §1: speeds increase along an optimal chain,
+/// (relay-chain lemma, docs/math.md §1: speeds increase along an optimal chain,
 /// so each agent carries one stretch and every schedule found is feasible);
 /// along an edge (u, w) carrier c takes it to w in l/v_c, unless faster
 /// agents arriving at w walk towards it, meet it head-on and carry it back

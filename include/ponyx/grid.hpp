@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// The paper's √2-approximation (Section 3, Algorithm 3; MATH.md §4) on an
+// The paper's √2-approximation (Section 3, Algorithm 3; docs/math.md §4) on an
 // implicit exact grid: the ε-grid aligned with S and D (D - S along the
 // x-axis of the grid), never materialised; fast delivery with handovers at
 // grid vertices by a goal-directed search; a real schedule in the plane
@@ -26,7 +26,7 @@ struct Grid_stats {
 /// Algorithm 3: phase 1 moves each robot to the nearest vertex of its cell
 /// (axis-parallel in the grid frame, then it waits for a whole time tick);
 /// phase 2 is the fastest delivery on the grid graph with handovers at
-/// vertices to strictly faster robots (relay-chain lemma, MATH.md §1).
+/// vertices to strictly faster robots (relay-chain lemma, docs/math.md §1).
 /// The Result: method "grid", certified false (not optimal), delivery_time
 /// the exact achieved time of the returned schedule (enclosed; its closed
 /// form is in notes), chain, handovers at exact grid points, trajectories.

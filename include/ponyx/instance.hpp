@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// The pony-express instance: source S, destination D, robots (MATH.md §1).
+// The pony-express instance: source S, destination D, robots (docs/math.md §1).
 #ifndef PONYX_INSTANCE_HPP
 #define PONYX_INSTANCE_HPP
 

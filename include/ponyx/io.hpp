@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// JSON instances in, JSON results out (INTERFACE.md).
+// JSON instances in, JSON results out (docs/cli.md).
 #ifndef PONYX_IO_HPP
 #define PONYX_IO_HPP
 
@@ -23,10 +23,10 @@ struct Parse_limits {
 /// with a message naming the field (e.g. "robots[1].speed: ...").
 Instance parse_instance(std::string_view json, const Parse_limits& limits = {});
 
-/// The INTERFACE.md result object, as compact (indent < 0) or indented JSON.
+/// The docs/cli.md result object, as compact (indent < 0) or indented JSON.
 std::string to_json(const Result& result, int indent = 2);
 
-/// An instance as INTERFACE.md JSON, numbers as exact strings (parse_instance
+/// An instance as docs/cli.md JSON, numbers as exact strings (parse_instance
 /// reads it back to the same rationals).
 std::string to_json(const Instance& instance, int indent = 2);
 

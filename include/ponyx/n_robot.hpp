@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// The exact optimum for n robots (MATH.md §4, beyond the paper): an optimal
-// delivery is a relay chain with strictly increasing speeds (MATH.md §1);
+// The exact optimum for n robots (docs/math.md §4, beyond the paper): an optimal
+// delivery is a relay chain with strictly increasing speeds (docs/math.md §1);
 // for a fixed chain the delivery time is a convex function of the handover
 // points (a second-order cone program). Each chain is solved by a barrier
 // method in floating point and then *certified* in exact rational

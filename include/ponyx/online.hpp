@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// The online algorithm (paper Algorithm 4; MATH.md §5): every robot walks to
+// The online algorithm (paper Algorithm 4; docs/math.md §5): every robot walks to
 // S, then to D, ignoring the others; T_on = min_i (|p_i S| + |SD|) / v_i.
 #ifndef PONYX_ONLINE_HPP
 #define PONYX_ONLINE_HPP

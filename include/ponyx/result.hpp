@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// Results of the solvers (INTERFACE.md "Result").
+// Results of the solvers (docs/cli.md "The result").
 #ifndef PONYX_RESULT_HPP
 #define PONYX_RESULT_HPP
 
@@ -13,7 +13,7 @@
 
 namespace ponyx {
 
-/// The two-robot cases of MATH.md §2, plus the trivial ones.
+/// The two-robot cases of docs/math.md §2, plus the trivial ones.
 enum class Two_robot_case {
   source_is_destination,  ///< S = D: T = 0
   fast_solo,              ///< §2 item 1
@@ -52,7 +52,7 @@ struct Result {
   /// Extra, documented facts: e.g. "mirror_optimum" (D on line SK, so the
   /// reflected handover point is optimal too), "equal_speeds".
   std::vector<std::string> notes;
-  /// The parameter the certified handover is computed from (MATH.md §2.2:
+  /// The parameter the certified handover is computed from (docs/math.md §2.2:
   /// s = |SM|; §2 item 3a: lambda with M = K + lambda (D - K)).
   std::string parameter_name;
   std::optional<Certified_number> parameter;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// One entry point for every method (INTERFACE.md "Methods").
+// One entry point for every method (docs/cli.md "Commands").
 #ifndef PONYX_SOLVE_HPP
 #define PONYX_SOLVE_HPP
 
@@ -13,7 +13,7 @@ namespace ponyx {
 
 enum class Method { automatic, two_robot, exact, grid, online };
 
-/// Parses a method name of INTERFACE.md; throws Input_error on an unknown one.
+/// Parses a method name of docs/cli.md; throws Input_error on an unknown one.
 Method parse_method(const std::string& name);
 
 /// The checks of validate_instance (instance.hpp); solve calls it first.

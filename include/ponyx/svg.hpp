@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// SVG pictures of an instance and its solution (issue 7). Drawing only: the
+// SVG pictures of an instance and its solution. Drawing only: the
 // geometry is sampled in double; the numbers in the caption are the
 // certified ones.
 #ifndef PONYX_SVG_HPP

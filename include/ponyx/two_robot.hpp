@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// Two robots, exactly (paper Section 2; MATH.md §2 with the errata fixed).
+// Two robots, exactly (paper Section 2; docs/math.md §2 with the errata fixed).
 //
 // Conventions: the slow robot starts at L with speed u_s, the fast one at K
 // with speed u_f >= u_s, v = u_f / u_s; a = |LS|. Internally times are in
@@ -25,7 +25,7 @@ struct Two_robot_configuration {
 };
 
 /// Picks the slow and the fast robot of a two-robot instance (equal speeds:
-/// the robot nearer to S plays the fast one, so MATH.md §2 item 1 applies).
+/// the robot nearer to S plays the fast one, so docs/math.md §2 item 1 applies).
 /// Throws Unsupported_error unless there are exactly two robots.
 Two_robot_configuration make_two_robot_configuration(const Instance& instance);
 
@@ -46,24 +46,24 @@ Apollonius_circle_2 apollonius_circle(const Point_2& S, const Point_2& K, const 
 /// when the slow robot brings the message first. M in F iff sign <= 0.
 int compare_arrival(const Two_robot_configuration& c, const Point_2& M);
 
-/// M in F = {M : |KM| >= v (a + |SM|)} (MATH.md §2 item 3).
+/// M in F = {M : |KM| >= v (a + |SM|)} (docs/math.md §2 item 3).
 bool has_on_region_F(const Two_robot_configuration& c, const Point_2& M);
 
-/// MATH.md §2 item 1: |KS| / v <= a (fast robot reaches S no later).
+/// docs/math.md §2 item 1: |KS| / v <= a (fast robot reaches S no later).
 bool fast_solo_is_optimal(const Two_robot_configuration& c);
 
-/// MATH.md §2 item 2 (erratum fixed): |KD| / v >= a + |SD|.
+/// docs/math.md §2 item 2 (erratum fixed): |KD| / v >= a + |SD|.
 bool slow_solo_is_optimal(const Two_robot_configuration& c);
 
-/// MATH.md §2 item 3a: segment KD meets F (only meaningful in case 3).
+/// docs/math.md §2 item 3a: segment KD meets F (only meaningful in case 3).
 bool segment_KD_meets_region_F(const Two_robot_configuration& c);
 
-/// The case of MATH.md §2, decided by exact predicates.
+/// The case of docs/math.md §2, decided by exact predicates.
 Two_robot_case classify(const Two_robot_configuration& c);
 
 // ---- the solver ------------------------------------------------------------
 
-/// Certified optimal delivery with two robots (every case of MATH.md §2).
+/// Certified optimal delivery with two robots (every case of docs/math.md §2).
 Result solve_two_robot(const Instance& instance, const Solve_options& options = {});
 Result solve_two_robot(const Two_robot_configuration& c, const Solve_options& options = {});
 

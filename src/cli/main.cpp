@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 // ponyx: the command-line tool. Thin: parse arguments, call the library, print.
-// Exit status (INTERFACE.md): 0 success, 2 bad input or usage, 1 internal failure.
+// Exit status (docs/cli.md): 0 success, 2 bad input or usage, 1 internal failure.
 #include <ponyx/batch.hpp>
 #include <ponyx/lab/compare.hpp>
 #include <ponyx/error.hpp>

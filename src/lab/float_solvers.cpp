@@ -43,7 +43,7 @@ struct Float_two {
   }
 };
 
-// The solo cases, decided in double (MATH.md §2 items 1, 2). True if decided.
+// The solo cases, decided in double (docs/math.md §2 items 1, 2). True if decided.
 bool solo(const Float_two& f, Float_result& r) {
   const double a = norm(f.L - f.S), v = f.uf / f.us, sd = norm(f.D - f.S);
   if (sd == 0) {
@@ -204,7 +204,7 @@ Float_result float_newton(const Instance& in) {
   const double v = f.uf / f.us, a = norm(f.L - f.S);
   const V2 e = f.K - f.S, w = f.D - f.S, h = f.D - f.K;
   const double k2 = e.x * e.x + e.y * e.y, d = norm(h);
-  // MATH.md §2 item 3a: the least λ in [0, 1] with λ d >= v a solving
+  // docs/math.md §2 item 3a: the least λ in [0, 1] with λ d >= v a solving
   // d²(1 − v²) λ² − 2 (v a d + v² e·h) λ + v² (a² − k²) = 0.
   const double c2 = d * d * (1 - v * v), c1 = -2 * (v * a * d + v * v * (e.x * h.x + e.y * h.y)),
                c0 = v * v * (a * a - k2), disc = c1 * c1 - 4 * c2 * c0;

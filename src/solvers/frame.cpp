@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// The exact frame of MATH.md §2.2 (internal/frame.hpp).
+// The exact frame of docs/math.md §2.2 (internal/frame.hpp).
 #include "solvers/frame.hpp"
 #include "core/words.hpp"
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// Exact data of a two-robot configuration in the frame of MATH.md §2.2:
+// Exact data of a two-robot configuration in the frame of docs/math.md §2.2:
 // e = K - S, w = D - S, h = D - K, k^2 = |e|^2, A = a^2 = |LS|^2, W = |SD|^2,
 // p = e.w, q = e_perp.w with e_perp = (-e_y, e_x), all exact rationals.
 #ifndef PONYX_INTERNAL_FRAME_HPP
@@ -33,7 +33,7 @@ class Frame {
   Rational &ex, &ey, &wx, &wy, &hx, &hy;
   Rational &k2, &A, &W, &d2;   // |SK|^2, |LS|^2, |SD|^2, |KD|^2
   Rational &p, &q, &eh;        // e.w, e_perp.w, e.h
-  // The differences in α(s) = c0 + c1 s + c2 s² (MATH.md §2.2) that would
+  // The differences in α(s) = c0 + c1 s + c2 s² (docs/math.md §2.2) that would
   // cancel digits in floating point, exact: c0 = gap/(2k²),
   // c2 = −(v − 1)(v + 1)/(2k²); gap <= 0 is the fast-solo case.
   Rational &gap, &v_minus, &v_plus;  // k² − v²a², v − 1, v + 1

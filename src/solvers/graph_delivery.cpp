@@ -68,7 +68,7 @@ Graph_delivery fast_delivery(std::size_t n, const std::vector<Graph_edge>& edges
   }
 
   // Package states (u, c): at node u, carried by agent c. By the relay-chain
-  // lemma (MATH.md §1) some optimal delivery hands over to strictly faster
+  // lemma (docs/math.md §1) some optimal delivery hands over to strictly faster
   // agents only, so every agent carries one contiguous stretch and its
   // first pick-up time is max(E, a_c(u)): each reconstructed schedule is
   // feasible by construction. Transitions: hand over at u to a faster

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// Exact n-robot optimum (MATH.md §4): fixed-chain convex programs solved by
+// Exact n-robot optimum (docs/math.md §4): fixed-chain convex programs solved by
 // a barrier method, certified in rational arithmetic, and a best-first
 // branch and bound over relay chains.
 //
 // Fixed chain c_1..c_k (speeds w_1 < ... < w_k), handover points M_1..M_{k-1},
-// M_0 = S, M_k = D. Unrolling the recursion of MATH.md §4
+// M_0 = S, M_k = D. Unrolling the recursion of docs/math.md §4
 //   h_0 = |p_1 S|/w_1,  h_j = max(h_{j-1} + |M_{j-1} M_j|/w_j, |p_{j+1} M_j|/w_{j+1}),
 //   T = h_{k-1} + |M_{k-1} D|/e_k
 // (e_j = w_j, except that a prefix bound lets the last leg run at e_k >= w_k)
@@ -82,7 +82,7 @@ struct Chain_data {
 };
 
 // The handover times h_0..h_{k-1} and T of the schedule through M (k-1 points),
-// enclosed (the recursion of MATH.md §4; waiting allowed).
+// enclosed (the recursion of docs/math.md §4; waiting allowed).
 std::vector<Interval> schedule_intervals(const Chain_data& c, const std::vector<Point_2>& M,
                                          mpfr_prec_t prec) {
   const std::size_t k = c.k();
@@ -501,7 +501,7 @@ Chain_data make_chain_data(const Instance& in, const std::vector<std::size_t>& c
       throw Input_error("chain[" + std::to_string(j) + "]: no robot " + std::to_string(chain[j]));
     const Robot& r = in.robots[chain[j]];
     if (j > 0 && !(c.w.back() < r.speed))
-      throw Input_error("chain: speeds must increase strictly (MATH.md §1)");
+      throw Input_error("chain: speeds must increase strictly (docs/math.md §1)");
     c.q.push_back(r.position);
     c.w.push_back(r.speed);
   }

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// The certified two-robot solver: MATH.md §2 (paper Section 2, errata fixed).
+// The certified two-robot solver: docs/math.md §2 (paper Section 2, errata fixed).
 //
 // Decisions (which case, which root, which side) are exact: CORE::Expr for
 // expressions with square roots, CGAL's algebraic kernel for polynomial
@@ -44,7 +44,7 @@ namespace {
 
 // Exact (CORE or algebraic-kernel) decisions taken because a double-interval
 // filter could not decide, and the filter's interval evaluations, in this
-// thread: read by solve_two_robot for its statistics (issue 8).
+// thread: read by solve_two_robot for its statistics.
 thread_local std::size_t exact_fallbacks = 0;
 thread_local std::size_t filter_evaluations = 0;
 
@@ -167,7 +167,7 @@ struct Qa_algebra {
   }
 };
 
-// The oval's polynomials in s over Q(a) (MATH.md §2.2): α, α', β² = B and
+// The oval's polynomials in s over Q(a) (docs/math.md §2.2): α, α', β² = B and
 // G = s² − 2αp + W (so that |MD|² = G − 2βq).
 struct Oval_polynomials {
   Poly_qa alpha, dalpha, B, G;
@@ -181,7 +181,7 @@ struct Oval_polynomials {
   }
 };
 
-// MATH.md §2.2: f'(s) = 0 for f = v(a + s) + |MD(s)|. With U = s − α'p,
+// docs/math.md §2.2: f'(s) = 0 for f = v(a + s) + |MD(s)|. With U = s − α'p,
 // V = q(s/k² − αα') the condition Uβ − V = −v|MD|β squares to X + βY = 0,
 // X = BU² + V² − v²BG, Y = 2v²qB − 2UV; hence X² − BY² = 0 (degree 12 over
 // Q(a)), and times its conjugate a → −a, degree 24 over Q. Its roots contain
@@ -358,7 +358,7 @@ using internal::certify_root_sum;
 
 namespace {
 // The solver's convention: slow_speed <= fast_speed, and with equal speeds
-// the "fast" robot is the one nearer to S (so MATH.md §2 item 1 applies).
+// the "fast" robot is the one nearer to S (so docs/math.md §2 item 1 applies).
 bool in_order(const Point_2& S, const Point_2& L, const Point_2& K, const Rational& us,
               const Rational& uf) {
   return us < uf || (us == uf && squared_distance(L, S) >= squared_distance(K, S));

@@ -144,7 +144,7 @@ const Rational& constant(int k) {
   return values[k];
 }
 
-// ---- f(s) = v(a + s) + |MD(s)| on the arc (MATH.md §2.2) -----------------
+// ---- f(s) = v(a + s) + |MD(s)| on the arc (docs/math.md §2.2) -----------------
 // α = c0 + c1 s + c2 s² with c0 = (k² − v²a²)/(2k²), c1 = −v²a/k²,
 // c2 = (1 − v²)/(2k²); β = side·√(s²/k² − α²). In the orthonormal frame
 // (e, e⊥)/k, M − S = k(α, β) and D − S = (p, q)/k, so
@@ -475,7 +475,7 @@ Oval_f<Interval> mpfi_oval(const Frame& f, int side, mpfr_prec_t prec) {
 }
 
 // The handover at s (any number type N of the oval): M = S + α e + β e⊥
-// with β = side·√(s²/k² − α²) (MATH.md §2.2), T = f(s)/u_f, t = (a + s)/u_s.
+// with β = side·√(s²/k² − α²) (docs/math.md §2.2), T = f(s)/u_f, t = (a + s)/u_s.
 template <class N, class Conv>
 Tangent_values<N> handover_at(const Oval_f<N>& F, const Frame& f, int side, const N& s, Conv c) {
   const N s2 = s * s;
@@ -561,7 +561,7 @@ PONYX_DD_CLONES
 std::optional<Tangent_balls> tangent_balls(const Frame& f, int side, const Tangent_isolation& iso,
                                            mpfr_prec_t prec) {
   if (prec > 96 || std::fegetround() != FE_TONEAREST) return std::nullopt;
-  // f's coefficients from the frame's lengths (MATH.md §2.2): α = c0 + c1 s + c2 s²,
+  // f's coefficients from the frame's lengths (docs/math.md §2.2): α = c0 + c1 s + c2 s²,
   // c0 = (k² − v²a²)/(2k²), c1 = −v²a/k², c2 = (1 − v²)/(2k²); not from the
   // frame's exact differences (gap, v -+ 1), whose rationals outgrow 53-bit quotients
   // (a ball then loses some bits where k ≈ va or v ≈ 1, and the width check

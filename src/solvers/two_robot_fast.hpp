@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// The filtered fast path of the two-robot solver (issue 8).
+// The filtered fast path of the two-robot solver.
 //
 // The exact path (src/two_robot.cpp) decides with CORE::Expr and isolates the
 // roots of the degree-12/24 critical polynomial with CGAL's algebraic kernel.
@@ -33,7 +33,7 @@ struct Double_oval_point {
 std::optional<Double_oval_point> double_tangent_minimiser(double a, double v, double k2, double p,
                                                           double q);
 
-/// MATH.md §2 item 2 in double intervals: true/false when decided, nullopt
+/// docs/math.md §2 item 2 in double intervals: true/false when decided, nullopt
 /// when the interval filter cannot tell (the caller asks CORE).
 std::optional<bool> filtered_slow_solo(const Frame& f);
 
@@ -42,7 +42,7 @@ std::optional<bool> filtered_slow_solo(const Frame& f);
 /// valid root's sign (+1, −1), or 0 when segment KD misses F.
 std::optional<int> filtered_straight_root(const Frame& f);
 
-/// A proof, in double intervals, that f(s) = v(a + s) + |MD(s)| (MATH.md
+/// A proof, in double intervals, that f(s) = v(a + s) + |MD(s)| (docs/math.md
 /// §2.2, on D's side `side` of line SK) has a unique global minimiser s* on
 /// the arc [s+, s−], that s* lies in [lo, hi], strictly inside the arc, and
 /// that f'' > 0 on [lo, hi] (f' has exactly one zero there, s*).
@@ -51,7 +51,7 @@ struct Tangent_isolation {
   double f2_lo = 0, f2_hi = 0;  ///< encloses f'' on [lo, hi] (and is > 0)
 };
 
-/// MATH.md §2 item 3b by the filtered path; nullopt when it cannot prove the
+/// docs/math.md §2 item 3b by the filtered path; nullopt when it cannot prove the
 /// minimiser (the caller then uses the exact kernel). Needs v > 1, q != 0.
 /// `start` replaces the plain-double guess (tests: a start in the basin of
 /// a local, not global, minimum must be declined).

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// Formulas of MATH.md §2 written once over a number-type adaptor `Ops`, so
+// Formulas of docs/math.md §2 written once over a number-type adaptor `Ops`, so
 // that the exact predicates (CORE::Expr), the MPFI enclosures and the
 // double-interval filters evaluate the same expression. An adaptor maps a
 // Rational to its type (o(q)), takes square roots (o.sqrt) and, for

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// A comparison run (issue 4): the online algorithm and the grid
+// A comparison run: the online algorithm and the grid
 // approximation against the certified exact n-robot optimum on random
 // instances.
 #ifndef PONYX_COMPARE_HPP

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// Floating-point two-robot solvers: foils for validation (issue 6) and the
+// Floating-point two-robot solvers: foils for validation and the
 // speed anchor for benchmarks. Never used for a certified answer; every
 // number here is a plain double.
 #ifndef PONYX_FLOAT_SOLVERS_HPP
@@ -15,7 +15,7 @@ namespace ponyx {
 struct Float_result {
   bool ok = false;
   std::string failure;     ///< why not ok (not applicable, no convergence)
-  std::string case_label;  ///< the solver's own case decision (MATH.md §2 names)
+  std::string case_label;  ///< the solver's own case decision (docs/math.md §2 names)
   double T = 0;            ///< delivery time
   bool has_handover = false;
   double x = 0, y = 0, t = 0;  ///< handover point and time
@@ -36,7 +36,7 @@ Float_result float_sampling(const Instance& instance, int samples = 720);
 Float_result float_nlopt(const Instance& instance);
 
 /// float-newton: the lean double solver (the speed anchor of bench/): the
-/// case tests of MATH.md §2 in double, the straight case's quadratic, and
+/// case tests of docs/math.md §2 in double, the straight case's quadratic, and
 /// for the tangent case the certified fast path's first phase (24 samples of
 /// f(s) on the oval, golden section, Newton on f') without its proof.
 Float_result float_newton(const Instance& instance);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// A reproducible check of the paper's numeric claims (issue 5): everything
+// A reproducible check of the paper's numeric claims: everything
 // computed by the engine, nothing copied.
 #ifndef PONYX_PAPER_CLAIMS_HPP
 #define PONYX_PAPER_CLAIMS_HPP
@@ -30,7 +30,7 @@ struct Claim {
 };
 
 struct Paper_claims_options {
-  std::size_t random_two_robot = 10000;  ///< Theorem 4.1 instances (issue: 1e5 in the full run)
+  std::size_t random_two_robot = 10000;  ///< Theorem 4.1 instances (the full run: 1e5)
   std::size_t random_n_robot = 200;      ///< Theorem 4.3 instances per n
   std::uint64_t seed = 1;
   std::size_t worst_case_trials = 5;

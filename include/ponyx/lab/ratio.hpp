@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// Competitive ratios (paper Section 4; MATH.md §5) and a search for the
+// Competitive ratios (paper Section 4; docs/math.md §5) and a search for the
 // worst instances of the online algorithm.
 #ifndef PONYX_RATIO_HPP
 #define PONYX_RATIO_HPP

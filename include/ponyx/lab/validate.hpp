@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// Validation runs (issue 6): the certified engine as the oracle for
+// Validation runs: the certified engine as the oracle for
 // floating-point solvers, on random or adversarial instance families.
 #ifndef PONYX_VALIDATE_HPP
 #define PONYX_VALIDATE_HPP
