@@ -120,7 +120,12 @@ target_link_libraries(ponyx_lab
   PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json ${MPFI_LIBRARY} mpfr NLopt::nlopt Eigen3::Eigen)
 
 # --- the command-line tool (thin: parse, call the library, print) ----------
-add_executable(ponyx_cli src/cli/main.cpp)
+add_executable(ponyx_cli
+  src/cli/main.cpp src/cli/cli.cpp
+  src/cli/cmd_solve.cpp src/cli/cmd_plot.cpp src/cli/cmd_batch.cpp
+  src/cli/cmd_ratio.cpp src/cli/cmd_worst_case.cpp src/cli/cmd_validate.cpp
+  src/cli/cmd_generate.cpp src/cli/cmd_paper_claims.cpp src/cli/cmd_compare.cpp)
+target_include_directories(ponyx_cli PRIVATE src)
 set_target_properties(ponyx_cli PROPERTIES OUTPUT_NAME ponyx
   # an installed ponyx finds its libraries from any prefix
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

@@ -165,7 +165,7 @@ TEST(Grid, DegenerateInputsAndBudget) {
     Grid_options tiny = o;
     tiny.epsilon_prime = Rational(1, 100000);
     tiny.max_nodes = 1000;
-    EXPECT_THROW(solve_grid(base, with_grid(tiny)), Input_error);
+    EXPECT_THROW(solve_grid(base, with_grid(tiny)), Budget_error);
     tiny.neighbours = 6;
     EXPECT_THROW(solve_grid(base, with_grid(tiny)), Input_error);
     tiny.neighbours = 4;

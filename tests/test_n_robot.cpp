@@ -339,7 +339,7 @@ TEST(NRobot, DegenerateInputs) {
   }
   {
     Instance in = base;  // the node budget is a clear error, not a hang
-    EXPECT_THROW(solve_exact(in, with_exact(1e-9, 1)), Unsupported_error);
+    EXPECT_THROW(solve_exact(in, with_exact(1e-9, 1)), Budget_error);
     EXPECT_THROW(solve_exact(in, with_exact(0, 10)), Input_error);
   }
 }

@@ -79,5 +79,21 @@ TEST(Online, HundredThousandRobots) {
   EXPECT_TRUE(on.delivery_time.relative_width_at_most(64) || on.delivery_time.exact);
 }
 
+TEST(Results, GuaranteeSaysWhatDeliveryTimeEncloses) {
+  const Instance in = bundled_instance("example-4-2");
+  EXPECT_EQ(solve(in, Method::two_robot).guarantee, Guarantee::optimal);
+  EXPECT_EQ(solve(in, Method::exact).guarantee, Guarantee::optimal);
+  const Result on = solve(in, Method::online);
+  EXPECT_EQ(on.guarantee, Guarantee::algorithm_value);
+  EXPECT_TRUE(on.certified);
+  Solve_options coarse;
+  coarse.grid.epsilon_prime = Rational(1, 2);
+  const Result grid = solve(in, Method::grid, coarse);
+  EXPECT_EQ(grid.guarantee, Guarantee::approximation);
+  EXPECT_FALSE(grid.certified);
+  EXPECT_FALSE(grid.guarantee_bound.empty());
+  EXPECT_STREQ(to_string(Guarantee::algorithm_value), "algorithm-value");
+}
+
 }  // namespace
 }  // namespace ponyx::test

@@ -243,9 +243,9 @@ TEST(Predicates, ApolloniusCircle) {
 TEST(Predicates, ArrivalAndRegionF) {
   Two_robot_configuration c{P("0", "0"), P("10", "0"), P("0", "0"), P("3", "0"), 1, 2, "s", "f"};
   // M = (1, 0): |KM| = 2 = v |SM|: an exact tie, decided exactly.
-  EXPECT_EQ(compare_arrival(c, P("1", "0")), 0);
-  EXPECT_LT(compare_arrival(c, P("0.5", "0")), 0);  // the message arrives first
-  EXPECT_GT(compare_arrival(c, P("2", "0")), 0);
+  EXPECT_EQ(compare_arrival(c, P("1", "0")), Sign::zero);
+  EXPECT_EQ(compare_arrival(c, P("0.5", "0")), Sign::negative);  // the message arrives first
+  EXPECT_EQ(compare_arrival(c, P("2", "0")), Sign::positive);
   EXPECT_TRUE(has_on_region_F(c, c.S));
   EXPECT_FALSE(has_on_region_F(c, c.K));
   EXPECT_FALSE(has_on_region_F(c, c.D));
@@ -275,7 +275,7 @@ TEST(Predicates, SegmentTangentToDisk) {
   Apollonius_circle_2 circle = apollonius_circle(c.S, c.K, c.v());
   EXPECT_EQ(circle.center, P("-9/4", "0"));
   EXPECT_EQ(circle.squared_radius, q("225/16"));
-  EXPECT_EQ(compare_arrival(c, P("0", "3")), 0);  // the tangency point: an exact tie
+  EXPECT_EQ(compare_arrival(c, P("0", "3")), Sign::zero);  // the tangency point: an exact tie
   EXPECT_TRUE(segment_KD_meets_region_F(c));      // touches F in one point: 3a
   Result r = solve_two_robot(c, all_values);
   EXPECT_EQ(r.case_label, "straight");

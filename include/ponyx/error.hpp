@@ -19,6 +19,13 @@ class Unsupported_error : public Input_error {
   using Input_error::Input_error;
 };
 
+/// A budget of the search ran out (--max-nodes of `exact` and `grid`): the
+/// instance is not wrong, the run was bounded. CLI exit code 2.
+class Budget_error : public Unsupported_error {
+ public:
+  using Unsupported_error::Unsupported_error;
+};
+
 /// Something that must not happen (a proof step that failed). CLI exit code 1.
 class Internal_error : public std::runtime_error {
  public:

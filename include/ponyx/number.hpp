@@ -9,6 +9,9 @@
 
 namespace ponyx {
 
+/// The sign of an exact predicate (CGAL's Sign, without CGAL).
+enum class Sign { negative = -1, zero = 0, positive = 1 };
+
 /// Exact rational number (GMP). Inputs are never rounded. Values must be
 /// canonical, as GMP's arithmetic assumes: a Rational built from a numerator
 /// and a denominator by hand (`Rational(106, 100)`) needs `canonicalize()`

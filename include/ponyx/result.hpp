@@ -24,6 +24,14 @@ enum class Two_robot_case {
 };
 const char* to_string(Two_robot_case c);
 
+/// What a result's delivery_time encloses.
+enum class Guarantee {
+  optimal,          ///< the optimum T_opt (two-robot, single-robot, exact)
+  algorithm_value,  ///< the delivery time of the method's own schedule (online: Algorithm 4)
+  approximation     ///< an achieved schedule within the stated bound of T_opt (grid)
+};
+const char* to_string(Guarantee g);
+
 struct Handover {
   std::string from, to;
   Certified_number time;  ///< both robots are at `point` at this time
@@ -59,8 +67,12 @@ struct Result {
   /// `exact` (n robots): (upper - lower) / upper of delivery_time, the
   /// proved optimality gap of the returned schedule.
   std::optional<double> relative_gap;
-  /// What a non-certified method guarantees (grid: the paper's bound).
-  std::string guarantee;
+  /// What delivery_time encloses. (`certified` says whether that is proved
+  /// optimal: true for optimal and algorithm_value, false for approximation.)
+  Guarantee guarantee = Guarantee::optimal;
+  /// The bound an approximation meets, in words (grid: the paper's
+  /// √2 T_opt + ε'); JSON field "guarantee".
+  std::string guarantee_bound;
   /// Robots' routes (grid method).
   std::vector<Trajectory> trajectories;
   /// Counters of the search (e.g. branch-and-bound nodes), for --stats.

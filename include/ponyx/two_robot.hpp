@@ -43,8 +43,8 @@ Apollonius_circle_2 apollonius_circle(const Point_2& S, const Point_2& K, const 
 
 /// Sign of (arrival time of the message carried by the slow robot at M) -
 /// (arrival time of the fast robot at M) = (a + |SM|) - |KM|/v: negative
-/// when the slow robot brings the message first. M in F iff sign <= 0.
-int compare_arrival(const Two_robot_configuration& c, const Point_2& M);
+/// when the slow robot brings the message first. M in F iff the sign is not positive.
+Sign compare_arrival(const Two_robot_configuration& c, const Point_2& M);
 
 /// M in F = {M : |KM| >= v (a + |SM|)} (docs/math.md §2 item 3).
 bool has_on_region_F(const Two_robot_configuration& c, const Point_2& M);

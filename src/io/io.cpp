@@ -471,9 +471,9 @@ class Compact_writer {
     strings(r.chain);
     key("delivery_time");
     certified(r.delivery_time);
-    if (!r.guarantee.empty()) {
+    if (!r.guarantee_bound.empty()) {
       key("guarantee");
-      string(r.guarantee);
+      string(r.guarantee_bound);
     }
     key("handovers");
     open('[');
@@ -573,7 +573,7 @@ json internal::result_json(const Result& r) {
     j["parameter"] = {{"name", r.parameter_name}, {"value", to_json(*r.parameter)}};
   if (r.relative_gap) j["relative_gap"] = *r.relative_gap;
   j["schema_version"] = result_schema_version;
-  if (!r.guarantee.empty()) j["guarantee"] = r.guarantee;
+  if (!r.guarantee_bound.empty()) j["guarantee"] = r.guarantee_bound;
   if (!r.trajectories.empty()) {
     json ts = json::array();
     for (const Trajectory& t : r.trajectories) {

@@ -279,7 +279,7 @@ class Search {
     bool fresh = false;
     std::uint32_t& head = head_.find(key(at), kNone, fresh);
     if (fresh && ++stats_.nodes_labelled > o_.max_nodes)
-      throw Input_error("grid: the search needs more than --max-nodes=" + std::to_string(o_.max_nodes) +
+      throw Budget_error("grid: the search needs more than --max-nodes=" + std::to_string(o_.max_nodes) +
                         " grid vertices (N = " + std::to_string(N_) +
                         "); raise --max-nodes or --epsilon");
     const int rank = robots_[carrier].rank;
@@ -449,6 +449,7 @@ Result solve_grid(const Instance& in, const Solve_options& so, Grid_stats* stats
     Result r;
     r.method = "grid";
     r.certified = false;
+    r.guarantee = Guarantee::approximation;
     r.case_label = "source-is-destination";
     r.delivery_time = Certified_number::from_rational(0);
     if (stats_out) *stats_out = stats;
@@ -510,7 +511,8 @@ Result solve_grid(const Instance& in, const Solve_options& so, Grid_stats* stats
              : fits128 ? run_grid<int128>(in, so, o, stats, f, robots, lo, hi, M)
                        : run_grid<Integer>(in, so, o, stats, f, robots, lo, hi, M);
   const std::string eps = to_exact_string(o.epsilon_prime);
-  r.guarantee = o.neighbours == 4
+  r.guarantee = Guarantee::approximation;
+  r.guarantee_bound = o.neighbours == 4
                     ? "T <= sqrt(2) T_opt + " + eps + " (paper Theorem 3.2, epsilon' = " + eps + ")"
                     : "T <= sqrt(4 - 2 sqrt 2) T_opt + " + eps +
                           " (Theorem 3.2's argument with the octile metric, stretch 1.0824; epsilon' = " + eps + ")";

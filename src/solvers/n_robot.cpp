@@ -663,7 +663,7 @@ Result solve_exact(const Instance& in, const Solve_options& so, Exact_stats* sta
     if (settled(node.bound.lower)) break;
     open.pop();
     if (++stats.nodes > o.max_nodes)
-      throw Unsupported_error("exact: more than " + std::to_string(o.max_nodes) +
+      throw Budget_error("exact: more than " + std::to_string(o.max_nodes) +
                               " branch-and-bound nodes (raise --max-nodes)");
     const std::vector<std::size_t>& prefix = node.bound.chain;
     // A lower bound for every chain extending `prefix` by robot j, from two

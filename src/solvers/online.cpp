@@ -13,6 +13,7 @@ Result solve_online(const Instance& in, const Solve_options& options) {
   Result r;
   r.method = "online";
   r.certified = true;  // certified value of Algorithm 4's delivery time (not of the optimum)
+  r.guarantee = Guarantee::algorithm_value;
   r.case_label = "online";
   const Rational sd2 = squared_distance(in.source, in.destination);
   if (sd2 == 0) {

@@ -397,15 +397,24 @@ Apollonius_circle_2 apollonius_circle(const Point_2& S, const Point_2& K, const 
   return {C, v * v * squared_distance(S, K) / (m * m)};
 }
 
-int compare_arrival(const Two_robot_configuration& c, const Point_2& M) {
+const char* to_string(Guarantee g) {
+  switch (g) {
+    case Guarantee::optimal: return "optimal";
+    case Guarantee::algorithm_value: return "algorithm-value";
+    case Guarantee::approximation: return "approximation";
+  }
+  return "?";
+}
+
+Sign compare_arrival(const Two_robot_configuration& c, const Point_2& M) {
   Expr_ops o;
   Expr slow = o.sqrt(o(squared_distance(c.L, c.S))) + o.sqrt(o(squared_distance(c.S, M)));
   Expr fast = o.sqrt(o(squared_distance(c.K, M))) / o(c.v());
-  return expr_sign(slow - fast);
+  return static_cast<Sign>(expr_sign(slow - fast));
 }
 
 bool has_on_region_F(const Two_robot_configuration& c, const Point_2& M) {
-  return compare_arrival(c, M) <= 0;
+  return compare_arrival(c, M) != Sign::positive;
 }
 
 namespace {

@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Options the commands share, resource limits, files.
+#include "cli/cli.hpp"
+
+#include <ponyx/error.hpp>
+#include <ponyx/number.hpp>
+
+#include <sys/resource.h>
+#include <sys/time.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace ponyx::cli {
+
+bool memory_limited = false;  // read by main's out-of-memory handler
+
+namespace {
+void on_timeout(int) {
+  const char msg[] = "ponyx: error: time limit exceeded (--timeout)\n";
+  ssize_t ignored = write(2, msg, sizeof msg - 1);
+  (void)ignored;
+  _exit(2);
+}
+}  // namespace
+
+void add_limit_options(CLI::App& sub, Limits& limits) {
+  sub.add_option("--timeout", limits.timeout_seconds, "Give up after SECONDS (exit 2); 0: no limit")
+      ->check(CLI::Range(0.0, 1e7));
+  sub.add_option("--max-memory", limits.max_memory_mib, "Give up beyond MIB of memory (exit 2); 0: no limit");
+}
+
+void apply_limits(const Limits& limits) {
+  if (limits.timeout_seconds > 0) {
+    std::signal(SIGALRM, on_timeout);
+    itimerval t{};
+    t.it_value.tv_sec = static_cast<time_t>(limits.timeout_seconds);
+    t.it_value.tv_usec =
+        static_cast<suseconds_t>((limits.timeout_seconds - static_cast<double>(t.it_value.tv_sec)) * 1e6);
+    setitimer(ITIMER_REAL, &t, nullptr);
+  }
+  if (limits.max_memory_mib > 0) {
+    rlimit r{};
+    r.rlim_cur = r.rlim_max = static_cast<rlim_t>(limits.max_memory_mib) << 20;
+    if (setrlimit(RLIMIT_AS, &r) != 0) throw Input_error("--max-memory: cannot set the limit");
+    memory_limited = true;
+  }
+}
+
+void add_solver_options(CLI::App& sub, Solver_flags& f) {
+  sub.add_option("--method", f.method,
+                 "auto | two-robot | online | exact | grid | float-closed-form | float-sampling | float-nlopt | float-newton")
+      ->capture_default_str();
+  sub.add_option("--bits", f.bits, "Relative width of every enclosure <= 2^-BITS (1..10000)")
+      ->capture_default_str();
+  add_limit_options(sub, f.limits);
+  sub.add_option("--gap", f.gap, "Method exact: target relative gap of the certified interval")
+      ->check(CLI::Range(1e-30, 0.5))
+      ->capture_default_str();
+  sub.add_option("--max-nodes", f.max_nodes,
+                 "Budget (exit 2 beyond): method exact, branch-and-bound nodes (default 10^6); "
+                 "method grid, grid vertices labelled (default 5*10^6, about 1 GB)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{4000000000}));
+  sub.add_option("--epsilon", f.epsilon, "Method grid: epsilon' of Theorem 3.2 (a time; exact decimal or p/q)")
+      ->capture_default_str();
+  sub.add_option("--neighbours", f.neighbours, "Method grid: 4 (the paper's grid) or 8 (with diagonals)")
+      ->check(CLI::IsMember({4, 8}))
+      ->capture_default_str();
+}
+
+void check_bits(int bits) {
+  if (bits < 1 || bits > 10000) throw Input_error("--bits: must be between 1 and 10000");
+}
+
+bool is_float_method(const Solver_flags& f) { return f.method.rfind("float-", 0) == 0; }
+
+Method method_of(const Solver_flags& f) {
+  return is_float_method(f) ? Method::automatic : parse_method(f.method);
+}
+
+Solve_options solve_options_of(const Solver_flags& f) {
+  Solve_options o;
+  o.bits = f.bits;
+  o.exact.gap = f.gap;
+  if (f.max_nodes) o.exact.max_nodes = o.grid.max_nodes = f.max_nodes;
+  std::string why;
+  if (!parse_rational(f.epsilon, o.grid.epsilon_prime, why) || o.grid.epsilon_prime <= 0)
+    throw Input_error("--epsilon: expected a positive number, got '" + f.epsilon + "'");
+  o.grid.neighbours = f.neighbours;
+  return o;
+}
+
+Algebraic_output algebraic_level(const std::string& a) {
+  return a == "none"        ? Algebraic_output::none
+         : a == "parameter" ? Algebraic_output::parameter
+                            : Algebraic_output::all;
+}
+
+std::string read_input(const std::string& path) {
+  std::ostringstream ss;
+  if (path == "-") {
+    ss << std::cin.rdbuf();
+    return ss.str();
+  }
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw Input_error("FILE: cannot open '" + path + "'");
+  ss << file.rdbuf();
+  return ss.str();
+}
+
+void write_file(const std::string& path, const std::string& text, const std::string& option) {
+  std::ofstream f(path);
+  if (!(f << text)) throw Input_error(option + ": cannot write '" + path + "'");
+}
+
+}  // namespace ponyx::cli

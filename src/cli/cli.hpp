@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// The ponyx tool's pieces: one file per command (cmd_*.cpp), the options
+// they share and the resource limits here (cli.cpp), dispatch in main.cpp.
+// The tool only parses, calls the library and prints (docs/cli.md).
+#ifndef PONYX_CLI_CLI_HPP
+#define PONYX_CLI_CLI_HPP
+
+#include <ponyx/options.hpp>
+#include <ponyx/solve.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <cstddef>
+#include <functional>
+#include <string>
+
+namespace ponyx::cli {
+
+/// A registered subcommand and what it does when it was the one parsed.
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<void()> run;
+};
+
+/// --timeout and --max-memory (every command).
+struct Limits {
+  double timeout_seconds = 0;
+  std::size_t max_memory_mib = 0;
+};
+void add_limit_options(CLI::App& sub, Limits& limits);
+/// Arms the timer and the address-space limit; their breach ends the process
+/// with exit status 2 and a message.
+void apply_limits(const Limits& limits);
+
+/// The method and its options (solve, batch, plot).
+struct Solver_flags {
+  std::string method = "auto";
+  int bits = 64;
+  double gap = 1e-9;
+  std::size_t max_nodes = 0;  // 0: each method's default
+  std::string epsilon = "1/10";
+  int neighbours = 4;
+  Limits limits;
+};
+void add_solver_options(CLI::App& sub, Solver_flags& flags);
+/// --bits within 1..10000 (Input_error otherwise).
+void check_bits(int bits);
+bool is_float_method(const Solver_flags& flags);
+/// The library method (float baselines: automatic; they are run apart).
+Method method_of(const Solver_flags& flags);
+/// bits and the per-method options from the flags (Input_error on a bad --epsilon).
+Solve_options solve_options_of(const Solver_flags& flags);
+Algebraic_output algebraic_level(const std::string& name);
+
+/// A file's text, or standard input for "-" (Input_error if it cannot be read).
+std::string read_input(const std::string& path);
+/// Writes text to a file (Input_error naming `option` if that fails).
+void write_file(const std::string& path, const std::string& text, const std::string& option);
+
+Command add_solve(CLI::App& app);
+Command add_plot(CLI::App& app);
+Command add_batch(CLI::App& app);
+Command add_ratio(CLI::App& app);
+Command add_worst_case(CLI::App& app);
+Command add_validate(CLI::App& app);
+Command add_generate(CLI::App& app);
+Command add_paper_claims(CLI::App& app);
+Command add_compare(CLI::App& app);
+
+}  // namespace ponyx::cli
+
+#endif

@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// ponyx batch: JSON Lines in, one result line per input line out, in order
+// (docs/cli.md "batch").
+#include "cli/cli.hpp"
+
+#include <ponyx/batch.hpp>
+#include <ponyx/error.hpp>
+
+#include <unistd.h>
+
+#include <chrono>
+#include <iostream>
+#include <memory>
+
+namespace ponyx::cli {
+
+Command add_batch(CLI::App& app) {
+  struct Flags {
+    Solver_flags solver;
+    std::string algebraic = "none", shard = "0/1";
+    unsigned threads = 0;
+    bool progress = false, stats = false;
+  };
+  auto f = std::make_shared<Flags>();
+  CLI::App* sub = app.add_subcommand(
+      "batch", "Solve JSON Lines from standard input; one result line per input line, in order");
+  add_solver_options(*sub, f->solver);
+  sub->add_option("--algebraic", f->algebraic, "all | parameter | none")
+      ->check(CLI::IsMember({"all", "parameter", "none"}))
+      ->capture_default_str();
+  sub->add_option("--threads", f->threads, "Worker threads (0: all cores)")->capture_default_str();
+  sub->add_option("--shard", f->shard, "Process only lines L with (L-1) % N == I, as I/N")->capture_default_str();
+  sub->add_flag("--progress", f->progress, "Progress on stderr (default when stderr is a terminal)");
+  sub->add_flag("--stats", f->stats,
+                "Add each method's counters to the result (two-robot: exact_fallbacks, "
+                "filter_evaluations); batch: a summary line on stderr");
+  return {sub, [f] {
+            apply_limits(f->solver.limits);
+            Batch_options options;
+            options.method = method_of(f->solver);
+            check_bits(f->solver.bits);
+            options.solve = solve_options_of(f->solver);
+            options.solve.algebraic = algebraic_level(f->algebraic);
+            options.solve.statistics = f->stats;
+            options.threads = f->threads;
+            options.progress = f->progress || isatty(2);
+            const auto slash = f->shard.find('/');
+            try {
+              if (slash == std::string::npos) throw std::invalid_argument(f->shard);
+              options.shard_index = std::stoul(f->shard.substr(0, slash));
+              options.shard_count = std::stoul(f->shard.substr(slash + 1));
+            } catch (const std::exception&) {
+              throw Input_error("--shard: expected I/N, got '" + f->shard + "'");
+            }
+            std::ios::sync_with_stdio(false);
+            const auto start = std::chrono::steady_clock::now();
+            const Batch_stats st = run_batch(std::cin, std::cout, options);
+            if (f->stats) {
+              const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+              std::cerr << "ponyx batch: " << st.lines << " lines, " << st.solved << " results, " << st.errors
+                        << " errors, " << st.exact_fallbacks << " results with an exact fallback, "
+                        << (s > 0 ? static_cast<double>(st.lines) / s : 0.0) << " lines/s\n";
+            }
+          }};
+}
+
+}  // namespace ponyx::cli

@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// ponyx solve FILE: one instance, one JSON result (docs/cli.md "solve").
+#include "cli/cli.hpp"
+
+#include <ponyx/io.hpp>
+#include <ponyx/lab/float_solvers.hpp>
+#include <ponyx/lab/json.hpp>
+#include <ponyx/svg.hpp>
+
+#include <iostream>
+#include <memory>
+
+namespace ponyx::cli {
+
+Command add_solve(CLI::App& app) {
+  struct Flags {
+    Solver_flags solver;
+    std::string file, svg_out, algebraic = "all";
+    bool stats = false;
+  };
+  auto f = std::make_shared<Flags>();
+  CLI::App* sub = app.add_subcommand("solve", "Solve one JSON instance; print the JSON result");
+  sub->add_option("FILE", f->file, "Instance file (JSON), or - for standard input")->required();
+  sub->add_option("--svg", f->svg_out, "Also draw the solution into OUT.svg");
+  add_solver_options(*sub, f->solver);
+  sub->add_option("--algebraic", f->algebraic, "Defining polynomials for: all values, the parameter only, or none")
+      ->check(CLI::IsMember({"all", "parameter", "none"}))
+      ->capture_default_str();
+  sub->add_flag("--stats", f->stats,
+                "Add each method's counters to the result (two-robot: exact_fallbacks, "
+                "filter_evaluations); batch: a summary line on stderr");
+  return {sub, [f] {
+            apply_limits(f->solver.limits);
+            const Method m = method_of(f->solver);
+            check_bits(f->solver.bits);
+            const Instance instance = parse_instance(read_input(f->file));
+            if (is_float_method(f->solver)) {
+              std::cout << to_json(solve_float(f->solver.method, instance), f->solver.method) << '\n';
+              return;
+            }
+            Solve_options options = solve_options_of(f->solver);
+            options.algebraic = algebraic_level(f->algebraic);
+            options.statistics = f->stats;
+            const Result r = solve(instance, m, options);
+            if (!f->svg_out.empty()) write_file(f->svg_out, render_svg(instance, r), "--svg");
+            std::cout << to_json(r) << '\n';
+          }};
+}
+
+}  // namespace ponyx::cli
