@@ -61,12 +61,14 @@ endif()
 
 # The settings every library target of ponyx builds with: the private
 # headers next to the sources, MPFI, the same CGAL defines in every
-# translation unit, directed-rounding hygiene, the warnings.
+# translation unit, directed-rounding hygiene, the warnings, hidden symbols.
 function(ponyx_library_settings target)
   target_include_directories(${target} PRIVATE ${MPFI_INCLUDE_DIR} ${PROJECT_SOURCE_DIR}/src)
   target_compile_definitions(${target} PRIVATE CGAL_USE_MPFI)
   target_compile_options(${target} PRIVATE ${PONYX_FP_FLAGS} ${PONYX_WARN_FLAGS} ${PONYX_CGAL_WARN_FLAGS})
-  set_target_properties(${target} PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+  # Only what the ponyx headers declare is exported (include/ponyx/export.hpp).
+  set_target_properties(${target} PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0
+                                             CXX_VISIBILITY_PRESET hidden)
 endfunction()
 
 # --- the library: layers core <- solvers <- solve <- io (docs/architecture.md) ---

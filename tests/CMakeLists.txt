@@ -81,6 +81,10 @@ if(BUILD_SHARED_LIBS)
   add_test(NAME core_library_links_no_nlopt
     COMMAND sh -c "readelf -d \"$1\" | grep -q NEEDED && ! readelf -d \"$1\" | grep -qi nlopt" sh $<TARGET_FILE:ponyx>)
   set_tests_properties(core_library_links_no_nlopt PROPERTIES LABELS unit)
+  # Hidden visibility: CGAL's and CORE's own functions are not exported.
+  add_test(NAME library_exports_no_cgal_functions
+    COMMAND sh -c "nm -D --defined-only -C \"$1\" | grep -q 'ponyx::solve' && ! nm -D --defined-only -C \"$1\" | awk '{\$1=\"\"; \$2=\"\"; print}' | grep -Eq '^ +([a-z_]+ )?(CGAL|CORE)::'" sh $<TARGET_FILE:ponyx>)
+  set_tests_properties(library_exports_no_cgal_functions PROPERTIES LABELS unit)
 endif()
 
 # Every output the CLI gives on the bundled data, and every bundled instance

@@ -4,12 +4,15 @@
 #ifndef PONYX_BATCH_HPP
 #define PONYX_BATCH_HPP
 
+#include <ponyx/export.hpp>
+
 #include <ponyx/io.hpp>
 #include <ponyx/solve.hpp>
 
 #include <cstddef>
 #include <iosfwd>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx {
 
 struct Batch_options {
@@ -40,4 +43,5 @@ Batch_stats run_batch(std::istream& in, std::ostream& out, const Batch_options& 
 
 }  // namespace ponyx
 
+PONYX_END_EXPORTS
 #endif

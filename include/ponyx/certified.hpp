@@ -5,12 +5,15 @@
 #ifndef PONYX_CERTIFIED_HPP
 #define PONYX_CERTIFIED_HPP
 
+#include <ponyx/export.hpp>
+
 #include <ponyx/number.hpp>
 
 #include <optional>
 #include <string>
 #include <vector>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx {
 
 /// A real algebraic number: the unique root of `polynomial` in [lower, upper].
@@ -39,4 +42,5 @@ struct Certified_number {
 
 }  // namespace ponyx
 
+PONYX_END_EXPORTS
 #endif

@@ -2,9 +2,12 @@
 #ifndef PONYX_ERROR_HPP
 #define PONYX_ERROR_HPP
 
+#include <ponyx/export.hpp>
+
 #include <stdexcept>
 #include <string>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx {
 
 /// Bad input or usage: the message names the offending field. CLI exit code 2.
@@ -34,4 +37,5 @@ class Internal_error : public std::runtime_error {
 
 }  // namespace ponyx
 
+PONYX_END_EXPORTS
 #endif

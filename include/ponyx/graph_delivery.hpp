@@ -6,12 +6,15 @@
 #ifndef PONYX_GRAPH_DELIVERY_HPP
 #define PONYX_GRAPH_DELIVERY_HPP
 
+#include <ponyx/export.hpp>
+
 #include <ponyx/number.hpp>
 
 #include <cstddef>
 #include <string>
 #include <vector>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx {
 
 /// An undirected edge of positive rational length.
@@ -77,4 +80,5 @@ Graph_delivery fast_delivery(std::size_t nodes, const std::vector<Graph_edge>& e
 
 }  // namespace ponyx
 
+PONYX_END_EXPORTS
 #endif

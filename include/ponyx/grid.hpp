@@ -7,12 +7,15 @@
 #ifndef PONYX_GRID_HPP
 #define PONYX_GRID_HPP
 
+#include <ponyx/export.hpp>
+
 #include <ponyx/instance.hpp>
 #include <ponyx/result.hpp>
 #include <ponyx/options.hpp>
 
 #include <cstddef>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx {
 
 struct Grid_stats {
@@ -36,4 +39,5 @@ Result solve_grid(const Instance& instance, const Solve_options& options = {},
 
 }  // namespace ponyx
 
+PONYX_END_EXPORTS
 #endif

@@ -3,11 +3,14 @@
 #ifndef PONYX_INSTANCE_HPP
 #define PONYX_INSTANCE_HPP
 
+#include <ponyx/export.hpp>
+
 #include <ponyx/number.hpp>
 
 #include <string>
 #include <vector>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx {
 
 /// A point of the plane with exact rational coordinates.
@@ -54,4 +57,5 @@ void validate_instance(const Instance& instance);
 
 }  // namespace ponyx
 
+PONYX_END_EXPORTS
 #endif

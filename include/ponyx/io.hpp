@@ -3,12 +3,15 @@
 #ifndef PONYX_IO_HPP
 #define PONYX_IO_HPP
 
+#include <ponyx/export.hpp>
+
 #include <ponyx/instance.hpp>
 #include <ponyx/result.hpp>
 
 #include <string>
 #include <string_view>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx {
 
 struct Parse_limits {
@@ -32,4 +35,5 @@ std::string to_json(const Instance& instance, int indent = 2);
 
 }  // namespace ponyx
 
+PONYX_END_EXPORTS
 #endif

@@ -12,6 +12,8 @@
 #ifndef PONYX_N_ROBOT_HPP
 #define PONYX_N_ROBOT_HPP
 
+#include <ponyx/export.hpp>
+
 #include <ponyx/instance.hpp>
 #include <ponyx/result.hpp>
 #include <ponyx/options.hpp>
@@ -19,6 +21,7 @@
 #include <cstddef>
 #include <vector>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx {
 
 /// A fixed chain's certified answer. `lower <= min over handover points of
@@ -68,4 +71,5 @@ Result solve_exact(const Instance& instance, const Solve_options& options = {},
 
 }  // namespace ponyx
 
+PONYX_END_EXPORTS
 #endif

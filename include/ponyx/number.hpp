@@ -3,10 +3,13 @@
 #ifndef PONYX_NUMBER_HPP
 #define PONYX_NUMBER_HPP
 
+#include <ponyx/export.hpp>
+
 #include <gmpxx.h>
 #include <string>
 #include <string_view>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx {
 
 /// The sign of an exact predicate (CGAL's Sign, without CGAL).
@@ -63,4 +66,5 @@ Rational exact_rational(double x);
 
 }  // namespace ponyx
 
+PONYX_END_EXPORTS
 #endif

@@ -4,10 +4,13 @@
 #ifndef PONYX_ONLINE_HPP
 #define PONYX_ONLINE_HPP
 
+#include <ponyx/export.hpp>
+
 #include <ponyx/instance.hpp>
 #include <ponyx/result.hpp>
 #include <ponyx/options.hpp>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx {
 
 /// Algorithm 4's delivery time, exact: the minimum is chosen by exact
@@ -18,4 +21,5 @@ Result solve_online(const Instance& instance, const Solve_options& options = {})
 
 }  // namespace ponyx
 
+PONYX_END_EXPORTS
 #endif

@@ -6,10 +6,13 @@
 #ifndef PONYX_OPTIONS_HPP
 #define PONYX_OPTIONS_HPP
 
+#include <ponyx/export.hpp>
+
 #include <ponyx/number.hpp>
 
 #include <cstddef>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx {
 
 /// Which values get their defining integer polynomial and isolating interval.
@@ -69,4 +72,5 @@ inline Solve_options describing(Algebraic_output what) {
 
 }  // namespace ponyx
 
+PONYX_END_EXPORTS
 #endif

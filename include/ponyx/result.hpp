@@ -3,6 +3,8 @@
 #ifndef PONYX_RESULT_HPP
 #define PONYX_RESULT_HPP
 
+#include <ponyx/export.hpp>
+
 #include <ponyx/certified.hpp>
 #include <ponyx/instance.hpp>
 
@@ -11,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx {
 
 /// The two-robot cases of docs/math.md §2, plus the trivial ones.
@@ -81,4 +84,5 @@ struct Result {
 
 }  // namespace ponyx
 
+PONYX_END_EXPORTS
 #endif

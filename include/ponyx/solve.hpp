@@ -3,12 +3,15 @@
 #ifndef PONYX_SOLVE_HPP
 #define PONYX_SOLVE_HPP
 
+#include <ponyx/export.hpp>
+
 #include <ponyx/instance.hpp>
 #include <ponyx/result.hpp>
 #include <ponyx/options.hpp>
 
 #include <string>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx {
 
 enum class Method { automatic, two_robot, exact, grid, online };
@@ -26,4 +29,5 @@ Result solve(const Instance& instance, Method method, const Solve_options& optio
 
 }  // namespace ponyx
 
+PONYX_END_EXPORTS
 #endif

@@ -5,11 +5,14 @@
 #ifndef PONYX_SVG_HPP
 #define PONYX_SVG_HPP
 
+#include <ponyx/export.hpp>
+
 #include <ponyx/instance.hpp>
 #include <ponyx/result.hpp>
 
 #include <string>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx {
 
 /// S, D, the robots (labelled with id and speed), for two robots the boundary
@@ -29,4 +32,5 @@ std::string render_svg(const Instance& instance, const Result& result, const Svg
 
 }  // namespace ponyx
 
+PONYX_END_EXPORTS
 #endif

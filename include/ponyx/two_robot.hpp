@@ -7,12 +7,15 @@
 #ifndef PONYX_TWO_ROBOT_HPP
 #define PONYX_TWO_ROBOT_HPP
 
+#include <ponyx/export.hpp>
+
 #include <ponyx/instance.hpp>
 #include <ponyx/options.hpp>
 #include <ponyx/result.hpp>
 
 #include <cstddef>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx {
 
 /// The two-robot problem in the paper's naming.
@@ -69,4 +72,5 @@ Result solve_two_robot(const Two_robot_configuration& c, const Solve_options& op
 
 }  // namespace ponyx
 
+PONYX_END_EXPORTS
 #endif

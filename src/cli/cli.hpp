@@ -5,6 +5,8 @@
 #ifndef PONYX_CLI_CLI_HPP
 #define PONYX_CLI_CLI_HPP
 
+#include <ponyx/export.hpp>
+
 #include <ponyx/options.hpp>
 #include <ponyx/solve.hpp>
 
@@ -14,6 +16,7 @@
 #include <functional>
 #include <string>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx::cli {
 
 /// A registered subcommand and what it does when it was the one parsed.
@@ -69,4 +72,5 @@ Command add_compare(CLI::App& app);
 
 }  // namespace ponyx::cli
 
+PONYX_END_EXPORTS
 #endif

@@ -5,6 +5,8 @@
 #ifndef PONYX_INTERNAL_ALGEBRAIC_HPP
 #define PONYX_INTERNAL_ALGEBRAIC_HPP
 
+#include <ponyx/export.hpp>
+
 #include <ponyx/certified.hpp>
 #include <ponyx/error.hpp>
 
@@ -18,6 +20,7 @@
 #include <functional>
 #include <vector>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx::internal {
 
 using AK = CGAL::Algebraic_kernel_d_1<CGAL::Gmpz>;
@@ -74,4 +77,5 @@ Interval enclosure(const Algebraic_real_1& x, mpfr_prec_t prec);
 
 }  // namespace ponyx::internal
 
+PONYX_END_EXPORTS
 #endif

@@ -3,11 +3,14 @@
 #ifndef PONYX_INTERNAL_BALL_DECIMAL_HPP
 #define PONYX_INTERNAL_BALL_DECIMAL_HPP
 
+#include <ponyx/export.hpp>
+
 #include "core/double_double.hpp"
 
 #include <ponyx/certified.hpp>
 
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx::internal {
 
 /// The ball's ends rounded outward to decimal_digits_for_bits(bits)
@@ -25,4 +28,5 @@ bool certified_ball(const dd::Ball& b, int bits, Certified_number& out);
 
 }  // namespace ponyx::internal
 
+PONYX_END_EXPORTS
 #endif

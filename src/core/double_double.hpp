@@ -23,9 +23,12 @@
 #ifndef PONYX_INTERNAL_DOUBLE_DOUBLE_HPP
 #define PONYX_INTERNAL_DOUBLE_DOUBLE_HPP
 
+#include <ponyx/export.hpp>
+
 #include <cmath>
 #include <limits>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx::internal {
 
 /// √x correctly rounded in the current rounding mode (IEEE 754 requires it
@@ -200,4 +203,5 @@ inline Ball sqrt_nn(const Ball& x) {
 
 }  // namespace ponyx::internal::dd
 
+PONYX_END_EXPORTS
 #endif

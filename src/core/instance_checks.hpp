@@ -3,6 +3,8 @@
 #ifndef PONYX_CORE_INSTANCE_CHECKS_HPP
 #define PONYX_CORE_INSTANCE_CHECKS_HPP
 
+#include <ponyx/export.hpp>
+
 #include <ponyx/instance.hpp>
 
 #include <cstddef>
@@ -10,6 +12,7 @@
 #include <string>
 #include <vector>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx::internal {
 
 /// Whether robots[i].id repeats the id of one of robots[0, i). Compared
@@ -20,4 +23,5 @@ bool repeats_earlier_id(const std::vector<Robot>& robots, std::size_t i, std::si
 
 }  // namespace ponyx::internal
 
+PONYX_END_EXPORTS
 #endif

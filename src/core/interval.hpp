@@ -6,6 +6,8 @@
 #ifndef PONYX_INTERNAL_INTERVAL_HPP
 #define PONYX_INTERNAL_INTERVAL_HPP
 
+#include <ponyx/export.hpp>
+
 #include <ponyx/error.hpp>
 #include <ponyx/number.hpp>
 
@@ -14,6 +16,7 @@
 
 #include <utility>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx::internal {
 
 class Interval {
@@ -180,4 +183,5 @@ Rational decimal_bound(const Integer& mantissa, long e, int digits, bool down);
 
 }  // namespace ponyx::internal
 
+PONYX_END_EXPORTS
 #endif

@@ -5,10 +5,13 @@
 #ifndef PONYX_INTERNAL_WORDS_HPP
 #define PONYX_INTERNAL_WORDS_HPP
 
+#include <ponyx/export.hpp>
+
 #include <ponyx/number.hpp>
 
 #include <cstdint>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx::internal::words {
 
 __extension__ typedef __int128 i128;
@@ -48,4 +51,5 @@ void set_decimal(Rational& r, i128 N, long sh);
 
 }  // namespace ponyx::internal::words
 
+PONYX_END_EXPORTS
 #endif

@@ -5,11 +5,14 @@
 #ifndef PONYX_IO_JSON_DOM_HPP
 #define PONYX_IO_JSON_DOM_HPP
 
+#include <ponyx/export.hpp>
+
 #include <ponyx/instance.hpp>
 #include <ponyx/result.hpp>
 
 #include <nlohmann/json.hpp>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx::internal {
 
 /// {"value", "lower", "upper"[, "algebraic"]} of one certified number.
@@ -21,4 +24,5 @@ nlohmann::json instance_json(const Instance& in);
 
 }  // namespace ponyx::internal
 
+PONYX_END_EXPORTS
 #endif

@@ -3,6 +3,8 @@
 #ifndef PONYX_INTERNAL_PARSE_HPP
 #define PONYX_INTERNAL_PARSE_HPP
 
+#include <ponyx/export.hpp>
+
 #include <ponyx/io.hpp>
 
 #include "core/instance_checks.hpp"
@@ -13,6 +15,7 @@
 #include <string_view>
 #include <vector>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx::internal {
 
 /// The plain shape in one pass: the instance, or nullopt for anything else
@@ -26,4 +29,5 @@ Instance parse_instance_tree(std::string_view text, const Parse_limits& limits);
 
 }  // namespace ponyx::internal
 
+PONYX_END_EXPORTS
 #endif

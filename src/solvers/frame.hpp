@@ -5,10 +5,13 @@
 #ifndef PONYX_INTERNAL_FRAME_HPP
 #define PONYX_INTERNAL_FRAME_HPP
 
+#include <ponyx/export.hpp>
+
 #include <ponyx/two_robot.hpp>
 
 #include <memory>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx::internal {
 
 /// The frame's rationals. A thread keeps those of finished frames and
@@ -53,4 +56,5 @@ class Frame {
 
 }  // namespace ponyx::internal
 
+PONYX_END_EXPORTS
 #endif

@@ -17,6 +17,9 @@
 #ifndef PONYX_SOLVERS_OVAL_HPP
 #define PONYX_SOLVERS_OVAL_HPP
 
+#include <ponyx/export.hpp>
+
+PONYX_BEGIN_EXPORTS
 namespace ponyx::internal::oval {
 
 /// α(s) from s and s².
@@ -73,4 +76,5 @@ N polar_radius(const N& e_dot_u, const N& k2, const N& v, const N& a, Sqrt sqrt)
 
 }  // namespace ponyx::internal::oval
 
+PONYX_END_EXPORTS
 #endif

@@ -4,8 +4,11 @@
 #ifndef PONYX_SOLVERS_ROOT_SUMS_HPP
 #define PONYX_SOLVERS_ROOT_SUMS_HPP
 
+#include <ponyx/export.hpp>
+
 #include <ponyx/certified.hpp>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx::internal {
 
 /// (√p + √q)/c certified, with the polynomial (c²x² − p − q)² − 4pq when `describe`.
@@ -18,4 +21,5 @@ int compare_root_sums(const Rational& p1, const Rational& q1, const Rational& c1
 
 }  // namespace ponyx::internal
 
+PONYX_END_EXPORTS
 #endif

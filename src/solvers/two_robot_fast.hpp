@@ -15,12 +15,15 @@
 #ifndef PONYX_INTERNAL_TWO_ROBOT_FAST_HPP
 #define PONYX_INTERNAL_TWO_ROBOT_FAST_HPP
 
+#include <ponyx/export.hpp>
+
 #include "solvers/frame.hpp"
 #include "core/interval.hpp"
 
 #include <cstddef>
 #include <optional>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx::internal {
 
 /// The fast path's first phase alone, in plain double (no proof; the
@@ -110,4 +113,5 @@ bool tangent_outputs_dd(const Frame& f, int side, const Tangent_isolation& iso, 
 
 }  // namespace ponyx::internal
 
+PONYX_END_EXPORTS
 #endif

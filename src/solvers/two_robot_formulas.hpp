@@ -8,10 +8,13 @@
 #ifndef PONYX_INTERNAL_TWO_ROBOT_FORMULAS_HPP
 #define PONYX_INTERNAL_TWO_ROBOT_FORMULAS_HPP
 
+#include <ponyx/export.hpp>
+
 #include "solvers/frame.hpp"
 
 #include <optional>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx::internal {
 
 // ---- §2 item 3a: where segment KD enters F ---------------------------------
@@ -78,4 +81,5 @@ std::optional<int> decide_straight_root(const Frame& f, const Ops& o) {
 
 }  // namespace ponyx::internal
 
+PONYX_END_EXPORTS
 #endif

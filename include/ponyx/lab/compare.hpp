@@ -5,12 +5,15 @@
 #ifndef PONYX_COMPARE_HPP
 #define PONYX_COMPARE_HPP
 
+#include <ponyx/export.hpp>
+
 #include <ponyx/number.hpp>
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx {
 
 struct Compare_options {
@@ -36,4 +39,5 @@ std::string compare_markdown(const std::vector<Compare_row>& rows, const Compare
 
 }  // namespace ponyx
 
+PONYX_END_EXPORTS
 #endif

@@ -5,11 +5,14 @@
 #ifndef PONYX_FLOAT_SOLVERS_HPP
 #define PONYX_FLOAT_SOLVERS_HPP
 
+#include <ponyx/export.hpp>
+
 #include <ponyx/instance.hpp>
 
 #include <string>
 #include <vector>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx {
 
 struct Float_result {
@@ -47,4 +50,5 @@ Float_result solve_float(const std::string& name, const Instance& instance);
 
 }  // namespace ponyx
 
+PONYX_END_EXPORTS
 #endif

@@ -4,11 +4,14 @@
 #ifndef PONYX_LAB_JSON_HPP
 #define PONYX_LAB_JSON_HPP
 
+#include <ponyx/export.hpp>
+
 #include <ponyx/lab/float_solvers.hpp>
 #include <ponyx/lab/ratio.hpp>
 
 #include <string>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx {
 
 /// A float baseline's answer: `"certified": false`, plain doubles only.
@@ -20,4 +23,5 @@ std::string to_json(const Worst_case_result& worst, int indent = 2);
 
 }  // namespace ponyx
 
+PONYX_END_EXPORTS
 #endif

@@ -7,8 +7,11 @@
 #ifndef PONYX_LOWER_BOUNDS_HPP
 #define PONYX_LOWER_BOUNDS_HPP
 
+#include <ponyx/export.hpp>
+
 #include <ponyx/instance.hpp>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx {
 
 struct Game_value {
@@ -43,4 +46,5 @@ Game_value optimise_position_game(unsigned restarts = 4);
 
 }  // namespace ponyx
 
+PONYX_END_EXPORTS
 #endif

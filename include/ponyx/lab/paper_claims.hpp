@@ -4,12 +4,15 @@
 #ifndef PONYX_PAPER_CLAIMS_HPP
 #define PONYX_PAPER_CLAIMS_HPP
 
+#include <ponyx/export.hpp>
+
 #include <ponyx/instance.hpp>
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx {
 
 /// A proved lower bound on the optimal delivery time for any number of
@@ -45,4 +48,5 @@ std::string paper_claims_markdown(const std::vector<Claim>& claims, const Paper_
 
 }  // namespace ponyx
 
+PONYX_END_EXPORTS
 #endif

@@ -4,12 +4,15 @@
 #ifndef PONYX_RATIO_HPP
 #define PONYX_RATIO_HPP
 
+#include <ponyx/export.hpp>
+
 #include <ponyx/instance.hpp>
 #include <ponyx/result.hpp>
 #include <ponyx/options.hpp>
 
 #include <cstdint>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx {
 
 struct Ratio_result {
@@ -45,4 +48,5 @@ Worst_case_result worst_case_search(const Worst_case_options& options);
 
 }  // namespace ponyx
 
+PONYX_END_EXPORTS
 #endif

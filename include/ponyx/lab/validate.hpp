@@ -4,6 +4,8 @@
 #ifndef PONYX_VALIDATE_HPP
 #define PONYX_VALIDATE_HPP
 
+#include <ponyx/export.hpp>
+
 #include <ponyx/lab/float_solvers.hpp>
 #include <ponyx/instance.hpp>
 #include <ponyx/result.hpp>
@@ -13,6 +15,7 @@
 #include <string>
 #include <vector>
 
+PONYX_BEGIN_EXPORTS
 namespace ponyx {
 
 /// Names of the instance families (uniform and the adversarial ones).
@@ -62,4 +65,5 @@ void write_report(const Validation_report& report, const std::string& prefix);
 
 }  // namespace ponyx
 
+PONYX_END_EXPORTS
 #endif
