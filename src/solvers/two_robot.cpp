@@ -488,9 +488,265 @@ Result solve_two_robot(const Two_robot_configuration& given, const Solve_options
 }
 
 namespace {
-Result solve_normalized(const Roles& c, const Solve_options& options) {
+// §2 item 3a: T = |KD|/u_f, the handover where segment KD enters F: λ from
+// balls up to 64 bits (enclosures only), else by MPFI with λ's quartic.
+void solve_straight(const Roles& c, const Frame& f, const Classification& cl,
+                    const Solve_options& options, Result& r) {
+  const int bits = options.bits;
+  const bool describe_all = options.algebraic == Algebraic_output::all;
+  // T = |KD| / u_f; handover at M = K + λ (D − K), time λ|KD|/u_f.
+  r.delivery_time = certify_root_sum(f.d2, 0, f.uf, bits, describe_all);
+  if (options.algebraic == Algebraic_output::none) {  // from balls, up to 64 bits
+    r.parameter_name = "lambda";
+    r.parameter.emplace();
+    Handover& h = r.handovers.emplace_back();
+    h.from = c.slow_id;
+    h.to = c.fast_id;
+    if (internal::straight_outputs_dd(f, cl.root_sign, bits,
+                                      {&*r.parameter, &h.x, &h.y, &h.time}))
+      return;
+    r.handovers.clear();
+  }
+  Memo<Interval> lambda_memo;  // λ, x, y, t ask the same precisions
+  auto lambda_at = [&](mpfr_prec_t prec) -> const Interval& {
+    return at_precision(lambda_memo, prec, [&](mpfr_prec_t p) {
+      return internal::straight_lambda(f, Interval_ops{p}, cl.root_sign);
+    });
+  };
+  // λ is a root of (c2 λ² − 2v² e·h λ + c0)² − 4 d² v² a² λ².
+  Rational c2 = f.d2 * (1 - f.v2), c1 = -2 * f.v2 * f.eh, c0 = f.v2 * (f.A - f.k2);
+  internal::Rational_polynomial Pl{c0 * c0, 2 * c0 * c1,
+                                   c1 * c1 + 2 * c0 * c2 - 4 * f.d2 * f.v2 * f.A,
+                                   2 * c1 * c2, c2 * c2};
+  internal::Polynomial_1 Il;
+  if (options.algebraic != Algebraic_output::none) Il = internal::to_integer_polynomial(Pl);
+  r.parameter_name = "lambda";
+  r.parameter = internal::certify([&](mpfr_prec_t prec) { return lambda_at(prec); }, bits,
+                                  options.algebraic != Algebraic_output::none ? &Il : nullptr);
+  Handover h;
+  h.from = c.slow_id;
+  h.to = c.fast_id;
+  auto coord = [&](const Rational& K0, const Rational& dh) {
+    if (dh == 0) return Certified_number::from_rational(K0);
+    // x = K0 + λ dh, so λ = (x − K0)/dh: P_λ((x − K0)/dh).
+    internal::Polynomial_1 Px;
+    if (describe_all)
+      Px = internal::to_integer_polynomial(internal::compose_linear(Pl, 1 / dh, -K0 / dh));
+    return internal::certify(
+        [&](mpfr_prec_t prec) {
+          Interval_ops o{prec};
+          return o(K0) + lambda_at(prec) * o(dh);
+        },
+        bits, describe_all ? &Px : nullptr);
+  };
+  h.x = coord(f.K.x, f.hx);
+  h.y = coord(f.K.y, f.hy);
+  // t = λ |KD| / u_f: (u_f t)² − |KD|² λ² = 0, λ eliminated.
+  internal::Polynomial_1 Pt;
+  if (describe_all) {
+    Bi_algebra BA{Qa_algebra{0}};
+    Bi_qa rel{Poly_qa{Qa{0, 0}, Qa{0, 0}, Qa{-f.d2, 0}}, Poly_qa{}, Poly_qa{Qa{f.uf * f.uf, 0}}};
+    Pt = internal::eliminate(Il, BA.to_integer(rel));
+  }
+  h.time = internal::certify(
+      [&](mpfr_prec_t prec) {
+        Interval_ops o{prec};
+        return lambda_at(prec) * o.sqrt(o(f.d2)) / o(f.uf);
+      },
+      bits, describe_all ? &Pt : nullptr);
+  r.handovers.push_back(h);
+}
+
+// §2 item 3b by the filtered path (enclosures only): s* proved in double
+// intervals, the outputs from balls up to 64 bits, by MPFI beyond. False
+// when the proof declines (the exact path then answers).
+bool solve_tangent_filtered(const Roles& c, const Frame& f, int side, const Solve_options& options,
+                            Result& r) {
+  const int bits = options.bits;
+  if (options.algebraic != Algebraic_output::none || f.q == 0) return false;
+  {
+    std::size_t evaluations = 0;
+    const auto iso = internal::isolate_tangent_minimiser(f, side, &evaluations);
+    filter_evaluations += evaluations;
+    if (iso) {
+      // The outputs are written in place (moving a Certified_number in allocates).
+      r.parameter_name = "s";
+      r.parameter.emplace();
+      Handover& h = r.handovers.emplace_back();
+      h.from = c.slow_id;
+      h.to = c.fast_id;
+      // s* is the unique global minimiser of f on the arc, so T = f(s*)/u_f.
+      if (internal::tangent_outputs_dd(f, side, *iso, bits,
+                                       {&*r.parameter, &h.x, &h.y, &r.delivery_time, &h.time}))
+        return true;  // up to 64 bits
+      Memo<internal::Tangent_point> memo;  // shared by the five outputs
+      auto at = [&](mpfr_prec_t p) -> const internal::Tangent_point& {
+        return at_precision(memo, p, [&](mpfr_prec_t q) {
+          return internal::tangent_point(f, side, *iso, q);  // MPFI
+        });
+      };
+      r.parameter = internal::certify([&](mpfr_prec_t p) { return at(p).s; }, bits, nullptr);
+      r.delivery_time = internal::certify([&](mpfr_prec_t p) { return at(p).T; }, bits, nullptr);
+      h.x = internal::certify([&](mpfr_prec_t p) { return at(p).x; }, bits, nullptr);
+      h.y = internal::certify([&](mpfr_prec_t p) { return at(p).y; }, bits, nullptr);
+      h.time = internal::certify([&](mpfr_prec_t p) { return at(p).t; }, bits, nullptr);
+      return true;
+    }
+  }
+  return false;
+}
+
+// §2 item 3b exactly: the candidates are the oval's two axis points and the
+// real roots of the critical polynomial between them (CGAL's algebraic
+// kernel); the least f among them, separated by refinement, is the optimum,
+// and T's enclosure is the interval minimum over all candidates.
+// The candidates of §2 item 3b exactly: the oval's two axis points s+ < s−
+// and the real roots of the critical polynomial strictly between them.
+struct Tangent_candidate {
+  internal::Algebraic_real_1 s;
+  internal::Polynomial_1 poly;
+  bool on_axis;
+  int side;
+};
+std::vector<Tangent_candidate> tangent_candidates(const Frame& f, int side) {
+  using internal::Algebraic_real_1;
+  auto cmp = internal::AK().compare_1_object();
+  const Rational m_plus = f.v + 1, m_minus = f.v - 1;
+  auto E_plus = internal::to_integer_polynomial(axis_polynomial(f, m_plus));
+  auto E_minus = internal::to_integer_polynomial(axis_polynomial(f, m_minus));
+  Algebraic_real_1 s_plus = internal::identify_root(
+      E_plus, [&](mpfr_prec_t prec) { return axis_s(f, m_plus, prec); });
+  Algebraic_real_1 s_minus = internal::identify_root(
+      E_minus, [&](mpfr_prec_t prec) { return axis_s(f, m_minus, prec); });
+  auto poly_of = internal::AK().compute_polynomial_1_object();
+  std::vector<Tangent_candidate> cands{{s_plus, poly_of(s_plus), true, side},
+                                       {s_minus, poly_of(s_minus), true, side}};
+  internal::Polynomial_1 P = internal::to_integer_polynomial(critical_polynomial(f));
+  if (!P.is_zero()) {
+    for (const Algebraic_real_1& root : internal::real_roots(P))
+      if (cmp(root, s_plus) == CGAL::LARGER && cmp(root, s_minus) == CGAL::SMALLER)
+        cands.push_back({root, poly_of(root), false, side});
+  }
+  return cands;
+}
+
+// The algebraic descriptions of the tangent case's outputs: each output X
+// is tied to s by a relation Q(X, s) = 0 over Q(a) (from M = S + αe + βe⊥,
+// β² = B, |MD|² = G − 2βq), normed over Q(a); eliminating s against s's
+// polynomial gives X's.
+struct Tangent_descriptions {
+  internal::Polynomial_1 x, y, T, t;
+};
+Tangent_descriptions describe_tangent(const Frame& f, const Tangent_candidate& win, bool separated) {
+  internal::Polynomial_1 Px, Py, PT, Pt;
+  Qa_algebra Q{f.A};
+  Bi_algebra BA{Q};
+  const Oval_polynomials op(f);
+  auto cq = [](const Rational& x) { return Poly_qa{Qa{x, 0}}; };
+  const Poly_qa a_plus_s{Qa{0, 1}, Qa{1, 0}};
+  auto coordinate = [&](const Rational& S0, const Rational& e_along, const Rational& e_across) {
+    // X − S0 − α e_along = ∓β e_across, squared unless β = 0.
+    Bi_qa base = BA.linear_X(1, Q.add(cq(-S0), Q.scale(op.alpha, -e_along)));
+    Bi_qa rel = win.on_axis ? base
+                            : BA.sub(BA.mul(base, base),
+                                     BA.constant(Q.scale(op.B, e_across * e_across)));
+    return internal::eliminate(win.poly, BA.to_integer(rel));
+  };
+  Px = coordinate(f.S.x, f.ex, f.ey);
+  Py = coordinate(f.S.y, f.ey, f.ex);
+  // T = (v(a + s) + |MD|)/u_f. On the axis |MD|² = G. At a critical point
+  // (the winner, when separated) Uβ − V = −v|MD|β gives |MD| = V/(vβ) − U/v,
+  // so (u_f T − v(a + s) + U/v)² v² B = V²: degree 2 in T, not 4.
+  Bi_qa relT;
+  if (win.on_axis) {
+    Bi_qa u = BA.linear_X(f.uf, Q.scale(a_plus_s, -f.v));
+    relT = BA.sub(BA.mul(u, u), BA.constant(op.G));
+  } else if (separated) {
+    Poly_qa U = Q.sub(Poly_qa{Qa{0, 0}, Qa{1, 0}}, Q.scale(op.dalpha, f.p));
+    Poly_qa V = Q.scale(Q.sub(Poly_qa{Qa{0, 0}, Qa{1 / f.k2, 0}}, Q.mul(op.alpha, op.dalpha)), f.q);
+    Bi_qa u = BA.linear_X(f.uf, Q.add(Q.scale(a_plus_s, -f.v), Q.scale(U, 1 / f.v)));
+    relT = BA.sub(BA.mul(BA.mul(u, u), BA.constant(Q.scale(op.B, f.v2))),
+                  BA.constant(Q.mul(V, V)));
+  }
+  if (!relT.empty()) PT = internal::eliminate(win.poly, BA.to_integer(relT));
+  // t: u_s t − (a + s) = 0.
+  Pt = internal::eliminate(win.poly,
+                           BA.to_integer(BA.linear_X(f.us, Q.scale(a_plus_s, -1))));
+  return {Px, Py, PT, Pt};
+}
+
+void solve_tangent_exact(const Roles& c, const Frame& f, int side, const Solve_options& options,
+                         Result& r) {
   const int bits = options.bits;
   bool describe_all = options.algebraic == Algebraic_output::all;
+  ++exact_fallbacks;
+  const std::vector<Tangent_candidate> cands = tangent_candidates(f, side);
+
+  // Enclose every candidate's f; the optimum's enclosure is the interval
+  // minimum (sound without knowing which candidate wins). Refine until the
+  // winner is separated from the others and every output is tight.
+  const mpfr_prec_t cap = static_cast<mpfr_prec_t>(16 * (bits + 64));
+  std::size_t best = 0;
+  bool separated = false;
+  std::vector<Oval_point> pts;
+  mpfr_prec_t prec = bits + 32;
+  for (;; prec *= 2) {
+    pts.clear();
+    for (const Tangent_candidate& cd : cands)
+      pts.push_back(oval_point(f, internal::enclosure(cd.s, prec), cd.on_axis, cd.side, prec));
+    best = 0;
+    for (std::size_t i = 1; i < pts.size(); ++i)
+      if (mpfr_less_p(&pts[i].f.get()->right, &pts[best].f.get()->right)) best = i;
+    separated = true;
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      if (i != best && !certainly_less(pts[best].f, pts[i].f)) separated = false;
+    if (separated || prec > cap) break;
+  }
+  if (!separated) r.notes.push_back("handover_not_separated_from_another_candidate");
+  const Tangent_candidate& win = cands[best];
+  if (f.q == 0 && !win.on_axis) r.notes.push_back("mirror_optimum");
+
+  auto at = [&](mpfr_prec_t p) {
+    return oval_point(f, internal::enclosure(win.s, p), win.on_axis, win.side, p);
+  };
+  r.parameter_name = "s";
+  r.parameter = internal::certify([&](mpfr_prec_t p) { return internal::enclosure(win.s, p); },
+                                  bits, options.algebraic != Algebraic_output::none ? &win.poly : nullptr);
+  Handover h;
+  h.from = c.slow_id;
+  h.to = c.fast_id;
+  // Resultant cost grows with the size of s's polynomial: past a budget
+  // (about 12000 decimal digits in all) the descriptions are skipped, noted.
+  std::size_t poly_bits = 0;
+  for (int i = 0; i <= win.poly.degree(); ++i)
+    poly_bits += mpz_sizeinbase(win.poly[i].mpz(), 2);
+  if (describe_all && poly_bits > 40000) {
+    describe_all = false;
+    r.notes.push_back("algebraic_descriptions_skipped_too_large");
+  }
+  const Tangent_descriptions d = describe_all ? describe_tangent(f, win, separated) : Tangent_descriptions{};
+  const internal::Polynomial_1 &Px = d.x, &Py = d.y, &PT = d.T, &Pt = d.t;
+  auto described = [&](const internal::Polynomial_1& P) { return describe_all ? &P : nullptr; };
+  r.delivery_time = internal::certify(
+      [&](mpfr_prec_t p) {
+        // interval minimum over all candidates: contains the optimum for sure
+        Interval m = at(p).T;
+        for (std::size_t i = 0; i < cands.size(); ++i)
+          if (i != best)
+            m = min(m, oval_point(f, internal::enclosure(cands[i].s, p), cands[i].on_axis,
+                                  cands[i].side, p).T);
+        return m;
+      },
+      bits, described(PT));
+  h.x = internal::certify([&](mpfr_prec_t p) { return at(p).x; }, bits, described(Px));
+  h.y = internal::certify([&](mpfr_prec_t p) { return at(p).y; }, bits, described(Py));
+  h.time = internal::certify([&](mpfr_prec_t p) { return at(p).t; }, bits, described(Pt));
+  r.handovers.push_back(h);
+}
+
+Result solve_normalized(const Roles& c, const Solve_options& options) {
+  const int bits = options.bits;
+  const bool describe_all = options.algebraic == Algebraic_output::all;
   const Frame f(c.S, c.D, c.L, c.K, c.slow_speed, c.fast_speed);
   const Classification cl = classify_normalized(c, f);
   const Two_robot_case k = cl.k;
@@ -509,236 +765,17 @@ Result solve_normalized(const Roles& c, const Solve_options& options) {
       r.chain = {c.slow_id};
       r.delivery_time = certify_root_sum(f.A, f.W, f.us, bits, describe_all);
       return r;
-    case Two_robot_case::straight: {
-      // T = |KD| / u_f; handover at M = K + λ (D − K), time λ|KD|/u_f.
+    case Two_robot_case::straight:
       r.chain = {c.slow_id, c.fast_id};
-      r.delivery_time = certify_root_sum(f.d2, 0, f.uf, bits, describe_all);
-      if (options.algebraic == Algebraic_output::none) {  // from balls, up to 64 bits
-        r.parameter_name = "lambda";
-        r.parameter.emplace();
-        Handover& h = r.handovers.emplace_back();
-        h.from = c.slow_id;
-        h.to = c.fast_id;
-        if (internal::straight_outputs_dd(f, cl.root_sign, bits,
-                                          {&*r.parameter, &h.x, &h.y, &h.time}))
-          return r;
-        r.handovers.clear();
-      }
-      Memo<Interval> lambda_memo;  // λ, x, y, t ask the same precisions
-      auto lambda_at = [&](mpfr_prec_t prec) -> const Interval& {
-        return at_precision(lambda_memo, prec, [&](mpfr_prec_t p) {
-          return internal::straight_lambda(f, Interval_ops{p}, cl.root_sign);
-        });
-      };
-      // λ is a root of (c2 λ² − 2v² e·h λ + c0)² − 4 d² v² a² λ².
-      Rational c2 = f.d2 * (1 - f.v2), c1 = -2 * f.v2 * f.eh, c0 = f.v2 * (f.A - f.k2);
-      internal::Rational_polynomial Pl{c0 * c0, 2 * c0 * c1,
-                                       c1 * c1 + 2 * c0 * c2 - 4 * f.d2 * f.v2 * f.A,
-                                       2 * c1 * c2, c2 * c2};
-      internal::Polynomial_1 Il;
-      if (options.algebraic != Algebraic_output::none) Il = internal::to_integer_polynomial(Pl);
-      r.parameter_name = "lambda";
-      r.parameter = internal::certify([&](mpfr_prec_t prec) { return lambda_at(prec); }, bits,
-                                      options.algebraic != Algebraic_output::none ? &Il : nullptr);
-      Handover h;
-      h.from = c.slow_id;
-      h.to = c.fast_id;
-      auto coord = [&](const Rational& K0, const Rational& dh) {
-        if (dh == 0) return Certified_number::from_rational(K0);
-        // x = K0 + λ dh, so λ = (x − K0)/dh: P_λ((x − K0)/dh).
-        internal::Polynomial_1 Px;
-        if (describe_all)
-          Px = internal::to_integer_polynomial(internal::compose_linear(Pl, 1 / dh, -K0 / dh));
-        return internal::certify(
-            [&](mpfr_prec_t prec) {
-              Interval_ops o{prec};
-              return o(K0) + lambda_at(prec) * o(dh);
-            },
-            bits, describe_all ? &Px : nullptr);
-      };
-      h.x = coord(f.K.x, f.hx);
-      h.y = coord(f.K.y, f.hy);
-      // t = λ |KD| / u_f: (u_f t)² − |KD|² λ² = 0, λ eliminated.
-      internal::Polynomial_1 Pt;
-      if (describe_all) {
-        Bi_algebra BA{Qa_algebra{0}};
-        Bi_qa rel{Poly_qa{Qa{0, 0}, Qa{0, 0}, Qa{-f.d2, 0}}, Poly_qa{}, Poly_qa{Qa{f.uf * f.uf, 0}}};
-        Pt = internal::eliminate(Il, BA.to_integer(rel));
-      }
-      h.time = internal::certify(
-          [&](mpfr_prec_t prec) {
-            Interval_ops o{prec};
-            return lambda_at(prec) * o.sqrt(o(f.d2)) / o(f.uf);
-          },
-          bits, describe_all ? &Pt : nullptr);
-      r.handovers.push_back(h);
+      solve_straight(c, f, cl, options, r);
       return r;
-    }
     case Two_robot_case::tangent:
       break;
   }
-
-  // ---- §2 item 3b: minimise f = |KM| + |MD| over the boundary of F --------
+  // §2 item 3b: minimise f = |KM| + |MD| over the boundary of F.
   r.chain = {c.slow_id, c.fast_id};
   const int side = f.q >= 0 ? +1 : -1;  // D's side of line SK (reflection argument)
-
-  // Filtered path (enclosures only): s* proved in double intervals, then
-  // refined by interval Newton at the precision certify() asks for.
-  if (options.algebraic == Algebraic_output::none && f.q != 0) {
-    std::size_t evaluations = 0;
-    const auto iso = internal::isolate_tangent_minimiser(f, side, &evaluations);
-    filter_evaluations += evaluations;
-    if (iso) {
-      // The outputs are written in place (moving a Certified_number in allocates).
-      r.parameter_name = "s";
-      r.parameter.emplace();
-      Handover& h = r.handovers.emplace_back();
-      h.from = c.slow_id;
-      h.to = c.fast_id;
-      // s* is the unique global minimiser of f on the arc, so T = f(s*)/u_f.
-      if (internal::tangent_outputs_dd(f, side, *iso, bits,
-                                       {&*r.parameter, &h.x, &h.y, &r.delivery_time, &h.time}))
-        return r;  // up to 64 bits
-      Memo<internal::Tangent_point> memo;  // shared by the five outputs
-      auto at = [&](mpfr_prec_t p) -> const internal::Tangent_point& {
-        return at_precision(memo, p, [&](mpfr_prec_t q) {
-          return internal::tangent_point(f, side, *iso, q);  // MPFI
-        });
-      };
-      r.parameter = internal::certify([&](mpfr_prec_t p) { return at(p).s; }, bits, nullptr);
-      r.delivery_time = internal::certify([&](mpfr_prec_t p) { return at(p).T; }, bits, nullptr);
-      h.x = internal::certify([&](mpfr_prec_t p) { return at(p).x; }, bits, nullptr);
-      h.y = internal::certify([&](mpfr_prec_t p) { return at(p).y; }, bits, nullptr);
-      h.time = internal::certify([&](mpfr_prec_t p) { return at(p).t; }, bits, nullptr);
-      return r;
-    }
-  }
-  ++exact_fallbacks;
-  using internal::Algebraic_real_1;
-  auto cmp = internal::AK().compare_1_object();
-
-  // Endpoints s+ < s− (the oval's two points on line SK), as exact algebraic numbers.
-  const Rational m_plus = f.v + 1, m_minus = f.v - 1;
-  auto E_plus = internal::to_integer_polynomial(axis_polynomial(f, m_plus));
-  auto E_minus = internal::to_integer_polynomial(axis_polynomial(f, m_minus));
-  Algebraic_real_1 s_plus = internal::identify_root(
-      E_plus, [&](mpfr_prec_t prec) { return axis_s(f, m_plus, prec); });
-  Algebraic_real_1 s_minus = internal::identify_root(
-      E_minus, [&](mpfr_prec_t prec) { return axis_s(f, m_minus, prec); });
-
-  struct Candidate {
-    Algebraic_real_1 s;
-    internal::Polynomial_1 poly;
-    bool on_axis;
-    int side;
-  };
-  auto poly_of = internal::AK().compute_polynomial_1_object();
-  std::vector<Candidate> cands{{s_plus, poly_of(s_plus), true, side},
-                               {s_minus, poly_of(s_minus), true, side}};
-  internal::Polynomial_1 P = internal::to_integer_polynomial(critical_polynomial(f));
-  if (!P.is_zero()) {
-    for (const Algebraic_real_1& root : internal::real_roots(P))
-      if (cmp(root, s_plus) == CGAL::LARGER && cmp(root, s_minus) == CGAL::SMALLER)
-        cands.push_back({root, poly_of(root), false, side});
-  }
-
-  // Enclose every candidate's f; the optimum's enclosure is the interval
-  // minimum (sound without knowing which candidate wins). Refine until the
-  // winner is separated from the others and every output is tight.
-  const mpfr_prec_t cap = static_cast<mpfr_prec_t>(16 * (bits + 64));
-  std::size_t best = 0;
-  bool separated = false;
-  std::vector<Oval_point> pts;
-  mpfr_prec_t prec = bits + 32;
-  for (;; prec *= 2) {
-    pts.clear();
-    for (const Candidate& cd : cands)
-      pts.push_back(oval_point(f, internal::enclosure(cd.s, prec), cd.on_axis, cd.side, prec));
-    best = 0;
-    for (std::size_t i = 1; i < pts.size(); ++i)
-      if (mpfr_less_p(&pts[i].f.get()->right, &pts[best].f.get()->right)) best = i;
-    separated = true;
-    for (std::size_t i = 0; i < pts.size(); ++i)
-      if (i != best && !certainly_less(pts[best].f, pts[i].f)) separated = false;
-    if (separated || prec > cap) break;
-  }
-  if (!separated) r.notes.push_back("handover_not_separated_from_another_candidate");
-  const Candidate& win = cands[best];
-  if (f.q == 0 && !win.on_axis) r.notes.push_back("mirror_optimum");
-
-  auto at = [&](mpfr_prec_t p) {
-    return oval_point(f, internal::enclosure(win.s, p), win.on_axis, win.side, p);
-  };
-  r.parameter_name = "s";
-  r.parameter = internal::certify([&](mpfr_prec_t p) { return internal::enclosure(win.s, p); },
-                                  bits, options.algebraic != Algebraic_output::none ? &win.poly : nullptr);
-  Handover h;
-  h.from = c.slow_id;
-  h.to = c.fast_id;
-  // Algebraic descriptions: each output X is tied to s by a relation
-  // Q(X, s) = 0 over Q(a) (from M = S + αe + βe⊥, β² = B, |MD|² = G − 2βq),
-  // normed over Q(a); eliminating s against s's polynomial gives X's.
-  internal::Polynomial_1 Px, Py, PT, Pt;
-  // Resultant cost grows with the size of s's polynomial: past a budget
-  // (about 12000 decimal digits in all) the descriptions are skipped, noted.
-  std::size_t poly_bits = 0;
-  for (int i = 0; i <= win.poly.degree(); ++i)
-    poly_bits += mpz_sizeinbase(win.poly[i].mpz(), 2);
-  if (describe_all && poly_bits > 40000) {
-    describe_all = false;
-    r.notes.push_back("algebraic_descriptions_skipped_too_large");
-  }
-  if (describe_all) {
-    Qa_algebra Q{f.A};
-    Bi_algebra BA{Q};
-    const Oval_polynomials op(f);
-    auto cq = [](const Rational& x) { return Poly_qa{Qa{x, 0}}; };
-    const Poly_qa a_plus_s{Qa{0, 1}, Qa{1, 0}};
-    auto coordinate = [&](const Rational& S0, const Rational& e_along, const Rational& e_across) {
-      // X − S0 − α e_along = ∓β e_across, squared unless β = 0.
-      Bi_qa base = BA.linear_X(1, Q.add(cq(-S0), Q.scale(op.alpha, -e_along)));
-      Bi_qa rel = win.on_axis ? base
-                              : BA.sub(BA.mul(base, base),
-                                       BA.constant(Q.scale(op.B, e_across * e_across)));
-      return internal::eliminate(win.poly, BA.to_integer(rel));
-    };
-    Px = coordinate(f.S.x, f.ex, f.ey);
-    Py = coordinate(f.S.y, f.ey, f.ex);
-    // T = (v(a + s) + |MD|)/u_f. On the axis |MD|² = G. At a critical point
-    // (the winner, when separated) Uβ − V = −v|MD|β gives |MD| = V/(vβ) − U/v,
-    // so (u_f T − v(a + s) + U/v)² v² B = V²: degree 2 in T, not 4.
-    Bi_qa relT;
-    if (win.on_axis) {
-      Bi_qa u = BA.linear_X(f.uf, Q.scale(a_plus_s, -f.v));
-      relT = BA.sub(BA.mul(u, u), BA.constant(op.G));
-    } else if (separated) {
-      Poly_qa U = Q.sub(Poly_qa{Qa{0, 0}, Qa{1, 0}}, Q.scale(op.dalpha, f.p));
-      Poly_qa V = Q.scale(Q.sub(Poly_qa{Qa{0, 0}, Qa{1 / f.k2, 0}}, Q.mul(op.alpha, op.dalpha)), f.q);
-      Bi_qa u = BA.linear_X(f.uf, Q.add(Q.scale(a_plus_s, -f.v), Q.scale(U, 1 / f.v)));
-      relT = BA.sub(BA.mul(BA.mul(u, u), BA.constant(Q.scale(op.B, f.v2))),
-                    BA.constant(Q.mul(V, V)));
-    }
-    if (!relT.empty()) PT = internal::eliminate(win.poly, BA.to_integer(relT));
-    // t: u_s t − (a + s) = 0.
-    Pt = internal::eliminate(win.poly,
-                             BA.to_integer(BA.linear_X(f.us, Q.scale(a_plus_s, -1))));
-  }
-  auto described = [&](const internal::Polynomial_1& P) { return describe_all ? &P : nullptr; };
-  r.delivery_time = internal::certify(
-      [&](mpfr_prec_t p) {
-        // interval minimum over all candidates: contains the optimum for sure
-        Interval m = at(p).T;
-        for (std::size_t i = 0; i < cands.size(); ++i)
-          if (i != best)
-            m = min(m, oval_point(f, internal::enclosure(cands[i].s, p), cands[i].on_axis,
-                                  cands[i].side, p).T);
-        return m;
-      },
-      bits, described(PT));
-  h.x = internal::certify([&](mpfr_prec_t p) { return at(p).x; }, bits, described(Px));
-  h.y = internal::certify([&](mpfr_prec_t p) { return at(p).y; }, bits, described(Py));
-  h.time = internal::certify([&](mpfr_prec_t p) { return at(p).t; }, bits, described(Pt));
-  r.handovers.push_back(h);
+  if (!solve_tangent_filtered(c, f, side, options, r)) solve_tangent_exact(c, f, side, options, r);
   return r;
 }
 
