@@ -107,11 +107,47 @@ std::vector<Interval> schedule_intervals(const Chain_data& c, const std::vector<
 // Barrier  s t - sum log(t - f_i) - sum log(d^2 - |z|^2),  parameter
 // nu = k + 2 (2k - 1); the central point for s is within nu/s of optimal.
 
+// The float solver's thresholds. None of them decides a certified result:
+// the certificate checks (and repairs) whatever the float solver produced,
+// so they only decide how good the proved bounds are and how fast.
+struct Barrier_tolerances {
+  /// The barrier stops at nu/s <= central_gap · t: the central point is then
+  /// within this relative gap of optimal (the KKT polish sharpens it further).
+  static constexpr LD central_gap = 1e-11L;
+  /// Damped Newton to a central point stops below this Newton decrement (at
+  /// once when the step is tiny: numerically converged) ...
+  static constexpr LD newton_decrement_tiny = 1e-24L;
+  /// ... or after a full step whose decrement was below this.
+  static constexpr LD newton_decrement_done = 1e-20L;
+  /// The backtracking line search gives up below this step length.
+  static constexpr LD line_search_min_step = 1e-30L;
+  /// The polish takes legs shorter than this (in the frame where |SD| ~ 1)
+  /// as collapsed: coinciding points, a point at S, D or a robot's start.
+  static constexpr LD collapsed_leg = 1e-7L;
+  /// ... and pieces whose weight is below this fraction of the largest as
+  /// inactive.
+  static constexpr LD inactive_weight = 1e-7L;
+  /// KKT Newton: stop below this residual norm; use the polished point only
+  /// if the residual is below `polish_accepted`.
+  static constexpr LD kkt_converged = 1e-18L;
+  static constexpr LD polish_accepted = 1e-14L;
+  /// Relative step of the central differences of the KKT Jacobian.
+  static constexpr LD difference_step = 1e-8L;
+};
+
+/// Where a handover point sits: free, or pinned (a collapsed leg) to S, to D
+/// or to the start q_m of the chain's robot m that takes over there.
+struct Anchor {
+  enum Kind { free, source, destination, robot_start };
+  Kind kind = free;
+  int robot = 0;  ///< m, for robot_start
+};
+
 struct Barrier_solution {
   std::vector<LD> mx, my;      ///< handover points (frame)
   std::vector<LD> lambda;      ///< k weights (sum ~ 1)
   std::vector<LD> yx, yy;      ///< k chain-leg duals
-  std::vector<int> snap;       ///< per point: -2 free, -1 at S, k at D, m at robot m's start
+  std::vector<Anchor> anchor;  ///< per point: free, or pinned by the polish
   LD value = 0;                ///< t at the end
 };
 
@@ -159,11 +195,11 @@ class Chain_barrier {
     LD s = 1;
     for (int outer = 0; outer < 60; ++outer) {
       center(x, s);
-      if (nu / s <= 1e-11L * std::max<LD>(x(N_ - 1), 1e-300L)) break;
+      if (nu / s <= Barrier_tolerances::central_gap * std::max<LD>(x(N_ - 1), 1e-300L)) break;
       s *= 8;
     }
     Barrier_solution r;
-    r.snap.assign(k_ - 1, -2);
+    r.anchor.assign(k_ - 1, Anchor{});
     for (int i = 1; i < k_; ++i) {
       r.mx.push_back(x(m(i)));
       r.my.push_back(x(m(i) + 1));
@@ -196,7 +232,7 @@ class Chain_barrier {
   /// Newton does not converge or a weight turns negative.
   bool polish(Barrier_solution& r) const {
     const int k = k_;
-    const LD tau = 1e-7L;
+    const LD tau = Barrier_tolerances::collapsed_leg;
     auto bx = [&](int j) { return j == 0 ? LD(0) : j == k ? Dx_ : r.mx[j - 1]; };
     auto by = [&](int j) { return j == 0 ? LD(0) : j == k ? Dy_ : r.my[j - 1]; };
     std::vector<char> leg_zero(k + 1, 0), pend_zero(k, 0);
@@ -206,20 +242,21 @@ class Chain_barrier {
     std::vector<int> run(k + 1, 0);
     for (int j = 1; j <= k; ++j) run[j] = run[j - 1] + (leg_zero[j] ? 0 : 1);
     const int runs = run[k] + 1;
-    std::vector<int> snap(runs, -2), var(runs, -1);  // snap: -1 S, k D, m robot m
+    std::vector<Anchor> pin(runs);  // per run
+    std::vector<int> var(runs, -1);  // per free run: its unknown's index
     for (int j = 0; j <= k; ++j) {
-      int c = run[j];
-      if (j == 0) snap[c] = -1;
-      else if (j == k && snap[c] == -2) snap[c] = k;
-      else if (j < k && pend_zero[j] && snap[c] == -2) snap[c] = j;
+      const int c = run[j];
+      if (j == 0) pin[c] = {Anchor::source};
+      else if (j == k && pin[c].kind == Anchor::free) pin[c] = {Anchor::destination};
+      else if (j < k && pend_zero[j] && pin[c].kind == Anchor::free) pin[c] = {Anchor::robot_start, j};
     }
     int free_points = 0;
     for (int c = 0; c < runs; ++c)
-      if (snap[c] == -2) var[c] = free_points++;
+      if (pin[c].kind == Anchor::free) var[c] = free_points++;
     LD lmax = *std::max_element(r.lambda.begin(), r.lambda.end());
     std::vector<int> A, slot(k, -1);
     for (int i = 0; i < k; ++i)
-      if (r.lambda[i] > 1e-7L * lmax) slot[i] = static_cast<int>(A.size()), A.push_back(i);
+      if (r.lambda[i] > Barrier_tolerances::inactive_weight * lmax) slot[i] = static_cast<int>(A.size()), A.push_back(i);
     const int nA = static_cast<int>(A.size()), n = 2 * free_points + nA + 1;
     Vec u(n);
     for (int j = 1; j < k; ++j)
@@ -228,14 +265,14 @@ class Chain_barrier {
     u(n - 1) = r.value;
 
     auto px = [&](const Vec& v, int j) {
-      int c = run[j];
+      const int c = run[j];
       if (var[c] >= 0) return v(2 * var[c]);
-      return snap[c] == -1 ? LD(0) : snap[c] == k ? Dx_ : qx_[snap[c]];
+      return pinned_x(pin[c]);
     };
     auto py = [&](const Vec& v, int j) {
-      int c = run[j];
+      const int c = run[j];
       if (var[c] >= 0) return v(2 * var[c] + 1);
-      return snap[c] == -1 ? LD(0) : snap[c] == k ? Dy_ : qy_[snap[c]];
+      return pinned_y(pin[c]);
     };
     struct Leg { LD nx = 0, ny = 0, len = 0; };
     std::vector<Leg> ch(k + 1), pe(k);
@@ -287,10 +324,10 @@ class Chain_barrier {
     };
     Vec F(n), Fp(n), Fm(n);
     if (!residual(u, F)) return false;
-    for (int it = 0; it < 30 && F.norm() > 1e-18L; ++it) {
+    for (int it = 0; it < 30 && F.norm() > Barrier_tolerances::kkt_converged; ++it) {
       Mat J(n, n);  // central differences: F is smooth where no leg is ~0
       for (int c = 0; c < n; ++c) {
-        LD h = 1e-8L * std::max<LD>(1, std::abs(u(c)));
+        LD h = Barrier_tolerances::difference_step * std::max<LD>(1, std::abs(u(c)));
         Vec up = u, um = u;
         up(c) += h;
         um(c) -= h;
@@ -306,14 +343,14 @@ class Chain_barrier {
       F = Fn;
     }
     residual(u, F);
-    if (!(F.norm() <= 1e-14L)) return false;
+    if (!(F.norm() <= Barrier_tolerances::polish_accepted)) return false;
     for (int q = 0; q < nA; ++q)
       if (!(u(2 * free_points + q) > 0)) return false;
     geometry(u);
     for (int j = 1; j < k; ++j) {
       r.mx[j - 1] = px(u, j);
       r.my[j - 1] = py(u, j);
-      r.snap[j - 1] = var[run[j]] >= 0 ? -2 : snap[run[j]];
+      r.anchor[j - 1] = var[run[j]] >= 0 ? Anchor{} : pin[run[j]];
     }
     for (int i = 0; i < k; ++i) r.lambda[i] = weight(u, i);
     std::vector<char> known(k + 1, 0);
@@ -435,17 +472,26 @@ class Chain_barrier {
       }
       Vec step = H.ldlt().solve(-g);
       LD decrement = -g.dot(step);
-      if (!std::isfinite(static_cast<double>(decrement)) || decrement < 1e-24L) return;
+      if (!std::isfinite(static_cast<double>(decrement)) || decrement < Barrier_tolerances::newton_decrement_tiny)
+        return;
       LD f0 = phi(x, s), a = 1;
-      while (a > 1e-30L) {
+      while (a > Barrier_tolerances::line_search_min_step) {
         LD f1 = phi(x + a * step, s);
         if (f1 <= f0 - 0.25L * a * decrement) break;
         a /= 2;
       }
-      if (a <= 1e-30L) return;
+      if (a <= Barrier_tolerances::line_search_min_step) return;
       x += a * step;
-      if (decrement < 1e-20L) return;
+      if (decrement < Barrier_tolerances::newton_decrement_done) return;
     }
+  }
+
+  // The frame coordinates of a pinned point (S is the origin).
+  LD pinned_x(const Anchor& a) const {
+    return a.kind == Anchor::source ? LD(0) : a.kind == Anchor::destination ? Dx_ : qx_[a.robot];
+  }
+  LD pinned_y(const Anchor& a) const {
+    return a.kind == Anchor::source ? LD(0) : a.kind == Anchor::destination ? Dy_ : qy_[a.robot];
   }
 
   int k_, N_;
@@ -569,11 +615,11 @@ Chain_bound solve_chain_data(const Chain_data& g, const std::vector<std::size_t>
   for (const Barrier_solution& c : candidates) {
     std::vector<Point_2> M;
     for (std::size_t j = 0; j + 1 < k; ++j) {
-      const int at = c.snap[j];
-      bool ok = std::isfinite(static_cast<double>(c.mx[j])) && std::isfinite(static_cast<double>(c.my[j]));
-      M.push_back(at == -1                          ? local.S
-                  : at == static_cast<int>(k)       ? local.D
-                  : at >= 0                         ? local.q[static_cast<std::size_t>(at)]
+      const Anchor& at = c.anchor[j];
+      const bool ok = std::isfinite(static_cast<double>(c.mx[j])) && std::isfinite(static_cast<double>(c.my[j]));
+      M.push_back(at.kind == Anchor::source        ? local.S
+                  : at.kind == Anchor::destination ? local.D
+                  : at.kind == Anchor::robot_start ? local.q[static_cast<std::size_t>(at.robot)]
                   : ok ? Point_2{exact_of(c.mx[j]), exact_of(c.my[j])}
                        : Point_2{0, 0});
     }
