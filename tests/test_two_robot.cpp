@@ -14,6 +14,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cfenv>
+
 #include <cmath>
 #include <random>
 
@@ -427,6 +429,23 @@ TEST(FastPath, DegenerateInputsFallBack) {
   EXPECT_TRUE(overlap(rs.delivery_time, es.delivery_time));
   // Without the option there are no statistics (the JSON output is unchanged).
   EXPECT_TRUE(solve(in, Method::two_robot, Solve_options{}).statistics.empty());
+}
+
+TEST(TwoRobot, AnyRoundingModeGivesTheSameProofAndIsRestored) {
+  // docs/architecture.md: callable in any rounding mode, which it restores.
+  const Instance in = bundled_instance("math-6-oval");
+  const Result nearest = solve(in, Method::two_robot);
+  for (int mode : {FE_UPWARD, FE_DOWNWARD, FE_TOWARDZERO}) {
+    ASSERT_EQ(std::fesetround(mode), 0);
+    const Result r = solve(in, Method::two_robot);
+    const int after = std::fegetround();
+    std::fesetround(FE_TONEAREST);
+    EXPECT_EQ(after, mode);
+    EXPECT_EQ(r.case_label, nearest.case_label);
+    EXPECT_TRUE(overlap(r.delivery_time, nearest.delivery_time));
+    EXPECT_TRUE(r.delivery_time.relative_width_at_most(64));
+    EXPECT_NEAR(r.delivery_time.value, 6.720201407408, 1e-12);  // docs/math.md §6
+  }
 }
 
 }  // namespace

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 // Batch mode (docs/cli.md `ponyx batch`): JSON Lines in, one result line per
 // input line out, in input order, on every core, in bounded memory.
+//
+// run_batch uses options.threads worker threads itself; it may be called
+// from several threads on different streams.
 #ifndef PONYX_BATCH_HPP
 #define PONYX_BATCH_HPP
 

@@ -2,6 +2,8 @@
 // Certified real numbers: a proved rational enclosure, and, for algebraic
 // values, the defining integer polynomial with an isolating interval
 // (docs/math.md §3).
+//
+// A Certified_number is a value: copy it, share it read-only across threads.
 #ifndef PONYX_CERTIFIED_HPP
 #define PONYX_CERTIFIED_HPP
 

@@ -9,6 +9,10 @@
 // Lagrangian dual certificate whose feasibility is checked exactly). The
 // optimum over chains comes from a best-first branch and bound whose
 // pruning bounds are certified the same way.
+//
+// Precision: delivery_time is [proved lower bound, time of the returned
+// schedule]; its relative width is Exact_options::gap (not bits). Thread
+// safety: reentrant.
 #ifndef PONYX_N_ROBOT_HPP
 #define PONYX_N_ROBOT_HPP
 

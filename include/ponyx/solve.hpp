@@ -1,5 +1,14 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 // One entry point for every method (docs/cli.md "Commands").
+//
+// Contracts (docs/architecture.md "Contracts of the library"): solve() may
+// be called from several threads at once on different arguments; it works
+// in any floating-point rounding mode and restores it; every certified
+// number's relative width is at most 2^-options.bits, except the `exact`
+// method's delivery time (width set by options.exact.gap) and a value that
+// is exactly 0 without a proof of it (a tiny absolute width around 0).
+// Bad input throws Input_error (Unsupported_error, Budget_error) naming the
+// field; Internal_error means a proof step failed.
 #ifndef PONYX_SOLVE_HPP
 #define PONYX_SOLVE_HPP
 

@@ -4,6 +4,10 @@
 // Conventions: the slow robot starts at L with speed u_s, the fast one at K
 // with speed u_f >= u_s, v = u_f / u_s; a = |LS|. Internally times are in
 // slow-robot units (slow speed 1); reported times are real times.
+//
+// Thread safety: every function is reentrant (per-thread scratch only).
+// Precision: every enclosure of solve_two_robot has relative width
+// <= 2^-options.bits; rational values are exact (lower == upper).
 #ifndef PONYX_TWO_ROBOT_HPP
 #define PONYX_TWO_ROBOT_HPP
 
