@@ -90,7 +90,8 @@ add_library(ponyx
   src/solve/solve.cpp
   src/io/io.cpp
   src/io/batch.cpp
-  src/io/svg.cpp)
+  src/io/svg.cpp
+  src/io/text.cpp)
 add_library(ponyx::ponyx ALIAS ponyx)
 target_include_directories(ponyx PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -98,6 +98,31 @@ TEST(Batch, OrderErrorsAndThreads) {
   EXPECT_FALSE(a[0]["delivery_time"].contains("algebraic"));  // batch default: none
 }
 
+TEST(Batch, InvalidUtf8GivesAnEscapedErrorLine) {
+  // A lone 0xff line and an id with an invalid byte: their error messages
+  // quote the bytes, which JSON cannot hold raw; the lines get error lines
+  // with the bytes written \xff, and every other line is solved.
+  std::string input = instance(0) + "\n\xff\n" +
+                      R"({"source":[0,0],"destination":[1,0],"robots":[{"id":"a)" "\xff" R"(b","position":[0,0],"speed":1}]})" +
+                      "\n" + instance(1) + "\n";
+  for (unsigned threads : {1u, 2u}) {
+    Batch_options o;
+    o.threads = threads;
+    o.chunk_lines = 2;
+    Batch_stats st;
+    std::vector<nlohmann::json> lines = run(input, o, &st);  // each line parses as JSON
+    ASSERT_EQ(lines.size(), 4u);
+    EXPECT_EQ(st.errors, 2u);
+    EXPECT_EQ(st.solved, 2u);
+    for (int bad : {1, 2}) {
+      ASSERT_TRUE(lines[bad].contains("error")) << lines[bad];
+      EXPECT_EQ(lines[bad]["line"], bad + 1);
+      EXPECT_NE(lines[bad]["error"].get<std::string>().find("\\xff"), std::string::npos) << lines[bad];
+    }
+    EXPECT_TRUE(lines[3].contains("delivery_time"));
+  }
+}
+
 TEST(Batch, ShardsPartitionTheInput) {
   std::string input;
   for (int i = 0; i < 30; ++i) input += instance(i) + "\n";

@@ -2,6 +2,8 @@
 #include <ponyx/batch.hpp>
 #include <ponyx/error.hpp>
 
+#include "io/text.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <atomic>
@@ -19,10 +21,12 @@ namespace ponyx {
 
 namespace {
 
+// An error line; the message may quote input bytes that are no UTF-8 (JSON
+// strings hold only UTF-8): those are written as the text \xHH.
 std::string error_line(std::size_t line, const std::string& message) {
   nlohmann::json j;
   j["line"] = line;
-  j["error"] = message;
+  j["error"] = internal::escape_invalid_utf8(message);
   return j.dump();
 }
 
