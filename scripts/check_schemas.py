@@ -427,8 +427,10 @@ class Checker:
                             else "expected an error line"))
                     if i == 2 and not extra:
                         self.check_schema_version("batch line", "batch-line", doc)
-                    if i in bad and not extra:
-                        self.check_schema_version("batch error line", "batch-line", doc)
+                    if i in bad and not extra:  # error lines carry no schema_version
+                        with_version = dict(doc, schema_version=1)
+                        self.expect_rejected("schema_version on a batch error line", "batch-line",
+                                             with_version)
             self.record(name, problems)
         # shards: the union of the shards is the whole run
         rc, whole, _ = self.run(["batch", "--threads", "1"], stdin=text)

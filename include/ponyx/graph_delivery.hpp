@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 // Fast delivery on a weighted graph (Carvalho, Erlebach, Papadopoulos,
-// FCT 2019; docs/math.md §4): k agents with start nodes and speeds carry a
+// FCT 2019; docs/math.md §4.3): k agents with start nodes and speeds carry a
 // package from s to y, handing it over at nodes or inside edges. Exact:
 // rational lengths and speeds, every comparison in Q.
 #ifndef PONYX_GRAPH_DELIVERY_HPP

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// The paper's √2-approximation (Section 3, Algorithm 3; docs/math.md §4) on an
+// The paper's √2-approximation (Section 3, Algorithm 3; docs/math.md §4.2) on an
 // implicit exact grid: the ε-grid aligned with S and D (D - S along the
 // x-axis of the grid), never materialised; fast delivery with handovers at
 // grid vertices by a goal-directed search; a real schedule in the plane
@@ -23,7 +23,7 @@ struct Grid_stats {
   std::size_t nodes_labelled = 0;  ///< grid vertices the search touched
   std::size_t labels_settled = 0;  ///< (vertex, carrier) labels settled
   Integer box_nodes;               ///< vertices of the bounding box (the grid the paper builds)
-  bool big_integers = false;       ///< times needed GMP integers (beyond 62 bits)
+  bool big_integers = false;       ///< times needed GMP integers (beyond the 128-bit path)
 };
 
 /// Algorithm 3: phase 1 moves each robot to the nearest vertex of its cell
@@ -33,7 +33,7 @@ struct Grid_stats {
 /// The Result: method "grid", certified false (not optimal), delivery_time
 /// the exact achieved time of the returned schedule (enclosed; its closed
 /// form is in notes), chain, handovers at exact grid points, trajectories.
-/// Throws Input_error (--max-nodes exceeded, bad options).
+/// Throws Budget_error (--max-nodes exceeded) or Input_error (bad options).
 Result solve_grid(const Instance& instance, const Solve_options& options = {},
                   Grid_stats* stats = nullptr);
 

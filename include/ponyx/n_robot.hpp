@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// The exact optimum for n robots (docs/math.md §4, beyond the paper): an optimal
+// The exact optimum for n robots (docs/math.md §4.1, beyond the paper): an optimal
 // delivery is a relay chain with strictly increasing speeds (docs/math.md §1);
 // for a fixed chain the delivery time is a convex function of the handover
 // points (a second-order cone program). Each chain is solved by a barrier
@@ -67,7 +67,7 @@ struct Exact_stats {
 
 /// The optimum over all relay chains: `delivery_time` is the certified
 /// interval [lower, upper] (relative gap <= options.gap unless the node
-/// budget ran out, which throws Unsupported_error), the chain and handover
+/// budget ran out, which throws Budget_error), the chain and handover
 /// points are those of the best schedule found (exact points, enclosed
 /// times). `certified` is true: both bounds are proved.
 Result solve_exact(const Instance& instance, const Solve_options& options = {},

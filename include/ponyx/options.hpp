@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// Options of the solvers, one struct per method (docs/cli.md "Methods").
+// Options of the solvers, one struct per method (docs/cli.md "Commands").
 //
 // Set fields by name; the defaults are the fast ones for a library caller
 // (no defining polynomials). The command line sets every field explicitly.
@@ -25,7 +25,8 @@ enum class Algebraic_output {
 /// Method `exact` (n robots, docs/math.md "n robots").
 struct Exact_options {
   /// Target relative gap (upper - lower) / upper of the certified interval,
-  /// in (0, 1). This, not Solve_options::bits, sets the interval's width.
+  /// in (0, 1) (the CLI's --gap takes 1e-30 to 0.5). This, not
+  /// Solve_options::bits, sets the interval's width.
   double gap = 1e-9;
   std::size_t max_nodes = 1000000;  ///< branch-and-bound nodes (each one or two chain solves)
   std::size_t max_robots = 1000;    ///< larger instances are refused (each node scans all robots)

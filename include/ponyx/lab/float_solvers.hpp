@@ -40,7 +40,7 @@ Float_result float_nlopt(const Instance& instance);
 
 /// float-newton: the lean double solver (the speed anchor of bench/): the
 /// case tests of docs/math.md §2 in double, the straight case's quadratic, and
-/// for the tangent case the certified fast path's first phase (24 samples of
+/// for the tangent case the certified fast path's first phase (49 samples of
 /// f(s) on the oval, golden section, Newton on f') without its proof.
 Float_result float_newton(const Instance& instance);
 
