@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -37,6 +38,17 @@ Cli_run run(const std::string& args, const std::string& stdin_text = "") {
                     ".out 2>" + base + ".err";
   int raw = std::system(cmd.c_str());
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(base + ".out"), slurp(base + ".err")};
+}
+
+// The tool with shell redirections of its own (REDIRECT replaces the usual
+// stdin/stdout files, e.g. ">/dev/full" or "<&-"); stderr is captured.
+Cli_run run_redirected(const std::string& args, const std::string& redirect) {
+  static int counter = 0;
+  std::string base = std::string(PONYX_TEST_TMP) + "/clir" + std::to_string(getpid()) + "-" +
+                     std::to_string(counter++);
+  std::string cmd = std::string(PONYX_CLI) + " " + args + " " + redirect + " 2>" + base + ".err";
+  int raw = std::system(cmd.c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, "", slurp(base + ".err")};
 }
 
 std::string data(const std::string& name) { return std::string(PONYX_DATA_DIR) + "/" + name; }
@@ -212,6 +224,89 @@ TEST(Cli, HelpAndVersionExitZero) {
   EXPECT_EQ(v.status, 0);
   EXPECT_NE(v.out.find("ponyx"), std::string::npos);
   EXPECT_NE(v.out.find(ponyx::version()), std::string::npos);  // one version source
+}
+
+// Regression tests of failures an adversarial run found: each failed before
+// its fix (exit 0 and silent loss, bad values accepted, unclear messages).
+TEST(Cli, WriteErrorsOnStandardOutputAreReported) {
+  const std::string file = data("instances/example-4-2.json");
+  for (const std::string& args : {"solve " + file, std::string("generate --random 20000"),
+                                  std::string("ratio ") + file}) {
+    SCOPED_TRACE(args);
+    for (const char* redirect : {">/dev/full", ">&-"}) {
+      Cli_run r = run_redirected(args, std::string("</dev/null ") + redirect);
+      EXPECT_EQ(r.status, 1) << redirect;
+      EXPECT_NE(r.err.find("cannot write the results"), std::string::npos) << r.err;
+    }
+  }
+  std::string lines;
+  for (int i = 0; i < 3000; ++i) lines += R"({"source":[0,0],"destination":[1,0],"robots":[{"position":[0,0],"speed":1}]})" "\n";
+  const std::string in = std::string(PONYX_TEST_TMP) + "/batch-full.jsonl";
+  std::ofstream(in) << lines;
+  Cli_run b = run_redirected("batch --threads 2", "<" + in + " >/dev/full");
+  EXPECT_EQ(b.status, 1);
+  EXPECT_NE(b.err.find("No space left on device"), std::string::npos) << b.err;
+}
+
+TEST(Cli, ShardMustBeTwoIntegersWithIndexBelowCount) {
+  std::string six;
+  for (int i = 0; i < 6; ++i) six += R"({"source":[0,0],"destination":[1,0],"robots":[{"position":[0,0],"speed":1}]})" "\n";
+  for (const char* bad : {"0/-1", "1/-1", "1/3/4", "0/2x", "1/2abc", "2/2", "0/0", "/2", "1/", "-1/2"}) {
+    Cli_run r = run(std::string("batch --shard ") + bad, six);
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_TRUE(r.out.empty()) << bad;
+    EXPECT_NE(r.err.find("--shard: expected I/N with 0 <= I < N"), std::string::npos) << r.err;
+  }
+  Cli_run ok = run("batch --shard 1/2", six);
+  EXPECT_EQ(ok.status, 0);
+  EXPECT_EQ(std::count(ok.out.begin(), ok.out.end(), '\n'), 3);
+}
+
+TEST(Cli, NulByteAfterTheObjectIsRejected) {
+  const std::string good = R"({"source":[0,0],"destination":[1,0],"robots":[{"position":[0,0],"speed":1}]})";
+  Cli_run r = run("solve -", good + std::string(1, '\0') + "GARBAGE {{{");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("NUL byte"), std::string::npos) << r.err;
+  Cli_run b = run("batch", good + std::string(1, '\0') + "x\n" + good + "\n");
+  EXPECT_EQ(b.status, 0);
+  EXPECT_NE(b.out.find(R"("error":"input: a NUL byte)"), std::string::npos) << b.out;
+  EXPECT_NE(b.out.find(R"("line":2)"), std::string::npos);
+}
+
+TEST(Cli, LimitOptionsRejectValuesThatAreNoLimits) {
+  const std::string file = data("instances/example-4-2.json");
+  for (const char* bad : {"--max-memory -5", "--max-memory 18446744073709551616", "--timeout nan",
+                          "--timeout -1", "--timeout inf", "--timeout 1e8"}) {
+    Cli_run r = run("solve " + file + " " + bad);
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_TRUE(r.out.empty()) << bad;
+  }
+  EXPECT_EQ(run("solve " + file + " --timeout 30 --max-memory 4000").status, 0);
+}
+
+TEST(Cli, UnreadableInputsSayWhy) {
+  Cli_run dir = run("solve " + std::string(PONYX_DATA_DIR));
+  EXPECT_EQ(dir.status, 2);
+  EXPECT_NE(dir.err.find("is a directory"), std::string::npos) << dir.err;
+  for (const char* args : {"solve -", "batch"}) {
+    Cli_run closed = run_redirected(args, "<&- >/dev/null");
+    EXPECT_EQ(closed.status, 2) << args;
+    EXPECT_NE(closed.err.find("cannot read standard input"), std::string::npos) << closed.err;
+  }
+}
+
+TEST(Cli, SvgOfIdsWithControlCharactersIsWellFormed) {
+  const std::string svg = std::string(PONYX_TEST_TMP) + "/control-ids.svg";
+  Cli_run r = run("plot - -o " + svg,
+                  R"({"source":[0,0],"destination":[4,0],"robots":[{"id":"a\u0000b","position":[0,1],"speed":1},)"
+                  R"({"id":"c\u0001d","position":[1,2],"speed":3}]})");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string text = slurp(svg);
+  for (char c = 0; c < 0x20; ++c)
+    if (c != '\t' && c != '\n' && c != '\r') {
+      EXPECT_EQ(text.find(c), std::string::npos) << int(c);
+    }
+  EXPECT_NE(text.find("a\\x00b"), std::string::npos);
 }
 
 }  // namespace

@@ -29,6 +29,13 @@ class Budget_error : public Unsupported_error {
   using Unsupported_error::Unsupported_error;
 };
 
+/// The output could not be written (a full disk, a closed stream). CLI
+/// exit code 1, with the message "cannot write standard output: ...".
+class Output_error : public std::runtime_error {
+ public:
+  explicit Output_error(const std::string& what) : std::runtime_error(what) {}
+};
+
 /// Something that must not happen (a proof step that failed). CLI exit code 1.
 class Internal_error : public std::runtime_error {
  public:

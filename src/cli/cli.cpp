@@ -5,11 +5,16 @@
 #include <ponyx/error.hpp>
 #include <ponyx/number.hpp>
 
+#include <fcntl.h>
 #include <sys/resource.h>
 #include <sys/time.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cmath>
 #include <csignal>
+#include <cstdlib>
+#include <filesystem>
 #include <cstring>
 #include <fstream>
 #include <iostream>
@@ -29,9 +34,28 @@ void on_timeout(int) {
 }  // namespace
 
 void add_limit_options(CLI::App& sub, Limits& limits) {
+  // A number's own text is checked: CLI11 reads "nan" as a double and wraps
+  // "-5" into a size_t, and neither is a limit.
+  const CLI::Validator seconds(
+      [](std::string& s) -> std::string {
+        char* end = nullptr;
+        const double x = std::strtod(s.c_str(), &end);
+        if (s.empty() || *end != '\0' || !std::isfinite(x) || x < 0 || x > 1e7)
+          return "expected a number of seconds from 0 to 10^7, got '" + s + "'";
+        return "";
+      },
+      "SECONDS 0..1e7");
+  const CLI::Validator mebibytes(
+      [](std::string& s) -> std::string {
+        if (s.empty() || s.size() > 9 || s.find_first_not_of("0123456789") != std::string::npos)
+          return "expected a whole number of MiB from 0 to 999999999, got '" + s + "'";
+        return "";
+      },
+      "MIB 0..999999999");
   sub.add_option("--timeout", limits.timeout_seconds, "Give up after SECONDS (exit 2); 0: no limit")
-      ->check(CLI::Range(0.0, 1e7));
-  sub.add_option("--max-memory", limits.max_memory_mib, "Give up beyond MIB of memory (exit 2); 0: no limit");
+      ->check(seconds);
+  sub.add_option("--max-memory", limits.max_memory_mib, "Give up beyond MIB of memory (exit 2); 0: no limit")
+      ->check(mebibytes);
 }
 
 void apply_limits(const Limits& limits) {
@@ -100,15 +124,26 @@ Algebraic_output algebraic_level(const std::string& a) {
                             : Algebraic_output::all;
 }
 
+void require_readable_stdin() {
+  if (fcntl(0, F_GETFL) == -1)
+    throw Input_error(std::string("cannot read standard input: ") + std::strerror(errno));
+}
+
 std::string read_input(const std::string& path) {
   std::ostringstream ss;
   if (path == "-") {
+    require_readable_stdin();
     ss << std::cin.rdbuf();
+    if (std::cin.bad()) throw Input_error("cannot read standard input");
     return ss.str();
   }
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw Input_error("FILE: '" + path + "' is a directory, not an instance file");
   std::ifstream file(path, std::ios::binary);
   if (!file) throw Input_error("FILE: cannot open '" + path + "'");
   ss << file.rdbuf();
+  if (file.bad()) throw Input_error("FILE: cannot read '" + path + "'");
   return ss.str();
 }
 

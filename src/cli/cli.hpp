@@ -55,7 +55,10 @@ Method method_of(const Solver_flags& flags);
 Solve_options solve_options_of(const Solver_flags& flags);
 Algebraic_output algebraic_level(const std::string& name);
 
-/// A file's text, or standard input for "-" (Input_error if it cannot be read).
+/// Input_error unless standard input is open for reading.
+void require_readable_stdin();
+/// A file's text, or standard input for "-" (Input_error if it cannot be
+/// read: no such file, a directory, standard input closed).
 std::string read_input(const std::string& path);
 /// Writes text to a file (Input_error naming `option` if that fails).
 void write_file(const std::string& path, const std::string& text, const std::string& option);

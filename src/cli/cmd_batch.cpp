@@ -14,6 +14,22 @@
 
 namespace ponyx::cli {
 
+namespace {
+// "I/N": two decimal integers, 0 <= I < N, nothing else.
+void parse_shard(const std::string& text, std::size_t& index, std::size_t& count) {
+  const auto bad = [&] { return Input_error("--shard: expected I/N with 0 <= I < N, got '" + text + "'"); };
+  const auto slash = text.find('/');
+  const auto digits = [](const std::string& s) {
+    return !s.empty() && s.size() <= 18 && s.find_first_not_of("0123456789") == std::string::npos;
+  };
+  if (slash == std::string::npos || !digits(text.substr(0, slash)) || !digits(text.substr(slash + 1)))
+    throw bad();
+  index = std::stoull(text.substr(0, slash));
+  count = std::stoull(text.substr(slash + 1));
+  if (count == 0 || index >= count) throw bad();
+}
+}  // namespace
+
 Command add_batch(CLI::App& app) {
   struct Flags {
     Solver_flags solver;
@@ -44,14 +60,8 @@ Command add_batch(CLI::App& app) {
             options.solve.statistics = f->stats;
             options.threads = f->threads;
             options.progress = f->progress || isatty(2);
-            const auto slash = f->shard.find('/');
-            try {
-              if (slash == std::string::npos) throw std::invalid_argument(f->shard);
-              options.shard_index = std::stoul(f->shard.substr(0, slash));
-              options.shard_count = std::stoul(f->shard.substr(slash + 1));
-            } catch (const std::exception&) {
-              throw Input_error("--shard: expected I/N, got '" + f->shard + "'");
-            }
+            parse_shard(f->shard, options.shard_index, options.shard_count);
+            require_readable_stdin();
             std::ios::sync_with_stdio(false);
             const auto start = std::chrono::steady_clock::now();
             const Batch_stats st = run_batch(std::cin, std::cout, options);

@@ -30,7 +30,7 @@ Command add_generate(CLI::App& app) {
             apply_limits(f->limits);
             if (f->random_count > 10000000) throw Input_error("--random: at most 10^7");
             for (const Instance& in : make_family(f->family, f->random_count, f->seed))
-              std::cout << to_json(in, -1) << '\n';
+              if (!(std::cout << to_json(in, -1) << '\n')) return;  // main reports the failure
           }};
 }
 

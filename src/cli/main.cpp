@@ -10,6 +10,7 @@
 #include <gmp.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -77,9 +78,19 @@ int main(int argc, char** argv) {
   }
 
   try {
+    errno = 0;
     for (const cli::Command& c : commands)
       if (c.app->parsed()) c.run();
+    std::cout.flush();
+    if (!std::cout) {
+      const int e = errno;
+      throw ponyx::Output_error(std::string("cannot write the results") +
+                                (e ? ": " + std::string(std::strerror(e)) : ""));
+    }
     return 0;
+  } catch (const ponyx::Output_error& e) {
+    std::cerr << "ponyx: error: " << e.what() << " (standard output)\n";
+    return 1;
   } catch (const ponyx::Input_error& e) {
     std::cerr << "ponyx: error: " << e.what() << '\n';
     return 2;

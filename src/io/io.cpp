@@ -311,6 +311,10 @@ Instance parse_instance(std::string_view text, const Parse_limits& limits) {
 Instance internal::parse_instance_tree(std::string_view text, const Parse_limits& limits) {
   if (text.size() > limits.max_bytes)
     throw Input_error("input: larger than " + std::to_string(limits.max_bytes) + " bytes");
+  // nlohmann's lexer ends the input at a NUL byte: whatever follows would be
+  // ignored. No JSON text holds one (not even inside a string).
+  if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos)
+    throw Input_error("input: a NUL byte at byte " + std::to_string(nul + 1) + " (not JSON text)");
   Tree_builder tb(limits.max_depth);
   bool ok = json::sax_parse(text.begin(), text.end(), &tb, json::input_format_t::json, true);
   if (!ok || !tb.root)

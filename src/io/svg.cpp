@@ -25,7 +25,13 @@ std::string esc(const std::string& s) {
     else if (c == '>') o += "&gt;";
     else if (c == '&') o += "&amp;";
     else if (c == '"') o += "&quot;";
-    else o += c;
+    else if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') {
+      // XML 1.0 has no way to write these: shown as \xHH
+      static const char hex[] = "0123456789abcdef";
+      o += "\\x";
+      o += hex[(c >> 4) & 0xf];
+      o += hex[c & 0xf];
+    } else o += c;
   }
   return o;
 }
