@@ -281,7 +281,10 @@ TEST(Cli, LimitOptionsRejectValuesThatAreNoLimits) {
     EXPECT_EQ(r.status, 2) << bad;
     EXPECT_TRUE(r.out.empty()) << bad;
   }
-  EXPECT_EQ(run("solve " + file + " --timeout 30 --max-memory 4000").status, 0);
+  EXPECT_EQ(run("solve " + file + " --timeout 30").status, 0);
+#ifndef PONYX_UNDER_SANITIZER  // ASan needs terabytes of address space: no RLIMIT_AS
+  EXPECT_EQ(run("solve " + file + " --max-memory 4000").status, 0);
+#endif
 }
 
 TEST(Cli, UnreadableInputsSayWhy) {
