@@ -312,6 +312,26 @@ TEST(Cli, SvgOfIdsWithControlCharactersIsWellFormed) {
   EXPECT_NE(text.find("a\\x00b"), std::string::npos);
 }
 
+TEST(Cli, ErrorMessagesAreOneShortLine) {
+  const std::string file = data("instances/example-4-2.json");
+  auto one_line = [](const std::string& err) {
+    return !err.empty() && err.rfind("ponyx: error: ", 0) == 0 && err.find('\n') == err.size() - 1;
+  };
+  Cli_run gap = run("solve " + file + " --gap 1e-31");  // the parser's own message, reworded
+  EXPECT_EQ(gap.status, 2);
+  EXPECT_TRUE(one_line(gap.err)) << gap.err;
+  EXPECT_NE(gap.err.find("1e-30"), std::string::npos) << gap.err;
+  Cli_run unknown = run("solve " + file + " --frobnicate");
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_TRUE(one_line(unknown.err)) << unknown.err;
+  // A grid too fine: N has 901 digits; the message shows it abbreviated.
+  Cli_run fine = run("solve " + file + " --method grid --epsilon 1e-900");
+  EXPECT_EQ(fine.status, 2);
+  EXPECT_TRUE(one_line(fine.err)) << fine.err;
+  EXPECT_LT(fine.err.size(), 200u) << fine.err;
+  EXPECT_NE(fine.err.find("e900"), std::string::npos) << fine.err;
+}
+
 }  // namespace
 
 namespace {

@@ -82,8 +82,17 @@ void add_solver_options(CLI::App& sub, Solver_flags& f) {
   sub.add_option("--bits", f.bits, "Relative width of every enclosure <= 2^-BITS (1..10000)")
       ->capture_default_str();
   add_limit_options(sub, f.limits);
+  const CLI::Validator gap(
+      [](std::string& s) -> std::string {
+        char* end = nullptr;
+        const double x = std::strtod(s.c_str(), &end);
+        if (s.empty() || *end != '\0' || !(x >= 1e-30 && x <= 0.5))
+          return "expected a number from 1e-30 to 0.5, got '" + s + "'";
+        return "";
+      },
+      "1e-30..0.5");
   sub.add_option("--gap", f.gap, "Method exact: target relative gap of the certified interval")
-      ->check(CLI::Range(1e-30, 0.5))
+      ->check(gap)
       ->capture_default_str();
   sub.add_option("--max-nodes", f.max_nodes,
                  "Budget (exit 2 beyond): method exact, branch-and-bound nodes (default 10^6); "

@@ -468,7 +468,13 @@ Result solve_grid(const Instance& in, const Solve_options& so, Grid_stats* stats
   mpz_sqrt(N.get_mpz_t(), floor_of(x2).get_mpz_t());
   while (Rational(N * N) < x2) ++N;
   if (N == 0) N = 1;
-  if (N > Integer("1000000000000")) throw Input_error("grid: N = " + N.get_str() + " units on SD is too fine; raise --epsilon");
+  if (N > Integer("1000000000000")) {
+    const std::string digits = N.get_str();  // a short line: N may have thousands of digits
+    const std::string shown = digits.size() <= 20 ? digits
+                                                  : digits.substr(0, 1) + "." + digits.substr(1, 3) + "e" +
+                                                        std::to_string(digits.size() - 1);
+    throw Input_error("grid: N = " + shown + " units on SD is too fine (at most 10^12); raise --epsilon");
+  }
   f.N = N;
   stats.N = N;
 
