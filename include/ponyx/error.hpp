@@ -4,6 +4,7 @@
 
 #include <ponyx/export.hpp>
 
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -29,11 +30,14 @@ class Budget_error : public Unsupported_error {
   using Unsupported_error::Unsupported_error;
 };
 
-/// The output could not be written (a full disk, a closed stream). CLI
-/// exit code 1, with the message "cannot write standard output: ...".
+/// The results could not be written (a full disk, a closed stream). CLI exit
+/// code 1. The message is "cannot write the results", with the reason
+/// strerror(error_number) when error_number (an errno value) is not 0.
 class Output_error : public std::runtime_error {
  public:
-  explicit Output_error(const std::string& what) : std::runtime_error(what) {}
+  explicit Output_error(int error_number)
+      : std::runtime_error(std::string("cannot write the results") +
+                           (error_number ? ": " + std::string(std::strerror(error_number)) : "")) {}
 };
 
 /// Something that must not happen (a proof step that failed). CLI exit code 1.

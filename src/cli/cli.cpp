@@ -22,7 +22,7 @@
 
 namespace ponyx::cli {
 
-bool memory_limited = false;  // read by main's out-of-memory handler
+bool memory_limited = false;
 
 namespace {
 void on_timeout(int) {

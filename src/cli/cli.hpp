@@ -34,6 +34,9 @@ void add_limit_options(CLI::App& sub, Limits& limits);
 /// Arms the timer and the address-space limit; their breach ends the process
 /// with exit status 2 and a message.
 void apply_limits(const Limits& limits);
+/// Whether apply_limits set an address-space limit (an allocation failure
+/// is then the limit's, exit 2, not an internal error).
+extern bool memory_limited;
 
 /// The method and its options (solve, batch, plot).
 struct Solver_flags {

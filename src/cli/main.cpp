@@ -16,10 +16,6 @@
 #include <iostream>
 #include <vector>
 
-namespace ponyx::cli {
-extern bool memory_limited;  // set by apply_limits (cli.cpp)
-}
-
 namespace {
 
 // ---- out of memory: a clear error instead of GMP's abort or an OOM kill ----
@@ -85,11 +81,7 @@ int main(int argc, char** argv) {
     for (const cli::Command& c : commands)
       if (c.app->parsed()) c.run();
     std::cout.flush();
-    if (!std::cout) {
-      const int e = errno;
-      throw ponyx::Output_error(std::string("cannot write the results") +
-                                (e ? ": " + std::string(std::strerror(e)) : ""));
-    }
+    if (!std::cout) throw ponyx::Output_error(errno);
     return 0;
   } catch (const ponyx::Output_error& e) {
     std::cerr << "ponyx: error: " << e.what() << " (standard output)\n";

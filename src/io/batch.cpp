@@ -10,7 +10,6 @@
 #include <chrono>
 #include <cerrno>
 #include <condition_variable>
-#include <cstring>
 #include <cstdio>
 #include <istream>
 #include <mutex>
@@ -94,10 +93,7 @@ Batch_stats run_batch(std::istream& in, std::ostream& out, const Batch_options& 
       stats.exact_fallbacks += r.exact_fallback;
     }
     out.flush();
-    if (!out) {  // a full disk, a closed stream: stop rather than solve for nobody
-      const int e = errno;
-      throw Output_error(std::string("cannot write the results") + (e ? ": " + std::string(std::strerror(e)) : ""));
-    }
+    if (!out) throw Output_error(errno);  // a full disk, a closed stream: stop rather than solve for nobody
     if (o.progress) {
       double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       std::fprintf(stderr, "\rponyx batch: %zu lines, %zu results, %zu errors, %.0f lines/s   ",

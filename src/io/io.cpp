@@ -372,10 +372,6 @@ json internal::certified_json(const Certified_number& c) {
   }
   return j;
 }
-namespace {
-using internal::result_json;
-json to_json(const Certified_number& c) { return internal::certified_json(c); }
-}  // namespace
 
 namespace {
 // ---- the compact form written directly (batch: one line per instance) ----
@@ -545,7 +541,7 @@ class Compact_writer {
 }  // namespace
 
 std::string to_json(const Result& r, int indent) {
-  if (indent >= 0 || !r.trajectories.empty()) return result_json(r).dump(indent);
+  if (indent >= 0 || !r.trajectories.empty()) return internal::result_json(r).dump(indent);
   std::string out;
   out.reserve(768);  // a tangent line is ~650 bytes (reserving 1000 measured 15-40 % slower)
   Compact_writer(out).result(r);
@@ -566,15 +562,15 @@ json internal::result_json(const Result& r) {
   j["method"] = r.method;
   j["certified"] = r.certified;
   j["case"] = r.case_label;
-  j["delivery_time"] = to_json(r.delivery_time);
+  j["delivery_time"] = certified_json(r.delivery_time);
   j["chain"] = r.chain;
   json hs = json::array();
   for (const Handover& h : r.handovers)
-    hs.push_back({{"from", h.from}, {"to", h.to}, {"time", to_json(h.time)},
-                  {"point", {{"x", to_json(h.x)}, {"y", to_json(h.y)}}}});
+    hs.push_back({{"from", h.from}, {"to", h.to}, {"time", certified_json(h.time)},
+                  {"point", {{"x", certified_json(h.x)}, {"y", certified_json(h.y)}}}});
   j["handovers"] = hs;
   if (r.parameter)
-    j["parameter"] = {{"name", r.parameter_name}, {"value", to_json(*r.parameter)}};
+    j["parameter"] = {{"name", r.parameter_name}, {"value", certified_json(*r.parameter)}};
   if (r.relative_gap) j["relative_gap"] = *r.relative_gap;
   j["schema_version"] = result_schema_version;
   if (!r.guarantee_bound.empty()) j["guarantee"] = r.guarantee_bound;
@@ -584,7 +580,7 @@ json internal::result_json(const Result& r) {
       json w = json::array();
       for (const Waypoint& p : t.waypoints)
         w.push_back({{"x", to_exact_string(p.point.x)}, {"y", to_exact_string(p.point.y)},
-                     {"time", to_json(p.time)}});
+                     {"time", certified_json(p.time)}});
       ts.push_back({{"robot", t.robot}, {"waypoints", w}});
     }
     j["trajectories"] = ts;

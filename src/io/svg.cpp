@@ -2,6 +2,7 @@
 #include <ponyx/svg.hpp>
 #include <ponyx/two_robot.hpp>
 
+#include "io/text.hpp"
 #include "solvers/oval.hpp"
 
 #include <algorithm>
@@ -25,13 +26,9 @@ std::string esc(const std::string& s) {
     else if (c == '>') o += "&gt;";
     else if (c == '&') o += "&amp;";
     else if (c == '"') o += "&quot;";
-    else if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') {
-      // XML 1.0 has no way to write these: shown as \xHH
-      static const char hex[] = "0123456789abcdef";
-      o += "\\x";
-      o += hex[(c >> 4) & 0xf];
-      o += hex[c & 0xf];
-    } else o += c;
+    else if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r')
+      internal::append_hex_escape(o, static_cast<unsigned char>(c));  // XML 1.0 cannot hold these
+    else o += c;
   }
   return o;
 }

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 #include "io/text.hpp"
 
-#include <cstdio>
 
 namespace ponyx::internal {
 
@@ -25,6 +24,13 @@ std::size_t utf8_sequence(std::string_view s, std::size_t i) {
 }
 }  // namespace
 
+void append_hex_escape(std::string& out, unsigned char byte) {
+  static const char hex[] = "0123456789abcdef";
+  out += "\\x";
+  out += hex[byte >> 4];
+  out += hex[byte & 0xf];
+}
+
 std::string escape_invalid_utf8(std::string_view text) {
   std::string out;
   out.reserve(text.size());
@@ -34,9 +40,7 @@ std::string escape_invalid_utf8(std::string_view text) {
       out.append(text.substr(i, n));
       i += n;
     } else {
-      char hex[5];
-      std::snprintf(hex, sizeof hex, "\\x%02x", static_cast<unsigned char>(text[i]));
-      out += hex;
+      append_hex_escape(out, static_cast<unsigned char>(text[i]));
       ++i;
     }
   }
