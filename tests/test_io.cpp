@@ -256,6 +256,76 @@ TEST(Instance, PlainReaderAgreesWithTheTreeParser) {
   EXPECT_THROW(parse_instance(valid[0], shallow), Input_error);
 }
 
+// The tree parser reads the robots as their objects close: the robot limit
+// stops the parse at once (the text past it is never read, so a syntax error
+// there is not the message), while every other message and its precedence is
+// as on a whole tree: root fields, source, destination, then the robots in
+// array order, a repeated id before its robot's position and speed.
+TEST(Instance, RobotsAreReadAsTheyArrive) {
+  auto fleet = [](std::size_t n, const std::string& extra_robot = "") {
+    std::string s = R"({"source":[0,0],"destination":[1,0],"robots":[)";
+    for (std::size_t i = 0; i < n; ++i)
+      s += (i ? "," : "") + std::string(R"({"id":"r)") + std::to_string(i) +
+           R"(","position":[)" + std::to_string(i) + R"(,1],"speed":2})";
+    return s + extra_robot;
+  };
+  auto message = [](const std::string& text, const Parse_limits& limits = {}) {
+    try {
+      parse_instance(text, limits);
+    } catch (const Input_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  Parse_limits five;
+  five.max_robots = 5;
+  EXPECT_EQ(message(fleet(6) + ", {{{ not JSON", five), "robots: more than 5 robots");
+  EXPECT_EQ(message(fleet(5) + "]}", five), "accepted");
+  EXPECT_EQ(message(fleet(5) + ", 7]}", five), "robots: more than 5 robots");
+  // A syntax error anywhere still outranks the robots' own errors.
+  EXPECT_NE(message(fleet(40, R"(,{"position":[0,0],"speed":0}] x)")).find("malformed JSON"),
+            std::string::npos);
+  // An unknown root field after the robots outranks their errors.
+  EXPECT_EQ(message(fleet(40, R"(,{"position":[0,0],"speed":0}],"zzz":1})")), "zzz: unknown field");
+  EXPECT_EQ(message(fleet(40, R"(,{"position":[0,0],"speed":0}]})")),
+            "robots[40].speed: must be positive, got 0");
+  // Beyond 16 robots (the hashed check): the first repeat, before the same
+  // robot's bad position, after an earlier robot's bad speed.
+  EXPECT_EQ(message(fleet(40, R"(,{"id":"r3","position":[0],"speed":1}]})")),
+            "robots[40].id: duplicate id 'r3'");
+  EXPECT_EQ(message(fleet(40, R"(,{"id":"x","position":[0,0],"speed":-1},{"id":"r3","position":[0,0],"speed":1}]})")),
+            "robots[40].speed: must be positive, got -1");
+  EXPECT_EQ(message(fleet(40, R"(,{"id":"r39","position":[0,0],"speed":1},{"id":"r2","position":[0,0],"speed":1}]})")),
+            "robots[40].id: duplicate id 'r39'");
+  // A default id repeating an explicit one beyond 16 robots.
+  EXPECT_EQ(message(fleet(40, R"(,{"id":"r41","position":[0,0],"speed":1},{"position":[0,0],"speed":1}]})")),
+            "robots[41].id: duplicate id 'r41'");
+  // The plain reader takes large fleets too, and reads what the tree reads.
+  const std::string big = fleet(3000) + "]}";
+  const auto plain = internal::parse_plain_instance(big, {});
+  ASSERT_TRUE(plain);
+  EXPECT_EQ(plain->robots.size(), 3000u);
+  EXPECT_TRUE(*plain == internal::parse_instance_tree(big, {}));
+  EXPECT_FALSE(internal::parse_plain_instance(fleet(3000, R"(,{"id":"r2999","position":[0,0],"speed":1}]})"), {}));
+  // validate_instance names the same first offence.
+  Instance in = *plain;
+  in.robots[2000].id = "r17";
+  in.robots[2500].speed = 0;
+  try {
+    validate_instance(in);
+    ADD_FAILURE() << "repeated id accepted";
+  } catch (const Input_error& e) {
+    EXPECT_EQ(std::string(e.what()), "robots[2000].id: duplicate id 'r17'");
+  }
+  in.robots[1500].speed = -3;
+  EXPECT_THROW(validate_instance(in), Input_error);
+  try {
+    validate_instance(in);
+  } catch (const Input_error& e) {
+    EXPECT_EQ(std::string(e.what()), "robots[1500].speed: must be positive, got -3");
+  }
+}
+
 TEST(Instance, HugeNestingIsAnErrorNotACrash) {
   std::string deep(1000000, '[');
   EXPECT_THROW(parse_instance(deep), Input_error);

@@ -17,13 +17,15 @@ namespace ponyx {
 struct Parse_limits {
   std::size_t max_bytes = std::size_t(1) << 30;  ///< 1 GiB of JSON text
   std::size_t max_depth = 32;
-  std::size_t max_robots = 10000000;
+  std::size_t max_robots = 10000000;  ///< checked as each robot is read
   Number_limits numbers;
 };
 
 /// Parses an instance. A number's value is the exact rational of its literal
 /// text; strings may hold a decimal or a fraction "p/q". Throws Input_error
-/// with a message naming the field (e.g. "robots[1].speed: ...").
+/// with a message naming the field (e.g. "robots[1].speed: ..."); the
+/// first offence in the order docs/cli.md gives. Memory is about the
+/// instance's own (robots are read as they come, not kept as a JSON tree).
 Instance parse_instance(std::string_view json, const Parse_limits& limits = {});
 
 /// The docs/cli.md result object, as compact (indent < 0) or indented JSON.

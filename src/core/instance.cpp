@@ -4,25 +4,60 @@
 
 #include "core/instance_checks.hpp"
 
+#include <algorithm>
+#include <functional>
+#include <utility>
+
 namespace ponyx {
 
-bool internal::repeats_earlier_id(const std::vector<Robot>& robots, std::size_t i,
-                                  std::size_t count, std::set<std::string>& seen) {
-  if (count > 16) return !seen.insert(robots[i].id).second;
-  for (std::size_t j = 0; j < i; ++j)
-    if (robots[j].id == robots[i].id) return true;
-  return false;
+std::optional<std::size_t> internal::first_repeated_id(const std::vector<Robot>& robots) {
+  const std::size_t n = robots.size();
+  if (n <= 16) {
+    for (std::size_t i = 1; i < n; ++i)
+      for (std::size_t j = 0; j < i; ++j)
+        if (robots[j].id == robots[i].id) return i;
+    return std::nullopt;
+  }
+  // Equal ids have equal hashes: only robots in one run of equal hashes (in
+  // index order after the sort) can repeat each other.
+  std::vector<std::pair<std::size_t, std::size_t>> keys(n);
+  for (std::size_t i = 0; i < n; ++i) keys[i] = {std::hash<std::string>{}(robots[i].id), i};
+  std::sort(keys.begin(), keys.end());
+  std::optional<std::size_t> first;
+  for (std::size_t a = 0; a < n;) {
+    std::size_t b = a + 1;
+    while (b < n && keys[b].first == keys[a].first) ++b;
+    for (std::size_t k = a + 1; k < b; ++k)
+      for (std::size_t l = a; l < k; ++l)
+        if (robots[keys[l].second].id == robots[keys[k].second].id) {
+          if (!first || keys[k].second < *first) first = keys[k].second;
+          break;
+        }
+    a = b;
+  }
+  return first;
+}
+
+Robot& internal::append_robot(std::vector<Robot>& robots) {
+  if (robots.size() == robots.capacity()) {
+    std::vector<Robot> grown;
+    grown.reserve(2 * robots.size() + 8);
+    for (Robot& r : robots) grown.push_back(std::move(r));
+    robots.swap(grown);
+  }
+  return robots.emplace_back();
 }
 
 void validate_instance(const Instance& in) {
   if (in.robots.empty()) throw Input_error("robots: at least one robot is required");
-  std::set<std::string> ids;  // see repeats_earlier_id
+  // Robot by robot, the speed before the id (the first offence is named).
+  const std::size_t repeat = internal::first_repeated_id(in.robots).value_or(in.robots.size());
   for (std::size_t i = 0; i < in.robots.size(); ++i) {
     const Robot& r = in.robots[i];
     if (r.speed <= 0)
       throw Input_error("robots[" + std::to_string(i) + "].speed: must be positive, got " +
                         to_exact_string(r.speed));
-    if (internal::repeats_earlier_id(in.robots, i, in.robots.size(), ids))
+    if (i == repeat)
       throw Input_error("robots[" + std::to_string(i) + "].id: duplicate id '" + r.id + "'");
   }
 }

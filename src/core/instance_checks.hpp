@@ -8,18 +8,21 @@
 #include <ponyx/instance.hpp>
 
 #include <cstddef>
-#include <set>
-#include <string>
+#include <optional>
 #include <vector>
 
 PONYX_BEGIN_EXPORTS
 namespace ponyx::internal {
 
-/// Whether robots[i].id repeats the id of one of robots[0, i). Compared
-/// pairwise while there are at most 16 robots in all (`count`); beyond, through
-/// `seen`, which the callers offer robots 0, 1, ... in turn.
-bool repeats_earlier_id(const std::vector<Robot>& robots, std::size_t i, std::size_t count,
-                        std::set<std::string>& seen);
+/// The least i such that robots[i].id is the id of one of robots[0, i), or
+/// nullopt when the ids are distinct: pairwise for a few robots, beyond by
+/// sorting the ids' hashes (O(n log n), a few allocations however many).
+std::optional<std::size_t> first_repeated_id(const std::vector<Robot>& robots);
+
+/// robots.emplace_back() whose reallocations move the robots: std::vector's
+/// own copy them (mpq_class's move constructor is not noexcept), three
+/// allocations per robot at each reallocation.
+Robot& append_robot(std::vector<Robot>& robots);
 
 }  // namespace ponyx::internal
 

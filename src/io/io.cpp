@@ -42,70 +42,6 @@ const char* kind_name(Node::Kind k) {
   return "?";
 }
 
-// nlohmann's SAX parser is iterative; we build the tree with an explicit
-// stack and a depth limit, so deep nesting is an error, never a stack overflow.
-class Tree_builder : public json::json_sax_t {
- public:
-  explicit Tree_builder(std::size_t max_depth) : max_depth_(max_depth) {}
-  std::unique_ptr<Node> root;
-  std::string error;
-
-  bool null() override { return leaf(Node::null, ""); }
-  bool boolean(bool b) override { return leaf(Node::boolean, b ? "true" : "false"); }
-  bool number_integer(number_integer_t v) override { return leaf(Node::number, std::to_string(v)); }
-  bool number_unsigned(number_unsigned_t v) override { return leaf(Node::number, std::to_string(v)); }
-  bool number_float(number_float_t, const string_t& s) override { return leaf(Node::number, s); }
-  bool string(string_t& s) override { return leaf(Node::string, s); }
-  bool binary(binary_t&) override { return fail("binary values are not JSON text"); }
-  bool start_object(std::size_t) override { return open(Node::object); }
-  bool key(string_t& k) override {
-    stack_.back()->members.emplace_back(k, nullptr);
-    return true;
-  }
-  bool end_object() override { stack_.pop_back(); return true; }
-  bool start_array(std::size_t) override { return open(Node::array); }
-  bool end_array() override { stack_.pop_back(); return true; }
-  bool parse_error(std::size_t pos, const std::string&, const nlohmann::detail::exception& e) override {
-    error = "malformed JSON at byte " + std::to_string(pos) + ": " + strip(e.what());
-    return false;
-  }
-
- private:
-  static std::string strip(const std::string& w) {
-    auto p = w.find("] ");
-    return p == std::string::npos ? w : w.substr(p + 2);
-  }
-  bool fail(const std::string& m) { error = m; return false; }
-  Node* attach(std::unique_ptr<Node> n) {
-    Node* raw = n.get();
-    if (stack_.empty()) {
-      root = std::move(n);
-    } else if (stack_.back()->kind == Node::array) {
-      stack_.back()->items.push_back(std::move(n));
-    } else {
-      stack_.back()->members.back().second = std::move(n);
-    }
-    return raw;
-  }
-  bool leaf(Node::Kind k, std::string text) {
-    auto n = std::make_unique<Node>();
-    n->kind = k;
-    n->text = std::move(text);
-    attach(std::move(n));
-    return true;
-  }
-  bool open(Node::Kind k) {
-    if (stack_.size() >= max_depth_)
-      return fail("JSON nested deeper than " + std::to_string(max_depth_) + " levels");
-    auto n = std::make_unique<Node>();
-    n->kind = k;
-    stack_.push_back(attach(std::move(n)));
-    return true;
-  }
-  std::size_t max_depth_;
-  std::vector<Node*> stack_;
-};
-
 [[noreturn]] void bad(const std::string& field, const std::string& what) {
   throw Input_error(field + ": " + what);
 }
@@ -158,6 +94,143 @@ Point_2 point(const Node* n, const std::string& field, const char* suffix,
           number(n->items[1].get(), Name{field, suffix, "[1]"}, limits)};
 }
 
+// nlohmann's SAX parser is iterative; we build the tree with an explicit
+// stack and a depth limit, so deep nesting is an error, never a stack overflow.
+// The elements of the root's "robots" array are read into Robots as each one
+// closes and their nodes freed: memory stays about the instance's own, and the
+// robot limit is enforced the moment the array passes it. A robot's error is
+// kept (the first one, in array order) and raised after the checks that come
+// before the robots' (root fields, source, destination), as on a whole tree.
+class Tree_builder : public json::json_sax_t {
+ public:
+  explicit Tree_builder(const Parse_limits& limits) : limits_(limits) {}
+  std::unique_ptr<Node> root;
+  std::string error;       // the parse failed: "input: " + error
+  std::string field_error; // the parse stopped on a field: thrown as it is
+
+  // The root's first "robots" member, when it was an array: its robots, or
+  // the first error among them.
+  const Node* robot_array() const { return robots_; }
+  std::vector<Robot> robots;
+  std::string robot_error;  // robots[robot_error_index]'s (the last of robots, if its id was read)
+  std::size_t robot_error_index = 0;
+
+  bool null() override { return leaf(Node::null, ""); }
+  bool boolean(bool b) override { return leaf(Node::boolean, b ? "true" : "false"); }
+  bool number_integer(number_integer_t v) override { return leaf(Node::number, std::to_string(v)); }
+  bool number_unsigned(number_unsigned_t v) override { return leaf(Node::number, std::to_string(v)); }
+  bool number_float(number_float_t, const string_t& s) override { return leaf(Node::number, s); }
+  bool string(string_t& s) override { return leaf(Node::string, s); }
+  bool binary(binary_t&) override { return fail("binary values are not JSON text"); }
+  bool start_object(std::size_t) override { return open(Node::object); }
+  bool key(string_t& k) override {
+    stack_.back()->members.emplace_back(k, nullptr);
+    return true;
+  }
+  bool end_object() override { return close(); }
+  bool start_array(std::size_t) override { return open(Node::array); }
+  bool end_array() override { return close(); }
+  bool parse_error(std::size_t pos, const std::string&, const nlohmann::detail::exception& e) override {
+    error = "malformed JSON at byte " + std::to_string(pos) + ": " + strip(e.what());
+    return false;
+  }
+
+ private:
+  static std::string strip(const std::string& w) {
+    auto p = w.find("] ");
+    return p == std::string::npos ? w : w.substr(p + 2);
+  }
+  bool fail(const std::string& m) { error = m; return false; }
+  bool in_robot_array() const { return robots_ && !stack_.empty() && stack_.back() == robots_; }
+  Node* attach(std::unique_ptr<Node> n) {
+    Node* raw = n.get();
+    if (stack_.empty()) {
+      root = std::move(n);
+    } else if (stack_.back()->kind == Node::array) {
+      stack_.back()->items.push_back(std::move(n));
+    } else {
+      stack_.back()->members.back().second = std::move(n);
+    }
+    return raw;
+  }
+  // An element starts in the robot array: the limit applies now.
+  bool count_robot() {
+    if (++robot_count_ <= limits_.max_robots) return true;
+    field_error = "robots: more than " + std::to_string(limits_.max_robots) + " robots";
+    return false;
+  }
+  bool leaf(Node::Kind k, std::string text) {
+    if (in_robot_array() && !count_robot()) return false;
+    auto n = std::make_unique<Node>();
+    n->kind = k;
+    n->text = std::move(text);
+    attach(std::move(n));
+    if (in_robot_array()) take_robot();
+    return true;
+  }
+  bool open(Node::Kind k) {
+    if (stack_.size() >= limits_.max_depth)
+      return fail("JSON nested deeper than " + std::to_string(limits_.max_depth) + " levels");
+    if (in_robot_array() && !count_robot()) return false;
+    const bool robot_array = k == Node::array && stack_.size() == 1 && !robots_ &&
+                             stack_[0]->kind == Node::object &&
+                             stack_[0]->members.back().first == "robots";
+    auto n = std::make_unique<Node>();
+    n->kind = k;
+    stack_.push_back(attach(std::move(n)));
+    if (robot_array) robots_ = stack_.back();
+    return true;
+  }
+  bool close() {
+    stack_.pop_back();
+    if (in_robot_array()) take_robot();
+    return true;
+  }
+  // The robot array's one element has closed: read it (unless an earlier one
+  // failed) and free its node.
+  void take_robot();
+
+  const Parse_limits& limits_;
+  std::vector<Node*> stack_;
+  Node* robots_ = nullptr;
+  std::size_t robot_count_ = 0;
+};
+
+// The robot array's element i: checked in the order of the fields' list (the
+// id, the position, the speed); repeated ids are found once all are read.
+void Tree_builder::take_robot() {
+  std::unique_ptr<Node> n = std::move(robots_->items.back());
+  robots_->items.pop_back();
+  if (!robot_error.empty()) return;  // robots past the first error are not read
+  const std::size_t i = robots.size();
+  const Node& r = *n;
+  const std::string field = "robots[" + std::to_string(i) + "]";
+  bool id_read = false;
+  try {
+    if (r.kind != Node::object) bad(field, "expected an object, got " + std::string(kind_name(r.kind)));
+    check_keys(r, field, {"id", "position", "speed", "name", "comment"});
+    Robot& robot = internal::append_robot(robots);
+    if (const Node* id = member(r, "id")) {
+      if (id->kind != Node::string) bad(field + ".id", "expected a string");
+      if (id->text.empty()) bad(field + ".id", "must not be empty");
+      robot.id = id->text;
+    } else {
+      robot.id = "r" + std::to_string(i);
+    }
+    id_read = true;
+    robot.position = point(member(r, "position"), field, ".position", limits_.numbers);
+    robot.speed = number(member(r, "speed"), Name{field, ".speed"}, limits_.numbers);
+    if (robot.speed <= 0)
+      bad(field + ".speed", "must be positive, got " + to_exact_string(robot.speed));
+  } catch (const Input_error& e) {
+    // A robot whose id was read stays, for the check of repeated ids (named
+    // before its position's and speed's errors).
+    if (!id_read && robots.size() > i) robots.pop_back();
+    robot_error = e.what();
+    robot_error_index = i;
+  }
+}
+
 // ---- the common case in one pass ------------------------------------------
 // An instance of the plain shape (the keys source, destination, robots; robots
 // with id, position, speed; numbers without exponent, strings without escapes
@@ -192,7 +265,7 @@ class Plain_reader {
     } while (expect(','));
     if (!expect('}') || !source || !destination || !robots) return std::nullopt;
     skip_space();
-    if (i_ != t_.size()) return std::nullopt;
+    if (i_ != t_.size() || internal::first_repeated_id(in.robots)) return std::nullopt;
     return in;
   }
 
@@ -258,8 +331,9 @@ class Plain_reader {
   bool robot_list(std::vector<Robot>& robots) {
     if (!expect('[')) return false;
     do {
-      if (robots.size() >= limits_.max_robots || robots.size() >= 16) return false;
-      Robot r;
+      if (robots.size() >= limits_.max_robots) return false;
+      const std::size_t index = robots.size();
+      Robot& r = internal::append_robot(robots);
       bool id = false, position = false, speed = false;
       if (!expect('{')) return false;
       do {
@@ -281,11 +355,7 @@ class Plain_reader {
         }
       } while (expect(','));
       if (!expect('}') || !position || !speed) return false;
-      if (!id) r.id = "r" + std::to_string(robots.size());
-      robots.push_back(std::move(r));
-      std::set<std::string> unused;  // at most 16 robots: compared pairwise
-      if (internal::repeats_earlier_id(robots, robots.size() - 1, robots.size(), unused))
-        return false;
+      if (!id) r.id = "r" + std::to_string(index);
     } while (expect(','));
     return expect(']');
   }
@@ -304,7 +374,8 @@ std::optional<Instance> internal::parse_plain_instance(std::string_view text,
 }
 
 Instance parse_instance(std::string_view text, const Parse_limits& limits) {
-  if (std::optional<Instance> plain = internal::parse_plain_instance(text, limits)) return *plain;
+  if (std::optional<Instance> plain = internal::parse_plain_instance(text, limits))
+    return std::move(*plain);
   return internal::parse_instance_tree(text, limits);
 }
 
@@ -315,8 +386,9 @@ Instance internal::parse_instance_tree(std::string_view text, const Parse_limits
   // ignored. No JSON text holds one (not even inside a string).
   if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos)
     throw Input_error("input: a NUL byte at byte " + std::to_string(nul + 1) + " (not JSON text)");
-  Tree_builder tb(limits.max_depth);
+  Tree_builder tb(limits);
   bool ok = json::sax_parse(text.begin(), text.end(), &tb, json::input_format_t::json, true);
+  if (!tb.field_error.empty()) throw Input_error(tb.field_error);
   if (!ok || !tb.root)
     throw Input_error("input: " + (tb.error.empty() ? std::string("malformed JSON") : tb.error));
   const Node& root = *tb.root;
@@ -331,30 +403,16 @@ Instance internal::parse_instance_tree(std::string_view text, const Parse_limits
   if (!robots) bad("robots", "missing");
   if (robots->kind != Node::array)
     bad("robots", "expected an array, got " + std::string(kind_name(robots->kind)));
-  if (robots->items.empty()) bad("robots", "at least one robot is required");
-  if (robots->items.size() > limits.max_robots)
-    bad("robots", "more than " + std::to_string(limits.max_robots) + " robots");
-  std::set<std::string> ids;  // see repeats_earlier_id
-  for (std::size_t i = 0; i < robots->items.size(); ++i) {
-    const std::string field = "robots[" + std::to_string(i) + "]";
-    const Node& r = *robots->items[i];
-    if (r.kind != Node::object) bad(field, "expected an object, got " + std::string(kind_name(r.kind)));
-    check_keys(r, field, {"id", "position", "speed", "name", "comment"});
-    Robot& robot = in.robots.emplace_back();
-    if (const Node* id = member(r, "id")) {
-      if (id->kind != Node::string) bad(field + ".id", "expected a string");
-      if (id->text.empty()) bad(field + ".id", "must not be empty");
-      robot.id = id->text;
-    } else {
-      robot.id = "r" + std::to_string(i);
-    }
-    if (internal::repeats_earlier_id(in.robots, i, robots->items.size(), ids))
-      bad(field + ".id", "duplicate id '" + robot.id + "'");
-    robot.position = point(member(r, "position"), field, ".position", limits.numbers);
-    robot.speed = number(member(r, "speed"), Name{field, ".speed"}, limits.numbers);
-    if (robot.speed <= 0)
-      bad(field + ".speed", "must be positive, got " + to_exact_string(robot.speed));
-  }
+  if (robots != tb.robot_array()) throw std::logic_error("parse_instance_tree: robots not read");
+  // The first offence in array order; a repeated id is named before the
+  // position and speed of its robot.
+  const std::optional<std::size_t> repeat = internal::first_repeated_id(tb.robots);
+  if (repeat && (tb.robot_error.empty() || *repeat <= tb.robot_error_index))
+    bad("robots[" + std::to_string(*repeat) + "].id",
+        "duplicate id '" + tb.robots[*repeat].id + "'");
+  if (!tb.robot_error.empty()) throw Input_error(tb.robot_error);
+  if (tb.robots.empty()) bad("robots", "at least one robot is required");
+  in.robots = std::move(tb.robots);
   return in;
 }
 
