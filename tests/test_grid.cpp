@@ -174,6 +174,87 @@ TEST(Grid, DegenerateInputsAndBudget) {
   }
 }
 
+// The rule that leaves robots out (docs/math.md §4.2) never changes the
+// delivery time: the full search on random instances, with robots spread far
+// enough that some are left out, finds exactly the same time.
+TEST(Grid, LeftOutRobotsNeverChangeTheTime) {
+  std::mt19937_64 g(17);
+  std::size_t left_out = 0, runs = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const std::size_t n = 2 + g() % 6;
+    Instance in = ponyx::random_instance(g, n, -60, 60, 10, 40, 10);  // coordinates -6..6, speeds 1..4
+    if (in.source == in.destination) continue;
+    Grid_options o;
+    o.epsilon_prime = Rational(1, 2);
+    o.neighbours = trial % 2 ? 8 : 4;
+    Grid_stats pruned, full;
+    const Result a = solve_grid(in, with_grid(o), &pruned);
+    o.leave_out_robots = false;
+    const Result b = solve_grid(in, with_grid(o), &full);
+    EXPECT_EQ(a.delivery_time.lower, b.delivery_time.lower) << trial;
+    EXPECT_EQ(a.delivery_time.upper, b.delivery_time.upper) << trial;
+    EXPECT_EQ(a.notes, b.notes) << trial;  // the exact time A + B sqrt 2
+    EXPECT_EQ(full.robots_left_out, 0u);
+    left_out += pruned.robots_left_out;
+    ++runs;
+  }
+  EXPECT_GT(runs, 250u);
+  EXPECT_GT(left_out, 100u);  // the rule is exercised
+  // Built to trigger it: a slow robot far from S and D is left out, and the
+  // lone fast robot's delivery is the answer.
+  Instance in{{0, 0}, {1, 0}, {{"fast", {0, 0}, 2}, {"far", {-50, 40}, 1}}};
+  Grid_options o;
+  o.epsilon_prime = Rational(1, 2);
+  Grid_stats st;
+  const Result r = solve_grid(in, with_grid(o), &st);
+  EXPECT_EQ(st.robots_left_out, 1u);
+  EXPECT_EQ(r.chain, std::vector<std::string>{"fast"});
+  EXPECT_NEAR(r.delivery_time.value, 0.5, 1e-15);
+}
+
+// Fleets bound the grid's work and memory by --max-nodes: a clear
+// Budget_error, soon, whatever the number of robots and of distinct speeds.
+TEST(Grid, LargeFleetsMeetABudgetNotAHang) {
+  std::mt19937_64 g(5);
+  // speeds: integers 1..10, or p / 10^4 (p < 3·10^4), or p / 10^9 (p < 2·10^9)
+  enum Speeds { whole, decimal, long_decimal };
+  auto fleet = [&](std::size_t n, Speeds speeds) {
+    Instance in{{0, 0}, {1, 0}, {}};
+    for (std::size_t i = 0; i < n; ++i) {
+      Rational x(static_cast<long>(g() % 20001) - 10000, 1000), y(static_cast<long>(g() % 20001) - 10000, 1000);
+      Rational v = speeds == whole     ? Rational(static_cast<long>(1 + g() % 10))
+                   : speeds == decimal ? Rational(static_cast<long>(5000 + g() % 25000), 10000)
+                                       : Rational(static_cast<long>(1000000000 + g() % 1000000000), 1000000000);
+      v.canonicalize();
+      in.robots.push_back({"r" + std::to_string(i), {x, y}, v});
+    }
+    return in;
+  };
+  Grid_options o;
+  o.max_nodes = 20000;
+  // Integer speeds (short ticks): the work budget.
+  try {
+    solve_grid(fleet(3000, whole), with_grid(o));
+    ADD_FAILURE() << "3000 robots on a grid of N = 30000 solved within 20000 vertices";
+  } catch (const Budget_error& e) {
+    EXPECT_NE(std::string(e.what()).find("--max-nodes=20000"), std::string::npos) << e.what();
+  }
+  // Many distinct long speeds: the common tick is refused before the search.
+  try {
+    solve_grid(fleet(5000, long_decimal), with_grid(o));
+    ADD_FAILURE() << "20000 distinct decimal speeds accepted";
+  } catch (const Budget_error& e) {
+    EXPECT_NE(std::string(e.what()).find("common tick"), std::string::npos) << e.what();
+  }
+  // A large fleet whose tick integers would not fit the memory budget.
+  try {
+    solve_grid(fleet(20000, decimal), with_grid(o));
+    ADD_FAILURE() << "3000 robots with long ticks accepted";
+  } catch (const Budget_error& e) {
+    EXPECT_NE(std::string(e.what()).find("--max-nodes=20000"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Grid, WideIntegersAgree) {
   // Speeds with 12-digit numerators push the tick beyond 64 bits (and with
   // more robots beyond 128); the answer must not depend on the integer width.

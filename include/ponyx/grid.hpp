@@ -22,6 +22,9 @@ struct Grid_stats {
   Integer N;                       ///< |SD| / ε
   std::size_t nodes_labelled = 0;  ///< grid vertices the search touched
   std::size_t labels_settled = 0;  ///< (vertex, carrier) labels settled
+  std::size_t handover_checks = 0; ///< faster robots tried at settled labels
+  std::size_t robots_left_out = 0; ///< robots that cannot beat the best lone delivery (not searched)
+  std::size_t work = 0;            ///< operations on times, weighted by their words (the budget's measure)
   Integer box_nodes;               ///< vertices of the bounding box (the grid the paper builds)
   bool big_integers = false;       ///< times needed GMP integers (beyond the 128-bit path)
 };

@@ -40,6 +40,10 @@ struct Grid_options {
   int neighbours = 4;               ///< 4 (the paper's grid) or 8 (diagonals of length ε√2)
   std::size_t max_nodes = 5000000;  ///< grid vertices the search may label (~200 bytes each)
   bool goal_directed = true;        ///< A* with the admissible L1 (octile) / v_max bound; false: Dijkstra
+  /// Leave out the robots that cannot beat the best lone delivery
+  /// (docs/math.md §4.2; the delivery time is the same); false searches
+  /// every robot, a check of the rule.
+  bool leave_out_robots = true;
 };
 
 /// What every method reads, plus the options of the methods that have some.

@@ -205,14 +205,45 @@ class Search {
   };
   static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 
+  // words: the size of the times' integers in 64-bit words (1 for the
+  // 64-bit path), the weight of one operation in the work budget.
   Search(const std::vector<Robot_data>& robots, Node box_lo, Node box_hi, std::int64_t N,
-         const Grid_options& o, Grid_stats& stats)
-      : robots_(robots), lo_(box_lo), hi_(box_hi), N_(N), o_(o), stats_(stats) {
+         const Grid_options& o, Grid_stats& stats, std::size_t words)
+      : robots_(robots), lo_(box_lo), hi_(box_hi), N_(N), o_(o), stats_(stats), words_(words) {
     for (const Robot_data& r : robots) {
       c_.push_back(from_integer<Int>(r.c));
       R_.push_back(from_integer<Int>(r.R));
     }
     c_min_ = *std::min_element(c_.begin(), c_.end());
+    // A robot r carries only labels at times t >= a_r(u) (u its vertex), and
+    // the package then needs >= c_min d(u, D) ticks: every delivery through r
+    // takes >= R_r + c_min d(v_r, D) (triangle inequality of the grid
+    // metric). One robot alone from S to D is a grid delivery: r is left out
+    // when that bound exceeds the best lone delivery (it cannot be on an
+    // optimal path, nor can any label it would dominate).
+    const Node D{N_, 0};
+    Time<Int> lone;
+    for (std::uint32_t r = 0; r < robots_.size(); ++r) {
+      auto [straight, diagonal] = grid_distance({0, 0}, D, o_.neighbours);
+      const Time<Int> t = arrival(r, {0, 0}) + Time<Int>{Int(c_[r] * Int(straight)), Int(c_[r] * Int(diagonal))};
+      if (r == 0 || t < lone) lone = t;
+    }
+    useful_.assign(robots_.size(), true);
+    for (std::uint32_t r = 0; r < robots_.size(); ++r) {
+      auto [straight, diagonal] = grid_distance(robots_[r].vertex, D, o_.neighbours);
+      const Time<Int> bound{Int(R_[r] + c_min_ * Int(straight)), Int(c_min_ * Int(diagonal))};
+      if (o_.leave_out_robots && lone < bound) {
+        useful_[r] = false;
+        ++stats_.robots_left_out;
+      }
+    }
+    std::vector<std::uint32_t> order;
+    for (std::uint32_t r = 0; r < robots_.size(); ++r)
+      if (useful_[r]) order.push_back(r);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::uint32_t a, std::uint32_t b) { return robots_[a].rank > robots_[b].rank; });
+    fastest_first_.reserve(order.size());
+    for (std::uint32_t r : order) fastest_first_.push_back({robots_[r].vertex, c_[r], R_[r], robots_[r].rank, r});
   }
 
   // Returns the goal label (at D) or kNone.
@@ -220,7 +251,8 @@ class Search {
     using Entry = std::pair<Time<Int>, std::uint32_t>;  // priority, label
     auto later = [](const Entry& p, const Entry& q) { return q.first < p.first; };
     std::priority_queue<Entry, std::vector<Entry>, decltype(later)> open(later);
-    for (std::uint32_t r = 0; r < robots_.size(); ++r) offer({0, 0}, r, arrival(r, {0, 0}), kNone, open);
+    for (std::uint32_t r = 0; r < robots_.size(); ++r)
+      if (useful_[r]) offer({0, 0}, r, arrival(r, {0, 0}), kNone, open);
     const int steps = o_.neighbours;
     static const int di[8] = {1, -1, 0, 0, 1, 1, -1, -1}, dj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
     while (!open.empty()) {
@@ -237,16 +269,34 @@ class Search {
       // there after r: a_r(u) < t + l (c + c_r), l <= √2. Otherwise the
       // handover at m, then r's step to u, reaches the same label (u, r,
       // a_r(u)) or a dominating one, so this label is left out.
-      for (std::uint32_t r = 0; r < robots_.size(); ++r)
-        if (robots_[r].rank > robots_[cur.carrier].rank) {
-          Time<Int> a = arrival(r, cur.at);
-          if (cur.t < a && !(cur.at.i == robots_[r].vertex.i && cur.at.j == robots_[r].vertex.j)) {
-            Int both = Int(c_[cur.carrier] + c_[r]);
+      // Robots are tried fastest first, down to the first one already at u
+      // (a_r(u) <= t): its label (u, r, t) dominates every slower robot's
+      // (they are at u no earlier than t), which offer() would refuse.
+      // The offers are made in robot order, as a scan of every robot would.
+      handover_.clear();
+      const std::size_t checks_before = stats_.handover_checks;
+      const int carrier_rank = robots_[cur.carrier].rank;
+      for (const Candidate& x : fastest_first_) {
+        if (x.rank <= carrier_rank) break;
+        ++stats_.handover_checks;
+        auto [straight, diagonal] = grid_distance(x.vertex, cur.at, o_.neighbours);
+        Time<Int> a{Int(x.R + x.c * Int(straight)), Int(x.c * Int(diagonal))};  // arrival(r, u)
+        if (cur.t < a) {
+          if (!(cur.at.i == x.vertex.i && cur.at.j == x.vertex.j)) {
+            Int both = Int(c_[cur.carrier] + x.c);
             Time<Int> reach = steps == 4 ? Time<Int>{both, 0} : Time<Int>{0, both};
             if (!(a < cur.t + reach)) continue;
           }
-          offer(cur.at, r, cur.t < a ? a : cur.t, l, open);
+          handover_.push_back({x.robot, a});
+        } else {
+          handover_.push_back({x.robot, cur.t});
+          break;
         }
+      }
+      std::sort(handover_.begin(), handover_.end(),
+                [](const auto& p, const auto& q) { return p.first < q.first; });
+      for (const auto& [r, t] : handover_) offer(cur.at, r, t, l, open);
+      charge(checks_before);
       for (int s = 0; s < steps; ++s) {
         Node w{cur.at.i + di[s], cur.at.j + dj[s]};
         Time<Int> step = s < 4 ? Time<Int>{c_[cur.carrier], 0} : Time<Int>{0, c_[cur.carrier]};
@@ -257,6 +307,12 @@ class Search {
   }
 
   const Label& label(std::uint32_t l) const { return pool_[l]; }
+
+  // The budgets --max-nodes K sets, whatever the fleet's size and the
+  // speeds' common tick: K vertices; 40 K operations on times (a label's
+  // handover checks, offers and steps), each weighted 1 + words/8 (GMP's
+  // cost grows slower than the length); 200 K bytes of labels.
+  static constexpr std::size_t work_per_node = 40, bytes_per_node = 200;
   Time<Int> arrival(std::uint32_t r, Node at) const {
     auto [straight, diagonal] = grid_distance(robots_[r].vertex, at, o_.neighbours);
     return {Int(R_[r] + c_[r] * Int(straight)), Int(c_[r] * Int(diagonal))};
@@ -272,6 +328,15 @@ class Search {
   std::uint64_t key(Node n) const {
     return static_cast<std::uint64_t>(n.i - lo_.i) * static_cast<std::uint64_t>(hi_.j - lo_.j + 1) +
            static_cast<std::uint64_t>(n.j - lo_.j);
+  }
+  void charge(std::size_t checks_before) {
+    const std::size_t ops = 1 + o_.neighbours + handover_.size() + (stats_.handover_checks - checks_before);
+    stats_.work += ops * (8 + words_);  // in eighths
+    if (stats_.work / (8 * work_per_node) > o_.max_nodes)
+      throw Budget_error("grid: the search needs more work than --max-nodes=" + std::to_string(o_.max_nodes) +
+                         " allows (" + std::to_string(work_per_node) + " operations per vertex; " +
+                         std::to_string(robots_.size()) + " robots, times of " + std::to_string(words_) +
+                         " 64-bit words); raise --max-nodes or --epsilon");
   }
   template <class Queue>
   void offer(Node at, std::uint32_t carrier, const Time<Int>& t, std::uint32_t pred, Queue& open) {
@@ -292,6 +357,12 @@ class Search {
       if (!other.settled && robots_[other.carrier].rank <= rank && t <= other.t) other.dead = true;
     }
     if (pool_.size() >= kNone - 1) throw Input_error("grid: too many labels");
+    // A label's bytes: its own, and its times' digits on the heap (GMP).
+    const std::size_t bytes = sizeof(Label) + (words_ > 2 ? 16 * words_ : 0);
+    if ((pool_.size() + 1) * bytes / bytes_per_node > o_.max_nodes)
+      throw Budget_error("grid: the search needs more memory than --max-nodes=" + std::to_string(o_.max_nodes) +
+                         " allows (" + std::to_string(bytes_per_node) + " bytes per vertex; labels of " +
+                         std::to_string(bytes) + " bytes); raise --max-nodes or --epsilon");
     pool_.push_back({t, at, carrier, pred, head});
     head = static_cast<std::uint32_t>(pool_.size() - 1);
     open.push({priority(head), head});
@@ -304,6 +375,16 @@ class Search {
   Grid_stats& stats_;
   std::vector<Int> c_, R_;
   Int c_min_;
+  std::size_t words_;
+  struct Candidate {  // a robot's data for the handover scan, contiguous
+    Node vertex;
+    Int c, R;
+    int rank;
+    std::uint32_t robot;
+  };
+  std::vector<Candidate> fastest_first_;                        // by rank, descending
+  std::vector<bool> useful_;                                    // not left out
+  std::vector<std::pair<std::uint32_t, Time<Int>>> handover_;  // one label's offers
   // Labels in blocks of 2^16: growing never moves (or copies) them.
   struct Pool {
     std::vector<std::unique_ptr<Label[]>> blocks;
@@ -333,9 +414,10 @@ Certified_number real_time(const Integer& A, const Integer& B, const Rational& q
 
 template <class Int>
 Result run_grid(const Instance& in, const Solve_options& so, const Grid_options& o, Grid_stats& stats,
-                const Frame& f, std::vector<Robot_data>& robots, Node lo, Node hi, const Integer& M) {
+                const Frame& f, std::vector<Robot_data>& robots, Node lo, Node hi, const Integer& M,
+                std::size_t words) {
   const std::int64_t N = from_integer<std::int64_t>(f.N);
-  Search<Int> search(robots, lo, hi, N, o, stats);
+  Search<Int> search(robots, lo, hi, N, o, stats, words);
   std::uint32_t goal = search.run();
   if (goal == Search<Int>::kNone) throw Internal_error("grid: D not reached");
   // The labels from S to D.
@@ -480,12 +562,29 @@ Result solve_grid(const Instance& in, const Solve_options& so, Grid_stats* stats
 
   // Speeds p/q: M = lcm of the p, c_j = M q_j / p_j ticks per unit.
   Integer M = 1;
-  for (const Robot& r : in.robots) mpz_lcm(M.get_mpz_t(), M.get_mpz_t(), r.speed.get_num_mpz_t());
+  // Every time of the search is an integer of ticks 1/M: a fleet of many
+  // distinct speeds makes them long, each operation costs their length, so M
+  // is capped (before it is computed in full) as well as the work.
+  constexpr std::size_t max_tick_bits = 1 << 16;
+  for (const Robot& r : in.robots) {
+    mpz_lcm(M.get_mpz_t(), M.get_mpz_t(), r.speed.get_num_mpz_t());
+    if (mpz_sizeinbase(M.get_mpz_t(), 2) > max_tick_bits)
+      throw Budget_error("grid: the speeds' common tick (the lcm of their numerators) needs more than " +
+                         std::to_string(max_tick_bits) +
+                         " bits; use fewer distinct speeds, or --method online or exact");
+  }
+  // Each robot keeps its ticks per unit and its release as such integers.
+  const std::size_t tick_words = mpz_size(M.get_mpz_t()) + 1;
+  if (in.robots.size() * tick_words > o.max_nodes * 8)
+    throw Budget_error("grid: " + std::to_string(in.robots.size()) + " robots with times of about " +
+                       std::to_string(tick_words) + " 64-bit words need more memory than --max-nodes=" +
+                       std::to_string(o.max_nodes) + " allows; use fewer distinct speeds, or --method online or exact");
   std::vector<Rational> speeds;
   for (const Robot& r : in.robots) speeds.push_back(r.speed);
   std::sort(speeds.begin(), speeds.end());
   speeds.erase(std::unique(speeds.begin(), speeds.end()), speeds.end());
   std::vector<Robot_data> robots;
+  robots.reserve(in.robots.size());
   Integer ilo = 0, ihi = N, jlo = 0, jhi = 0;
   for (std::size_t i = 0; i < in.robots.size(); ++i) {
     const Robot& rb = in.robots[i];
@@ -502,7 +601,7 @@ Result solve_grid(const Instance& in, const Solve_options& so, Grid_stats* stats
     const Integer lim("1000000000000");
     if (abs(vi) > lim || abs(vj) > lim) throw Input_error("grid: a robot lies too far from S and D for this spacing");
     d.vertex = {from_integer<std::int64_t>(vi), from_integer<std::int64_t>(vj)};
-    robots.push_back(d);
+    robots.push_back(std::move(d));
   }
   stats.box_nodes = (ihi - ilo + 1) * (jhi - jlo + 1);
   Node lo{from_integer<std::int64_t>(ilo), from_integer<std::int64_t>(jlo)};
@@ -513,9 +612,10 @@ Result solve_grid(const Instance& in, const Solve_options& so, Grid_stats* stats
   for (const Robot_data& d : robots) worst = std::max(worst, Integer(d.R + d.c * span));
   const bool fits64 = 4 * worst < (Integer(1) << 62), fits128 = 4 * worst < (Integer(1) << 124);
   stats.big_integers = !fits128;
-  Result r = fits64    ? run_grid<std::int64_t>(in, so, o, stats, f, robots, lo, hi, M)
-             : fits128 ? run_grid<int128>(in, so, o, stats, f, robots, lo, hi, M)
-                       : run_grid<Integer>(in, so, o, stats, f, robots, lo, hi, M);
+  const std::size_t words = fits64 ? 1 : fits128 ? 2 : mpz_size(worst.get_mpz_t()) + 1;
+  Result r = fits64    ? run_grid<std::int64_t>(in, so, o, stats, f, robots, lo, hi, M, words)
+             : fits128 ? run_grid<int128>(in, so, o, stats, f, robots, lo, hi, M, words)
+                       : run_grid<Integer>(in, so, o, stats, f, robots, lo, hi, M, words);
   const std::string eps = to_exact_string(o.epsilon_prime);
   r.guarantee = Guarantee::approximation;
   r.guarantee_bound = o.neighbours == 4
@@ -525,6 +625,8 @@ Result solve_grid(const Instance& in, const Solve_options& so, Grid_stats* stats
   r.statistics = {{"grid_units_on_SD", static_cast<std::size_t>(from_integer<std::int64_t>(N))},
                   {"nodes_labelled", stats.nodes_labelled},
                   {"labels_settled", stats.labels_settled},
+                  {"handover_checks", stats.handover_checks},
+                  {"robots_left_out", stats.robots_left_out},
                   {"big_integers", stats.big_integers ? 1u : 0u}};
   if (stats_out) *stats_out = stats;
   return r;
