@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <fstream>
 #include <random>
 #include <set>
@@ -96,6 +97,53 @@ TEST(Batch, OrderErrorsAndThreads) {
   EXPECT_EQ(a[51]["error"], "empty line");
   EXPECT_EQ(a[0]["method"], "two-robot");
   EXPECT_FALSE(a[0]["delivery_time"].contains("algebraic"));  // batch default: none
+}
+
+// Seconds of grid search before its vertex budget: a robot of speed 1/1000
+// makes the grid fine (N = 30000 units on SD), the fast robot is 5 away.
+std::string slow_grid_line() {
+  return R"({"source":[0,0],"destination":[1,0],"robots":[{"position":[0,0],"speed":1},)"
+         R"({"position":[0,5],"speed":3},{"position":[50,50],"speed":"1/1000"}]})";
+}
+
+// At the deadline the results finished so far are written, in order, up to
+// the first line not finished; then Deadline_error names where it stopped.
+TEST(Batch, DeadlineWritesTheFinishedPrefix) {
+  const std::string input = instance(1) + "\n" + instance(2) + "\n" + slow_grid_line() + "\n" + instance(3) +
+                            "\n" + instance(4) + "\n";
+  for (unsigned threads : {1u, 2u}) {
+    Batch_options o;
+    o.method = Method::grid;
+    o.threads = threads;
+    o.solve.deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
+    std::istringstream in(input);
+    std::ostringstream out;
+    try {
+      run_batch(in, out, o);
+      ADD_FAILURE() << "the slow line finished within 0.5 s";
+    } catch (const Deadline_error& e) {
+      EXPECT_NE(std::string(e.what()).find("after 2 result lines (the last for input line 2)"), std::string::npos)
+          << e.what();
+    }
+    std::istringstream res(out.str());
+    std::vector<int> lines;
+    for (std::string l; std::getline(res, l);) lines.push_back(nlohmann::json::parse(l)["line"].get<int>());
+    EXPECT_EQ(lines, (std::vector<int>{1, 2})) << threads << " threads";
+  }
+  // A deadline already past: no line, and the error says so.
+  Batch_options o;
+  o.solve.deadline = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+  std::istringstream in(input);
+  std::ostringstream out;
+  EXPECT_THROW(run_batch(in, out, o), Deadline_error);
+  EXPECT_EQ(out.str(), "");
+  // The deadline reaches the solvers themselves.
+  const Instance slow = parse_instance(slow_grid_line());
+  Solve_options past;
+  past.deadline = std::chrono::steady_clock::now();
+  EXPECT_THROW(solve(slow, Method::grid, past), Deadline_error);
+  EXPECT_THROW(solve(slow, Method::exact, past), Deadline_error);
+  EXPECT_NO_THROW(solve(slow, Method::online, past));  // microseconds: not checked
 }
 
 TEST(Batch, InvalidUtf8GivesAnEscapedErrorLine) {

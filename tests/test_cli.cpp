@@ -150,6 +150,17 @@ TEST(Cli, ResourceLimitsAreCleanErrors) {
 #endif
   EXPECT_EQ(run("solve - --timeout -1", oval).status, 2);
   EXPECT_EQ(run("solve - --bits 10001", oval).status, 2);
+  // batch at its --timeout: the results finished so far, then the error.
+  std::string lines;
+  for (int i = 0; i < 3; ++i) lines += R"({"source":[0,0],"destination":[3,0],"robots":[{"position":[0,1],"speed":1}]})" "\n";
+  // seconds of grid search (tests/test_batch.cpp's slow line)
+  const std::string slow = R"({"source":[0,0],"destination":[1,0],"robots":[{"position":[0,0],"speed":1},)"
+                           R"({"position":[0,5],"speed":3},{"position":[50,50],"speed":"1/1000"})";
+  Cli_run b = run("batch --method grid --threads 2 --timeout 0.5", lines + slow + "]}\n" + lines);
+  EXPECT_EQ(b.status, 2);
+  EXPECT_EQ(std::count(b.out.begin(), b.out.end(), '\n'), 3) << b.out;
+  EXPECT_NE(b.err.find("time limit exceeded (--timeout) after 3 result lines (the last for input line 3)"),
+            std::string::npos) << b.err;
 }
 
 TEST(Cli, AlgebraicOption) {

@@ -30,6 +30,12 @@ class Budget_error : public Unsupported_error {
   using Unsupported_error::Unsupported_error;
 };
 
+/// The time limit ran out (Solve_options::deadline, the CLI's --timeout).
+class Deadline_error : public Budget_error {
+ public:
+  explicit Deadline_error(const std::string& what = "time limit exceeded (--timeout)") : Budget_error(what) {}
+};
+
 /// The results could not be written (a full disk, a closed stream). CLI exit
 /// code 1. The message is "cannot write the results", with the reason
 /// strerror(error_number) when error_number (an errno value) is not 0.

@@ -10,6 +10,7 @@
 
 #include <ponyx/number.hpp>
 
+#include <chrono>
 #include <cstddef>
 
 PONYX_BEGIN_EXPORTS
@@ -58,6 +59,11 @@ struct Solve_options {
   bool statistics = false;
   Exact_options exact;
   Grid_options grid;
+  /// The solve gives up with Deadline_error once the clock passes this
+  /// (checked at every branch-and-bound node of `exact` and every 256 grid
+  /// labels; the other methods take microseconds to milliseconds). Default:
+  /// never.
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 };
 
 /// Default options with enclosures of relative width 2^-bits.

@@ -58,13 +58,23 @@ void add_limit_options(CLI::App& sub, Limits& limits) {
       ->check(mebibytes);
 }
 
-void apply_limits(const Limits& limits) {
+namespace {
+const auto process_start = std::chrono::steady_clock::now();
+}
+
+std::chrono::steady_clock::time_point deadline_of(const Limits& limits) {
+  if (!(limits.timeout_seconds > 0)) return std::chrono::steady_clock::time_point::max();
+  return process_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                             std::chrono::duration<double>(limits.timeout_seconds));
+}
+
+void apply_limits(const Limits& limits, double grace) {
   if (limits.timeout_seconds > 0) {
     std::signal(SIGALRM, on_timeout);
     itimerval t{};
-    t.it_value.tv_sec = static_cast<time_t>(limits.timeout_seconds);
-    t.it_value.tv_usec =
-        static_cast<suseconds_t>((limits.timeout_seconds - static_cast<double>(t.it_value.tv_sec)) * 1e6);
+    const double seconds = limits.timeout_seconds + grace;
+    t.it_value.tv_sec = static_cast<time_t>(seconds);
+    t.it_value.tv_usec = static_cast<suseconds_t>((seconds - static_cast<double>(t.it_value.tv_sec)) * 1e6);
     setitimer(ITIMER_REAL, &t, nullptr);
   }
   if (limits.max_memory_mib > 0) {
@@ -118,6 +128,7 @@ Method method_of(const Solver_flags& f) {
 Solve_options solve_options_of(const Solver_flags& f) {
   Solve_options o;
   o.bits = f.bits;
+  o.deadline = deadline_of(f.limits);
   o.exact.gap = f.gap;
   if (f.max_nodes) o.exact.max_nodes = o.grid.max_nodes = f.max_nodes;
   std::string why;

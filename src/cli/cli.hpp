@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstddef>
+#include <chrono>
 #include <functional>
 #include <string>
 
@@ -32,8 +33,12 @@ struct Limits {
 };
 void add_limit_options(CLI::App& sub, Limits& limits);
 /// Arms the timer and the address-space limit; their breach ends the process
-/// with exit status 2 and a message.
-void apply_limits(const Limits& limits);
+/// with exit status 2 and a message. `grace` (seconds) delays the timer's
+/// hard stop past --timeout, for commands that stop by themselves at the
+/// deadline (Solve_options::deadline) and then write what they have.
+void apply_limits(const Limits& limits, double grace = 0);
+/// The --timeout deadline as the library takes it (none without --timeout).
+std::chrono::steady_clock::time_point deadline_of(const Limits& limits);
 /// Whether apply_limits set an address-space limit (an allocation failure
 /// is then the limit's, exit 2, not an internal error).
 extern bool memory_limited;

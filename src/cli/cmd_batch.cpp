@@ -51,7 +51,9 @@ Command add_batch(CLI::App& app) {
                 "Add each method's counters to the result (two-robot: exact_fallbacks, "
                 "filter_evaluations); batch: a summary line on stderr");
   return {sub, [f] {
-            apply_limits(f->solver.limits);
+            // At the deadline batch writes the results finished so far, then
+            // stops; the timer ends a line that does not stop by itself.
+            apply_limits(f->solver.limits, 1 + f->solver.limits.timeout_seconds / 10);
             Batch_options options;
             options.method = method_of(f->solver);
             check_bits(f->solver.bits);

@@ -35,6 +35,7 @@ struct Line_result {
   std::string json;
   bool ok = false;
   bool exact_fallback = false;
+  bool finished = true;  // false: the deadline passed before or during its solve
 };
 
 Line_result solve_line(const std::string& text, std::size_t line, const Batch_options& o) {
@@ -47,6 +48,8 @@ Line_result solve_line(const std::string& text, std::size_t line, const Batch_op
     // {"line":N, ...}: the prefix replaces the opening brace in place
     json.replace(0, 1, "{\"line\":" + std::to_string(line) + ",");
     return {std::move(json), true, fallback};
+  } catch (const Deadline_error&) {
+    return {"", false, false, false};
   } catch (const Input_error& e) {
     return {error_line(line, e.what())};
   } catch (const std::bad_alloc&) {
@@ -75,6 +78,7 @@ Batch_stats run_batch(std::istream& in, std::ostream& out, const Batch_options& 
     std::vector<Line_result> results;
   };
   bool more = true;
+  std::size_t last_written = 0;  // input line number of the last result written
   auto read = [&](Chunk& c) {
     c.texts.clear();
     c.numbers.clear();
@@ -86,10 +90,17 @@ Batch_stats run_batch(std::istream& in, std::ostream& out, const Batch_options& 
       c.numbers.push_back(stats.lines);
     }
   };
+  // Writes the chunk's results up to its first unfinished line; whether all.
   auto write = [&](const Chunk& c) {
+    bool all = true;
     for (const Line_result& r : c.results) {
+      if (!r.finished) {
+        all = false;
+        break;
+      }
       out << r.json << '\n';
       ++(r.ok ? stats.solved : stats.errors);
+      last_written = c.numbers[&r - c.results.data()];
       stats.exact_fallbacks += r.exact_fallback;
     }
     out.flush();
@@ -99,14 +110,19 @@ Batch_stats run_batch(std::istream& in, std::ostream& out, const Batch_options& 
       std::fprintf(stderr, "\rponyx batch: %zu lines, %zu results, %zu errors, %.0f lines/s   ",
                    stats.lines, stats.solved, stats.errors, s > 0 ? stats.lines / s : 0.0);
     }
+    return all;
   };
   // threads − 1 persistent workers (their allocator caches and scratch stay
   // warm) and the main thread, which reads and writes first, then solves.
   Chunk previous, current, next;
   std::atomic<std::size_t> index{0};
+  const auto deadline = o.solve.deadline;
   auto work = [&] {
     for (std::size_t i; (i = index.fetch_add(1)) < current.texts.size();)
-      current.results[i] = solve_line(current.texts[i], current.numbers[i], o);
+      if (std::chrono::steady_clock::now() > deadline)
+        current.results[i].finished = false;
+      else
+        current.results[i] = solve_line(current.texts[i], current.numbers[i], o);
   };
   std::mutex m;
   std::condition_variable wake, done;
@@ -161,9 +177,16 @@ Batch_stats run_batch(std::istream& in, std::ostream& out, const Batch_options& 
     previous = std::move(current);
     current = std::move(next);
     next = Chunk{};
+    if (std::chrono::steady_clock::now() > deadline) break;
   }
-  write(previous);
+  const bool complete = write(previous) && current.texts.empty();
   if (o.progress) std::fprintf(stderr, "\n");
+  if (!complete) {  // the deadline: the results so far are written, in order
+    const std::size_t written = stats.solved + stats.errors;
+    throw Deadline_error("time limit exceeded (--timeout) after " + std::to_string(written) +
+                         " result lines" +
+                         (written ? " (the last for input line " + std::to_string(last_written) + ")" : ""));
+  }
   return stats;
 }
 

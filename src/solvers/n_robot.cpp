@@ -29,6 +29,7 @@
 #include <mpfr.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -711,6 +712,7 @@ Result solve_exact(const Instance& in, const Solve_options& so, Exact_stats* sta
     if (++stats.nodes > o.max_nodes)
       throw Budget_error("exact: more than " + std::to_string(o.max_nodes) +
                               " branch-and-bound nodes (raise --max-nodes)");
+    if (std::chrono::steady_clock::now() > so.deadline) throw Deadline_error();
     const std::vector<std::size_t>& prefix = node.bound.chain;
     // A lower bound for every chain extending `prefix` by robot j, from two
     // facts only: the message leaves S at t_S (the first carrier's arrival)
