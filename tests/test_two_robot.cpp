@@ -17,6 +17,7 @@
 #include <cfenv>
 
 #include <cmath>
+#include <mpfr.h>
 #include <random>
 
 namespace ponyx::test {
@@ -450,3 +451,59 @@ TEST(TwoRobot, AnyRoundingModeGivesTheSameProofAndIsRestored) {
 
 }  // namespace
 }  // namespace ponyx::test
+
+namespace ponyx {
+namespace {
+
+// A 400-bit MPFR number, for replays far more precise than the enclosures.
+struct Big {
+  mpfr_t v;
+  explicit Big(const Rational& q) {
+    mpfr_init2(v, 400);
+    mpfr_set_q(v, q.get_mpq_t(), MPFR_RNDN);
+  }
+  Big(const Big&) = delete;
+  Big& operator=(const Big&) = delete;
+  ~Big() { mpfr_clear(v); }
+};
+
+// docs/math.md §3 "Replaying a handover point": through any corner M' of the
+// handover box, the schedule takes at most upper(T) + δ (1/v_a + 1/v_b), δ
+// the box's diagonal. Replayed at 400 bits, for a speed ratio of 1e20 where
+// that bound is far above T's width at 64 bits and shrinks with the bits.
+TEST(TwoRobot, ReplayedHandoverPointsMeetTheDocumentedBound) {
+  const Instance in{{1, 1}, {2, 1}, {{"slow", {1, 1}, Rational(1, 100000000) / Rational("1000000000000")},
+                                      {"fast", {Rational(3, 2), 2}, 1}}};
+  double excess_64 = 0;
+  for (int bits : {64, 130}) {
+    const Result r = solve(in, Method::two_robot, options_with_bits(bits));
+    ASSERT_EQ(r.handovers.size(), 1u);
+    const Handover& h = r.handovers[0];
+    const Rational wx = h.x.upper - h.x.lower, wy = h.y.upper - h.y.lower;
+    const double bound = std::sqrt(Rational(wx * wx + wy * wy).get_d()) * (1 / in.robots[0].speed.get_d() + 1);
+    double worst = 0;
+    for (const Rational& x : {h.x.lower, h.x.upper})
+      for (const Rational& y : {h.y.lower, h.y.upper}) {
+        // T(M') = max(|p_a M'| / v_a, |p_b M'| / v_b) + |M' D| / v_b, v_b = 1
+        Big a(squared_distance(in.robots[0].position, {x, y})), b(squared_distance(in.robots[1].position, {x, y})),
+            d(squared_distance(in.destination, {x, y})), va(in.robots[0].speed), upper(r.delivery_time.upper);
+        for (Big* p : {&a, &b, &d}) mpfr_sqrt(p->v, p->v, MPFR_RNDN);
+        mpfr_div(a.v, a.v, va.v, MPFR_RNDN);
+        mpfr_max(a.v, a.v, b.v, MPFR_RNDN);
+        mpfr_add(a.v, a.v, d.v, MPFR_RNDN);
+        mpfr_sub(a.v, a.v, upper.v, MPFR_RNDN);
+        worst = std::max(worst, mpfr_get_d(a.v, MPFR_RNDU));
+      }
+    EXPECT_LE(worst, bound) << bits << " bits";
+    if (bits == 64) {
+      excess_64 = worst;
+      // the bound is needed: far above T's own width
+      EXPECT_GT(worst, 1e6 * Rational(r.delivery_time.upper - r.delivery_time.lower).get_d());
+    } else {
+      EXPECT_LT(worst, 1e-15 * excess_64);  // more bits shrink it
+    }
+  }
+}
+
+}  // namespace
+}  // namespace ponyx
