@@ -91,9 +91,12 @@ endif()
 # and expected result, against the JSON Schemas of docs/schema (and what a
 # schema cannot say: lower <= upper, handovers along the chain, line order).
 # Debian's python3 with python3-jsonschema (scripts/setup.sh) first.
+# A contract check, not a memory check: it runs in the normal build only
+# (the sanitizer build runs every CLI test of test_cli).
 find_program(PONYX_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(PONYX_PYTHON3 python3)
-if(PONYX_PYTHON3)
+if(PONYX_SANITIZE)
+elseif(PONYX_PYTHON3)
   add_test(NAME json_schemas
     COMMAND ${PONYX_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check_schemas.py
             --cli $<TARGET_FILE:ponyx_cli> --data ${PROJECT_SOURCE_DIR}/data

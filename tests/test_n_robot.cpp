@@ -251,7 +251,7 @@ TEST(NRobot, ReturnedScheduleAchievesTheUpperBound) {
     // Handover times increase along the chain and stay below T.
     for (std::size_t j = 1; j < ex.handovers.size(); ++j)
       EXPECT_LE(ex.handovers[j - 1].time.lower, ex.handovers[j].time.upper);
-    EXPECT_GE(st.chains_solved, in.robots.size());
+    EXPECT_GE(st.chains_solved + st.pruned_cheaply, in.robots.size());  // each root: solved or bounded cheaply
   }
 }
 
@@ -388,6 +388,36 @@ TEST(NRobot, AutoUsesExactForThreeOrMoreRobots) {
   Result r = solve(in, Method::automatic, Solve_options{});
   EXPECT_EQ(r.method, "exact");
   EXPECT_TRUE(r.certified);
+}
+
+// A fleet of 5 robots near S and D (the answer: the exact optimum of those
+// five, which the exhaustive enumeration above checks on such instances)
+// and 20 000 robots of the slowest speed at distance >= 1000, which cannot
+// take part: the fleet's answer is the five's, and the far robots are
+// bounded without a chain solve (the roots' |p_i S|/v_i + |SD|/v_max).
+TEST(NRobot, FarRobotsOfALargeFleetCostNoChainSolve) {
+  std::mt19937_64 g(8);
+  for (int trial = 0; trial < 3; ++trial) {
+    const Instance near = random_instance(g, 5);
+    Instance fleet = near;
+    Rational slowest = near.robots[0].speed;
+    for (const Robot& r : near.robots) slowest = std::min(slowest, r.speed);
+    for (int i = 0; i < 20000; ++i) {
+      const double angle = 2 * M_PI * static_cast<double>(g() % 100000) / 100000;
+      fleet.robots.push_back({"far" + std::to_string(i),
+                              {Rational(static_cast<long>(std::lround(1500 * std::cos(angle)))),
+                               Rational(static_cast<long>(std::lround(1500 * std::sin(angle))))},
+                              slowest});
+    }
+    Exact_stats st;
+    const Result a = solve_exact(near, Solve_options{});
+    const Result b = solve_exact(fleet, Solve_options{}, &st);
+    EXPECT_EQ(a.chain, b.chain) << trial;
+    EXPECT_EQ(a.delivery_time.lower, b.delivery_time.lower) << trial;
+    EXPECT_EQ(a.delivery_time.upper, b.delivery_time.upper) << trial;
+    EXPECT_GE(st.pruned_cheaply, 20000u);
+    EXPECT_LT(st.chains_solved, 200u);
+  }
 }
 
 }  // namespace

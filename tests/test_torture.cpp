@@ -131,9 +131,21 @@ TEST(Torture, HundredThousandRobots) {
   std::string text = robots_json(100000);
   Instance in = parse_instance(text);
   EXPECT_EQ(in.robots.size(), 100000u);
-  // two-robot refuses clearly; so does exact (auto) beyond its robot limit.
+  // two-robot refuses clearly; exact (auto) solves it: robot r0 at S with
+  // speed 1/3 hands over to a fastest robot (speed 7/3) next to S.
   EXPECT_THROW(solve(in, Method::two_robot), Input_error);
-  EXPECT_THROW(solve(in, Method::automatic), Input_error);
+  const Result r = solve(in, Method::automatic);
+  EXPECT_EQ(r.method, "exact");
+  EXPECT_TRUE(r.certified);
+  EXPECT_LE(r.delivery_time.lower, r.delivery_time.upper);
+  EXPECT_GE(r.delivery_time.value, 3.0 / 7 - 1e-12);  // |SD| / v_max
+  // Beyond its robot limit, or its budget of robot checks: a clear refusal.
+  Solve_options few_robots;
+  few_robots.exact.max_robots = 99999;
+  EXPECT_THROW(solve(in, Method::exact, few_robots), Unsupported_error);
+  Solve_options few_checks;
+  few_checks.exact.max_nodes = 500;  // 50 000 robot checks: not one node of 100 000 robots
+  EXPECT_THROW(solve(in, Method::exact, few_checks), Budget_error);
   Parse_limits few;
   few.max_robots = 1000;
   EXPECT_THROW(parse_instance(text, few), Input_error);

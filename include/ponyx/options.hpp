@@ -30,7 +30,9 @@ struct Exact_options {
   /// Solve_options::bits, sets the interval's width.
   double gap = 1e-9;
   std::size_t max_nodes = 1000000;  ///< branch-and-bound nodes (each one or two chain solves)
-  std::size_t max_robots = 1000;    ///< larger instances are refused (each node scans all robots)
+  /// Larger instances are refused. Each expanded node scans every robot:
+  /// the scans are budgeted too, at most 100 max_nodes robot checks.
+  std::size_t max_robots = 1000000;
 };
 
 /// Method `grid` (paper Algorithm 3, Theorem 3.2).

@@ -683,6 +683,7 @@ Result solve_exact(const Instance& in, const Solve_options& so, Exact_stats* sta
   struct Node {
     Chain_bound bound;  // prefix bound (last leg at `beyond`): covers every extension
     bool is_chain;      // no faster robot: the bound is the chain's own
+    bool cheap = false; // a one-robot prefix bounded without a chain solve (bound.lower only)
   };
   auto later = [](const Node& a, const Node& b) { return a.bound.value > b.bound.value; };
   std::priority_queue<Node, std::vector<Node>, decltype(later)> open(later);
@@ -704,14 +705,43 @@ Result solve_exact(const Instance& in, const Solve_options& so, Exact_stats* sta
   const Rational gap = exact_rational(o.gap);
   auto settled = [&](const Rational& b) { return best && b >= best->upper * (1 - gap); };
 
-  for (std::size_t i = 0; i < n; ++i) open.push(bound_of({i}));
+  // Every chain starting with robot i takes >= |p_i S|/v_i + |SD|/v_max (i
+  // reaches S, then the message moves at most at v_max): the roots enter the
+  // queue with this bound and get a chain solve only when they reach its top,
+  // so the robots that cannot start an optimal chain cost O(1) each.
+  {
+    const mpfr_prec_t p = 64;
+    const Interval sd_vmax = norm(in.source, in.destination, p) / Interval(v_max, p);
+    for (std::size_t i = 0; i < n; ++i) {
+      Node root{Chain_bound{}, false, true};
+      root.bound.chain = {i};
+      root.bound.lower =
+          (norm(in.robots[i].position, in.source, p) / Interval(in.robots[i].speed, p) + sd_vmax).lower();
+      root.bound.value = to_nearest_double(root.bound.lower);
+      open.push(std::move(root));
+    }
+  }
   while (!open.empty()) {
     Node node = open.top();
     if (settled(node.bound.lower)) break;
     open.pop();
+    if (node.cheap) {  // its turn: the real bound of the one-robot prefix
+      Node full = bound_of(node.bound.chain);
+      if (settled(full.bound.lower)) {
+        ++stats.pruned;
+        close(full.bound.lower);
+      } else {
+        open.push(std::move(full));
+      }
+      continue;
+    }
     if (++stats.nodes > o.max_nodes)
       throw Budget_error("exact: more than " + std::to_string(o.max_nodes) +
                               " branch-and-bound nodes (raise --max-nodes)");
+    if (stats.nodes * n / 100 > o.max_nodes)  // each node checks every robot
+      throw Budget_error("exact: more than " + std::to_string(100 * o.max_nodes) +
+                         " robot checks (" + std::to_string(stats.nodes) + " branch-and-bound nodes of " +
+                         std::to_string(n) + " robots; raise --max-nodes)");
     if (std::chrono::steady_clock::now() > so.deadline) throw Deadline_error();
     const std::vector<std::size_t>& prefix = node.bound.chain;
     // A lower bound for every chain extending `prefix` by robot j, from two
@@ -766,6 +796,7 @@ Result solve_exact(const Instance& in, const Solve_options& so, Exact_stats* sta
   }
   for (; !open.empty(); open.pop()) {
     ++stats.pruned;
+    stats.pruned_cheaply += open.top().cheap;
     close(open.top().bound.lower);
   }
   if (!best || !lower) throw Internal_error("exact: no chain solved");
