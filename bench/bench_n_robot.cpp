@@ -3,7 +3,8 @@
 // instances (points uniform in [0, 100]^2 with two decimals, speeds uniform
 // in [1, 10]; fixed seed), n = 4 .. 64. Counters: chains solved and pruned
 // prefixes per instance, and the fraction of the 2^n - 1 chains (for
-// distinct speeds) that the branch and bound never had to solve.
+// distinct speeds) that the branch and bound never had to solve; and fleets
+// of 10^3 to 10^5 robots (BM_ExactFleet).
 // Run: ./build/bench/bench_n_robot
 #include <ponyx/n_robot.hpp>
 #include <ponyx/lab/validate.hpp>
@@ -45,7 +46,39 @@ void BM_ExactNRobot(benchmark::State& state) {
   state.counters["worst_gap"] = worst_gap;
 }
 
+// Fleets: n robots uniform in [-10, 10]^2 (three decimals), speeds uniform in
+// [0.5, 3] (four decimals), S = (0, 0), D = (1, 0); one instance per n.
+ponyx::Instance fleet(std::size_t n) {
+  std::mt19937_64 g(77 + n);
+  ponyx::Instance in{{0, 0}, {1, 0}, {}};
+  for (std::size_t i = 0; i < n; ++i) {
+    ponyx::Rational x(static_cast<long>(g() % 20001) - 10000, 1000), y(static_cast<long>(g() % 20001) - 10000, 1000);
+    ponyx::Rational v(static_cast<long>(5000 + g() % 25001), 10000);
+    x.canonicalize(), y.canonicalize(), v.canonicalize();
+    in.robots.push_back({"r" + std::to_string(i), {x, y}, v});
+  }
+  return in;
+}
+
+void BM_ExactFleet(benchmark::State& state) {
+  const ponyx::Instance in = fleet(static_cast<std::size_t>(state.range(0)));
+  double chains = 0, cheap = 0, runs = 0, gap = 0;
+  for (auto _ : state) {
+    ponyx::Exact_stats st;
+    ponyx::Result r = ponyx::solve_exact(in, {}, &st);
+    benchmark::DoNotOptimize(r.delivery_time.lower);
+    chains += static_cast<double>(st.chains_solved);
+    cheap += static_cast<double>(st.pruned_cheaply);
+    gap = std::max(gap, *r.relative_gap);
+    runs += 1;
+  }
+  state.counters["chains_solved"] = chains / runs;
+  state.counters["pruned_cheaply"] = cheap / runs;
+  state.counters["relative_gap"] = gap;
+}
+
 }  // namespace
 
 BENCHMARK(BM_ExactNRobot)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ExactFleet)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
