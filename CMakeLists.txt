@@ -80,6 +80,7 @@ add_library(ponyx
   src/core/certified.cpp
   src/core/algebraic.cpp
   src/core/instance.cpp
+  src/core/version.cpp
   src/solvers/frame.cpp
   src/solvers/two_robot.cpp
   src/solvers/two_robot_fast.cpp

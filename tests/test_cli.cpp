@@ -52,6 +52,9 @@ Cli_run run_redirected(const std::string& args, const std::string& redirect) {
 }
 
 std::string data(const std::string& name) { return std::string(PONYX_DATA_DIR) + "/" + name; }
+std::string tmp(const std::string& name) {
+  return std::string(PONYX_TEST_TMP) + "/" + std::to_string(getpid()) + "-" + name;
+}
 
 TEST(Cli, SolvesBundledExample) {
   Cli_run r = run("solve " + data("instances/example-4-2.json"));
@@ -235,6 +238,34 @@ TEST(Cli, HelpAndVersionExitZero) {
   EXPECT_EQ(v.status, 0);
   EXPECT_NE(v.out.find("ponyx"), std::string::npos);
   EXPECT_NE(v.out.find(ponyx::version()), std::string::npos);  // one version source
+  for (const char* lib : {"CGAL 5.", "GMP 6.", "MPFR 4.", "MPFI 1.", "Boost 1."})
+    EXPECT_NE(v.out.find(lib), std::string::npos) << v.out;
+}
+
+// Surprises that did the wrong thing silently (each exit 0 before): a float
+// baseline drawn or batched as the certified answer, an SVG written to a
+// file named "-" or into x.png; and the argument parser's own wording.
+TEST(Cli, NoSilentSurprisesInPlotBatchAndMethods) {
+  const std::string example = data("instances/example-4-2.json");
+  Cli_run p = run("plot " + example + " --method float-newton -o " + tmp("f.svg"));
+  EXPECT_EQ(p.status, 2);
+  EXPECT_NE(p.err.find("floating-point baseline"), std::string::npos) << p.err;
+  Cli_run b = run("batch --method float-newton", slurp(example));
+  EXPECT_EQ(b.status, 2);
+  EXPECT_EQ(b.out, "");
+  Cli_run out = run("plot " + example + " -o -");
+  EXPECT_EQ(out.status, 0);
+  EXPECT_EQ(out.out.rfind("<?xml", 0), 0u);
+  EXPECT_NE(out.err.find("wrote standard output"), std::string::npos);
+  Cli_run png = run("plot " + example + " -o " + tmp("x.png"));
+  EXPECT_EQ(png.status, 2);
+  EXPECT_NE(png.err.find("ponyx writes SVG, not .png"), std::string::npos) << png.err;
+  EXPECT_FALSE(std::ifstream(tmp("x.png")));
+  EXPECT_EQ(run("solve " + example + " --svg -").status, 2);
+  Cli_run m = run("solve " + example + " --method foo");
+  EXPECT_NE(m.err.find("float-newton"), std::string::npos) << m.err;  // every method solve takes
+  Cli_run bits = run("solve " + example + " --bits abc");
+  EXPECT_NE(bits.err.find("ponyx: error: --bits: expected a number, got 'abc'"), std::string::npos) << bits.err;
 }
 
 // Regression tests of failures an adversarial run found: each failed before

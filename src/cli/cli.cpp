@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <cstring>
 #include <fstream>
+#include <cctype>
 #include <iostream>
 #include <sstream>
 
@@ -119,10 +120,30 @@ void check_bits(int bits) {
   if (bits < 1 || bits > 10000) throw Input_error("--bits: must be between 1 and 10000");
 }
 
-bool is_float_method(const Solver_flags& f) { return f.method.rfind("float-", 0) == 0; }
+namespace {
+const char* const float_methods[] = {"float-closed-form", "float-sampling", "float-nlopt", "float-newton"};
+}
 
-Method method_of(const Solver_flags& f) {
-  return is_float_method(f) ? Method::automatic : parse_method(f.method);
+bool is_float_method(const Solver_flags& f) {
+  for (const char* name : float_methods)
+    if (f.method == name) return true;
+  return false;
+}
+
+Method method_of(const Solver_flags& f, bool floats) {
+  if (is_float_method(f)) {
+    if (floats) return Method::automatic;  // run apart by the command
+    throw Input_error("--method: " + f.method +
+                      " is a floating-point baseline, for solve and validate only (here: auto, two-robot, "
+                      "exact, grid or online)");
+  }
+  try {
+    return parse_method(f.method);
+  } catch (const Input_error&) {
+    throw Input_error("--method: unknown method '" + f.method + "' (expected auto, two-robot, exact, grid" +
+                      (floats ? ", online, float-closed-form, float-sampling, float-nlopt or float-newton)"
+                              : " or online)"));
+  }
 }
 
 Solve_options solve_options_of(const Solver_flags& f) {
@@ -165,6 +186,21 @@ std::string read_input(const std::string& path) {
   ss << file.rdbuf();
   if (file.bad()) throw Input_error("FILE: cannot read '" + path + "'");
   return ss.str();
+}
+
+void write_svg(const std::string& path, const std::string& svg, const std::string& option) {
+  if (path == "-") {
+    std::cout << svg;
+    return;
+  }
+  const auto dot = path.rfind('.');
+  std::string ext = dot == std::string::npos || path.find('/', dot) != std::string::npos ? "" : path.substr(dot + 1);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const char* other : {"png", "pdf", "jpg", "jpeg", "eps", "ps", "tex", "gif", "webp"})
+    if (ext == other)
+      throw Input_error(option + ": ponyx writes SVG, not ." + ext + " ('" + path +
+                        "'); name it .svg (rsvg-convert makes PNG or PDF from it)");
+  write_file(path, svg, option);
 }
 
 void write_file(const std::string& path, const std::string& text, const std::string& option) {

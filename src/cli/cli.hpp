@@ -58,7 +58,10 @@ void add_solver_options(CLI::App& sub, Solver_flags& flags);
 void check_bits(int bits);
 bool is_float_method(const Solver_flags& flags);
 /// The library method (float baselines: automatic; they are run apart).
-Method method_of(const Solver_flags& flags);
+/// `floats`: the command runs the floating-point baselines itself (solve);
+/// elsewhere a baseline is refused (Input_error), as is an unknown name,
+/// with the list of the methods the command takes.
+Method method_of(const Solver_flags& flags, bool floats);
 /// bits and the per-method options from the flags (Input_error on a bad --epsilon).
 Solve_options solve_options_of(const Solver_flags& flags);
 Algebraic_output algebraic_level(const std::string& name);
@@ -70,6 +73,9 @@ void require_readable_stdin();
 std::string read_input(const std::string& path);
 /// Writes text to a file (Input_error naming `option` if that fails).
 void write_file(const std::string& path, const std::string& text, const std::string& option);
+/// An SVG picture to `path`, "-" for standard output; a name ending in
+/// another picture format's extension (.png, .pdf, ...) is refused.
+void write_svg(const std::string& path, const std::string& svg, const std::string& option);
 
 Command add_solve(CLI::App& app);
 Command add_plot(CLI::App& app);

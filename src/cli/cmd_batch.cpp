@@ -55,7 +55,7 @@ Command add_batch(CLI::App& app) {
             // stops; the timer ends a line that does not stop by itself.
             apply_limits(f->solver.limits, 1 + f->solver.limits.timeout_seconds / 10);
             Batch_options options;
-            options.method = method_of(f->solver);
+            options.method = method_of(f->solver, false);
             check_bits(f->solver.bits);
             options.solve = solve_options_of(f->solver);
             options.solve.algebraic = algebraic_level(f->algebraic);

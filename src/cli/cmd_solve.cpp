@@ -2,6 +2,8 @@
 // ponyx solve FILE: one instance, one JSON result (docs/cli.md "solve").
 #include "cli/cli.hpp"
 
+#include <ponyx/error.hpp>
+
 #include <ponyx/io.hpp>
 #include <ponyx/lab/float_solvers.hpp>
 #include <ponyx/lab/json.hpp>
@@ -31,7 +33,9 @@ Command add_solve(CLI::App& app) {
                 "filter_evaluations); batch: a summary line on stderr");
   return {sub, [f] {
             apply_limits(f->solver.limits);
-            const Method m = method_of(f->solver);
+            const Method m = method_of(f->solver, true);
+            if (f->svg_out == "-")
+              throw Input_error("--svg: '-' would mix the picture into the JSON on standard output (use plot -o -)");
             check_bits(f->solver.bits);
             const Instance instance = parse_instance(read_input(f->file));
             if (is_float_method(f->solver)) {
@@ -42,7 +46,7 @@ Command add_solve(CLI::App& app) {
             options.algebraic = algebraic_level(f->algebraic);
             options.statistics = f->stats;
             const Result r = solve(instance, m, options);
-            if (!f->svg_out.empty()) write_file(f->svg_out, render_svg(instance, r), "--svg");
+            if (!f->svg_out.empty()) write_svg(f->svg_out, render_svg(instance, r), "--svg");
             std::cout << to_json(r) << '\n';
           }};
 }

@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
   mp_set_memory_functions(gmp_alloc, gmp_realloc, gmp_free);
   CLI::App app{"ponyx: certified optimal message delivery by robots with different speeds"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("ponyx ") + ponyx::version());
+  app.set_version_flag("--version", std::string("ponyx ") + ponyx::version() + " (" + ponyx::dependency_versions() + ")");
   const std::vector<cli::Command> commands = {
       cli::add_solve(app),    cli::add_plot(app),     cli::add_batch(app),
       cli::add_ratio(app),    cli::add_worst_case(app), cli::add_validate(app),
@@ -70,6 +70,11 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {  // one line, as ponyx's own messages
     std::string what = e.what();
+    // CLI11's "Could not convert: --bits = abc" in ponyx's words.
+    const std::string prefix = "Could not convert: ";
+    if (const auto eq = what.find(" = "); what.rfind(prefix, 0) == 0 && eq != std::string::npos)
+      what = what.substr(prefix.size(), eq - prefix.size()) + ": expected a number, got '" +
+             what.substr(eq + 3) + "'";
     for (char& c : what)
       if (c == '\n') c = ' ';
     std::cerr << "ponyx: error: " << what << " (try ponyx --help)\n";
