@@ -404,6 +404,45 @@ TEST(FastPath, AgreesWithTheExactPathOnEveryFamily) {
   EXPECT_GE(regular_fast * 100, regular_tangent * 95);
 }
 
+// The straight case's rational handovers are exact on the fast path too: at
+// data/instances/straight-tangency.json's tangency M = (0, 3), λ = 1/2, t = 3
+// (the instance's own note: KD touches the circle at (0, 3)). On random
+// integer instances every value the fast path prints exactly lies in the
+// algebraic path's enclosure (which proves it from λ's polynomial).
+TEST(FastPath, RationalStraightHandoversArePrintedExactly) {
+  const Instance tangency{{0, 0}, {-4, 6}, {{"slow", {0, 0}, 1}, {"fast", {4, 0}, Rational(5, 3)}}};
+  const Result r = solve(tangency, Method::two_robot, options_with_bits(64));  // algebraic none
+  ASSERT_EQ(r.case_label, "straight");
+  ASSERT_EQ(r.handovers.size(), 1u);
+  EXPECT_TRUE(r.handovers[0].x.exact && r.handovers[0].y.exact && r.handovers[0].time.exact);
+  EXPECT_EQ(r.handovers[0].x.lower, 0);
+  EXPECT_EQ(r.handovers[0].y.lower, 3);
+  EXPECT_EQ(r.handovers[0].time.lower, 3);
+  EXPECT_EQ(r.parameter->lower, Rational(1, 2));
+  std::mt19937_64 g(21);
+  int exact = 0, straight = 0;
+  const Rational speeds[] = {2, 3, 4, 5, Rational(5, 3), Rational(5, 4), Rational(13, 5), Rational(3, 2)};
+  for (int trial = 0; trial < 3000 && exact < 8; ++trial) {
+    auto coord = [&] { return Rational(static_cast<long>(g() % 19) - 9); };
+    Instance in{{0, 0}, {coord(), coord()}, {{"s", {0, 0}, Rational(1 + static_cast<long>(g() % 2))},
+                                            {"f", {coord(), coord()}, speeds[g() % 8]}}};
+    if (in.source == in.destination) continue;
+    const Result fast = solve(in, Method::two_robot, options_with_bits(64));
+    if (fast.case_label != "straight") continue;
+    ++straight;
+    const Result proved = solve(in, Method::two_robot, describing(Algebraic_output::all));
+    const Handover &a = fast.handovers.at(0), &b = proved.handovers.at(0);
+    for (auto [u, w] : {std::pair{&a.x, &b.x}, {&a.y, &b.y}, {&a.time, &b.time}, {&*fast.parameter, &*proved.parameter}})
+      if (u->exact) {
+        EXPECT_LE(w->lower, u->lower) << trial;
+        EXPECT_LE(u->lower, w->upper) << trial;
+      }
+    exact += a.x.exact;
+  }
+  EXPECT_GT(straight, 50);
+  EXPECT_GE(exact, 8);
+}
+
 TEST(FastPath, DegenerateInputsFallBack) {
   // D on line SK behind the oval's vertex (q = 0: both sides of the oval tie):
   // S = (0,0), L = (0,1) (a = 1, slow speed 1), K = (10,0) at speed 3, D = (5,0).

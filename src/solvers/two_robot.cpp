@@ -502,6 +502,23 @@ void solve_straight(const Roles& c, const Frame& f, const Classification& cl,
     Handover& h = r.handovers.emplace_back();
     h.from = c.slow_id;
     h.to = c.fast_id;
+    // λ is rational when a, |KD| and the discriminant's root are (e.g. a
+    // tangency, disc = 0): then λ, M and the handover time are printed
+    // exactly, as the algebraic path (a rational root of λ's polynomial) does.
+    const std::optional<Rational> a = exact_sqrt(f.A), kd = exact_sqrt(f.d2);
+    const Rational c2 = f.d2 * (1 - f.v2);
+    if (a && kd && c2 != 0) {
+      const Rational c1 = -2 * (f.v * *a * *kd + f.v2 * f.eh);
+      const Rational disc = c1 * c1 - 4 * c2 * (f.v2 * (f.A - f.k2));
+      if (const std::optional<Rational> root = disc >= 0 ? exact_sqrt(disc) : std::nullopt) {
+        const Rational lambda = (-c1 + (cl.root_sign > 0 ? *root : -*root)) / (2 * c2);
+        *r.parameter = Certified_number::from_rational(lambda);
+        h.x = Certified_number::from_rational(f.K.x + lambda * f.hx);
+        h.y = Certified_number::from_rational(f.K.y + lambda * f.hy);
+        h.time = Certified_number::from_rational(lambda * *kd / f.uf);
+        return;
+      }
+    }
     if (internal::straight_outputs_dd(f, cl.root_sign, bits,
                                       {&*r.parameter, &h.x, &h.y, &h.time}))
       return;
