@@ -146,6 +146,20 @@ TEST(Batch, DeadlineWritesTheFinishedPrefix) {
   EXPECT_NO_THROW(solve(slow, Method::online, past));  // microseconds: not checked
 }
 
+// Error lines start with "line", as result lines do.
+TEST(Batch, ErrorLinesKeepTheResultLinesKeyOrder) {
+  std::istringstream in(instance(1) + "\n{broken\n\n");
+  std::ostringstream out;
+  run_batch(in, out, Batch_options{});
+  std::istringstream res(out.str());
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(res, l);) lines.push_back(l);
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0].rfind("{\"line\":1,\"case\":", 0), 0u) << lines[0];
+  EXPECT_EQ(lines[1].rfind("{\"line\":2,\"error\":\"input: malformed JSON", 0), 0u) << lines[1];
+  EXPECT_EQ(lines[2], "{\"line\":3,\"error\":\"empty line\"}");
+}
+
 TEST(Batch, InvalidUtf8GivesAnEscapedErrorLine) {
   // A lone 0xff line and an id with an invalid byte: their error messages
   // quote the bytes, which JSON cannot hold raw; the lines get error lines

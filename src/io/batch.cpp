@@ -22,13 +22,12 @@ namespace ponyx {
 
 namespace {
 
-// An error line; the message may quote input bytes that are no UTF-8 (JSON
-// strings hold only UTF-8): those are written as the text \xHH.
+// An error line, "line" first as in result lines; the message may quote
+// input bytes that are no UTF-8 (JSON strings hold only UTF-8): those are
+// written as the text \xHH.
 std::string error_line(std::size_t line, const std::string& message) {
-  nlohmann::json j;
-  j["line"] = line;
-  j["error"] = internal::escape_invalid_utf8(message);
-  return j.dump();
+  return "{\"line\":" + std::to_string(line) +
+         ",\"error\":" + nlohmann::json(internal::escape_invalid_utf8(message)).dump() + "}";
 }
 
 struct Line_result {
