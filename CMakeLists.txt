@@ -133,7 +133,7 @@ target_include_directories(ponyx_cli PRIVATE src)
 set_target_properties(ponyx_cli PROPERTIES OUTPUT_NAME ponyx
   # an installed ponyx finds its libraries from any prefix
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-target_link_libraries(ponyx_cli PRIVATE ponyx::lab CLI11::CLI11)
+target_link_libraries(ponyx_cli PRIVATE ponyx::lab CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(ponyx_cli PRIVATE ${PONYX_WARN_FLAGS})
 
 # --- install + CMake package (find_package(ponyx) -> ponyx::ponyx, ponyx::lab)

@@ -242,6 +242,37 @@ TEST(Cli, HelpAndVersionExitZero) {
     EXPECT_NE(v.out.find(lib), std::string::npos) << v.out;
 }
 
+// validate --results: answers from elsewhere (here ponyx's own, then three
+// spoiled), --fail-on wrong for CI: exit 3 and the counts.
+TEST(Cli, ValidateResultsOfAnotherSolver) {
+  std::string instances, right, spoiled;
+  for (int i = 0; i < 20; ++i) {
+    const std::string line = R"({"source":[0,0],"destination":[)" + std::to_string(3 + i) +
+                             R"(,1],"robots":[{"position":[0,)" + std::to_string(i % 3) +
+                             R"(],"speed":1},{"position":[2,2],"speed":")" + std::to_string(2 + i % 3) + R"("}]})";
+    instances += line + "\n";
+  }
+  std::ofstream(tmp("inst.jsonl")) << instances;
+  Cli_run b = run("batch", instances);
+  ASSERT_EQ(b.status, 0);
+  std::ofstream(tmp("right.jsonl")) << b.out;
+  Cli_run ok = run("validate --instances " + tmp("inst.jsonl") + " --results " + tmp("right.jsonl") +
+                   " --fail-on wrong --output " + tmp("right"));
+  EXPECT_EQ(ok.status, 0) << ok.err;
+  EXPECT_NE(ok.out.find("0 failures, 0 wrong"), std::string::npos) << ok.out;
+  std::istringstream lines(b.out);
+  int k = 0;
+  for (std::string l; std::getline(lines, l); ++k)
+    spoiled += k < 3 ? std::string(R"({"delivery_time": 1e-3})") + "\n" : l + "\n";
+  std::ofstream(tmp("spoiled.jsonl")) << spoiled;
+  Cli_run bad = run("validate --instances " + tmp("inst.jsonl") + " --results " + tmp("spoiled.jsonl") +
+                    " --fail-on wrong --output " + tmp("spoiled"));
+  EXPECT_EQ(bad.status, 3);
+  EXPECT_NE(bad.err.find("ponyx: error: validate: 3 wrong answers, 0 failures (--fail-on wrong)"),
+            std::string::npos) << bad.err;
+  EXPECT_EQ(run("validate --results " + tmp("spoiled.jsonl")).status, 2);  // needs --instances
+}
+
 // Surprises that did the wrong thing silently (each exit 0 before): a float
 // baseline drawn or batched as the certified answer, an SVG written to a
 // file named "-" or into x.png; and the argument parser's own wording.

@@ -5,6 +5,7 @@
 #include "reference.hpp"
 
 #include <ponyx/batch.hpp>
+#include <ponyx/error.hpp>
 #include <ponyx/io.hpp>
 #include <ponyx/solve.hpp>
 #include <ponyx/two_robot.hpp>
@@ -87,6 +88,48 @@ TEST(Validate, AdversarialFamiliesMakeDoublesErr) {
   EXPECT_EQ(e.summary.failures, 0u);
   EXPECT_EQ(e.summary.case_mismatches, 0u);
   EXPECT_LT(e.summary.max_rel_error, 1e-12);
+}
+
+// The counts on answers built to be right, wrong, missing and not
+// applicable: each lands in its own count, and the worst answers are the
+// wrong ones, by their real error.
+TEST(Validate, NotApplicableFailuresAndWrongAnswersAreCountedApart) {
+  const std::vector<Instance> in = make_family("uniform", 40, 3);
+  std::vector<Float_result> answers;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    Float_result a;
+    const Result r = solve(in[i], Method::two_robot, Solve_options{});
+    a.ok = true;
+    a.case_label = r.case_label;
+    a.T = r.delivery_time.value;                       // right to the last bit or so
+    if (i == 5 || i == 9 || i == 30) a.T *= 1 + 1e-6 * static_cast<double>(i);  // wrong: 5e-6, 9e-6, 3e-5
+    if (i == 11 || i == 12) a = Float_result{};        // no answer: a failure
+    if (i >= 36) a.applicable = false, a.ok = false;   // not covered by the method
+    answers.push_back(a);
+  }
+  const Validation_report rep = validate_answers(in, answers, "mine", "test", 1e-9);
+  EXPECT_EQ(rep.summary.instances, 40u);
+  EXPECT_EQ(rep.summary.not_applicable, 4u);
+  EXPECT_EQ(rep.summary.failures, 2u);
+  EXPECT_EQ(rep.summary.wrong, 3u);
+  EXPECT_EQ(rep.summary.case_mismatches, 0u);
+  EXPECT_NEAR(rep.summary.max_rel_error, 3e-5, 1e-9);
+  const std::string prefix = std::string(PONYX_TEST_TMP) + "/counts";
+  write_report(rep, prefix);
+  std::ifstream md(prefix + ".md");
+  const std::string text((std::istreambuf_iterator<char>(md)), {});
+  const auto worst = text.find("## Worst answers");
+  ASSERT_NE(worst, std::string::npos);
+  // rows in the order of their error: #30, #9, #5
+  const auto r30 = text.find("| 30 |", worst), r9 = text.find("| 9 |", worst), r5 = text.find("| 5 |", worst);
+  EXPECT_LT(r30, r9);
+  EXPECT_LT(r9, r5);
+  EXPECT_NE(text.find("## Failures (first 10 of 2)"), std::string::npos);
+  EXPECT_THROW(validate_answers(in, std::vector<Float_result>(3), "mine", "test"), Input_error);
+  // Algorithm 1 without the slow robot at S is not applicable, not failed.
+  const Validation_report alg1 = validate(make_family("uniform", 40, 1), "float-closed-form", "uniform");
+  EXPECT_GT(alg1.summary.not_applicable, 0u);
+  EXPECT_EQ(alg1.summary.failures, 0u);
 }
 
 TEST(Validate, StoredCertifiedResultsReproduce) {

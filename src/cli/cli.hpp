@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <chrono>
 #include <functional>
+#include <stdexcept>
 #include <string>
 
 PONYX_BEGIN_EXPORTS
@@ -24,6 +25,12 @@ namespace ponyx::cli {
 struct Command {
   CLI::App* app = nullptr;
   std::function<void()> run;
+};
+
+/// A validation run found what --fail-on names: exit status 3 with the
+/// message (the report is written).
+struct Validation_failed : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 /// --timeout and --max-memory (every command).

@@ -88,6 +88,10 @@ int main(int argc, char** argv) {
     std::cout.flush();
     if (!std::cout) throw ponyx::Output_error(errno);
     return 0;
+  } catch (const cli::Validation_failed& e) {
+    std::cout.flush();
+    std::cerr << "ponyx: error: " << e.what() << '\n';
+    return 3;
   } catch (const ponyx::Output_error& e) {
     std::cerr << "ponyx: error: " << e.what() << " (standard output)\n";
     return 1;

@@ -86,6 +86,7 @@ Float_result float_closed_form(const Instance& in) {
   Float_two f(in);
   Float_result r;
   if (norm(f.L - f.S) != 0) {
+    r.applicable = false;
     r.failure = "not applicable: Algorithm 1 needs the slow robot at the source";
     return r;
   }

@@ -138,14 +138,14 @@ std::vector<Instance> make_family(const std::string& family, std::size_t n, std:
   return out;
 }
 
-Validation_report validate(const std::vector<Instance>& instances, const std::string& solver,
-                           const std::string& source) {
-  const auto names = float_solver_names();
-  if (std::find(names.begin(), names.end(), solver) == names.end())
-    solve_float(solver, {});  // throws the Input_error that lists the names
+namespace {
+template <class Answer>
+Validation_report run_validation(const std::vector<Instance>& instances, const std::string& solver,
+                                 const std::string& source, double wrong_above, Answer answer) {
   Validation_report rep;
   rep.solver = solver;
   rep.source = source;
+  rep.summary.wrong_above = wrong_above;
   std::vector<double> errors;
   for (std::size_t i = 0; i < instances.size(); ++i) {
     Validation_record rec;
@@ -155,13 +155,18 @@ Validation_report validate(const std::vector<Instance>& instances, const std::st
     rec.exact_case = exact.case_label;
     rec.exact_T = exact.delivery_time;
     try {
-      rec.approx = solve_float(solver, instances[i]);
+      rec.approx = answer(i);
     } catch (const std::exception& e) {
       rec.approx.ok = false;
       rec.approx.failure = e.what();
     }
     Validation_summary& s = rep.summary;
     ++s.instances;
+    if (!rec.approx.applicable) {
+      ++s.not_applicable;
+      rep.records.push_back(rec);
+      continue;
+    }
     if (!rec.approx.ok || !std::isfinite(rec.approx.T)) {
       ++s.failures;
       if (rec.approx.failure.empty()) rec.approx.failure = "non-finite result";
@@ -176,7 +181,8 @@ Validation_report validate(const std::vector<Instance>& instances, const std::st
     rec.abs_error = to_nearest_double(err);
     rec.rel_error = mid != 0 ? to_nearest_double(err / mid) : rec.abs_error;
     rec.outside_enclosure = !exact.delivery_time.contains(fT);
-    rec.case_mismatch = rec.approx.case_label != rec.exact_case;
+    rec.wrong = rec.rel_error > wrong_above;
+    rec.case_mismatch = !rec.approx.case_label.empty() && rec.approx.case_label != rec.exact_case;
     if (rec.approx.has_handover && !exact.handovers.empty()) {
       // side of line SK, exactly for the certified point's enclosure centre
       const Two_robot_configuration c = make_two_robot_configuration(instances[i]);
@@ -192,6 +198,7 @@ Validation_report validate(const std::vector<Instance>& instances, const std::st
     s.case_mismatches += rec.case_mismatch;
     s.side_mismatches += rec.side_mismatch;
     s.outside_enclosure += rec.outside_enclosure;
+    s.wrong += rec.wrong;
     s.above_1e12 += rec.rel_error > 1e-12;
     s.above_1e9 += rec.rel_error > 1e-9;
     s.above_1e6 += rec.rel_error > 1e-6;
@@ -205,11 +212,31 @@ Validation_report validate(const std::vector<Instance>& instances, const std::st
   }
   return rep;
 }
+}  // namespace
+
+Validation_report validate(const std::vector<Instance>& instances, const std::string& solver,
+                           const std::string& source, double wrong_above) {
+  const auto names = float_solver_names();
+  if (std::find(names.begin(), names.end(), solver) == names.end())
+    solve_float(solver, {});  // throws the Input_error that lists the names
+  return run_validation(instances, solver, source, wrong_above,
+                        [&](std::size_t i) { return solve_float(solver, instances[i]); });
+}
+
+Validation_report validate_answers(const std::vector<Instance>& instances,
+                                   const std::vector<Float_result>& answers, const std::string& solver,
+                                   const std::string& source, double wrong_above) {
+  if (answers.size() != instances.size())
+    throw Input_error("validate: " + std::to_string(answers.size()) + " answers for " +
+                      std::to_string(instances.size()) + " instances");
+  return run_validation(instances, solver, source, wrong_above, [&](std::size_t i) { return answers[i]; });
+}
 
 void write_report(const Validation_report& rep, const std::string& prefix) {
   using nlohmann::json;
   const Validation_summary& s = rep.summary;
-  json summary = {{"instances", s.instances},         {"failures", s.failures},
+  json summary = {{"instances", s.instances},         {"not_applicable", s.not_applicable},
+                  {"failures", s.failures},           {"wrong", s.wrong}, {"wrong_above", s.wrong_above},
                   {"case_mismatches", s.case_mismatches}, {"side_mismatches", s.side_mismatches},
                   {"outside_enclosure", s.outside_enclosure}, {"rel_error_above_1e-12", s.above_1e12},
                   {"rel_error_above_1e-9", s.above_1e9}, {"rel_error_above_1e-6", s.above_1e6},
@@ -224,8 +251,9 @@ void write_report(const Validation_report& rep, const std::string& prefix) {
                                             {"upper", to_exact_string(r.exact_T.upper)}}}}},
               {"float", {{"ok", r.approx.ok}, {"case", r.approx.case_label}, {"delivery_time", r.approx.T}}}};
     if (!r.approx.ok) j["float"]["failure"] = r.approx.failure;
+    if (!r.approx.applicable) j["float"]["not_applicable"] = true;
     if (r.approx.ok)
-      j["error"] = {{"abs", r.abs_error}, {"rel", r.rel_error}, {"case_mismatch", r.case_mismatch},
+      j["error"] = {{"abs", r.abs_error}, {"rel", r.rel_error}, {"wrong", r.wrong}, {"case_mismatch", r.case_mismatch},
                     {"side_mismatch", r.side_mismatch}, {"outside_enclosure", r.outside_enclosure}};
     records.push_back(j);
   }
@@ -237,31 +265,42 @@ void write_report(const Validation_report& rep, const std::string& prefix) {
   md << "# Validation: " << rep.solver << " on " << rep.source << "\n\n"
      << "Oracle: the certified two-robot solver (enclosures of relative width <= 2^-64).\n\n"
      << "| measure | value |\n|---|---|\n"
-     << "| instances | " << s.instances << " |\n| solver failures | " << s.failures << " |\n"
+     << "| instances | " << s.instances << " |\n"
+     << "| not applicable (the method does not cover them) | " << s.not_applicable << " |\n"
+     << "| solver failures (applicable, no answer) | " << s.failures << " |\n"
+     << "| **wrong** (relative error > " << s.wrong_above << ") | " << s.wrong << " |\n"
      << "| wrong case decisions | " << s.case_mismatches << " |\n"
      << "| handover on the wrong side of SK | " << s.side_mismatches << " |\n"
-     << "| value outside the certified enclosure | " << s.outside_enclosure << " |\n"
+     << "| value outside the certified enclosure (rounding counts too) | " << s.outside_enclosure << " |\n"
      << "| relative error > 1e-12 / 1e-9 / 1e-6 | " << s.above_1e12 << " / " << s.above_1e9
      << " / " << s.above_1e6 << " |\n"
      << "| max relative error | " << s.max_rel_error << " |\n"
      << "| median relative error | " << s.median_rel_error << " |\n\n";
-  std::vector<const Validation_record*> worst;
-  for (const auto& r : rep.records) worst.push_back(&r);
-  std::sort(worst.begin(), worst.end(), [](auto* a, auto* b) {
-    return (!a->approx.ok) > (!b->approx.ok) || ((!a->approx.ok) == (!b->approx.ok) && a->rel_error > b->rel_error);
-  });
-  md << "## Worst instances\n\n| # | exact case | float case | exact T | float T | rel. error | note |\n|---|---|---|---|---|---|---|\n";
+  // The answers by their real error (not-applicable instances are no answers),
+  // then the failures.
+  std::vector<const Validation_record*> worst, failed;
+  for (const auto& r : rep.records)
+    if (r.approx.applicable) (r.approx.ok ? worst : failed).push_back(&r);
+  std::stable_sort(worst.begin(), worst.end(), [](auto* a, auto* b) { return a->rel_error > b->rel_error; });
+  md << "## Worst answers\n\n| # | exact case | float case | exact T | float T | rel. error | note |\n|---|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < std::min<std::size_t>(10, worst.size()); ++i) {
     const auto& r = *worst[i];
     md << "| " << r.index << " | " << r.exact_case << " | " << r.approx.case_label << " | "
        << r.exact_T.value << " | " << r.approx.T << " | " << r.rel_error << " | "
-       << (r.approx.ok ? (r.case_mismatch ? "wrong case" : "") : r.approx.failure) << " |\n";
+       << (r.wrong ? "wrong" : "") << (r.wrong && r.case_mismatch ? ", " : "") << (r.case_mismatch ? "wrong case" : "")
+       << " |\n";
+  }
+  if (!failed.empty()) {
+    md << "\n## Failures (first 10 of " << failed.size() << ")\n\n| # | exact case | exact T | failure |\n|---|---|---|---|\n";
+    for (std::size_t i = 0; i < std::min<std::size_t>(10, failed.size()); ++i)
+      md << "| " << failed[i]->index << " | " << failed[i]->exact_case << " | " << failed[i]->exact_T.value << " | "
+         << failed[i]->approx.failure << " |\n";
   }
   std::ofstream(prefix + ".md") << md.str();
   // SVG histogram of log10(relative error), bins of width 1 from -18 to 0.
   std::vector<std::size_t> bins(19, 0);
   for (const auto& r : rep.records) {
-    if (!r.approx.ok) continue;
+    if (!r.approx.ok || !r.approx.applicable) continue;
     int b = r.rel_error <= 0 ? 0 : std::clamp(static_cast<int>(std::floor(std::log10(r.rel_error))) + 18, 0, 18);
     ++bins[static_cast<std::size_t>(b)];
   }

@@ -22,6 +22,7 @@ struct Float_result {
   double T = 0;            ///< delivery time
   bool has_handover = false;
   double x = 0, y = 0, t = 0;  ///< handover point and time
+  bool applicable = true;  ///< false: the method does not cover the instance (not a failure)
 };
 
 /// float-closed-form: the paper's Algorithm 1 (slow robot at the source) in

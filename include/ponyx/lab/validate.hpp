@@ -41,11 +41,18 @@ struct Validation_record {
   bool case_mismatch = false;   ///< the float solver's case differs from the exact one
   bool side_mismatch = false;   ///< handover on the other side of line SK
   bool outside_enclosure = false;  ///< the double lies outside the proved enclosure
+  bool wrong = false;              ///< rel_error above the report's wrong_above
 };
 
+/// Counts over the instances: not applicable (the method does not cover
+/// them: not counted as failures), failures (applicable, no answer), wrong
+/// (an answer with relative error > wrong_above), and outside_enclosure (an
+/// answer outside the proved enclosure at all: every double but the nearest
+/// few is, so this flags rounding as much as error).
 struct Validation_summary {
-  std::size_t instances = 0, failures = 0, case_mismatches = 0, side_mismatches = 0,
-              outside_enclosure = 0, above_1e12 = 0, above_1e9 = 0, above_1e6 = 0;
+  std::size_t instances = 0, not_applicable = 0, failures = 0, wrong = 0, case_mismatches = 0,
+              side_mismatches = 0, outside_enclosure = 0, above_1e12 = 0, above_1e9 = 0, above_1e6 = 0;
+  double wrong_above = 1e-9;
   double max_rel_error = 0, median_rel_error = 0;
 };
 
@@ -55,9 +62,16 @@ struct Validation_report {
   Validation_summary summary;
 };
 
-/// Runs the certified two-robot solver and the float solver on every instance.
+/// Runs the certified two-robot solver and the float solver on every
+/// instance; answers with relative error above wrong_above are wrong.
 Validation_report validate(const std::vector<Instance>& instances, const std::string& solver,
-                           const std::string& source);
+                           const std::string& source, double wrong_above = 1e-9);
+
+/// The same for answers computed elsewhere: answers[i] is instance i's
+/// (Float_result::ok false for a missing one), named `solver` in the report.
+Validation_report validate_answers(const std::vector<Instance>& instances,
+                                   const std::vector<Float_result>& answers, const std::string& solver,
+                                   const std::string& source, double wrong_above = 1e-9);
 
 /// Writes PREFIX.json (every record), PREFIX.md (summary and worst cases) and
 /// PREFIX.svg (histogram of log10 relative errors).
