@@ -326,6 +326,19 @@ TEST(Instance, RobotsAreReadAsTheyArrive) {
   }
 }
 
+// nlohmann's messages quote the input read so far ("last read: '...'"): up
+// to all of it; ponyx's message stays one short line.
+TEST(Instance, SyntaxErrorMessagesStayShort) {
+  const std::string text = R"({"source":[0,0],"destination":[1,0],"robots":[{"id":")" + std::string(100000, 'x');
+  try {
+    parse_instance(text);
+    ADD_FAILURE() << "accepted";
+  } catch (const Input_error& e) {
+    EXPECT_LT(std::string(e.what()).size(), 400u);
+    EXPECT_NE(std::string(e.what()).find("malformed JSON"), std::string::npos);
+  }
+}
+
 TEST(Instance, HugeNestingIsAnErrorNotACrash) {
   std::string deep(1000000, '[');
   EXPECT_THROW(parse_instance(deep), Input_error);

@@ -390,6 +390,28 @@ TEST(NRobot, AutoUsesExactForThreeOrMoreRobots) {
   EXPECT_TRUE(r.certified);
 }
 
+// Every robot at S (legs of length 0, where a chain's own certificate is
+// loose): the interval still meets the target gap, since every delivery
+// takes >= min_i |p_i S|/v_i + |SD|/v_max = |SD|/v_max here, and the
+// optimum is the fastest robot alone, |SD|/v_max.
+TEST(NRobot, RobotsAtTheSourceMeetTheGap) {
+  std::mt19937_64 g(12);
+  for (int trial = 0; trial < 15; ++trial) {
+    Instance in{{0, 0}, {1, 0}, {}};
+    Rational vmax = 0;
+    for (int i = 0, n = 3 + static_cast<int>(g() % 6); i < n; ++i) {
+      Rational v(static_cast<long>(10 + g() % 90), 10);
+      v.canonicalize();
+      vmax = std::max(vmax, v);
+      in.robots.push_back({"r" + std::to_string(i), {0, 0}, v});
+    }
+    const Result r = solve_exact(in, Solve_options{});
+    EXPECT_LE(*r.relative_gap, 1e-9) << trial;
+    EXPECT_LE(r.delivery_time.lower, 1 / vmax);
+    EXPECT_GE(r.delivery_time.upper, 1 / vmax);
+  }
+}
+
 // A fleet of 5 robots near S and D (the answer: the exact optimum of those
 // five, which the exhaustive enumeration above checks on such instances)
 // and 20 000 robots of the slowest speed at distance >= 1000, which cannot

@@ -136,9 +136,17 @@ class Tree_builder : public json::json_sax_t {
   }
 
  private:
+  // nlohmann's message without its "[json.exception...] " tag, at most 300
+  // bytes: its "last read: '...'" quotes the input, up to all of it.
   static std::string strip(const std::string& w) {
     auto p = w.find("] ");
-    return p == std::string::npos ? w : w.substr(p + 2);
+    std::string m = p == std::string::npos ? w : w.substr(p + 2);
+    if (m.size() > 300) {
+      std::size_t cut = 300;
+      while (cut > 0 && (static_cast<unsigned char>(m[cut]) & 0xC0) == 0x80) --cut;  // a UTF-8 boundary
+      m = m.substr(0, cut) + "... (cut)";
+    }
+    return m;
   }
   bool fail(const std::string& m) { error = m; return false; }
   bool in_robot_array() const { return robots_ && !stack_.empty() && stack_.back() == robots_; }

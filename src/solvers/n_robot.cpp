@@ -699,8 +699,20 @@ Result solve_exact(const Instance& in, const Solve_options& so, Exact_stats* sta
   };
   std::optional<Chain_bound> best;
   std::optional<Rational> lower;  // min of the bounds of every set of chains closed so far
+  // Every delivery takes >= min_i |p_i S|/v_i + |SD|/v_max (the message leaves
+  // S when its first carrier arrives, then moves at most at v_max): a floor
+  // under every closed bound, which a chain's own certificate may not reach
+  // (legs of length 0, robots at S).
+  const Rational floor_bound = [&] {
+    const mpfr_prec_t p = 64;
+    Interval first = norm(in.robots[0].position, in.source, p) / Interval(in.robots[0].speed, p);
+    Rational t_S = first.lower();
+    for (const Robot& r : in.robots) t_S = std::min(t_S, (norm(r.position, in.source, p) / Interval(r.speed, p)).lower());
+    return std::max(Rational(0), Rational(t_S + (norm(in.source, in.destination, p) / Interval(v_max, p)).lower()));
+  }();
   auto close = [&](const Rational& b) {
-    if (!lower || b < *lower) lower = b;
+    const Rational& c = b < floor_bound ? floor_bound : b;
+    if (!lower || c < *lower) lower = c;
   };
   const Rational gap = exact_rational(o.gap);
   auto settled = [&](const Rational& b) { return best && b >= best->upper * (1 - gap); };
@@ -726,6 +738,7 @@ Result solve_exact(const Instance& in, const Solve_options& so, Exact_stats* sta
     if (settled(node.bound.lower)) break;
     open.pop();
     if (node.cheap) {  // its turn: the real bound of the one-robot prefix
+      if (std::chrono::steady_clock::now() > so.deadline) throw Deadline_error();
       Node full = bound_of(node.bound.chain);
       if (settled(full.bound.lower)) {
         ++stats.pruned;
@@ -774,6 +787,8 @@ Result solve_exact(const Instance& in, const Solve_options& so, Exact_stats* sta
     close(chain.lower);
     for (std::size_t j = 0; j < n; ++j) {
       if (!(in.robots[prefix.back()].speed < in.robots[j].speed)) continue;
+      // a node may solve a chain per robot: the clock is read per child too
+      if (std::chrono::steady_clock::now() > so.deadline) throw Deadline_error();
       if (best) {  // a cheap certified bound first: most children end here
         Rational cheap = cheap_bound(j);
         if (settled(cheap)) {
