@@ -441,9 +441,17 @@ TEST(Cli, ExactAndGridMethods) {
   EXPECT_NE(budget.err.find("--max-nodes"), std::string::npos);
   EXPECT_EQ(run("solve - --method exact --max-nodes 1", kThree).status, 2);
   EXPECT_EQ(run("solve - --method exact --gap 0", kThree).status, 2);
-  Cli_run cmp = run("compare --robots 3 --random 2 --output " + std::string(PONYX_TEST_TMP) + "/cmp.md");
+  // The report goes to standard output, or to --output only (it went to both,
+  // and by default over the committed validation/method-comparison.md).
+  Cli_run cmp = run("compare --robots 3 --random 2");
   ASSERT_EQ(cmp.status, 0) << cmp.err;
   EXPECT_NE(cmp.out.find("| 3 | 2 |"), std::string::npos);
+  const std::string file = std::string(PONYX_TEST_TMP) + "/cmp.md";
+  Cli_run to_file = run("compare --robots 3 --random 2 --output " + file);
+  ASSERT_EQ(to_file.status, 0) << to_file.err;
+  EXPECT_EQ(to_file.out, "");
+  EXPECT_NE(to_file.err.find("ponyx: wrote " + file), std::string::npos);
+  EXPECT_EQ(slurp(file), cmp.out);
 }
 
 TEST(Cli, GalleryRegeneratesDeterministically) {

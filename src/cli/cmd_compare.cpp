@@ -14,7 +14,7 @@ namespace ponyx::cli {
 Command add_compare(CLI::App& app) {
   struct Flags {
     Compare_options compare;
-    std::string out = "validation/method-comparison.md", epsilon = "1";
+    std::string out, epsilon = "1";  // out: none, the report goes to standard output
     Limits limits;
   };
   auto f = std::make_shared<Flags>();
@@ -24,7 +24,7 @@ Command add_compare(CLI::App& app) {
   sub->add_option("--random", f->compare.instances, "Instances per n")->capture_default_str();
   sub->add_option("--seed", f->compare.seed, "Seed")->capture_default_str();
   sub->add_option("--epsilon", f->epsilon, "eps' of the grid runs")->capture_default_str();
-  sub->add_option("--output", f->out, "Report file")->capture_default_str();
+  sub->add_option("--output", f->out, "Write the report to this file (default: standard output)");
   add_limit_options(*sub, f->limits);
   return {sub, [f] {
             apply_limits(f->limits);
@@ -32,8 +32,12 @@ Command add_compare(CLI::App& app) {
             if (!parse_rational(f->epsilon, f->compare.epsilon_prime, why))
               throw Input_error("--epsilon: expected a number, got '" + f->epsilon + "'");
             const std::string md = compare_markdown(compare_methods(f->compare), f->compare);
-            write_file(f->out, md, "--output");
-            std::cout << md;
+            if (f->out.empty()) {
+              std::cout << md;
+            } else {
+              write_file(f->out, md, "--output");
+              std::cerr << "ponyx: wrote " << f->out << "\n";
+            }
           }};
 }
 

@@ -13,7 +13,7 @@ namespace ponyx::cli {
 Command add_paper_claims(CLI::App& app) {
   struct Flags {
     Paper_claims_options claims;
-    std::string out = "validation/paper-claims.md";
+    std::string out;  // none: the report goes to standard output;
     Limits limits;
   };
   auto f = std::make_shared<Flags>();
@@ -23,13 +23,17 @@ Command add_paper_claims(CLI::App& app) {
   sub->add_option("--random-n", f->claims.random_n_robot, "Random instances per n for Theorem 4.3")
       ->capture_default_str();
   sub->add_option("--seed", f->claims.seed, "Seed")->capture_default_str();
-  sub->add_option("--output", f->out, "Report file")->capture_default_str();
+  sub->add_option("--output", f->out, "Write the report to this file (default: standard output)");
   add_limit_options(*sub, f->limits);
   return {sub, [f] {
             apply_limits(f->limits);
             const std::string md = paper_claims_markdown(check_paper_claims(f->claims), f->claims);
-            write_file(f->out, md, "--output");
-            std::cout << md;
+            if (f->out.empty()) {
+              std::cout << md;
+            } else {
+              write_file(f->out, md, "--output");
+              std::cerr << "ponyx: wrote " << f->out << "\n";
+            }
           }};
 }
 
