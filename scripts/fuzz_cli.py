@@ -5,8 +5,9 @@ options, values (valid, at and past their ranges, malformed, huge, empty,
 non-ASCII) and standard inputs (instances, garbage, invalid UTF-8).
 
 Each run must end by itself (a --timeout is added unless the options set
-one) with exit status 0 or 2; on 2, standard error is one line starting
-with "ponyx: error: "; on 0, solve and ratio print one JSON object and batch
+one) with exit status 0 or 2 (1 for an unwritable output, 3 for validate
+--fail-on); otherwise standard error is one line starting with
+"ponyx: error: "; on 0, solve and ratio print one JSON object and batch
 and generate JSON Lines; no sanitizer report. Failures are written to
 OUT_DIR/failures.txt with the command line and the input to replay them.
 
@@ -38,7 +39,7 @@ OPTIONS = {
     "--threads": INTS, "--shard": TEXTS, "--robots": INTS, "--trials": INTS, "--seed": INTS,
     "--evaluations": INTS, "--solver": TEXTS, "--random": INTS, "--random-n": INTS,
     "--family": TEXTS, "--output": TEXTS, "-o": TEXTS, "--svg": TEXTS, "--title": TEXTS,
-    "--instances": TEXTS,
+    "--instances": TEXTS, "--results": TEXTS, "--wrong-above": FLOATS, "--fail-on": TEXTS + ["wrong", "failure"],
 }
 FLAGS = ["--stats", "--progress", "--help", "--version", "-h"]
 COMMANDS = {
@@ -46,10 +47,11 @@ COMMANDS = {
               "--svg", "--stats"],
     "plot": ["-o", "--title", "--method", "--bits", "--gap", "--max-nodes", "--epsilon", "--neighbours"],
     "batch": ["--method", "--bits", "--gap", "--max-nodes", "--epsilon", "--neighbours", "--algebraic",
-              "--threads", "--shard", "--progress", "--stats"],
+              "--threads", "--shard", "--progress", "--stats", "-o"],
     "ratio": ["--bits"],
     "worst-case": ["--robots", "--trials", "--seed", "--evaluations"],
-    "validate": ["--solver", "--instances", "--random", "--seed", "--family", "--output"],
+    "validate": ["--solver", "--instances", "--random", "--seed", "--family", "--output", "--results",
+                 "--wrong-above", "--fail-on"],
     "generate": ["--family", "--random", "--seed"],
     "paper-claims": ["--random", "--random-n", "--seed", "--output"],
     "compare": ["--robots", "--random", "--seed", "--epsilon", "--output"],
@@ -73,9 +75,10 @@ def inputs():
 def check(rc, out, err, command):
     if b"AddressSanitizer" in err or b"runtime error:" in err or b"LeakSanitizer" in err:
         return "sanitizer report"
-    if rc not in (0, 2):
+    if rc not in (0, 2) and not (rc == 1 and b"cannot write the results" in err) \
+            and not (rc == 3 and b"(--fail-on " in err):
         return "exit status %d" % rc
-    if rc == 2:
+    if rc in (1, 2, 3):
         lines = err.decode("utf-8", "replace").rstrip("\n").split("\n")
         if len(lines) != 1 or not lines[0].startswith("ponyx: error: "):
             return "exit 2 without one 'ponyx: error:' line: %r" % err[:300]
@@ -125,7 +128,7 @@ def main():
                     args += [name, value] if rng.random() < 0.8 else [name + "=" + value]
                 else:
                     args.append(name)
-            if command in ("solve", "plot") and rng.random() < 0.9:
+            if command in ("solve", "plot") and rng.random() < 0.9 or command == "batch" and rng.random() < 0.3:
                 args.insert(1, rng.choice(["-", instance, scratch, "/nonexistent"]))
             if command == "plot" and "-o" not in args and rng.random() < 0.7:
                 args += ["-o", os.path.join(scratch, "p.svg")]

@@ -273,6 +273,25 @@ TEST(Cli, ValidateResultsOfAnotherSolver) {
   EXPECT_EQ(run("validate --results " + tmp("spoiled.jsonl")).status, 2);  // needs --instances
 }
 
+// batch reads a file argument and writes -o FILE (standard input and output
+// by default); a write error names the file.
+TEST(Cli, BatchFileArgumentAndOutputFile) {
+  const std::string in = tmp("lines.jsonl"), out = tmp("results.jsonl");
+  std::ofstream(in) << R"({"source":[0,0],"destination":[3,0],"robots":[{"position":[0,1],"speed":1}]})" "\n{bad\n";
+  Cli_run piped = run("batch", slurp(in));
+  Cli_run file = run("batch " + in + " -o " + out);
+  EXPECT_EQ(file.status, 0) << file.err;
+  EXPECT_EQ(file.out, "");
+  EXPECT_EQ(slurp(out), piped.out);
+  EXPECT_EQ(std::count(piped.out.begin(), piped.out.end(), '\n'), 2);
+  Cli_run full = run("batch " + in + " -o /dev/full");
+  EXPECT_EQ(full.status, 1);
+  EXPECT_NE(full.err.find("cannot write the results: No space left on device (/dev/full)"), std::string::npos)
+      << full.err;
+  EXPECT_EQ(run("batch /nonexistent.jsonl").status, 2);
+  EXPECT_NE(run("batch " + std::string(PONYX_TEST_TMP)).err.find("is a directory"), std::string::npos);
+}
+
 // Surprises that did the wrong thing silently (each exit 0 before): a float
 // baseline drawn or batched as the certified answer, an SVG written to a
 // file named "-" or into x.png; and the argument parser's own wording.

@@ -33,6 +33,12 @@ struct Validation_failed : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Results that cannot be written to a file (-o): exit status 1, the
+/// message naming the file (Output_error names standard output).
+struct Output_file_error : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 /// --timeout and --max-memory (every command).
 struct Limits {
   double timeout_seconds = 0;

@@ -9,6 +9,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -33,13 +35,15 @@ void parse_shard(const std::string& text, std::size_t& index, std::size_t& count
 Command add_batch(CLI::App& app) {
   struct Flags {
     Solver_flags solver;
-    std::string algebraic = "none", shard = "0/1";
+    std::string algebraic = "none", shard = "0/1", file = "-", out = "-";
     unsigned threads = 0;
     bool progress = false, stats = false;
   };
   auto f = std::make_shared<Flags>();
   CLI::App* sub = app.add_subcommand(
       "batch", "Solve JSON Lines from standard input; one result line per input line, in order");
+  sub->add_option("FILE", f->file, "JSON Lines of instances, or - for standard input")->capture_default_str();
+  sub->add_option("-o,--output", f->out, "Results file, or - for standard output")->capture_default_str();
   add_solver_options(*sub, f->solver);
   sub->add_option("--algebraic", f->algebraic, "all | parameter | none")
       ->check(CLI::IsMember({"all", "parameter", "none"}))
@@ -63,10 +67,32 @@ Command add_batch(CLI::App& app) {
             options.threads = f->threads;
             options.progress = f->progress || isatty(2);
             parse_shard(f->shard, options.shard_index, options.shard_count);
-            require_readable_stdin();
+            std::ifstream file;
+            if (f->file == "-") {
+              require_readable_stdin();
+            } else {
+              std::error_code ec;
+              if (std::filesystem::is_directory(f->file, ec))
+                throw Input_error("FILE: '" + f->file + "' is a directory, not a JSON Lines file");
+              file.open(f->file, std::ios::binary);
+              if (!file) throw Input_error("FILE: cannot open '" + f->file + "'");
+            }
+            std::ofstream out;
+            if (f->out != "-") {
+              out.open(f->out, std::ios::binary);
+              if (!out) throw Input_error("--output: cannot write '" + f->out + "'");
+            }
             std::ios::sync_with_stdio(false);
             const auto start = std::chrono::steady_clock::now();
-            const Batch_stats st = run_batch(std::cin, std::cout, options);
+            Batch_stats st;
+            try {
+              st = run_batch(f->file == "-" ? std::cin : file, f->out == "-" ? static_cast<std::ostream&>(std::cout) : out,
+                             options);
+            } catch (const Output_error& e) {
+              if (f->out == "-") throw;
+              throw Output_file_error(std::string(e.what()) + " (" + f->out + ")");
+            }
+            if (f->file != "-" && file.bad()) throw Input_error("FILE: cannot read '" + f->file + "'");
             if (f->stats) {
               const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
               std::cerr << "ponyx batch: " << st.lines << " lines, " << st.solved << " results, " << st.errors

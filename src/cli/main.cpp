@@ -92,6 +92,9 @@ int main(int argc, char** argv) {
     std::cout.flush();
     std::cerr << "ponyx: error: " << e.what() << '\n';
     return 3;
+  } catch (const cli::Output_file_error& e) {
+    std::cerr << "ponyx: error: " << e.what() << '\n';
+    return 1;
   } catch (const ponyx::Output_error& e) {
     std::cerr << "ponyx: error: " << e.what() << " (standard output)\n";
     return 1;
