@@ -160,6 +160,16 @@ TEST(Batch, ErrorLinesKeepTheResultLinesKeyOrder) {
   EXPECT_EQ(lines[2], "{\"line\":3,\"error\":\"empty line\"}");
 }
 
+// An absurd thread count is refused before any thread starts (4000000001
+// aborted the process: the threads already made were not joined).
+TEST(Batch, AbsurdThreadCountsAreRefused) {
+  Batch_options o;
+  o.threads = 5000;
+  std::istringstream in(instance(1) + "\n");
+  std::ostringstream out;
+  EXPECT_THROW(run_batch(in, out, o), Input_error);
+}
+
 TEST(Batch, InvalidUtf8GivesAnEscapedErrorLine) {
   // A lone 0xff line and an id with an invalid byte: their error messages
   // quote the bytes, which JSON cannot hold raw; the lines get error lines

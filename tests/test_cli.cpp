@@ -289,6 +289,7 @@ TEST(Cli, BatchFileArgumentAndOutputFile) {
   EXPECT_NE(full.err.find("cannot write the results: No space left on device (/dev/full)"), std::string::npos)
       << full.err;
   EXPECT_EQ(run("batch /nonexistent.jsonl").status, 2);
+  EXPECT_EQ(run("batch --threads 4000000001", slurp(in)).status, 2);  // was SIGABRT (found by fuzz_cli)
   EXPECT_NE(run("batch " + std::string(PONYX_TEST_TMP)).err.find("is a directory"), std::string::npos);
 }
 

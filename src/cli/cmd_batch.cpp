@@ -48,7 +48,9 @@ Command add_batch(CLI::App& app) {
   sub->add_option("--algebraic", f->algebraic, "all | parameter | none")
       ->check(CLI::IsMember({"all", "parameter", "none"}))
       ->capture_default_str();
-  sub->add_option("--threads", f->threads, "Worker threads (0: all cores)")->capture_default_str();
+  sub->add_option("--threads", f->threads, "Worker threads (0: all cores)")
+      ->check(CLI::Range(0u, 1024u))
+      ->capture_default_str();
   sub->add_option("--shard", f->shard, "Process only lines L with (L-1) % N == I, as I/N")->capture_default_str();
   sub->add_flag("--progress", f->progress, "Progress on stderr (default when stderr is a terminal)");
   sub->add_flag("--stats", f->stats,

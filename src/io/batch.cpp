@@ -15,6 +15,7 @@
 #include <mutex>
 #include <ostream>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -63,6 +64,7 @@ Line_result solve_line(const std::string& text, std::size_t line, const Batch_op
 Batch_stats run_batch(std::istream& in, std::ostream& out, const Batch_options& o) {
   if (o.shard_count == 0 || o.shard_index >= o.shard_count)
     throw Input_error("--shard: expected I/N with 0 <= I < N");
+  if (o.threads > 1024) throw Input_error("--threads: at most 1024, got " + std::to_string(o.threads));
   const unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
   const std::size_t chunk = o.chunk_lines ? o.chunk_lines : 1024 * static_cast<std::size_t>(threads);
   Batch_stats stats;
@@ -128,20 +130,6 @@ Batch_stats run_batch(std::istream& in, std::ostream& out, const Batch_options& 
   std::size_t generation = 0, busy = 0;
   bool stop = false;
   std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t)
-    pool.emplace_back([&] {
-      for (std::size_t seen = 0;;) {
-        {
-          std::unique_lock<std::mutex> lock(m);
-          wake.wait(lock, [&] { return stop || generation != seen; });
-          if (stop) return;
-          seen = generation;
-        }
-        work();
-        std::lock_guard<std::mutex> lock(m);
-        if (--busy == 0) done.notify_one();
-      }
-    });
   struct Joiner {  // stops the pool on every exit (also by exception)
     std::vector<std::thread>& pool;
     std::mutex& m;
@@ -156,6 +144,25 @@ Batch_stats run_batch(std::istream& in, std::ostream& out, const Batch_options& 
       for (std::thread& t : pool) t.join();
     }
   } joiner{pool, m, wake, stop};
+  // Created after the joiner: if creating one fails, those made are joined.
+  for (unsigned t = 1; t < threads; ++t) try {
+    pool.emplace_back([&] {
+      for (std::size_t seen = 0;;) {
+        {
+          std::unique_lock<std::mutex> lock(m);
+          wake.wait(lock, [&] { return stop || generation != seen; });
+          if (stop) return;
+          seen = generation;
+        }
+        work();
+        std::lock_guard<std::mutex> lock(m);
+        if (--busy == 0) done.notify_one();
+      }
+    });
+  } catch (const std::system_error& e) {
+    throw Input_error("--threads: cannot start " + std::to_string(threads) + " threads (" + e.what() + ")");
+  }
+
   read(current);
   while (!current.texts.empty()) {
     current.results.assign(current.texts.size(), Line_result{});
