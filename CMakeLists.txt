@@ -20,6 +20,7 @@ option(BUILD_SHARED_LIBS "Build ponyx as a shared library" ON)
 set(PONYX_SANITIZE "" CACHE STRING
     "Sanitizers for every target, e.g. address,undefined (scripts/sanitize.sh)")
 option(PONYX_FUZZ "Build the libFuzzer harnesses (clang; scripts/fuzz.sh)" OFF)
+option(PONYX_BUILD_PYTHON "Build the Python module (pybind11, docs/python.md)" ON)
 
 if(PONYX_SANITIZE)
   add_compile_options(-fsanitize=${PONYX_SANITIZE} -fno-omit-frame-pointer
@@ -162,6 +163,10 @@ configure_file(cmake/ponyx.pc.in ${CMAKE_CURRENT_BINARY_DIR}/ponyx.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ponyx.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 install(FILES LICENSE README.md CHANGELOG.md CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
+# (not in sanitizer or fuzzing builds: the interpreter is not instrumented)
+if(PONYX_BUILD_PYTHON AND NOT PONYX_SANITIZE AND NOT PONYX_FUZZ)
+  add_subdirectory(src/python)
+endif()
 if(PONYX_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

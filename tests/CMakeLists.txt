@@ -105,3 +105,19 @@ elseif(PONYX_PYTHON3)
 else()
   message(WARNING "python3 not found: the json_schemas test is not registered")
 endif()
+
+# The Python module (src/python) against the CLI, with pytest (Debian's
+# python3-pytest). Its timing test (two threads in parallel) runs alone.
+if(TARGET ponyx_python)
+  set(PONYX_PYTEST_ENV "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "PONYX_CLI=$<TARGET_FILE:ponyx_cli>"
+      "PONYX_DATA=${PROJECT_SOURCE_DIR}/data" "MPLBACKEND=Agg" "PYTHONDONTWRITEBYTECODE=1")
+  add_test(NAME python_module
+    COMMAND ${PONYX_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python
+            -k "not parallel")
+  add_test(NAME python_threads_in_parallel
+    COMMAND ${PONYX_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python
+            -k "parallel")
+  set_tests_properties(python_module python_threads_in_parallel PROPERTIES
+    LABELS python ENVIRONMENT "${PONYX_PYTEST_ENV}" TIMEOUT 600)
+  set_tests_properties(python_threads_in_parallel PROPERTIES RUN_SERIAL TRUE)
+endif()

@@ -14,6 +14,8 @@
 
 #include <cstddef>
 #include <iosfwd>
+#include <string>
+#include <vector>
 
 PONYX_BEGIN_EXPORTS
 namespace ponyx {
@@ -38,6 +40,26 @@ struct Batch_stats {
   std::size_t exact_fallbacks = 0;
 };
 
+/// What became of one instance text in solve_text and solve_many.
+struct Batch_outcome {
+  enum class Status {
+    solved,     ///< `instance` and `result` are set
+    failed,     ///< `error` is the message of the batch error line
+    unfinished  ///< the deadline passed or the solve was cancelled first
+  };
+  Status status = Status::unfinished;
+  Instance instance;
+  Result result;
+  std::string error;
+};
+/// Parses and solves one JSON instance text with options.method,
+/// options.solve and options.limits, catching what a batch line catches.
+Batch_outcome solve_text(const std::string& text, const Batch_options& options);
+/// solve_text on every text, on options.threads threads (0: all cores; the
+/// shard, chunk and progress options are not read), outcomes in input
+/// order. Once options.solve.deadline passes or *options.solve.cancel is
+/// set, the texts not yet finished stay `unfinished`.
+std::vector<Batch_outcome> solve_many(const std::vector<std::string>& texts, const Batch_options& options);
 /// Reads instances, one JSON object a line, from `in`; writes to `out` one
 /// compact result object a line with an added "line" field (1-based input
 /// line number), or {"line": N, "error": "..."} for a line that fails

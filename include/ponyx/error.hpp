@@ -36,6 +36,11 @@ class Deadline_error : public Budget_error {
   explicit Deadline_error(const std::string& what = "time limit exceeded (--timeout)") : Budget_error(what) {}
 };
 
+/// The solve was stopped through Solve_options::cancel.
+class Cancelled_error : public Deadline_error {
+ public:
+  Cancelled_error() : Deadline_error("cancelled (Solve_options::cancel)") {}
+};
 /// The results could not be written (a full disk, a closed stream). CLI exit
 /// code 1. The message is "cannot write the results", with the reason
 /// strerror(error_number) when error_number (an errno value) is not 0.

@@ -10,6 +10,7 @@
 
 #include <ponyx/number.hpp>
 
+#include <atomic>
 #include <chrono>
 #include <cstddef>
 
@@ -66,6 +67,10 @@ struct Solve_options {
   /// labels; the other methods take microseconds to milliseconds). Default:
   /// never.
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+  /// Another thread may set *cancel to stop the solve: it then gives up
+  /// with Cancelled_error where it checks the deadline (the Python module's
+  /// Ctrl-C). Null: never. The flag must outlive the solve.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 /// Default options with enclosures of relative width 2^-bits.

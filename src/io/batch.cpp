@@ -38,25 +38,52 @@ struct Line_result {
   bool finished = true;  // false: the deadline passed before or during its solve
 };
 
-Line_result solve_line(const std::string& text, std::size_t line, const Batch_options& o) {
+bool stop_requested(const Solve_options& o) {
+  return (o.cancel && o.cancel->load(std::memory_order_relaxed)) || std::chrono::steady_clock::now() > o.deadline;
+}
+
+}  // namespace
+
+Batch_outcome solve_text(const std::string& text, const Batch_options& o) {
+  Batch_outcome r;
   try {
-    if (text.find_first_not_of(" \t\r") == std::string::npos) return {error_line(line, "empty line")};
-    Result r = solve(parse_instance(text, o.limits), o.method, o.solve);
-    std::string json = to_json(r, -1);
-    bool fallback = false;
-    for (const auto& [name, count] : r.statistics) fallback |= name == "exact_fallbacks" && count > 0;
-    // {"line":N, ...}: the prefix replaces the opening brace in place
-    json.replace(0, 1, "{\"line\":" + std::to_string(line) + ",");
-    return {std::move(json), true, fallback};
+    if (text.find_first_not_of(" \t\r") == std::string::npos) {
+      r.status = Batch_outcome::Status::failed;
+      r.error = "empty line";
+      return r;
+    }
+    r.instance = parse_instance(text, o.limits);
+    r.result = solve(r.instance, o.method, o.solve);
+    r.status = Batch_outcome::Status::solved;
+    return r;
   } catch (const Deadline_error&) {
-    return {"", false, false, false};
+    r.status = Batch_outcome::Status::unfinished;
+    return r;
   } catch (const Input_error& e) {
-    return {error_line(line, e.what())};
+    r.error = e.what();
   } catch (const std::bad_alloc&) {
-    return {error_line(line, "internal error: out of memory")};
+    r.error = "internal error: out of memory";
   } catch (const std::exception& e) {
-    return {error_line(line, std::string("internal error: ") + e.what())};
+    r.error = std::string("internal error: ") + e.what();
   }
+  r.status = Batch_outcome::Status::failed;
+  r.instance = Instance{};
+  r.result = Result{};
+  return r;
+}
+
+namespace {
+
+Line_result solve_line(const std::string& text, std::size_t line, const Batch_options& o) {
+  Batch_outcome r = solve_text(text, o);
+  if (r.status == Batch_outcome::Status::unfinished) return {"", false, false, false};
+  if (r.status == Batch_outcome::Status::failed) return {error_line(line, r.error)};
+  std::string json = to_json(r.result, -1);
+  bool fallback = false;
+  for (const auto& [name, count] : r.result.statistics) fallback |= name == "exact_fallbacks" && count > 0;
+  // {"line":N, ...}: the prefix replaces the opening brace in place
+  json.replace(0, 1, "{\"line\":" + std::to_string(line) + ",");
+  return {std::move(json), true, fallback};
 }
 
 }  // namespace
@@ -117,10 +144,9 @@ Batch_stats run_batch(std::istream& in, std::ostream& out, const Batch_options& 
   // warm) and the main thread, which reads and writes first, then solves.
   Chunk previous, current, next;
   std::atomic<std::size_t> index{0};
-  const auto deadline = o.solve.deadline;
   auto work = [&] {
     for (std::size_t i; (i = index.fetch_add(1)) < current.texts.size();)
-      if (std::chrono::steady_clock::now() > deadline)
+      if (stop_requested(o.solve))
         current.results[i].finished = false;
       else
         current.results[i] = solve_line(current.texts[i], current.numbers[i], o);
@@ -183,17 +209,45 @@ Batch_stats run_batch(std::istream& in, std::ostream& out, const Batch_options& 
     previous = std::move(current);
     current = std::move(next);
     next = Chunk{};
-    if (std::chrono::steady_clock::now() > deadline) break;
+    if (stop_requested(o.solve)) break;
   }
   const bool complete = write(previous) && current.texts.empty();
   if (o.progress) std::fprintf(stderr, "\n");
   if (!complete) {  // the deadline: the results so far are written, in order
+    if (o.solve.cancel && o.solve.cancel->load()) throw Cancelled_error();
     const std::size_t written = stats.solved + stats.errors;
     throw Deadline_error("time limit exceeded (--timeout) after " + std::to_string(written) +
                          " result lines" +
                          (written ? " (the last for input line " + std::to_string(last_written) + ")" : ""));
   }
   return stats;
+}
+
+std::vector<Batch_outcome> solve_many(const std::vector<std::string>& texts, const Batch_options& o) {
+  if (o.threads > 1024) throw Input_error("--threads: at most 1024, got " + std::to_string(o.threads));
+  const unsigned threads = static_cast<unsigned>(std::min<std::size_t>(
+      o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency()), std::max<std::size_t>(texts.size(), 1)));
+  std::vector<Batch_outcome> out(texts.size());
+  std::atomic<std::size_t> index{0};
+  auto work = [&] {
+    for (std::size_t i; (i = index.fetch_add(1)) < texts.size();)
+      if (!stop_requested(o.solve)) out[i] = solve_text(texts[i], o);
+  };
+  std::vector<std::thread> pool;
+  struct Joiner {  // joins the pool on every exit (also by exception)
+    std::vector<std::thread>& pool;
+    ~Joiner() {
+      for (std::thread& t : pool) t.join();
+    }
+  } joiner{pool};
+  for (unsigned t = 1; t < threads; ++t) try {
+      pool.emplace_back(work);
+    } catch (const std::system_error& e) {
+      index = texts.size();  // the started ones stop at their next item
+      throw Input_error("--threads: cannot start " + std::to_string(threads) + " threads (" + e.what() + ")");
+    }
+  work();
+  return out;
 }
 
 }  // namespace ponyx

@@ -15,6 +15,7 @@
 #include <ponyx/grid.hpp>
 
 #include "core/interval.hpp"
+#include "core/stop.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -210,9 +211,9 @@ class Search {
   // 64-bit path), the weight of one operation in the work budget.
   Search(const std::vector<Robot_data>& robots, Node box_lo, Node box_hi, std::int64_t N,
          const Grid_options& o, Grid_stats& stats, std::size_t words,
-         std::chrono::steady_clock::time_point deadline)
+         std::chrono::steady_clock::time_point deadline, const std::atomic<bool>* cancel)
       : robots_(robots), lo_(box_lo), hi_(box_hi), N_(N), o_(o), stats_(stats), words_(words),
-        deadline_(deadline) {
+        deadline_(deadline), cancel_(cancel) {
     for (const Robot_data& r : robots) {
       c_.push_back(from_integer<Int>(r.c));
       R_.push_back(from_integer<Int>(r.R));
@@ -263,8 +264,7 @@ class Search {
       open.pop();
       if (pool_[l].dead || pool_[l].settled) continue;
       pool_[l].settled = true;
-      if (++stats_.labels_settled % 256 == 0 && std::chrono::steady_clock::now() > deadline_)
-        throw Deadline_error();
+      if (++stats_.labels_settled % 256 == 0) internal::check_stop(deadline_, cancel_);
       const Label cur = pool_[l];
       if (cur.at.i == N_ && cur.at.j == 0) return l;
       // Hand over to a faster robot r. Waiting at u for r (a_r(u) > t) is
@@ -381,6 +381,7 @@ class Search {
   Int c_min_;
   std::size_t words_;
   std::chrono::steady_clock::time_point deadline_;
+  const std::atomic<bool>* cancel_;
   struct Candidate {  // a robot's data for the handover scan, contiguous
     Node vertex;
     Int c, R;
@@ -422,7 +423,7 @@ Result run_grid(const Instance& in, const Solve_options& so, const Grid_options&
                 const Frame& f, std::vector<Robot_data>& robots, Node lo, Node hi, const Integer& M,
                 std::size_t words) {
   const std::int64_t N = from_integer<std::int64_t>(f.N);
-  Search<Int> search(robots, lo, hi, N, o, stats, words, so.deadline);
+  Search<Int> search(robots, lo, hi, N, o, stats, words, so.deadline, so.cancel);
   std::uint32_t goal = search.run();
   if (goal == Search<Int>::kNone) throw Internal_error("grid: D not reached");
   // The labels from S to D.

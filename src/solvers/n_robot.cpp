@@ -24,6 +24,7 @@
 #include <ponyx/n_robot.hpp>
 
 #include "core/interval.hpp"
+#include "core/stop.hpp"
 
 #include <Eigen/Dense>
 #include <mpfr.h>
@@ -738,7 +739,7 @@ Result solve_exact(const Instance& in, const Solve_options& so, Exact_stats* sta
     if (settled(node.bound.lower)) break;
     open.pop();
     if (node.cheap) {  // its turn: the real bound of the one-robot prefix
-      if (std::chrono::steady_clock::now() > so.deadline) throw Deadline_error();
+      internal::check_stop(so);
       Node full = bound_of(node.bound.chain);
       if (settled(full.bound.lower)) {
         ++stats.pruned;
@@ -755,7 +756,7 @@ Result solve_exact(const Instance& in, const Solve_options& so, Exact_stats* sta
       throw Budget_error("exact: more than " + std::to_string(100 * o.max_nodes) +
                          " robot checks (" + std::to_string(stats.nodes) + " branch-and-bound nodes of " +
                          std::to_string(n) + " robots; raise --max-nodes)");
-    if (std::chrono::steady_clock::now() > so.deadline) throw Deadline_error();
+    internal::check_stop(so);
     const std::vector<std::size_t>& prefix = node.bound.chain;
     // A lower bound for every chain extending `prefix` by robot j, from two
     // facts only: the message leaves S at t_S (the first carrier's arrival)
@@ -788,7 +789,7 @@ Result solve_exact(const Instance& in, const Solve_options& so, Exact_stats* sta
     for (std::size_t j = 0; j < n; ++j) {
       if (!(in.robots[prefix.back()].speed < in.robots[j].speed)) continue;
       // a node may solve a chain per robot: the clock is read per child too
-      if (std::chrono::steady_clock::now() > so.deadline) throw Deadline_error();
+      internal::check_stop(so);
       if (best) {  // a cheap certified bound first: most children end here
         Rational cheap = cheap_bound(j);
         if (settled(cheap)) {

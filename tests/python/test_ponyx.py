@@ -1,0 +1,308 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
+"""The Python module against the command line (the reference: the same
+library seen through its other front end) and its own contracts.
+
+Run by ctest (python_module): PYTHONPATH=<build>/python, PONYX_CLI=<ponyx>,
+PONYX_DATA=<source>/data.
+"""
+import glob
+import json
+import os
+import random
+import signal
+import subprocess
+import threading
+import time
+from decimal import Decimal
+from fractions import Fraction
+
+import pytest
+
+import ponyx
+
+CLI = os.environ["PONYX_CLI"]
+DATA = os.environ["PONYX_DATA"]
+BUNDLED = sorted(glob.glob(os.path.join(DATA, "instances", "*.json")) +
+                 glob.glob(os.path.join(DATA, "paper", "*.json")))
+
+
+def cli(*args, stdin=None):
+    return subprocess.run([CLI, *args], input=stdin, capture_output=True, text=True)
+
+
+def cli_methods(path):
+    n = len(json.load(open(path))["robots"])
+    return ["auto", "online", "exact", "grid"] + (["two-robot"] if n == 2 else [])
+
+
+# ------------------------------------------------------------ equality ---
+
+@pytest.mark.parametrize("path", BUNDLED, ids=os.path.basename)
+def test_bundled_instances_equal_the_cli_byte_for_byte(path):
+    for method in cli_methods(path):
+        for algebraic in (["none", "all"] if method in ("auto", "two-robot") else ["none"]):
+            p = cli("solve", path, "--method", method, "--algebraic", algebraic)
+            assert p.returncode == 0, p.stderr
+            r = ponyx.solve(path, method, algebraic=algebraic)
+            assert r.to_json() + "\n" == p.stdout, (method, algebraic)
+            # the Fractions are the CLI's exact strings, value for value
+            d = json.loads(p.stdout)
+            assert r.delivery_time.lower == Fraction(d["delivery_time"]["lower"])
+            assert r.delivery_time.upper == Fraction(d["delivery_time"]["upper"])
+            for h, hd in zip(r.handovers, d["handovers"]):
+                assert h.time.lower == Fraction(hd["time"]["lower"])
+                assert h.x.upper == Fraction(hd["point"]["x"]["upper"])
+            if r.delivery_time.algebraic:
+                a = d["delivery_time"]["algebraic"]
+                assert r.delivery_time.algebraic.polynomial == tuple(int(c) for c in a["polynomial"])
+
+
+def random_instance(g, n):
+    num = lambda: f"{g.randint(-2000, 2000)}/{g.choice([1, 10, 100, 7])}"
+    return {"source": [num(), num()], "destination": [num(), num()],
+            "robots": [{"id": f"r{i}", "position": [num(), num()], "speed": f"{g.randint(1, 400)}/{g.randint(1, 40)}"}
+                       for i in range(n)]}
+
+
+@pytest.mark.parametrize("method,sizes,count", [
+    ("two-robot", [2], 400), ("online", [1, 2, 5], 200), ("auto", [1, 2, 3, 4], 300),
+    ("exact", [3, 6], 120), ("grid", [2, 3], 40)])
+def test_random_instances_equal_cli_batch(method, sizes, count, tmp_path):
+    g = random.Random(hash(method) % 1000)
+    instances = [random_instance(g, g.choice(sizes)) for _ in range(count)]
+    lines = "".join(json.dumps(i) + "\n" for i in instances)
+    extra = ["--epsilon", "1"] if method == "grid" else []
+    p = cli("batch", "--method", method, "--threads", "2", *extra, stdin=lines)
+    assert p.returncode == 0, p.stderr
+    expected = p.stdout.splitlines()
+    got = ponyx.batch(instances, method, threads=2, epsilon=1 if method == "grid" else "1/10")
+    assert len(got) == len(expected) == count
+    for k, (r, e) in enumerate(zip(got, expected), start=1):
+        if isinstance(r, ponyx.Failure):
+            assert e == json.dumps({"line": k, "error": r.message}, separators=(",", ":"), ensure_ascii=False)
+        else:
+            assert e == '{"line":%d,' % k + r.to_json(indent=None)[1:]
+    # one solve at a time gives the same as the batch
+    for inst, r in list(zip(instances, got))[:20]:
+        if not isinstance(r, ponyx.Failure):
+            assert ponyx.solve(inst, method, epsilon=1 if method == "grid" else "1/10").to_json() == r.to_json()
+
+
+def test_batch_values_enclose_the_certified_bounds():
+    g = random.Random(5)
+    instances = [random_instance(g, 2) for _ in range(200)] + ["{"]
+    a = ponyx.batch_values(instances, threads=2)
+    rs = ponyx.batch(instances, threads=2)
+    assert list(a["status"][:-1]) == [0] * 200 and a["status"][-1] == 1
+    for row, r in zip(a[:-1], rs):
+        assert Fraction(row["lower"]) <= r.delivery_time.lower
+        assert r.delivery_time.upper <= Fraction(row["upper"])
+        assert row["lower"] <= row["value"] <= row["upper"]
+
+
+# ------------------------------------------------------ exact input -------
+
+def test_inputs_are_exact():
+    base = {"source": [0, 0], "destination": [1, 0]}
+    a = ponyx.solve({**base, "robots": [{"id": "a", "position": [Fraction(1, 3), 0], "speed": Decimal("0.1")}]})
+    b = ponyx.solve({**base, "robots": [{"id": "a", "position": ["1/3", 0], "speed": "1/10"}]})
+    assert a.to_json() == b.to_json()
+    # the exact solo time (|pS| + |SD|) / v = (1/3 + 1) * 10
+    assert a.delivery_time.lower == a.delivery_time.upper == Fraction(40, 3)
+    # a float is its binary value, not its shortest decimal
+    c = ponyx.solve({**base, "robots": [{"id": "a", "position": [0, 0], "speed": 0.1}]})
+    assert c.instance.robots[0].speed == Fraction(0.1) != Fraction(1, 10)
+    assert c.delivery_time.lower == 1 / Fraction(0.1)
+    inst = ponyx.Instance((0, 0), (1, 0), [ponyx.Robot("a", (0, 0), 0.1)])
+    assert inst.robots[0].speed == Fraction(0.1)
+    assert ponyx.solve(inst).to_json() == c.to_json()
+
+
+def test_printed_bounds_are_the_cli_strings():
+    ex = os.path.join(DATA, "instances", "example-4-2.json")
+    d = json.loads(cli("solve", ex).stdout)["delivery_time"]
+    assert str(ponyx.solve(ex).delivery_time) == f"[{d['lower']}, {d['upper']}]"
+
+
+def test_instance_objects_round_trip():
+    i = ponyx.Instance.load(os.path.join(DATA, "instances", "example-4-2.json"))
+    assert ponyx.solve(i).to_json() == ponyx.solve(os.path.join(DATA, "instances", "example-4-2.json")).to_json()
+    r = ponyx.solve(i)
+    assert r.instance == i
+
+
+# ------------------------------------------------------------ errors ------
+
+BAD = [
+    ("{", None),
+    ('{"source": [0, 0], "destination": [1, 0]}', None),
+    ('{"source": [0, 0], "destination": [1, 0], "robots": []}', None),
+    ('{"source": [0, 0], "destination": [1, 0], "robots": [{"id": "a", "position": [0, 0], "speed": 0}]}', None),
+    ('{"source": [0, 0], "destination": [1, 0], "robots": [{"id": "a", "position": [0, 0], "speed": -2}]}', None),
+    ('{"source": [0, "x"], "destination": [1, 0], "robots": [{"id": "a", "position": [0, 0], "speed": 1}]}', None),
+    ('{"source": [0, 0], "destination": [1, 0], "robots": [{"id": "a", "position": [0, 0], "speed": 1},'
+     ' {"id": "a", "position": [1, 0], "speed": 2}]}', None),
+    ('{"source": [0, 0], "destination": [1, 0], "robots": [{"id": "a", "position": [0, 0], "speed": 1e999999999}]}',
+     None),
+    ('[1, 2]', None),
+]
+
+
+@pytest.mark.parametrize("text,_", BAD)
+def test_bad_input_raises_the_cli_message(text, _, tmp_path):
+    f = tmp_path / "bad.json"
+    f.write_text(text)
+    p = cli("solve", str(f))
+    assert p.returncode == 2
+    message = p.stderr.strip().removeprefix("ponyx: error: ")
+    with pytest.raises(ponyx.InputError) as e:
+        ponyx.solve(text)
+    assert str(e.value) == message
+    assert isinstance(e.value, ValueError)
+    with pytest.raises(ponyx.InputError):
+        ponyx.solve(str(f))
+
+
+def test_bad_options_and_kinds_of_error():
+    ex = os.path.join(DATA, "instances", "example-4-2.json")
+    with pytest.raises(ponyx.InputError, match="--bits"):
+        ponyx.solve(ex, bits=0)
+    with pytest.raises(ponyx.InputError, match="--method: unknown method 'fast'"):
+        ponyx.solve(ex, "fast")
+    with pytest.raises(ponyx.InputError, match="--epsilon"):
+        ponyx.solve(ex, "grid", epsilon=-1)
+    with pytest.raises(ponyx.InputError, match="--gap"):
+        ponyx.solve(ex, "exact", gap=0.9)
+    with pytest.raises(ponyx.UnsupportedError):
+        ponyx.solve({"source": [0, 0], "destination": [1, 0], "robots": [
+            {"id": c, "position": [i, 1], "speed": i + 1} for i, c in enumerate("abc")]}, "two-robot")
+    with pytest.raises(ponyx.BudgetError):
+        ponyx.solve(ex, "grid", max_nodes=10, epsilon="1/1000")
+    with pytest.raises(ponyx.InputError, match="FILE: cannot open"):
+        ponyx.solve("/nonexistent/instance.json")
+    with pytest.raises(ponyx.InputError, match="speed: must be finite"):
+        ponyx.Robot("a", (0, 0), float("inf"))
+    with pytest.raises(ponyx.InputError, match="nan"):
+        ponyx.solve({"source": [0, 0], "destination": [1, 0],
+                     "robots": [{"id": "a", "position": [float("nan"), 0], "speed": 1}]})
+    with pytest.raises(TypeError):
+        ponyx.solve(42)
+    with pytest.raises(ponyx.InputError, match="--threads"):
+        ponyx.batch([ex], threads=5000)
+
+
+def test_batch_errors_raise_on_request():
+    ex = os.path.join(DATA, "instances", "example-4-2.json")
+    with pytest.raises(ponyx.InputError, match="instance 2: "):
+        ponyx.batch([ex, "{"], errors="raise")
+
+
+# ------------------------------------------ timeouts, Ctrl-C, threads -----
+
+def fleet(n, seed):
+    g = random.Random(seed)
+    return {"source": [0, 0], "destination": [1, 0], "robots": [
+        {"id": f"r{i}", "position": [f"{g.randint(-10000, 10000)}/1000", f"{g.randint(-10000, 10000)}/1000"],
+         "speed": f"{g.randint(5000, 30000)}/10000"} for i in range(n)]}
+
+
+LONG = json.dumps(fleet(20000, 1))  # exact, gap 1e-30: about 2.5 s on one core
+
+
+def test_timeout_stops_a_long_exact_solve():
+    t = time.monotonic()
+    with pytest.raises(ponyx.DeadlineError):
+        ponyx.solve(LONG, "exact", gap=1e-30, timeout=0.3)
+    assert time.monotonic() - t < 1.5
+
+
+def test_ctrl_c_cancels_a_long_exact_solve_within_100_ms():
+    sent = []
+
+    def interrupt():
+        sent.append(time.monotonic())
+        os.kill(os.getpid(), signal.SIGINT)
+
+    timer = threading.Timer(0.4, interrupt)
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            ponyx.solve(LONG, "exact", gap=1e-30)
+        latency = time.monotonic() - sent[0]
+    finally:
+        timer.cancel()
+    assert latency < 0.1, latency
+    # the library is usable afterwards
+    assert ponyx.solve(os.path.join(DATA, "instances", "example-4-2.json")).certified
+
+
+def test_two_threads_solve_in_parallel():
+    if (os.cpu_count() or 1) < 2:
+        pytest.skip("needs two cores")
+    work = json.dumps(fleet(3000, 1))  # about 1 s on one core
+
+    def one():
+        ponyx.solve(work, "exact", gap=1e-30)
+
+    ponyx.solve(os.path.join(DATA, "instances", "example-4-2.json"))  # warm up
+    t = time.monotonic()
+    one(), one()
+    sequential = time.monotonic() - t
+    t = time.monotonic()
+    threads = [threading.Thread(target=one) for _ in range(2)]
+    [th.start() for th in threads]
+    [th.join() for th in threads]
+    parallel = time.monotonic() - t
+    # about half on two free cores; 0.8 leaves room for a busy machine
+    assert parallel < 0.8 * sequential, (parallel, sequential)
+
+
+# ------------------------------------------------ the other functions ----
+
+def test_ratio_and_online_equal_the_cli():
+    ex = os.path.join(DATA, "instances", "example-4-2.json")
+    p = cli("ratio", ex)
+    r = ponyx.ratio(ex)
+    assert r.to_json() + "\n" == p.stdout
+    # Example 4.2: the paper's ratio (5 + 4 sqrt 2) / 7, checked by squaring
+    q = Fraction(7) * r.ratio.lower - 5, Fraction(7) * r.ratio.upper - 5
+    assert q[0] ** 2 <= 32 <= q[1] ** 2
+    assert ponyx.online(ex).to_json() == ponyx.solve(ex, "online").to_json()
+
+
+def test_worst_case_equals_the_cli():
+    p = cli("worst-case", "--robots", "2", "--trials", "2", "--evaluations", "30", "--seed", "3")
+    w = ponyx.worst_case(2, trials=2, evaluations=30, seed=3)
+    assert w.to_json() + "\n" == p.stdout
+    assert w.ratio.lower > 1
+
+
+def test_fast_delivery_on_a_path():
+    # path 0 - 1 - 2 of lengths 1, 1; a slow agent at 0 (speed 1), a fast one
+    # at 2 (speed 3): they meet where 1 * t = 2 - 3 t, t = 1/2, at distance 1/2
+    # from node 0; the fast one is back at 2 at 1/2 + (3/2)/3 = 1.
+    d = ponyx.fast_delivery(3, [(0, 1, 1), (1, 2, 1)], [("slow", 0, 1), ("fast", 2, 3)], 0, 2)
+    assert d.reachable and d.time == 1 and d.chain == (0, 1)
+    assert d.handovers[0]["time"] == Fraction(1, 2)
+    nodes_only = ponyx.fast_delivery(3, [(0, 1, 1), (1, 2, 1)], [("slow", 0, 1), ("fast", 2, 3)], 0, 2,
+                                     inside_edges=False)
+    # at node 1: slow arrives at 1, fast at 1/3; then 1/3 more: 4/3
+    assert nodes_only.time == Fraction(4, 3)
+    with pytest.raises(ponyx.InputError):
+        ponyx.fast_delivery(2, [(0, 1, -1)], [("a", 0, 1)], 0, 1)
+
+
+# ------------------------------------------------------------ pictures ----
+
+def test_svg_and_matplotlib():
+    ex = os.path.join(DATA, "instances", "example-4-2.json")
+    r = ponyx.solve(ex)
+    p = cli("plot", ex, "-o", "-")
+    assert r._repr_svg_() == p.stdout
+    import matplotlib
+    matplotlib.use("Agg")
+    ax = ponyx.plot(r)
+    # two carriers' ways, three robots-and-points markers at least
+    assert len([l for l in ax.get_lines() if l.get_label().endswith("carries")]) == 2
+    g = ponyx.solve(ex, "grid", epsilon=1)
+    assert ponyx.plot(g).get_lines()
