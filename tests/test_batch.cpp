@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <atomic>
 #include <chrono>
 #include <fstream>
 #include <random>
@@ -144,6 +145,60 @@ TEST(Batch, DeadlineWritesTheFinishedPrefix) {
   EXPECT_THROW(solve(slow, Method::grid, past), Deadline_error);
   EXPECT_THROW(solve(slow, Method::exact, past), Deadline_error);
   EXPECT_NO_THROW(solve(slow, Method::online, past));  // microseconds: not checked
+}
+
+// A set cancel flag stops the searches with Cancelled_error (a
+// Deadline_error), and batch as at a deadline; a flag never set changes
+// nothing.
+TEST(Batch, CancelStopsSolvesAndBatches) {
+  const Instance slow = parse_instance(slow_grid_line());
+  std::atomic<bool> cancel{true};
+  Solve_options o;
+  o.cancel = &cancel;
+  EXPECT_THROW(solve(slow, Method::grid, o), Cancelled_error);
+  EXPECT_THROW(solve(slow, Method::exact, o), Cancelled_error);
+  Batch_options b;
+  b.solve.cancel = &cancel;
+  std::istringstream in(instance(1) + "\n");
+  std::ostringstream out;
+  EXPECT_THROW(run_batch(in, out, b), Cancelled_error);
+  std::atomic<bool> never{false};
+  o.cancel = &never;
+  EXPECT_EQ(to_json(solve(slow, Method::exact, o)), to_json(solve(slow, Method::exact)));
+}
+
+// solve_many gives what run_batch writes, line for line, on 1 and 2
+// threads; failures carry the error line's message; with the flag set,
+// nothing is finished.
+TEST(Batch, SolveManyMatchesRunBatch) {
+  std::vector<std::string> texts;
+  std::string input;
+  for (int i = 0; i < 40; ++i) {
+    texts.push_back(i % 9 == 4 ? "{\"source\":[0,0]}" : i % 13 == 7 ? "" : instance(i));
+    input += texts.back() + "\n";
+  }
+  Batch_options o;
+  o.threads = 1;
+  const std::vector<nlohmann::json> lines = run(input, o);
+  for (unsigned threads : {1u, 2u}) {
+    o.threads = threads;
+    const std::vector<Batch_outcome> got = solve_many(texts, o);
+    ASSERT_EQ(got.size(), lines.size());
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      nlohmann::json expected = lines[i];
+      expected.erase("line");
+      if (got[i].status == Batch_outcome::Status::solved)
+        EXPECT_EQ(nlohmann::json::parse(to_json(got[i].result)), expected) << i;
+      else {
+        ASSERT_EQ(got[i].status, Batch_outcome::Status::failed) << i;
+        EXPECT_EQ(got[i].error, expected["error"].get<std::string>()) << i;
+      }
+    }
+  }
+  std::atomic<bool> cancel{true};
+  o.solve.cancel = &cancel;
+  for (const Batch_outcome& b : solve_many(texts, o)) EXPECT_EQ(b.status, Batch_outcome::Status::unfinished);
+  EXPECT_TRUE(solve_many({}, o).empty());
 }
 
 // Error lines start with "line", as result lines do.
