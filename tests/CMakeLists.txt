@@ -120,4 +120,16 @@ if(TARGET ponyx_python)
   set_tests_properties(python_module python_threads_in_parallel PROPERTIES
     LABELS python ENVIRONMENT "${PONYX_PYTEST_ENV}" TIMEOUT 600)
   set_tests_properties(python_threads_in_parallel PROPERTIES RUN_SERIAL TRUE)
+  # The tour notebook, executed (Debian's jupyter-nbconvert, python3-ipykernel).
+  find_program(PONYX_JUPYTER jupyter PATHS /usr/bin NO_DEFAULT_PATH)
+  if(PONYX_JUPYTER)
+    add_test(NAME python_notebook
+      COMMAND ${PONYX_JUPYTER} nbconvert --to notebook --execute
+              ${PROJECT_SOURCE_DIR}/examples/notebooks/tour.ipynb
+              --output-dir ${CMAKE_CURRENT_BINARY_DIR} --output tour-executed.ipynb)
+    set_tests_properties(python_notebook PROPERTIES LABELS python TIMEOUT 300
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PONYX_DATA=${PROJECT_SOURCE_DIR}/data;PYDEVD_DISABLE_FILE_VALIDATION=1")
+  else()
+    message(WARNING "jupyter not found: the notebook test is not registered")
+  endif()
 endif()
