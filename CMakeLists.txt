@@ -129,7 +129,8 @@ add_executable(ponyx_cli
   src/cli/main.cpp src/cli/cli.cpp
   src/cli/cmd_solve.cpp src/cli/cmd_plot.cpp src/cli/cmd_batch.cpp
   src/cli/cmd_ratio.cpp src/cli/cmd_worst_case.cpp src/cli/cmd_validate.cpp
-  src/cli/cmd_generate.cpp src/cli/cmd_paper_claims.cpp src/cli/cmd_compare.cpp)
+  src/cli/cmd_generate.cpp src/cli/cmd_paper_claims.cpp src/cli/cmd_compare.cpp
+  src/cli/cmd_merge.cpp)
 target_include_directories(ponyx_cli PRIVATE src)
 set_target_properties(ponyx_cli PROPERTIES OUTPUT_NAME ponyx
   # an installed ponyx finds its libraries from any prefix

@@ -66,6 +66,17 @@ std::vector<Batch_outcome> solve_many(const std::vector<std::string>& texts, con
 /// (malformed, unsupported, internal failure); the run goes on.
 Batch_stats run_batch(std::istream& in, std::ostream& out, const Batch_options& options);
 
+/// Merges the outputs of run_batch on the shards of one input (each in
+/// increasing `line` order, as batch writes them) into the output of one
+/// unsharded run: every line, in input order, byte for byte. Throws
+/// Input_error naming the input and its line when a line does not start
+/// with {"line":N, (N a positive decimal), when the numbers of one input do
+/// not increase, when two inputs hold the same number, or when a number
+/// between 1 and the largest is missing (missing last lines go unnoticed
+/// unless `expected_lines`, 0 for not checked, says how many there are).
+/// Returns the lines written; Output_error when `out` fails.
+std::size_t merge_batch_outputs(const std::vector<std::istream*>& inputs, const std::vector<std::string>& names,
+                                std::ostream& out, std::size_t expected_lines = 0);
 }  // namespace ponyx
 
 PONYX_END_EXPORTS

@@ -50,7 +50,8 @@ int main(int argc, char** argv) {
   const std::vector<cli::Command> commands = {
       cli::add_solve(app),    cli::add_plot(app),     cli::add_batch(app),
       cli::add_ratio(app),    cli::add_worst_case(app), cli::add_validate(app),
-      cli::add_generate(app), cli::add_paper_claims(app), cli::add_compare(app)};
+      cli::add_generate(app), cli::add_paper_claims(app), cli::add_compare(app),
+      cli::add_merge(app)};
 
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <istream>
 #include <mutex>
+#include <queue>
 #include <ostream>
 #include <string>
 #include <system_error>
@@ -248,6 +249,66 @@ std::vector<Batch_outcome> solve_many(const std::vector<std::string>& texts, con
     }
   work();
   return out;
+}
+
+std::size_t merge_batch_outputs(const std::vector<std::istream*>& inputs, const std::vector<std::string>& names,
+                                std::ostream& out, std::size_t expected_lines) {
+  struct Head {
+    std::size_t number = 0, file = 0, row = 0;  // row: line of the file (1-based)
+    std::string text;
+  };
+  std::vector<Head> heads(inputs.size());
+  const auto where = [&](const Head& h) { return names[h.file] + " line " + std::to_string(h.row); };
+  // Reads the next line of file k into heads[k]; false at its end.
+  const auto next = [&](std::size_t k) {
+    Head& h = heads[k];
+    const std::size_t previous = h.number;
+    h.file = k;
+    if (!std::getline(*inputs[k], h.text)) {
+      if (inputs[k]->bad()) throw Input_error("cannot read " + names[k]);
+      return false;
+    }
+    ++h.row;
+    static const std::string prefix = "{\"line\":";
+    std::size_t i = prefix.size(), n = 0;
+    if (h.text.compare(0, prefix.size(), prefix) != 0)
+      throw Input_error(where(h) + ": not a batch result line (it must start with {\"line\":N,)");
+    for (; i < h.text.size() && h.text[i] >= '0' && h.text[i] <= '9' && i < prefix.size() + 19; ++i)
+      n = 10 * n + static_cast<std::size_t>(h.text[i] - '0');
+    if (n == 0 || i >= h.text.size() || h.text[i] != ',')
+      throw Input_error(where(h) + ": not a batch result line (it must start with {\"line\":N,)");
+    if (n <= previous)
+      throw Input_error(where(h) + ": line " + std::to_string(n) + " after line " + std::to_string(previous) +
+                        " (each input must be one batch output, in its order)");
+    h.number = n;
+    return true;
+  };
+  if (names.size() != inputs.size()) throw Input_error("merge: one name per input");
+  auto later = [&](std::size_t a, std::size_t b) { return heads[a].number > heads[b].number; };
+  std::priority_queue<std::size_t, std::vector<std::size_t>, decltype(later)> queue(later);
+  for (std::size_t k = 0; k < inputs.size(); ++k)
+    if (next(k)) queue.push(k);
+  std::size_t written = 0;
+  while (!queue.empty()) {
+    const std::size_t k = queue.top();
+    queue.pop();
+    const Head& h = heads[k];
+    if (h.number <= written)
+      throw Input_error(where(h) + ": line " + std::to_string(h.number) + " is in two inputs");
+    if (h.number != written + 1)
+      throw Input_error("line " + std::to_string(written + 1) + " is missing (the next is " +
+                        std::to_string(h.number) + ", in " + where(h) + ")");
+    out << h.text << '\n';
+    if (!out) throw Output_error(errno);
+    ++written;
+    if (next(k)) queue.push(k);
+  }
+  out.flush();
+  if (!out) throw Output_error(errno);
+  if (expected_lines && written != expected_lines)
+    throw Input_error("the inputs hold lines 1 to " + std::to_string(written) + ", not " +
+                      std::to_string(expected_lines) + " (--lines)");
+  return written;
 }
 
 }  // namespace ponyx
