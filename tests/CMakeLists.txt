@@ -133,3 +133,14 @@ if(TARGET ponyx_python)
     message(WARNING "jupyter not found: the notebook test is not registered")
   endif()
 endif()
+
+# GNU parallel (Debian's `parallel`) running batch shards, merged by
+# `ponyx merge`: the same bytes as one batch (docs/cli.md "merge").
+find_program(PONYX_GNU_PARALLEL parallel)
+if(PONYX_GNU_PARALLEL)
+  add_test(NAME parallel_recipe
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel_recipe.sh $<TARGET_FILE:ponyx_cli> ${CMAKE_CURRENT_BINARY_DIR}/parallel-tmp)
+  set_tests_properties(parallel_recipe PROPERTIES LABELS cli TIMEOUT 300)
+else()
+  message(WARNING "GNU parallel not found: the parallel_recipe test is not registered")
+endif()
