@@ -11,6 +11,7 @@
 #include <atomic>
 #include <chrono>
 #include <fstream>
+#include <memory>
 #include <random>
 #include <set>
 #include <sstream>
@@ -199,6 +200,57 @@ TEST(Batch, SolveManyMatchesRunBatch) {
   o.solve.cancel = &cancel;
   for (const Batch_outcome& b : solve_many(texts, o)) EXPECT_EQ(b.status, Batch_outcome::Status::unfinished);
   EXPECT_TRUE(solve_many({}, o).empty());
+}
+
+// The shards' outputs merge back into one unsharded run, byte for byte;
+// repeats, gaps, disorder and foreign lines are named with file and line.
+TEST(Batch, MergeRestoresOneRun) {
+  std::string input;
+  for (int i = 0; i < 50; ++i) input += (i == 17 ? std::string("{") : instance(i)) + "\n";
+  const auto batch = [&](std::size_t index, std::size_t count) {
+    Batch_options o;
+    o.threads = 1;
+    o.shard_index = index;
+    o.shard_count = count;
+    std::istringstream in(input);
+    std::ostringstream out;
+    run_batch(in, out, o);
+    return out.str();
+  };
+  const std::string whole = batch(0, 1);
+  const auto merge = [](std::vector<std::string> parts, std::size_t expected = 0) {
+    std::vector<std::unique_ptr<std::istringstream>> streams;
+    std::vector<std::istream*> inputs;
+    std::vector<std::string> names;
+    for (const std::string& p : parts) {
+      streams.push_back(std::make_unique<std::istringstream>(p));
+      inputs.push_back(streams.back().get());
+      names.push_back("s" + std::to_string(names.size()));
+    }
+    std::ostringstream out;
+    merge_batch_outputs(inputs, names, out, expected);
+    return out.str();
+  };
+  EXPECT_EQ(merge({batch(2, 3), batch(0, 3), batch(1, 3)}), whole);
+  EXPECT_EQ(merge({whole}, 50), whole);
+  EXPECT_EQ(merge({}), "");
+  const auto message = [&](std::vector<std::string> parts, std::size_t expected = 0) {
+    try {
+      merge(std::move(parts), expected);
+    } catch (const Input_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message({batch(0, 2)}), "line 2 is missing (the next is 3, in s0 line 2)");
+  EXPECT_NE(message({whole, batch(1, 2)}).find("line 2 is in two inputs"), std::string::npos);
+  EXPECT_EQ(message({whole}, 51), "the inputs hold lines 1 to 50, not 51 (--lines)");
+  EXPECT_EQ(message({"{\"line\":1,\"error\":\"x\"}\n{\"line\":2,\"error\":\"x\"}\n{\"line\":1,\"error\":\"x\"}\n"}),
+            "s0 line 3: line 1 after line 2 (each input must be one batch output, in its order)");
+  for (const char* bad : {"{\"case\":1}", "{\"line\":0,\"x\":1}", "{\"line\":12}", "{\"line\":-1,}"})
+    EXPECT_EQ(message({std::string(bad) + "\n"}),
+              "s0 line 1: not a batch result line (it must start with {\"line\":N,)")
+        << bad;
 }
 
 // Error lines start with "line", as result lines do.
