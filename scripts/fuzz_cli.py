@@ -39,7 +39,7 @@ OPTIONS = {
     "--threads": INTS, "--shard": TEXTS, "--robots": INTS, "--trials": INTS, "--seed": INTS,
     "--evaluations": INTS, "--solver": TEXTS, "--random": INTS, "--random-n": INTS,
     "--family": TEXTS, "--output": TEXTS, "-o": TEXTS, "--svg": TEXTS, "--title": TEXTS,
-    "--instances": TEXTS, "--results": TEXTS, "--wrong-above": FLOATS, "--fail-on": TEXTS + ["wrong", "failure"],
+    "--instances": TEXTS, "--results": TEXTS, "--lines": INTS, "--wrong-above": FLOATS, "--fail-on": TEXTS + ["wrong", "failure"],
 }
 FLAGS = ["--stats", "--progress", "--help", "--version", "-h"]
 COMMANDS = {
@@ -55,6 +55,7 @@ COMMANDS = {
     "generate": ["--family", "--random", "--seed"],
     "paper-claims": ["--random", "--random-n", "--seed", "--output"],
     "compare": ["--robots", "--random", "--seed", "--epsilon", "--output"],
+    "merge": ["--lines", "-o"],
 }
 # Options whose large values mean long, legitimate runs: kept small here.
 COSTLY = {"--random", "--random-n", "--trials", "--evaluations", "--robots"}
@@ -88,7 +89,7 @@ def check(rc, out, err, command):
             json.loads(out)
         except ValueError:
             return "stdout is not one JSON object"
-    if command in ("batch", "generate"):
+    if command in ("batch", "generate", "merge"):
         for line in out.splitlines():
             try:
                 json.loads(line)
@@ -111,6 +112,10 @@ def main():
         instance = os.path.join(scratch, "instance.json")
         with open(instance, "wb") as f:
             f.write(stdin_choices[0])
+        shards = [os.path.join(scratch, "shard-%d.jsonl" % i) for i in range(2)]
+        for i, shard in enumerate(shards):
+            lines = stdin_choices[3] + stdin_choices[1] * 2
+            subprocess.run([ponyx, "batch", "--shard", "%d/2" % i, "-o", shard], input=lines, check=True)
         while time.monotonic() < end:
             # paper-claims takes seconds whatever its sizes: drawn rarely.
             command = rng.choice(list(COMMANDS) * 10 + ["nope", "--bits", ""])
@@ -130,6 +135,9 @@ def main():
                     args.append(name)
             if command in ("solve", "plot") and rng.random() < 0.9 or command == "batch" and rng.random() < 0.3:
                 args.insert(1, rng.choice(["-", instance, scratch, "/nonexistent"]))
+            if command == "merge":
+                args[1:1] = rng.sample([instance, shards[0], shards[1], shards[0], scratch, "/nonexistent", "-"],
+                                       rng.randint(0, 3))
             if command == "plot" and "-o" not in args and rng.random() < 0.7:
                 args += ["-o", os.path.join(scratch, "p.svg")]
             # Small default sizes for the commands that sample (their defaults take minutes).
