@@ -4,7 +4,8 @@
 # of the installed copy relies on:
 #  - the installed `ponyx` runs from that prefix without LD_LIBRARY_PATH;
 #  - examples/consumer builds with find_package(ponyx) (CMake) and runs;
-#  - the same program builds with pkg-config (ponyx.pc) and runs.
+#  - the same program builds with pkg-config (ponyx.pc) and runs;
+#  - the Python module (when built) imports from the prefix and solves.
 set -euo pipefail
 build_dir=$1 src_dir=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
@@ -33,3 +34,12 @@ ${CXX:-c++} -std=c++17 "$src_dir/examples/consumer/main.cpp" -o "$work/pc-consum
 out=$("$work/pc-consumer")
 echo "pkg-config consumer printed: $out (ponyx $(pkg-config --modversion ponyx))"
 [[ "$out" == "tangent 1.5857864376269049511983"* ]]
+
+py_init=$(find "$work/prefix" -path '*/ponyx/__init__.py' | head -1)
+if [[ -n "$py_init" ]]; then
+  site=$(dirname "$(dirname "$py_init")")
+  out=$(cd "$work" && PYTHONPATH="$site" "${PYTHON:-/usr/bin/python3}" -c \
+        "import ponyx; print(ponyx.__file__); print(ponyx.solve('$src_dir/data/instances/example-4-2.json').delivery_time)")
+  echo "installed Python module printed: $out"
+  [[ "$out" == "$site/ponyx/__init__.py"*"[1.58578643762690495119831, 1.58578643762690495119832]" ]]
+fi

@@ -16,8 +16,7 @@ set(PONYX_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/ponyx)
 pybind11_add_module(ponyx_python MODULE NO_EXTRAS module.cpp)
 set_target_properties(ponyx_python PROPERTIES
   OUTPUT_NAME _ponyx
-  LIBRARY_OUTPUT_DIRECTORY ${PONYX_PYTHON_DIR}
-  INSTALL_RPATH "${CMAKE_INSTALL_FULL_LIBDIR}")
+  LIBRARY_OUTPUT_DIRECTORY ${PONYX_PYTHON_DIR})
 target_include_directories(ponyx_python PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(ponyx_python PRIVATE ${PONYX_WARN_FLAGS})
 target_link_libraries(ponyx_python PRIVATE ponyx::lab)
@@ -37,5 +36,8 @@ if(NOT PONYX_PYTHON_INSTALL_DIR)
     OUTPUT_VARIABLE dir OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
   set(PONYX_PYTHON_INSTALL_DIR ${dir} CACHE STRING "Where cmake --install puts the Python package, relative to the prefix")
 endif()
+# The installed extension finds libponyx relative to itself (any prefix).
+file(RELATIVE_PATH to_lib /p/${PONYX_PYTHON_INSTALL_DIR}/ponyx /p/${CMAKE_INSTALL_LIBDIR})
+set_target_properties(ponyx_python PROPERTIES INSTALL_RPATH "$ORIGIN/${to_lib}")
 install(TARGETS ponyx_python LIBRARY DESTINATION ${PONYX_PYTHON_INSTALL_DIR}/ponyx)
 install(FILES ${PONYX_PYTHON_FILES} DESTINATION ${PONYX_PYTHON_INSTALL_DIR}/ponyx)
