@@ -26,16 +26,26 @@ shift 3
 ponyx=${PONYX:-$(command -v ponyx || echo "$(dirname "$0")/../build/ponyx")}
 ponyx=$(realpath "$ponyx")
 threads=${THREADS:-1}
+[[ $threads =~ ^[1-9][0-9]{0,3}$ ]] || { echo "$0: THREADS must be 1..9999, got '$threads'" >&2; exit 2; }
+# Single-quoted for the job's /bin/sh, a ' inside written as '\''.
+quote() {
+  local a q=""
+  for a in "$@"; do q+="'${a//\'/\'\\\'\'}' "; done
+  printf '%s' "${q% }"
+}
 mkdir -p "$out"
 out=$(realpath "$out")
 lines=$(awk 'END { print NR }' "$input")  # as batch counts: a last line without a newline too
 # shellcheck disable=SC2086
 array=$(sbatch --parsable ${SBATCH_OPTIONS:-} --job-name=ponyx-batch --array="0-$((tasks - 1))" \
   --cpus-per-task="$threads" --output="$out/shard-%a.log" \
-  --wrap="exec '$ponyx' batch --shard \$SLURM_ARRAY_TASK_ID/$tasks --threads $threads $(printf "'%s' " "$@") '$input' -o '$out/shard-'\$SLURM_ARRAY_TASK_ID.jsonl")
-files=$(for ((i = 0; i < tasks; ++i)); do printf "'%s/shard-%d.jsonl' " "$out" "$i"; done)
+  --wrap="exec $(quote "$ponyx") batch --shard \$SLURM_ARRAY_TASK_ID/$tasks --threads $threads $(quote "$@") $(quote "$input") -o $(quote "$out/shard-")\$SLURM_ARRAY_TASK_ID.jsonl")
+shards=()
+for ((i = 0; i < tasks; ++i)); do shards+=("$out/shard-$i.jsonl"); done
+files=$(quote "${shards[@]}")
+# (a failed shard cancels the merge instead of leaving it queued forever)
 # shellcheck disable=SC2086
 merge=$(sbatch --parsable ${SBATCH_OPTIONS:-} --job-name=ponyx-merge --dependency="afterok:${array%%;*}" \
-  --output="$out/merge.log" \
-  --wrap="exec '$ponyx' merge --lines $lines $files -o '$out/results.jsonl'")
+  --kill-on-invalid-dep=yes --output="$out/merge.log" \
+  --wrap="exec $(quote "$ponyx") merge --lines $lines $files -o $(quote "$out/results.jsonl")")
 echo "array job ${array%%;*} ($tasks tasks), merge job ${merge%%;*}: $out/results.jsonl"

@@ -9,11 +9,14 @@
 # with one unsharded `ponyx batch`. Not part of the default CI/test suite: it
 # installs packages and starts daemons. Needs build/ponyx (scripts/setup.sh).
 # With an existing multi-node cluster, set TMPDIR to a shared file system.
+# SLURM_SMOKE_TIMEOUT (seconds, default 300) bounds the wait for the jobs;
+# SLURM_SMOKE_KEEP=1 keeps the temporary directory with all the logs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ponyx=$PWD/build/ponyx
 [[ -x $ponyx ]] || { echo "slurm-smoke: $ponyx missing: run scripts/setup.sh first" >&2; exit 2; }
 timeout=${SLURM_SMOKE_TIMEOUT:-300}  # seconds for the jobs to finish
+keep=${SLURM_SMOKE_KEEP:-0}           # 1: keep the temporary directory (logs)
 
 # 1. Packages.
 packages=(slurm-wlm munge)
@@ -31,15 +34,16 @@ if ((${#missing[@]})); then
 fi
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/slurm-smoke.XXXXXX")
-chmod 700 "$tmp"
+chmod 711 "$tmp"  # munged wants o+x on the directories above its socket
 pids=()        # daemons this script started, stopped in reverse order at exit
 jobs_ids=()    # jobs submitted, cancelled at exit if still there
-own_cluster=0
 
 dump_logs() {
   local f
-  for f in "$tmp"/out/*.log "$tmp"/slurmctld.log "$tmp"/slurmd.log "$tmp"/munged.log "$tmp"/*.out; do
+  for f in "$tmp"/out/*.log "$tmp"/munged.out "$tmp"/slurmctld.log "$tmp"/slurmd.log \
+           "$tmp"/slurmctld.out "$tmp"/slurmd.out; do
     [[ -f $f ]] || continue
+    [[ $f == *.out && -f ${f%.out}.log ]] && continue  # the same lines (-D: stderr and log file)
     echo "===== $f" >&2
     tail -n 100 "$f" >&2
   done
@@ -54,7 +58,15 @@ cleanup() {
   fi
   if ((${#jobs_ids[@]})); then
     scancel "${jobs_ids[@]}" 2>/dev/null || true
+    for _ in $(seq 20); do  # let the steps end before their slurmd does
+      [[ -z $(squeue -h -j "$(IFS=,; echo "${jobs_ids[*]}")" -t PD,R,CG -o %i 2>/dev/null) ]] && break
+      sleep 0.5
+    done
   fi
+  for _ in $(seq 20); do  # until every slurmstepd (a socket each in the spool) is done
+    [[ -n $(find "$tmp/spool" -maxdepth 1 -type s 2>/dev/null) ]] || break
+    sleep 0.5
+  done
   for ((i = ${#pids[@]} - 1; i >= 0; --i)); do
     pid=${pids[i]}
     kill "$pid" 2>/dev/null || continue
@@ -62,7 +74,7 @@ cleanup() {
     kill -9 "$pid" 2>/dev/null || true
     wait "$pid" 2>/dev/null || true
   done
-  rm -rf "$tmp"
+  if [[ $keep == 1 ]]; then echo "slurm-smoke: kept $tmp" >&2; else rm -rf "$tmp"; fi
   exit "$rc"
 }
 trap cleanup EXIT
@@ -75,7 +87,6 @@ port_in_use() { (exec 3<>"/dev/tcp/127.0.0.1/$1") 2>/dev/null; }
 if sinfo -h >/dev/null 2>&1; then
   echo "slurm-smoke: using the running Slurm cluster ($(scontrol show config 2>/dev/null | awk '$1 == "ClusterName" { print $3 }'))"
 else
-  own_cluster=1
   node=$(hostname -s)
   cpus=$(nproc)
   ctld_port='' slurmd_port=''
@@ -84,7 +95,7 @@ else
   done
   [[ -n $ctld_port ]] || { echo "slurm-smoke: no free port pair in 16817..16900" >&2; exit 1; }
   mkdir -p "$tmp/munge" "$tmp/state" "$tmp/spool"
-  chmod 700 "$tmp/munge"
+  chmod 711 "$tmp/munge"
 
   # munged with its own key and socket: the system's munge (if any) is untouched.
   if command -v mungekey >/dev/null; then
@@ -96,7 +107,7 @@ else
   socket=$tmp/munge/munge.socket
   munged --foreground --force --key-file="$tmp/munge/munge.key" --socket="$socket" \
     --pid-file="$tmp/munge/munged.pid" --seed-file="$tmp/munge/munged.seed" \
-    --log-file="$tmp/munged.log" >"$tmp/munged.out" 2>&1 &
+    >"$tmp/munged.out" 2>&1 &
   pids+=($!)
   for _ in $(seq 50); do [[ -S $socket ]] && break; sleep 0.2; done
   munge -n -S "$socket" | unmunge -S "$socket" >/dev/null
@@ -131,6 +142,7 @@ JobAcctGatherType=jobacct_gather/none
 AccountingStorageType=accounting_storage/none
 JobCompType=jobcomp/none
 ReturnToService=2
+MailProg=/bin/true
 NodeName=$node NodeAddr=127.0.0.1 CPUs=$cpus State=UNKNOWN
 PartitionName=smoke Nodes=$node Default=YES MaxTime=INFINITE State=UP
 EOF
@@ -152,7 +164,7 @@ fi
 start=$SECONDS
 "$ponyx" generate --family uniform --random 2000 --seed 5 >"$tmp/in.jsonl"
 "$ponyx" batch --threads 1 "$tmp/in.jsonl" -o "$tmp/expected.jsonl"
-submitted=$(PONYX=$ponyx bash scripts/slurm-array.sh "$tmp/in.jsonl" "$tmp/out" 4 --method auto)
+submitted=$(PONYX=$ponyx bash scripts/slurm-array.sh "$tmp/in.jsonl" "$tmp/out" 4 --method auto "--algebraic" none)
 echo "slurm-smoke: $submitted"
 read -r array_id merge_id < <(sed -E 's/^array job ([0-9]+) .*merge job ([0-9]+):.*/\1 \2/' <<<"$submitted")
 [[ $array_id =~ ^[0-9]+$ && $merge_id =~ ^[0-9]+$ ]] || { echo "slurm-smoke: no job ids in '$submitted'" >&2; exit 1; }
