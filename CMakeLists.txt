@@ -93,7 +93,8 @@ add_library(ponyx
   src/io/io.cpp
   src/io/batch.cpp
   src/io/svg.cpp
-  src/io/text.cpp)
+  src/io/text.cpp
+  src/io/graph_io.cpp)
 add_library(ponyx::ponyx ALIAS ponyx)
 target_include_directories(ponyx PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -130,7 +131,7 @@ add_executable(ponyx_cli
   src/cli/cmd_solve.cpp src/cli/cmd_plot.cpp src/cli/cmd_batch.cpp
   src/cli/cmd_ratio.cpp src/cli/cmd_worst_case.cpp src/cli/cmd_validate.cpp
   src/cli/cmd_generate.cpp src/cli/cmd_paper_claims.cpp src/cli/cmd_compare.cpp
-  src/cli/cmd_merge.cpp)
+  src/cli/cmd_merge.cpp src/cli/cmd_graph.cpp)
 target_include_directories(ponyx_cli PRIVATE src)
 set_target_properties(ponyx_cli PROPERTIES OUTPUT_NAME ponyx
   # an installed ponyx finds its libraries from any prefix

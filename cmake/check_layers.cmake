@@ -18,7 +18,7 @@ set(layers core solvers solve io lab python cli)
 set(public_core number certified error instance result options version export)
 set(public_solvers two_robot online n_robot grid graph_delivery)
 set(public_solve solve)
-set(public_io io batch svg ponyx)
+set(public_io io batch svg graph_io ponyx)
 
 function(layer_rank name out)
   list(FIND layers "${name}" r)

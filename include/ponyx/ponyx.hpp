@@ -24,6 +24,7 @@
 #include <ponyx/solve.hpp>
 
 #include <ponyx/batch.hpp>
+#include <ponyx/graph_io.hpp>
 #include <ponyx/io.hpp>
 #include <ponyx/svg.hpp>
 

@@ -100,6 +100,7 @@ Command add_generate(CLI::App& app);
 Command add_paper_claims(CLI::App& app);
 Command add_compare(CLI::App& app);
 Command add_merge(CLI::App& app);
+Command add_graph(CLI::App& app);
 
 }  // namespace ponyx::cli
 

@@ -157,7 +157,8 @@ Graph_delivery fast_delivery(std::size_t n, const std::vector<Graph_edge>& edges
     Rational from_offset = 0, depart = h.depart;
     for (const Takeover& tk : h.takeovers) {
       Rational arrive = depart + (tk.offset - from_offset) / agents[carrier].speed;
-      legs.push_back({carrier, h.from, w, h.length, from_offset, tk.offset, depart, arrive});
+      // a takeover where the piece starts (at u, at once) leaves no leg
+      if (tk.offset != from_offset) legs.push_back({carrier, h.from, w, h.length, from_offset, tk.offset, depart, arrive});
       carrier = tk.agent;
       from_offset = tk.offset;
       depart = tk.time;

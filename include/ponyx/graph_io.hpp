@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Fast delivery on graphs from files: the JSON graph format and the DIMACS
+// shortest-path format with an agents file, the JSON result and an SVG
+// picture (docs/cli.md "graph").
+#ifndef PONYX_GRAPH_IO_HPP
+#define PONYX_GRAPH_IO_HPP
+#include <ponyx/export.hpp>
+#include <ponyx/graph_delivery.hpp>
+#include <ponyx/number.hpp>
+
+#include <cstddef>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+PONYX_BEGIN_EXPORTS
+namespace ponyx {
+
+/// A graph delivery instance as read from a file: nodes by index with
+/// their names (and coordinates, for pictures), edges, agents, s and y.
+struct Graph_instance {
+  std::vector<std::string> node_ids;  ///< index -> the name the file uses
+  /// Per node, or empty: drawing coordinates (not used by the solver).
+  std::vector<std::optional<std::pair<double, double>>> coordinates;
+  std::vector<Graph_edge> edges;
+  std::vector<Graph_agent> agents;
+  std::size_t source = 0, target = 0;
+};
+
+struct Graph_limits {
+  std::size_t max_bytes = std::size_t(1) << 31;  ///< 2 GiB of text
+  std::size_t max_nodes = 100000000;
+  std::size_t max_edges = 500000000;
+  std::size_t max_agents = 1000000;
+  Number_limits numbers;
+};
+
+/// The JSON graph format: {"nodes": [...], "edges": [...], "agents": [...],
+/// "source": ID, "target": ID}. Numbers exact (literal text, or strings
+/// with decimals or p/q). Throws Input_error naming the field (e.g.
+/// "edges[3].length: must be positive, got -1").
+Graph_instance parse_graph_json(std::string_view text, const Graph_limits& limits = {});
+
+/// The DIMACS shortest-path format (9th challenge): "c" comments, one
+/// "p sp N M" line, then "a U V W" arcs (nodes 1..N, integer W > 0; each arc
+/// an undirected edge of length W). `agents_json` holds
+/// {"source": U, "target": V, "agents": [{"id", "start", "speed"[, "release"]}]}
+/// with DIMACS node numbers. `coordinates` ("v ID X Y" lines of a .co
+/// file) may be null. Errors name the file and line (`name` line K: ...).
+Graph_instance parse_dimacs(std::istream& gr, const std::string& name, std::string_view agents_json,
+                            std::istream* coordinates = nullptr, const Graph_limits& limits = {});
+
+/// The instance in the JSON graph format (exact strings): parse_graph_json
+/// reads it back to the same instance.
+std::string to_json(const Graph_instance& instance, int indent = 2);
+/// The graph in DIMACS .gr form (integer lengths only; Input_error otherwise).
+std::string to_dimacs(const Graph_instance& instance);
+
+/// The result object of `ponyx graph` (docs/cli.md): node and agent names
+/// as in the file, exact times as certified numbers with lower = upper.
+std::string to_json(const Graph_instance& instance, const Graph_delivery& delivery, int indent = 2);
+
+/// Nodes with coordinates and every edge between two of them, the
+/// package's route coloured by carrier, handovers marked, S and D labelled
+/// (Input_error without coordinates).
+std::string render_graph_svg(const Graph_instance& instance, const Graph_delivery& delivery);
+
+}  // namespace ponyx
+PONYX_END_EXPORTS
+#endif

@@ -1,0 +1,267 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Graph files: the JSON graph format and DIMACS round-trip to the same
+// instance and the same delivery; malformed files are refused with a
+// message naming the place; and every schedule printed is replayed by an
+// independent check (below) that each agent can be where the route says,
+// when it says.
+#include <ponyx/error.hpp>
+#include <ponyx/graph_delivery.hpp>
+#include <ponyx/graph_io.hpp>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <random>
+#include <sstream>
+
+namespace ponyx {
+namespace {
+
+// Shortest distances from `from` (O(n^2) Dijkstra, written here).
+std::vector<std::optional<Rational>> distances(const Graph_instance& g, std::size_t from) {
+  const std::size_t n = g.node_ids.size();
+  std::vector<std::optional<Rational>> d(n);
+  std::vector<char> done(n, 0);
+  d[from] = Rational(0);
+  for (;;) {
+    std::optional<std::size_t> u;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!done[i] && d[i] && (!u || *d[i] < *d[*u])) u = i;
+    if (!u) return d;
+    done[*u] = 1;
+    for (const Graph_edge& e : g.edges)
+      for (auto [a, b] : {std::make_pair(e.u, e.v), std::make_pair(e.v, e.u)})
+        if (a == *u && (!d[b] || *d[a] + e.length < *d[b])) d[b] = *d[a] + e.length;
+  }
+}
+
+// The replay: the legs are consecutive pieces of edges from s to y; each
+// leg takes exactly its length over its carrier's speed; a carrier's first
+// leg starts no earlier than it can walk there from its start (released at
+// its release time); the last leg arrives at y at the delivery time; each
+// agent carries one stretch.
+void replay(const Graph_instance& g, const Graph_delivery& d) {
+  ASSERT_TRUE(d.reachable);
+  if (g.source == g.target) {
+    EXPECT_EQ(d.time, 0);
+    return;
+  }
+  ASSERT_FALSE(d.legs.empty());
+  std::size_t at_node = g.source;  // where the package is, when at a node
+  std::optional<std::size_t> carrier;
+  Rational clock = 0, pos = 0;
+  std::vector<char> used(g.agents.size(), 0);
+  for (std::size_t i = 0; i < d.legs.size(); ++i) {
+    const Graph_leg& l = d.legs[i];
+    const Graph_agent& a = g.agents[l.agent];
+    // the leg continues where the package is
+    if (l.enter_offset == 0) {
+      EXPECT_EQ(l.u, at_node) << "leg " << i;
+    } else {
+      ASSERT_GT(i, 0u);
+      EXPECT_EQ(l.u, d.legs[i - 1].u);
+      EXPECT_EQ(l.v, d.legs[i - 1].v);
+      EXPECT_EQ(l.enter_offset, pos) << "leg " << i;
+    }
+    EXPECT_LT(l.enter_offset, l.exit_offset);
+    EXPECT_LE(l.exit_offset, l.length);
+    EXPECT_GE(l.depart, clock) << "leg " << i;
+    EXPECT_EQ(l.arrive - l.depart, (l.exit_offset - l.enter_offset) / a.speed) << "leg " << i;
+    if (!carrier || *carrier != l.agent) {  // a new carrier: can it be there?
+      ASSERT_FALSE(used[l.agent]) << "agent " << a.id << " carries twice";
+      used[l.agent] = 1;
+      const auto dist = distances(g, a.start);
+      std::optional<Rational> reach;
+      if (l.enter_offset == 0) {
+        reach = dist[l.u];
+      } else {
+        if (dist[l.u]) reach = *dist[l.u] + l.enter_offset;
+        if (dist[l.v] && (!reach || *dist[l.v] + l.length - l.enter_offset < *reach))
+          reach = *dist[l.v] + l.length - l.enter_offset;
+      }
+      ASSERT_TRUE(reach) << a.id << " cannot reach its pick-up";
+      EXPECT_LE(a.release + *reach / a.speed, l.depart) << a.id << " is not there in time";
+      carrier = l.agent;
+    }
+    clock = l.arrive;
+    pos = l.exit_offset;
+    if (l.exit_offset == l.length) at_node = l.v, pos = 0;
+  }
+  EXPECT_EQ(at_node, g.target);
+  EXPECT_EQ(pos, 0);
+  EXPECT_EQ(clock, d.time);
+}
+
+Graph_delivery solve(const Graph_instance& g, bool inside = true) {
+  Graph_delivery_options o;
+  o.inside_edges = inside;
+  return fast_delivery(g.node_ids.size(), g.edges, g.agents, g.source, g.target, o);
+}
+
+Graph_instance random_graph(std::mt19937_64& rng, bool integer_lengths) {
+  Graph_instance g;
+  const std::size_t n = 2 + rng() % 9;
+  for (std::size_t i = 0; i < n; ++i) {
+    g.node_ids.push_back("n" + std::to_string(i));
+    g.coordinates.push_back(std::make_pair(static_cast<double>(rng() % 100), static_cast<double>(rng() % 100) / 4));
+  }
+  for (std::size_t i = 1; i < n; ++i)  // connected: a random tree, then extra edges
+    g.edges.push_back({i, static_cast<std::size_t>(rng() % i),
+                       integer_lengths ? Rational(1 + rng() % 9) : Rational(1 + rng() % 90, 1 + rng() % 7)});
+  for (std::size_t e = rng() % n; e > 0; --e)
+    g.edges.push_back({static_cast<std::size_t>(rng() % n), static_cast<std::size_t>(rng() % n), Rational(1 + rng() % 9)});
+  for (auto& e : g.edges) e.length.canonicalize();
+  const std::size_t k = 1 + rng() % 4;
+  for (std::size_t j = 0; j < k; ++j) {
+    Rational v(1 + rng() % 12, 1 + rng() % 3);
+    v.canonicalize();
+    g.agents.push_back({"a" + std::to_string(j), static_cast<std::size_t>(rng() % n), v,
+                        Rational(static_cast<long>(rng() % 3))});
+  }
+  g.source = rng() % n;
+  g.target = rng() % n;
+  return g;
+}
+
+void expect_same(const Graph_instance& a, const Graph_instance& b) {
+  ASSERT_EQ(a.node_ids, b.node_ids);
+  ASSERT_EQ(a.edges.size(), b.edges.size());
+  for (std::size_t i = 0; i < a.edges.size(); ++i) {
+    EXPECT_EQ(a.edges[i].u, b.edges[i].u);
+    EXPECT_EQ(a.edges[i].v, b.edges[i].v);
+    EXPECT_EQ(a.edges[i].length, b.edges[i].length);
+  }
+  ASSERT_EQ(a.agents.size(), b.agents.size());
+  for (std::size_t j = 0; j < a.agents.size(); ++j) {
+    EXPECT_EQ(a.agents[j].id, b.agents[j].id);
+    EXPECT_EQ(a.agents[j].start, b.agents[j].start);
+    EXPECT_EQ(a.agents[j].speed, b.agents[j].speed);
+    EXPECT_EQ(a.agents[j].release, b.agents[j].release);
+  }
+  EXPECT_EQ(a.source, b.source);
+  EXPECT_EQ(a.target, b.target);
+}
+
+// The agents file of a DIMACS instance (node numbers 1..n).
+std::string agents_file(const Graph_instance& g) {
+  nlohmann::json as = nlohmann::json::array();
+  for (const Graph_agent& a : g.agents)
+    as.push_back({{"id", a.id}, {"start", a.start + 1}, {"speed", to_exact_string(a.speed)},
+                  {"release", to_exact_string(a.release)}});
+  return nlohmann::json{{"agents", as}, {"source", g.source + 1}, {"target", g.target + 1}}.dump();
+}
+
+TEST(GraphIo, RoundTripsAndReplaysOnRandomGraphs) {
+  std::mt19937_64 rng(2027);
+  for (int trial = 0; trial < 400; ++trial) {
+    const Graph_instance g = random_graph(rng, trial % 2 == 0);
+    const Graph_instance back = parse_graph_json(to_json(g, trial % 3 == 0 ? -1 : 2));
+    expect_same(g, back);
+    const Graph_delivery d = solve(g), d2 = solve(back);
+    ASSERT_EQ(d.reachable, d2.reachable);
+    if (!d.reachable) continue;
+    EXPECT_EQ(d.time, d2.time) << trial;
+    replay(g, d);
+    replay(g, solve(g, false));
+    EXPECT_LE(d.time, solve(g, false).time);  // inside-edge handovers never hurt
+    // the result names nodes and agents as the file does; times exact
+    const nlohmann::json j = nlohmann::json::parse(to_json(g, d));
+    EXPECT_EQ(j["delivery_time"]["lower"], to_exact_string(d.time));
+    EXPECT_EQ(j["delivery_time"]["upper"], to_exact_string(d.time));
+    EXPECT_EQ(j["route"].size(), d.legs.size());
+    if (trial % 2 == 0) {  // integer lengths: DIMACS, written here and read back
+      std::istringstream gr(to_dimacs(g));
+      const Graph_instance dim = parse_dimacs(gr, "t.gr", agents_file(g));
+      ASSERT_EQ(dim.edges.size(), g.edges.size());
+      EXPECT_EQ(solve(dim).time, d.time) << trial;
+    }
+  }
+}
+
+TEST(GraphIo, InsideEdgeHandoverIsNamedWithItsOffset) {
+  // s -1- m -1- y; slow at s (speed 1), fast at y (speed 3): they meet
+  // inside edge s-m at 1/2 from s at time 1/2; the fast one is at y at 1.
+  const Graph_instance g = parse_graph_json(
+      R"({"nodes": ["s", "m", "y"], "edges": [["s", "m", 1], ["m", "y", 1]],
+          "agents": [{"id": "slow", "start": "s", "speed": 1}, {"id": "fast", "start": "y", "speed": 3}],
+          "source": "s", "target": "y"})");
+  const Graph_delivery d = solve(g);
+  replay(g, d);
+  const nlohmann::json j = nlohmann::json::parse(to_json(g, d));
+  EXPECT_EQ(j["delivery_time"]["lower"], "1");
+  EXPECT_EQ(j["chain"], nlohmann::json({"slow", "fast"}));
+  EXPECT_EQ(j["handovers"][0]["edge"], nlohmann::json({{"u", "s"}, {"v", "m"}, {"offset", "0.5"}}));
+  EXPECT_EQ(j["handovers"][0]["time"]["lower"], "0.5");
+  // nodes only: the fast one walks to s and back (2/3 + 2/3)
+  EXPECT_EQ(solve(g, false).time, Rational(4, 3));
+}
+
+std::string message(const std::string& text) {
+  try {
+    parse_graph_json(text);
+  } catch (const Input_error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+std::string dimacs_message(const std::string& gr, const std::string& agents) {
+  std::istringstream in(gr);
+  try {
+    parse_dimacs(in, "g.gr", agents);
+  } catch (const Input_error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(GraphIo, MalformedFilesAreNamed) {
+  const std::string agents = R"("agents": [{"start": 0, "speed": 1}], "source": 0, "target": 1)";
+  EXPECT_EQ(message(R"({"nodes": 2, "edges": [[0, 5, 1]], )" + agents + "}"), "edges[0][1]: unknown node '5'");
+  EXPECT_EQ(message(R"({"nodes": 2, "edges": [[0, 1, -1]], )" + agents + "}"),
+            "edges[0][2]: must be positive, got -1");
+  EXPECT_EQ(message(R"({"nodes": 2, "edges": [{"u": 0, "v": 1, "length": "0"}], )" + agents + "}"),
+            "edges[0].length: must be positive, got 0");
+  EXPECT_EQ(message(R"({"nodes": 2, "edges": [], "agents": [{"start": 0, "speed": 1}], "source": 0})"),
+            "target: missing");
+  EXPECT_EQ(message(R"({"nodes": ["a", "a"], "edges": [], "agents": [], "source": "a", "target": "a"})"),
+            "nodes[1]: duplicate node id 'a'");
+  EXPECT_EQ(message(R"({"nodes": 2, "edges": [], "agents": [{"id": "x", "start": 0, "speed": 1},
+                       {"id": "x", "start": 1, "speed": 2}], "source": 0, "target": 1})"),
+            "agents[1].id: duplicate id 'x'");
+  EXPECT_EQ(message(R"({"nodes": 2, "edges": [], "agents": [{"start": 0, "speed": "1/0"}], "source": 0, "target": 1})")
+                .rfind("agents[0].speed: ", 0),
+            0u);
+  EXPECT_EQ(message(R"({"nodes": 2, "edges": [], "agents": [{"start": 0, "speed": 1, "colour": 1}], "source": 0, "target": 1})"),
+            "agents[0].colour: unknown field");
+  EXPECT_EQ(message(R"({"nodes": 2, "edges": [], "agents": [], "source": 0, "target": 1})"),
+            "agents: at least one agent is required");
+  EXPECT_EQ(message(R"({"nodes": 0, "edges": []})").rfind("nodes: expected a count from 1", 0), 0u);
+  EXPECT_EQ(message(R"({"nodes": 2, "nodes": 3})"), "input: duplicate field 'nodes'");
+  EXPECT_EQ(message("[1]"), "input: expected a JSON object");
+  EXPECT_EQ(message("{").rfind("input: malformed JSON at byte", 0), 0u);
+  EXPECT_EQ(message(std::string(40, '[')), "input: JSON nested deeper than 32 levels");
+
+  const std::string ag = R"({"source": 1, "target": 2, "agents": [{"start": 1, "speed": 1}]})";
+  EXPECT_EQ(dimacs_message("p sp 2 1\na 1 2 3\n", ag), "no error");
+  EXPECT_EQ(dimacs_message("c x\r\np sp 2 1\r\na 1 2 3\r\n", ag), "no error");  // CRLF
+  EXPECT_EQ(dimacs_message("a 1 2 3\n", ag), "g.gr line 1: an arc before the problem line 'p sp NODES ARCS'");
+  EXPECT_EQ(dimacs_message("p sp 2 1\na 1 3 3\n", ag), "g.gr line 2: node 3 out of range 1..2");
+  EXPECT_EQ(dimacs_message("p sp 2 1\na 1 2 0\n", ag), "g.gr line 2: arc length must be positive, got 0");
+  EXPECT_EQ(dimacs_message("p sp 2 1\na 1 2 3 4\n", ag), "g.gr line 2: unexpected '4' at the end");
+  EXPECT_EQ(dimacs_message("p sp 2 2\na 1 2 3\n", ag), "g.gr: 1 arcs, the problem line says 2");
+  EXPECT_EQ(dimacs_message("p sp 2 1\na 1 2 3\na 2 1 3\n", ag), "g.gr line 3: more arcs than the 1 of the problem line");
+  EXPECT_EQ(dimacs_message("p max 2 1\n", ag), "g.gr line 1: expected the problem line 'p sp NODES ARCS'");
+  EXPECT_EQ(dimacs_message("p sp x 1\n", ag), "g.gr line 1: expected a node count, got 'x'");
+  EXPECT_EQ(dimacs_message("", ag), "g.gr: no problem line 'p sp NODES ARCS'");
+  EXPECT_EQ(dimacs_message("p sp 2 1\na 1 2 3\n", R"({"source": 1, "target": 3, "agents": [{"start": 1, "speed": 1}]})"),
+            "target: unknown node '3'");
+  EXPECT_EQ(dimacs_message("p sp 2 1\na 1 2 3\n", R"({"source": 1, "agents": [{"start": 1, "speed": 1}]})"),
+            "target: missing");
+  EXPECT_THROW(to_dimacs(parse_graph_json(R"({"nodes": 2, "edges": [[0, 1, "1/2"]], )" + agents + "}")),
+               Input_error);
+}
+
+}  // namespace
+}  // namespace ponyx
