@@ -236,8 +236,34 @@ def test_ctrl_c_cancels_a_long_exact_solve_within_100_ms():
     assert ponyx.solve(os.path.join(DATA, "instances", "example-4-2.json")).certified
 
 
+def test_the_gil_is_released_while_solving():
+    # Python code runs in another thread during a long solve: with the GIL
+    # held, the counter could not move until the solve returned.
+    ticks, done = [0], threading.Event()
+
+    def count():
+        while not done.is_set():
+            ticks[0] += 1
+            time.sleep(0.001)
+
+    t = threading.Thread(target=count)
+    t.start()
+    try:
+        start = time.monotonic()
+        ponyx.solve(LONG, "exact", gap=1e-30, timeout=0.5)
+    except ponyx.DeadlineError:
+        pass
+    finally:
+        done.set()
+        t.join()
+    elapsed = time.monotonic() - start
+    assert ticks[0] > 0.2 * elapsed / 0.001, (ticks[0], elapsed)
+
+
 def test_two_threads_solve_in_parallel():
-    if (os.cpu_count() or 1) < 2:
+    # ctest runs this test alone (RUN_SERIAL); three tries against a
+    # passing load on the machine.
+    if len(os.sched_getaffinity(0)) < 2:
         pytest.skip("needs two cores")
     work = json.dumps(fleet(3000, 1))  # about 1 s on one core
 
@@ -245,16 +271,21 @@ def test_two_threads_solve_in_parallel():
         ponyx.solve(work, "exact", gap=1e-30)
 
     ponyx.solve(os.path.join(DATA, "instances", "example-4-2.json"))  # warm up
-    t = time.monotonic()
-    one(), one()
-    sequential = time.monotonic() - t
-    t = time.monotonic()
-    threads = [threading.Thread(target=one) for _ in range(2)]
-    [th.start() for th in threads]
-    [th.join() for th in threads]
-    parallel = time.monotonic() - t
-    # about half on two free cores; 0.8 leaves room for a busy machine
-    assert parallel < 0.8 * sequential, (parallel, sequential)
+    tries = []
+    for _ in range(3):
+        t = time.monotonic()
+        one(), one()
+        sequential = time.monotonic() - t
+        t = time.monotonic()
+        threads = [threading.Thread(target=one) for _ in range(2)]
+        [th.start() for th in threads]
+        [th.join() for th in threads]
+        parallel = time.monotonic() - t
+        tries.append((parallel, sequential))
+        # about half on two free cores; 0.8 leaves room for a busy machine
+        if parallel < 0.8 * sequential:
+            return
+    pytest.fail("two threads were not faster than one after the other: %r" % tries)
 
 
 # ------------------------------------------------ the other functions ----
