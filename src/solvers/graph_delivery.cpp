@@ -1,16 +1,22 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 // Fast delivery on a graph (include/ponyx/graph_delivery.hpp). Agents'
 // arrival times come from Boost.Graph's Dijkstra (one run per agent, exact
-// rational distances); the package search is a Dijkstra over states
-// (node, carrier), O(k (n k log(nk) + m k^2)) with the inside-edge scans.
+// distances, in 64-bit integers when the lengths are integers); the
+// package search is a Dijkstra over states (node, carrier) with dominance
+// pruning, O(k (n k log(nk) + m k^2)) in the worst case with the
+// inside-edge scans, far fewer states in practice.
 #include <ponyx/error.hpp>
 #include <ponyx/graph_delivery.hpp>
 
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 
+#include <algorithm>
+#include <cstdint>
+#include <limits>
 #include <optional>
 #include <queue>
+#include <unordered_map>
 
 namespace ponyx {
 namespace {
@@ -53,18 +59,58 @@ Graph_delivery fast_delivery(std::size_t n, const std::vector<Graph_edge>& edges
     if (agents[j].speed <= 0) throw Input_error("graph: agent " + std::to_string(j) + " speed must be positive");
     if (agents[j].release < 0) throw Input_error("graph: agent " + std::to_string(j) + " release must be >= 0");
   }
-  // a_j(u) = release_j + dist(start_j, u)/v_j; `total` exceeds every path: unreachable.
+  // a_j(u) = release_j + dist(start_j, u)/v_j. Integer lengths whose sum
+  // fits in 62 bits: the distances in 64-bit integers (exact), the times
+  // formed when asked; otherwise rational distances.
   const std::size_t k = agents.size();
-  std::vector<std::vector<std::optional<Rational>>> a(k, std::vector<std::optional<Rational>>(n));
-  for (std::size_t j = 0; j < k; ++j) {
-    std::vector<Rational> dist(n);
-    boost::dijkstra_shortest_paths(
-        g, agents[j].start,
-        boost::distance_map(boost::make_iterator_property_map(dist.begin(), boost::get(boost::vertex_index, g)))
-            .distance_inf(total)
-            .distance_zero(Rational(0)));
-    for (std::size_t u = 0; u < n; ++u)
-      if (dist[u] < total) a[j][u] = agents[j].release + dist[u] / agents[j].speed;
+  bool integer = total < Rational(Integer(1) << 62);
+  for (const Graph_edge& ed : edges) integer = integer && ed.length.get_den() == 1;
+  std::vector<std::vector<std::int64_t>> di;           // -1: unreachable
+  std::vector<std::vector<std::optional<Rational>>> a;  // the rational path
+  if (integer) {
+    using Int_graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
+                                            boost::property<boost::edge_weight_t, std::int64_t>>;
+    Int_graph gi(n);
+    for (const Graph_edge& ed : edges) boost::add_edge(ed.u, ed.v, ed.length.get_num().get_si(), gi);
+    const std::int64_t inf = std::numeric_limits<std::int64_t>::max();
+    di.assign(k, std::vector<std::int64_t>(n));
+    for (std::size_t j = 0; j < k; ++j) {
+      std::vector<std::int64_t>& dist = di[j];
+      boost::dijkstra_shortest_paths(
+          gi, agents[j].start,
+          boost::distance_map(boost::make_iterator_property_map(dist.begin(), boost::get(boost::vertex_index, gi)))
+              .distance_inf(inf)
+              .distance_zero(std::int64_t{0}));
+      for (std::int64_t& d : dist)
+        if (d == inf) d = -1;
+    }
+  } else {
+    // `total` exceeds every path: unreachable.
+    a.assign(k, std::vector<std::optional<Rational>>(n));
+    for (std::size_t j = 0; j < k; ++j) {
+      std::vector<Rational> dist(n);
+      boost::dijkstra_shortest_paths(
+          g, agents[j].start,
+          boost::distance_map(boost::make_iterator_property_map(dist.begin(), boost::get(boost::vertex_index, g)))
+              .distance_inf(total)
+              .distance_zero(Rational(0)));
+      for (std::size_t u = 0; u < n; ++u)
+        if (dist[u] < total) a[j][u] = agents[j].release + dist[u] / agents[j].speed;
+    }
+  }
+  const auto reaches = [&](std::size_t j, std::size_t u) { return integer ? di[j][u] >= 0 : a[j][u].has_value(); };
+  const auto arrival = [&](std::size_t j, std::size_t u) -> Rational {
+    return integer ? agents[j].release + Rational(di[j][u]) / agents[j].speed : *a[j][u];
+  };
+  // Speed ranks (equal speeds, equal ranks): integer comparisons below.
+  std::vector<int> rank(k);
+  {
+    std::vector<std::size_t> order(k);
+    for (std::size_t j = 0; j < k; ++j) order[j] = j;
+    std::sort(order.begin(), order.end(), [&](std::size_t p, std::size_t q) { return agents[p].speed < agents[q].speed; });
+    for (std::size_t i = 0; i < k; ++i)
+      rank[order[i]] = i > 0 && agents[order[i]].speed == agents[order[i - 1]].speed ? rank[order[i - 1]]
+                                                                                      : static_cast<int>(i);
   }
 
   // Package states (u, c): at node u, carried by agent c. By the relay-chain
@@ -74,45 +120,71 @@ Graph_delivery fast_delivery(std::size_t n, const std::vector<Graph_edge>& edges
   // feasible by construction. Transitions: hand over at u to a faster
   // agent; carry along an edge, with head-on takeovers by faster agents
   // inside it. The package lies at s from time 0 (state "no carrier").
+  // Dominance: a state (u, c') settled earlier with v_c' >= v_c makes
+  // (u, c) useless (c' can follow any continuation of c at least as fast,
+  // handing over to the same faster agents), so at each node the settled
+  // carriers get strictly faster and the states are kept sparse.
   const std::size_t none = k;
-  auto id = [&](std::size_t u, std::size_t c) { return u * (k + 1) + c; };
-  std::vector<std::optional<Rational>> E(n * (k + 1));
-  struct Step {
-    std::size_t prev = 0;  // previous state
-    bool along_edge = false;
-    Arrival via;           // for edge moves
+  const auto rank_of = [&](std::size_t c) { return c == none ? -1 : rank[c]; };
+  std::vector<int> best_rank(n, -2);  // the fastest carrier settled at u
+  struct State {
+    std::size_t u, c;
+    Rational E;
+    std::uint32_t prev = 0;  // previous state
+    std::uint32_t via = 0;   // edge moves: 1 + index into `vias`
+    bool settled = false;
   };
-  std::vector<Step> how(n * (k + 1));
-  std::vector<char> settled(n * (k + 1), 0);
-  using Item = std::pair<Rational, std::size_t>;
+  std::vector<State> states;
+  std::vector<Arrival> vias;
+  std::unordered_map<std::uint64_t, std::uint32_t> index;  // u (k + 1) + c -> state
+  using Item = std::pair<Rational, std::uint32_t>;
   auto later = [](const Item& p, const Item& q) { return p.first > q.first; };
   std::priority_queue<Item, std::vector<Item>, decltype(later)> open(later);
-  auto offer = [&](std::size_t state, const Rational& t, Step step) {
-    if (settled[state] || (E[state] && !(t < *E[state]))) return;
-    E[state] = t;
-    how[state] = std::move(step);
-    open.push({t, state});
+  auto offer = [&](std::size_t u, std::size_t c, const Rational& t, std::uint32_t prev,
+                   std::optional<Arrival> via) {
+    if (rank_of(c) <= best_rank[u]) return;  // dominated by a state settled earlier
+    const std::uint64_t key = static_cast<std::uint64_t>(u) * (k + 1) + c;
+    auto [it, fresh] = index.emplace(key, static_cast<std::uint32_t>(states.size()));
+    if (fresh) {
+      if (states.size() >= std::numeric_limits<std::uint32_t>::max())
+        throw Budget_error("graph: more than 2^32 package states");
+      states.push_back({u, c, t, prev, 0, false});
+    } else {
+      State& st = states[it->second];
+      if (st.settled || !(t < st.E)) return;
+      st.E = t;
+      st.prev = prev;
+    }
+    State& st = states[it->second];
+    if (via) {
+      vias.push_back(std::move(*via));
+      st.via = static_cast<std::uint32_t>(vias.size());
+    } else {
+      st.via = 0;
+    }
+    open.push({t, it->second});
   };
-  E[id(s, none)] = Rational(0);
-  open.push({0, id(s, none)});
+  offer(s, none, Rational(0), 0, std::nullopt);
   Graph_delivery r;
-  std::optional<std::size_t> goal;
+  std::optional<std::uint32_t> goal;
   std::vector<char> node_seen(n, 0);
   while (!open.empty()) {
-    auto [t, state] = open.top();
+    auto [t, id] = open.top();
     open.pop();
-    if (settled[state] || t != *E[state]) continue;
-    settled[state] = 1;
-    const std::size_t u = state / (k + 1), c = state % (k + 1);
+    if (states[id].settled || t != states[id].E) continue;
+    const std::size_t u = states[id].u, c = states[id].c;
+    if (rank_of(c) <= best_rank[u]) continue;  // dominated
+    states[id].settled = true;
+    best_rank[u] = rank_of(c);
     if (!node_seen[u]) node_seen[u] = 1, ++r.settled;
     if (u == y) {
-      goal = state;
+      goal = id;
       break;
     }
     // Hand over at u to a faster agent (any agent when nobody carries yet).
     for (std::size_t j = 0; j < k; ++j)
-      if (a[j][u] && (c == none || agents[c].speed < agents[j].speed))
-        offer(id(u, j), std::max(t, *a[j][u]), {state, false, {}});
+      if (rank[j] > rank_of(c) && rank[j] > best_rank[u] && reaches(j, u))
+        offer(u, j, std::max(t, arrival(j, u)), id, std::nullopt);
     if (c == none) continue;
     for (auto [ei, ee] = boost::out_edges(u, g); ei != ee; ++ei) {
       const std::size_t w = boost::target(*ei, g);
@@ -125,10 +197,12 @@ Graph_delivery fast_delivery(std::size_t n, const std::vector<Graph_edge>& edges
         std::optional<std::size_t> best;
         Rational best_time, reach_w = now + (l - pos) / speed;
         for (std::size_t j = 0; j < k; ++j) {
-          if (!(agents[j].speed > speed) || !a[j][w] || !(*a[j][w] < reach_w)) continue;
+          if (rank[j] <= rank[carrier] || !reaches(j, w)) continue;
+          const Rational aw = arrival(j, w);
+          if (!(aw < reach_w)) continue;
           // j walks from w towards the package and meets it head-on at
           // (l - pos + now v + a_j(w) v_j)/(v + v_j), or at once if earlier.
-          Rational meet = (l - pos + now * speed + *a[j][w] * agents[j].speed) / (speed + agents[j].speed);
+          Rational meet = (l - pos + now * speed + aw * agents[j].speed) / (speed + agents[j].speed);
           if (meet < now) meet = now;
           if (!best || meet < best_time || (meet == best_time && agents[j].speed > agents[*best].speed))
             best = j, best_time = meet;
@@ -140,18 +214,19 @@ Graph_delivery fast_delivery(std::size_t n, const std::vector<Graph_edge>& edges
         carrier = *best;
         via.takeovers.push_back({*best, now, pos});
       }
-      offer(id(w, carrier), now + (l - pos) / speed, {state, true, std::move(via)});
+      if (rank_of(carrier) <= best_rank[w]) continue;
+      offer(w, carrier, now + (l - pos) / speed, id, std::move(via));
     }
   }
   if (!goal) return r;
   r.reachable = true;
-  r.time = *E[*goal];
+  r.time = states[*goal].E;
   // The route, from y back to s.
   std::vector<std::vector<Graph_leg>> per_edge;  // from y back to s; each in order
-  for (std::size_t st = *goal; st != id(s, none); st = how[st].prev) {
-    if (!how[st].along_edge) continue;
-    const Arrival& h = how[st].via;
-    const std::size_t w = st / (k + 1);
+  for (std::uint32_t st = *goal; st != 0; st = states[st].prev) {
+    if (!states[st].via) continue;
+    const Arrival& h = vias[states[st].via - 1];
+    const std::size_t w = states[st].u;
     std::vector<Graph_leg> legs;
     std::size_t carrier = h.carrier;
     Rational from_offset = 0, depart = h.depart;
