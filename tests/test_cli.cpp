@@ -501,3 +501,46 @@ TEST(Cli, GalleryRegeneratesDeterministically) {
   }
   EXPECT_GE(figures, 12);
 }
+
+namespace {
+
+// ponyx graph on the bundled graphs, as JSON and as DIMACS written here;
+// bad files and options exit 2 naming the place; write errors exit 1.
+TEST(Cli, GraphCommand) {
+  const std::string grid = data("graphs/street-grid.json");
+  Cli_run r = run("graph " + grid + " --svg " + tmp("route.svg"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["method"], "graph");
+  EXPECT_TRUE(j["reachable"].get<bool>());
+  EXPECT_EQ(j["delivery_time"]["lower"], j["delivery_time"]["upper"]);  // exact
+  EXPECT_NE(slurp(tmp("route.svg")).find("class=\"handover\""), std::string::npos);
+  // nodes only is never faster
+  const nlohmann::json nodes = nlohmann::json::parse(run("graph " + grid + " --nodes-only").out);
+  EXPECT_GE(nodes["delivery_time"]["value"].get<double>(), j["delivery_time"]["value"].get<double>());
+  // the inside-edge example, as DIMACS with an agents file
+  std::ofstream(tmp("p.gr")) << "c s=1 m=2 y=3\np sp 3 2\na 1 2 1\na 2 3 1\n";
+  std::ofstream(tmp("agents.json"))
+      << R"({"source": 1, "target": 3, "agents": [{"id": "slow", "start": 1, "speed": 1}, {"id": "fast", "start": 3, "speed": 3}]})";
+  r = run("graph " + tmp("p.gr") + " --agents " + tmp("agents.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json d = nlohmann::json::parse(r.out);
+  EXPECT_EQ(d["delivery_time"]["lower"], "1");
+  EXPECT_EQ(d["handovers"][0]["edge"]["offset"], "0.5");
+  // errors
+  EXPECT_EQ(run("graph " + tmp("p.gr")).err, "ponyx: error: --agents: required with a DIMACS graph\n");
+  std::ofstream(tmp("bad.gr")) << "p sp 3 2\na 1 2 1\na 2 9 1\n";
+  r = run("graph " + tmp("bad.gr") + " --agents " + tmp("agents.json"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "ponyx: error: " + tmp("bad.gr") + " line 3: node 9 out of range 1..3\n");
+  std::ofstream(tmp("bad.json")) << R"({"nodes": 2, "edges": [[0, 1, -1]], "agents": [{"start": 0, "speed": 1}], "source": 0, "target": 1})";
+  r = run("graph " + tmp("bad.json"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "ponyx: error: edges[0][2]: must be positive, got -1\n");
+  EXPECT_EQ(run("graph " + grid + " --agents " + tmp("agents.json")).status, 2);
+  EXPECT_EQ(run("graph " + tmp("p.gr") + " --agents " + tmp("agents.json") + " --svg " + tmp("x.svg")).status, 2);
+  EXPECT_EQ(run("graph /nonexistent.json").status, 2);
+  EXPECT_EQ(run_redirected("graph " + grid, ">/dev/full").status, 1);
+}
+
+}  // namespace
