@@ -10,6 +10,7 @@
 #include <ponyx/batch.hpp>
 #include <ponyx/error.hpp>
 #include <ponyx/graph_delivery.hpp>
+#include <ponyx/graph_io.hpp>
 #include <ponyx/io.hpp>
 #include <ponyx/lab/json.hpp>
 #include <ponyx/lab/ratio.hpp>
@@ -27,6 +28,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <exception>
+#include <fstream>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -343,6 +345,27 @@ PYBIND11_MODULE(_ponyx, m) {
     py::gil_scoped_release release;
     const Worst_case_result r = worst_case_search(o);
     return std::make_pair(to_json(r, -1), to_json(r, 2));
+  });
+
+  // A graph file as `ponyx graph` reads it: (compact, indented) result JSON.
+  m.def("graph", [](const std::string& text, const std::string& dimacs_path, const std::string& agents,
+                    bool nodes_only) {
+    Graph_instance g;
+    Graph_delivery d;
+    {
+      py::gil_scoped_release release;
+      if (dimacs_path.empty()) {
+        g = parse_graph_json(text);
+      } else {
+        std::ifstream gr(dimacs_path, std::ios::binary);
+        if (!gr) throw Input_error("FILE: cannot open '" + dimacs_path + "'");
+        g = parse_dimacs(gr, dimacs_path, agents);
+      }
+      Graph_delivery_options o;
+      o.inside_edges = !nodes_only;
+      d = fast_delivery(g.node_ids.size(), g.edges, g.agents, g.source, g.target, o);
+    }
+    return std::make_pair(to_json(g, d, -1), to_json(g, d, 2));
   });
 
   // Graphs: numbers as exact strings (decimal or p/q) both ways.

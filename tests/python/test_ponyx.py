@@ -323,6 +323,29 @@ def test_fast_delivery_on_a_path():
         ponyx.fast_delivery(2, [(0, 1, -1)], [("a", 0, 1)], 0, 1)
 
 
+def test_graph_files_equal_the_cli(tmp_path):
+    grid = os.path.join(DATA, "graphs", "street-grid.json")
+    for extra in ([], ["--nodes-only"]):
+        p = cli("graph", grid, *extra)
+        g = ponyx.graph(grid, nodes_only=bool(extra))
+        assert g.to_json() + "\n" == p.stdout
+        assert g.delivery_time.exact and g.delivery_time.lower == Fraction(json.loads(p.stdout)["delivery_time"]["lower"])
+    gr, agents = tmp_path / "p.gr", tmp_path / "a.json"
+    gr.write_text("p sp 3 2\na 1 2 1\na 2 3 1\n")
+    agents.write_text('{"source": 1, "target": 3, "agents": [{"id": "slow", "start": 1, "speed": 1},'
+                      ' {"id": "fast", "start": 3, "speed": 3}]}')
+    g = ponyx.graph(gr, agents=agents)
+    assert g.delivery_time.lower == 1 and g.chain == ("slow", "fast")
+    assert g.handovers[0]["edge"]["offset"] == Fraction(1, 2)
+    assert g.to_json() + "\n" == cli("graph", str(gr), "--agents", str(agents)).stdout
+    with pytest.raises(ponyx.InputError, match="--agents: required"):
+        ponyx.graph(gr)
+    bad = tmp_path / "bad.gr"
+    bad.write_text("p sp 3 2\na 1 2 1\na 2 9 1\n")
+    with pytest.raises(ponyx.InputError, match="line 3: node 9 out of range"):
+        ponyx.graph(bad, agents=agents)
+
+
 # ------------------------------------------------------------ pictures ----
 
 def test_svg_and_matplotlib():

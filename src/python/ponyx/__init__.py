@@ -34,7 +34,8 @@ __all__ = [
     "__version__", "InputError", "UnsupportedError", "BudgetError", "DeadlineError", "InternalError",
     "Method", "Case", "Robot", "Instance", "CertifiedNumber", "Algebraic", "Handover",
     "Waypoint", "Trajectory", "Result", "Failure", "RatioResult", "WorstCase", "GraphDelivery",
-    "solve", "online", "batch", "batch_values", "ratio", "worst_case", "fast_delivery", "plot",
+    "GraphResult", "solve", "online", "batch", "batch_values", "ratio", "worst_case", "fast_delivery",
+    "graph", "plot",
     "dependency_versions",
 ]
 
@@ -569,6 +570,62 @@ def fast_delivery(nodes: int, edges: Iterable[Tuple[int, int, Exact]],
     fix = lambda e: {k: (Fraction(v) if k in conv else v) for k, v in e.items()}
     return GraphDelivery(d["reachable"], Fraction(d["time"]), tuple(d["chain"]),
                          tuple(fix(h) for h in d["handovers"]), tuple(fix(l) for l in d["legs"]), d["settled"])
+
+
+@dataclass(frozen=True)
+class GraphResult:
+    """The result of ``ponyx graph`` (docs/cli.md "graph"): exact times;
+    handovers and route legs as dicts with Fractions; names as in the file."""
+    reachable: bool
+    delivery_time: Optional[CertifiedNumber]
+    chain: Tuple[str, ...]
+    handovers: Tuple[Dict[str, Any], ...]
+    route: Tuple[Dict[str, Any], ...]
+    statistics: Dict[str, int]
+    _json: Tuple[str, str] = field(repr=False, default=("", ""))
+
+    def to_json(self, indent: Optional[int] = 2) -> str:
+        """The command line's output, byte for byte (indent=None: compact)."""
+        return self._json[0] if indent is None else self._json[1]
+
+
+def graph(path: Union[str, "os.PathLike[str]"], *, agents: Union[None, str, "os.PathLike[str]"] = None,
+          format: str = "auto", nodes_only: bool = False) -> GraphResult:
+    """Fast delivery on a graph file, like ``ponyx graph``: the JSON graph
+    format, or DIMACS ``.gr`` (``format="dimacs"`` or the suffix) with the
+    ``agents`` file."""
+    path = os.fspath(path)
+    if format not in ("auto", "json", "dimacs"):
+        raise InputError(f"--format: expected auto, json or dimacs, got {format!r}")
+    if format == "auto":
+        format = "dimacs" if path.endswith(".gr") else "json"
+    if format == "json":
+        if agents is not None:
+            raise InputError("--agents, --coordinates: for --format dimacs only (a JSON graph holds its agents)")
+        compact, indented = _ponyx.graph(_instance_text(path, True), "", "", bool(nodes_only))
+    else:
+        if agents is None:
+            raise InputError("--agents: required with a DIMACS graph")
+        text = _instance_text(os.fspath(agents), True)
+        compact, indented = _ponyx.graph("", path, text, bool(nodes_only))
+    d = json.loads(compact)
+
+    def exact(e: Dict[str, Any]) -> Dict[str, Any]:
+        out = {}
+        for k, v in e.items():
+            if isinstance(v, dict) and "lower" in v:
+                out[k] = CertifiedNumber._from(v)
+            elif isinstance(v, dict):
+                out[k] = exact(v)
+            elif k in ("length", "enter_offset", "exit_offset", "offset"):
+                out[k] = Fraction(v)
+            else:
+                out[k] = v
+        return out
+
+    return GraphResult(d["reachable"], CertifiedNumber._from(d["delivery_time"]) if d["reachable"] else None,
+                       tuple(d.get("chain", [])), tuple(exact(h) for h in d.get("handovers", [])),
+                       tuple(exact(l) for l in d.get("route", [])), dict(d["statistics"]), (compact, indented))
 
 
 def plot(result: Result, ax: Any = None, **kwargs: Any):

@@ -172,4 +172,16 @@ def worst_case(robots: int = ..., *, trials: int = ..., seed: int = ..., evaluat
 def fast_delivery(nodes: int, edges: Iterable[Tuple[int, int, Exact]],
                   agents: Iterable[Union[Tuple[str, int, Exact], Tuple[str, int, Exact, Exact]]],
                   source: int, target: int, *, inside_edges: bool = ...) -> GraphDelivery: ...
+@dataclass(frozen=True)
+class GraphResult:
+    reachable: bool
+    delivery_time: Optional[CertifiedNumber]
+    chain: Tuple[str, ...]
+    handovers: Tuple[Dict[str, Any], ...]
+    route: Tuple[Dict[str, Any], ...]
+    statistics: Dict[str, int]
+    def to_json(self, indent: Optional[int] = ...) -> str: ...
+
+def graph(path: Union[str, os.PathLike[str]], *, agents: Union[None, str, os.PathLike[str]] = ...,
+          format: str = ..., nodes_only: bool = ...) -> GraphResult: ...
 def plot(result: Result, ax: Any = ..., *, labels: bool = ..., legend: bool = ...) -> Any: ...
