@@ -44,6 +44,8 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_path(MPFI_INCLUDE_DIR mpfi.h REQUIRED)
 find_library(MPFI_LIBRARY mpfi REQUIRED)
 
@@ -131,12 +133,17 @@ add_executable(ponyx_cli
   src/cli/cmd_solve.cpp src/cli/cmd_plot.cpp src/cli/cmd_batch.cpp
   src/cli/cmd_ratio.cpp src/cli/cmd_worst_case.cpp src/cli/cmd_validate.cpp
   src/cli/cmd_generate.cpp src/cli/cmd_paper_claims.cpp src/cli/cmd_compare.cpp
-  src/cli/cmd_merge.cpp src/cli/cmd_graph.cpp)
+  src/cli/cmd_merge.cpp src/cli/cmd_graph.cpp src/cli/cmd_serve.cpp)
 target_include_directories(ponyx_cli PRIVATE src)
 set_target_properties(ponyx_cli PROPERTIES OUTPUT_NAME ponyx
   # an installed ponyx finds its libraries from any prefix
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-target_link_libraries(ponyx_cli PRIVATE ponyx::lab CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(ponyx_cli PRIVATE ponyx::lab CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::HTTPLIB)
+# The page of `ponyx serve`, embedded (re-read when it changes).
+file(READ src/cli/serve/index.html PONYX_SERVE_PAGE)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS src/cli/serve/index.html)
+configure_file(src/cli/serve/page.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cli/serve_page.hpp @ONLY)
+target_include_directories(ponyx_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_options(ponyx_cli PRIVATE ${PONYX_WARN_FLAGS})
 
 # --- install + CMake package (find_package(ponyx) -> ponyx::ponyx, ponyx::lab)

@@ -101,6 +101,7 @@ Command add_paper_claims(CLI::App& app);
 Command add_compare(CLI::App& app);
 Command add_merge(CLI::App& app);
 Command add_graph(CLI::App& app);
+Command add_serve(CLI::App& app);
 
 }  // namespace ponyx::cli
 
