@@ -47,10 +47,19 @@ struct Batch_outcome {
     failed,     ///< `error` is the message of the batch error line
     unfinished  ///< the deadline passed or the solve was cancelled first
   };
+  /// The kind of a failure, for callers that raise it again.
+  enum class Error_kind {
+    none,
+    input,        ///< Input_error
+    unsupported,  ///< Unsupported_error
+    budget,       ///< Budget_error
+    internal      ///< anything else ("internal error: ..." messages)
+  };
   Status status = Status::unfinished;
   Instance instance;
   Result result;
   std::string error;
+  Error_kind error_kind = Error_kind::none;
 };
 /// Parses and solves one JSON instance text with options.method,
 /// options.solve and options.limits, catching what a batch line catches.

@@ -51,6 +51,7 @@ Batch_outcome solve_text(const std::string& text, const Batch_options& o) {
     if (text.find_first_not_of(" \t\r") == std::string::npos) {
       r.status = Batch_outcome::Status::failed;
       r.error = "empty line";
+      r.error_kind = Batch_outcome::Error_kind::input;
       return r;
     }
     r.instance = parse_instance(text, o.limits);
@@ -60,12 +61,21 @@ Batch_outcome solve_text(const std::string& text, const Batch_options& o) {
   } catch (const Deadline_error&) {
     r.status = Batch_outcome::Status::unfinished;
     return r;
+  } catch (const Budget_error& e) {
+    r.error = e.what();
+    r.error_kind = Batch_outcome::Error_kind::budget;
+  } catch (const Unsupported_error& e) {
+    r.error = e.what();
+    r.error_kind = Batch_outcome::Error_kind::unsupported;
   } catch (const Input_error& e) {
     r.error = e.what();
+    r.error_kind = Batch_outcome::Error_kind::input;
   } catch (const std::bad_alloc&) {
     r.error = "internal error: out of memory";
+    r.error_kind = Batch_outcome::Error_kind::internal;
   } catch (const std::exception& e) {
     r.error = std::string("internal error: ") + e.what();
+    r.error_kind = Batch_outcome::Error_kind::internal;
   }
   r.status = Batch_outcome::Status::failed;
   r.instance = Instance{};

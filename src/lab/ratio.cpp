@@ -13,6 +13,9 @@
 namespace ponyx {
 
 Ratio_result competitive_ratio(const Instance& in, const Solve_options& options) {
+  if (options.bits < 1 || options.bits > 9998)
+    throw Input_error("--bits: ratio takes 1 to 9998 (its two solves use bits + 2), got " +
+                      std::to_string(options.bits));
   if (in.source == in.destination)
     throw Input_error("ratio: undefined when source = destination (both times are 0)");
   Solve_options finer = options;

@@ -25,7 +25,9 @@
 
 #include <atomic>
 #include <chrono>
+#include <cfloat>
 #include <cmath>
+#include <cstring>
 #include <condition_variable>
 #include <exception>
 #include <fstream>
@@ -126,7 +128,9 @@ Solve_options solve_options(const Options& o) {
   s.statistics = o.statistics;
   if (!(o.gap >= 1e-30 && o.gap <= 0.5)) throw Input_error("--gap: expected a number from 1e-30 to 0.5");
   s.exact.gap = o.gap;
+  if (o.max_nodes > 4000000000u) throw Input_error("--max-nodes: must be between 1 and 4000000000");
   if (o.max_nodes) s.exact.max_nodes = s.grid.max_nodes = o.max_nodes;
+  if (o.neighbours != 4 && o.neighbours != 8) throw Input_error("--neighbours: must be 4 or 8");
   std::string why;
   if (!parse_rational(o.epsilon, s.grid.epsilon_prime, why) || s.grid.epsilon_prime <= 0)
     throw Input_error("--epsilon: expected a positive number, got '" + o.epsilon + "'");
@@ -144,11 +148,6 @@ Method method_of(const std::string& name) {
   } catch (const Input_error&) {
     throw Input_error("--method: unknown method '" + name + "' (expected auto, two-robot, exact, grid or online)");
   }
-}
-
-/// Searches that may run for seconds go to a worker thread (interruptible).
-bool long_running(Method m, std::size_t robots) {
-  return m == Method::exact || m == Method::grid || (m == Method::automatic && robots >= 3);
 }
 
 Options options_from(const py::kwargs& kw) {
@@ -171,13 +170,16 @@ Options options_from(const py::kwargs& kw) {
 }
 
 // Outward rounding of an exact bound to a double.
+// (beyond the double range: the largest double below, infinity above)
 double down(const Rational& q) {
   double d = to_nearest_double(q);
+  if (std::isinf(d) && d > 0) return DBL_MAX;
   if (std::isfinite(d) && exact_rational(d) > q) d = std::nextafter(d, -INFINITY);
   return d;
 }
 double up(const Rational& q) {
   double d = to_nearest_double(q);
+  if (std::isinf(d) && d < 0) return -DBL_MAX;
   if (std::isfinite(d) && exact_rational(d) < q) d = std::nextafter(d, INFINITY);
   return d;
 }
@@ -197,21 +199,29 @@ PYBIND11_MODULE(_ponyx, m) {
   static py::exception<Budget_error> budget_error(m, "BudgetError", unsupported_error.ptr());
   static py::exception<Deadline_error> deadline_error(m, "DeadlineError", budget_error.ptr());
   static py::exception<Internal_error> internal_error(m, "InternalError", PyExc_RuntimeError);
+  // Messages may quote input bytes that are no UTF-8: shown as \xHH, as
+  // the command line's batch writes them.
   py::register_exception_translator([](std::exception_ptr p) {
+    const auto raise = [](PyObject* type, const char* what) {
+      PyObject* text = PyUnicode_DecodeUTF8(what, static_cast<Py_ssize_t>(std::strlen(what)), "backslashreplace");
+      if (!text) return;  // the decoding error stays set
+      PyErr_SetObject(type, text);
+      Py_DECREF(text);
+    };
     try {
       if (p) std::rethrow_exception(p);
     } catch (const Cancelled_error& e) {
-      PyErr_SetString(PyExc_KeyboardInterrupt, e.what());
+      raise(PyExc_KeyboardInterrupt, e.what());
     } catch (const Deadline_error& e) {
-      deadline_error(e.what());
+      raise(deadline_error.ptr(), e.what());
     } catch (const Budget_error& e) {
-      budget_error(e.what());
+      raise(budget_error.ptr(), e.what());
     } catch (const Unsupported_error& e) {
-      unsupported_error(e.what());
+      raise(unsupported_error.ptr(), e.what());
     } catch (const Input_error& e) {
-      input_error(e.what());
+      raise(input_error.ptr(), e.what());
     } catch (const Internal_error& e) {
-      internal_error(e.what());
+      raise(internal_error.ptr(), e.what());
     }
   });
 
@@ -236,18 +246,17 @@ PYBIND11_MODULE(_ponyx, m) {
     const Options o = options_from(kw);
     const Method method = method_of(o.method);
     Solve_options so = solve_options(o);
-    Instance instance;
-    {
-      py::gil_scoped_release release;
-      instance = parse_instance(text);
-    }
-    return interruptible(long_running(method, instance.robots.size()),
-                         [&](const std::atomic<bool>* cancel) {
-                           so.cancel = cancel;
-                           Solution s{std::move(instance), {}};
-                           s.result = solve(s.instance, method, so);
-                           return s;
-                         });
+    // Parsing a large instance and the searches take long: interruptible.
+    // (The two-robot and online solvers do not read the cancel flag: a
+    // solve of theirs that runs long is waited for.)
+    const bool long_running = method == Method::exact || method == Method::grid || method == Method::automatic ||
+                              text.size() > (1u << 16);
+    return interruptible(long_running, [&](const std::atomic<bool>* cancel) {
+      so.cancel = cancel;
+      Solution s{parse_instance(text), {}};
+      s.result = solve(s.instance, method, so);
+      return s;
+    });
   });
 
   // Outcomes in input order: a Solution, an error message (str), or None
@@ -266,8 +275,16 @@ PYBIND11_MODULE(_ponyx, m) {
     for (Batch_outcome& b : out) {
       if (b.status == Batch_outcome::Status::solved)
         list.append(py::cast(Solution{std::move(b.instance), std::move(b.result)}));
-      else if (b.status == Batch_outcome::Status::failed)
-        list.append(py::str(b.error));
+      else if (b.status == Batch_outcome::Status::failed) {
+        const char* kind = b.error_kind == Batch_outcome::Error_kind::budget        ? "budget"
+                           : b.error_kind == Batch_outcome::Error_kind::unsupported ? "unsupported"
+                           : b.error_kind == Batch_outcome::Error_kind::internal    ? "internal"
+                                                                                    : "input";
+        py::object message = py::reinterpret_steal<py::object>(
+            PyUnicode_DecodeUTF8(b.error.data(), static_cast<Py_ssize_t>(b.error.size()), "backslashreplace"));
+        if (!message) throw py::error_already_set();
+        list.append(py::make_tuple(kind, message));
+      }
       else
         list.append(py::none());
     }
@@ -320,14 +337,9 @@ PYBIND11_MODULE(_ponyx, m) {
   m.def("ratio", [](const std::string& text, const py::kwargs& kw) {
     const Options o = options_from(kw);
     Solve_options so = solve_options(o);
-    Instance instance;
-    {
-      py::gil_scoped_release release;
-      instance = parse_instance(text);
-    }
-    return interruptible(instance.robots.size() >= 3, [&](const std::atomic<bool>* cancel) {
+    return interruptible(true, [&](const std::atomic<bool>* cancel) {
       so.cancel = cancel;
-      const Ratio_result r = competitive_ratio(instance, so);
+      const Ratio_result r = competitive_ratio(parse_instance(text), so);
       return std::make_pair(to_json(r, -1), to_json(r, 2));
     });
   });

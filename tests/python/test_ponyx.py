@@ -360,3 +360,118 @@ def test_svg_and_matplotlib():
     assert len([l for l in ax.get_lines() if l.get_label().endswith("carries")]) == 2
     g = ponyx.solve(ex, "grid", epsilon=1)
     assert ponyx.plot(g).get_lines()
+
+
+# ------------------------------------ defects found by an adversarial review
+
+THREE = {"source": [0, 0], "destination": [4, 1], "robots": [
+    {"id": "a", "position": [0, 0], "speed": 1}, {"id": "b", "position": [1, 1], "speed": 2},
+    {"id": "c", "position": [3, -1], "speed": 3}]}
+
+
+def test_ratio_checks_bits():
+    for bits in (0, -1, 9999, 2 ** 27, 2 ** 31 - 1):
+        with pytest.raises(ponyx.InputError, match="--bits"):
+            ponyx.ratio(THREE, bits=bits)
+    assert ponyx.ratio(THREE, bits=9998).ratio.lower > 1
+    p = cli("ratio", "-", "--bits", "9999", stdin=json.dumps(THREE))
+    assert p.returncode == 2 and "9998" in p.stderr
+
+
+def test_messages_with_bytes_that_are_no_utf8():
+    for text in ['{"id": \u00e9}', b"\xff\xfe"]:
+        with pytest.raises(ponyx.InputError) as e:
+            ponyx.solve(text)
+        assert str(e.value).startswith("input: malformed JSON")
+    r = ponyx.batch(['{"id": \u00e9}', os.path.join(DATA, "instances", "example-4-2.json")])
+    assert isinstance(r[0], ponyx.Failure) and "\\x" in r[0].message and isinstance(r[1], ponyx.Result)
+    p = cli("batch", stdin='{"id": \u00e9}\n')
+    assert json.loads(p.stdout)["error"] == r[0].message
+
+
+def test_one_bad_entry_does_not_stop_a_batch():
+    ex = os.path.join(DATA, "instances", "example-4-2.json")
+    r = ponyx.batch([ex, "missing.json", 42, ex])
+    assert [type(x).__name__ for x in r] == ["Result", "Failure", "Failure", "Result"]
+    assert "cannot open 'missing.json'" in r[1].message and r[1].line == 2
+    a = ponyx.batch_values([ex, 42])
+    assert list(a["status"]) == [0, 1]
+    with pytest.raises(TypeError, match="instances"):
+        ponyx.batch(ex)
+    with pytest.raises(ponyx.UnsupportedError, match="instance 1: "):
+        ponyx.batch([THREE], "two-robot", errors="raise")
+
+
+def test_big_numbers_both_ways():
+    # outputs beyond Python's 4300-digit int(str) limit are read exactly
+    from ponyx import _exact
+    big = "7" * 9000
+    pieces = int(big[:3000]) * 10 ** 6000 + int(big[3000:6000]) * 10 ** 3000 + int(big[6000:])
+    assert _exact(big + "/3") == Fraction(pieces, 3)
+    assert _exact("-1.25e-400") == Fraction(-125, 10 ** 402)
+    assert _exact("3.5e399") == Fraction(35 * 10 ** 398)
+    # inputs beyond the parser's limits are refused fast, naming the field
+    t = time.monotonic()
+    for bad in ("1e-100000000", "9" * 1001):
+        with pytest.raises(ponyx.InputError, match="robot 'a': position"):
+            ponyx.Robot("a", (bad, 0), 1)
+    with pytest.raises(ponyx.InputError, match="--epsilon"):
+        ponyx.solve(THREE, "grid", epsilon="1e-100000000")
+    with pytest.raises(ponyx.InputError, match=r"robots\[0\]\.speed: more than"):
+        ponyx.solve({"source": [0, 0], "destination": [1, 0], "robots": [{"id": "a", "position": [0, 0], "speed": 10 ** 5000}]})
+    assert time.monotonic() - t < 1
+
+
+def test_batch_values_stay_enclosures_beyond_the_double_range():
+    a = ponyx.batch_values([{"source": [0, 0], "destination": ["1e400", 0],
+                             "robots": [{"id": "a", "position": [0, 0], "speed": 1}]}])
+    assert a["status"][0] == 0 and a["lower"][0] <= 1.7976931348623157e308 and a["upper"][0] == float("inf")
+
+
+def test_option_types_and_ranges():
+    ex = os.path.join(DATA, "instances", "example-4-2.json")
+    for kw in ({"bits": 2 ** 31}, {"max_nodes": -1}, {"max_nodes": 2 ** 70}, {"max_nodes": 0}, {"neighbours": 5},
+               {"gap": 1e30}, {"timeout": 1e30}, {"gap": float("nan")}):
+        with pytest.raises(ponyx.InputError):
+            ponyx.solve(ex, **kw)
+    for kw in ({"max_nodes": 1.5}, {"max_nodes": True}, {"neighbours": "4"}, {"gap": "abc"}, {"timeout": True},
+               {"statistics": "no"}, {"bits": 1.5}):
+        with pytest.raises(TypeError):
+            ponyx.solve(ex, **kw)
+    with pytest.raises(TypeError):
+        ponyx.batch([ex], threads=1.5)
+    with pytest.raises(ponyx.InputError, match="single-robot"):
+        ponyx.solve(ex, ponyx.Method.SINGLE_ROBOT)
+
+
+def test_ids_are_never_made_strings():
+    for bad in (1.5, Fraction(3, 2), float("nan")):
+        with pytest.raises(ponyx.InputError, match=r"robots\[0\]\.id: expected a string"):
+            ponyx.solve({"source": [0, 0], "destination": [1, 0], "robots": [{"id": bad, "position": [0, 0], "speed": 1}]})
+
+
+def test_numpy_numbers_are_exact_inputs():
+    import numpy as np
+    r = ponyx.solve({"source": np.array([0, 0]), "destination": [np.int64(1), np.float64(0)],
+                     "robots": [{"id": "a", "position": np.array([0.5, 0.0]), "speed": np.float32(0.5)}]})
+    assert r.delivery_time.lower == (Fraction(1, 2) + 1) / Fraction(0.5)
+    assert ponyx.Robot("a", np.array([1, 2]), np.int32(3)).position == (1, 2)
+
+
+def test_fast_delivery_checks_its_arguments():
+    with pytest.raises(TypeError):
+        ponyx.fast_delivery(3, [(0, 1, 1), (1, 2, 1)], [("a", 0.7, 1)], 0, 2)
+    with pytest.raises(ponyx.InputError, match=r"agents\[0\]\.id"):
+        ponyx.fast_delivery(3, [(0, 1, 1), (1, 2, 1)], [(None, 0, 1)], 0, 2)
+    with pytest.raises(ponyx.InputError):
+        ponyx.fast_delivery(3, [(0, 1, 1)], [("a", -1, 1)], 0, 2)
+    d = ponyx.fast_delivery(3, [(0, 1, 1)], [("a", 0, 1)], 0, 2)  # 2 cannot be reached
+    assert not d.reachable and d.time is None
+
+
+def test_type_stub_enums_have_values():
+    stub = open(os.path.join(os.path.dirname(ponyx.__file__), "__init__.pyi")).read()
+    for m in ponyx.Method:
+        assert f'{m.name} = "{m.value}"' in stub
+    for c in ponyx.Case:
+        assert f'{c.name} = "{c.value}"' in stub

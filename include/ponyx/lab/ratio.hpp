@@ -24,6 +24,7 @@ struct Ratio_result {
 /// n = 2, the exact n-robot bounds for n >= 3). Throws Input_error when
 /// S = D (the ratio 0/0 is undefined). The ratio is enclosed by
 /// [on.lower / opt.upper, on.upper / opt.lower], exact rational arithmetic.
+/// options.bits: 1 to 9998 (the two solves use bits + 2), else Input_error.
 Ratio_result competitive_ratio(const Instance& instance, const Solve_options& options = {});
 
 struct Worst_case_options {

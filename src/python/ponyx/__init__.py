@@ -20,12 +20,14 @@ not 1/10): pass ``"0.1"`` or ``Fraction(1, 10)`` to mean a tenth.
 from __future__ import annotations
 
 import json
+import operator
 import os
+import re
 from dataclasses import dataclass, field
 from decimal import Decimal
 from enum import Enum
 from fractions import Fraction
-from numbers import Rational as _Rational
+from numbers import Integral as _Integral, Rational as _Rational, Real as _Real
 from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple, Union
 
 from . import _ponyx
@@ -97,28 +99,74 @@ class Case(str, Enum):
 
 Exact = Union[int, Fraction, Decimal, str, float]
 
+#: The parser's limits on an input number (docs/cli.md "Exact numbers").
+_MAX_CHARS, _MAX_EXPONENT = 1000, 1000
+_DECIMAL = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?")
+_FRACTION = re.compile(r"[+-]?\d+/\d+")
+
+
+def _big_int(digits: str) -> int:
+    """int(digits) for any length (Python's int(str) stops at 4300 digits)."""
+    if len(digits) <= 4000:
+        return int(digits)
+    half = len(digits) // 2
+    return _big_int(digits[:-half]) * 10 ** half + _big_int(digits[-half:])
+
+
+def _exact(text: str) -> Fraction:
+    """An exact number as ponyx writes it (decimal, exponent form or p/q)."""
+    if "/" in text:
+        p, q = text.split("/")
+        return Fraction(_big_int(p.lstrip("-")) * (-1 if p.startswith("-") else 1), _big_int(q))
+    sign = -1 if text.startswith("-") else 1
+    t = text.lstrip("+-")
+    mantissa, _, exponent = t.replace("E", "e").partition("e")
+    whole, _, frac = mantissa.partition(".")
+    e = (int(exponent) if exponent else 0) - len(frac)
+    n = _big_int((whole + frac) or "0")
+    return sign * (Fraction(n * 10 ** e) if e >= 0 else Fraction(n, 10 ** -e))
+
 
 def _fraction(x: Any, name: str) -> Fraction:
     """The exact value of an input number (a float: its binary value)."""
     if isinstance(x, bool):
         raise InputError(f"{name}: expected a number, got a boolean")
-    if isinstance(x, (int, Fraction)):
+    if isinstance(x, _Integral):
+        x = operator.index(x)
+        if x.bit_length() > 3 * _MAX_CHARS:
+            raise InputError(f"{name}: more than {_MAX_CHARS} digits")
         return Fraction(x)
+    if isinstance(x, Fraction):
+        return x
     if isinstance(x, _Rational):
         return Fraction(x.numerator, x.denominator)
-    if isinstance(x, float):
-        if x != x or x in (float("inf"), float("-inf")):
-            raise InputError(f"{name}: must be finite, got {x!r}")
-        return Fraction(x)
     if isinstance(x, Decimal):
         if not x.is_finite():
             raise InputError(f"{name}: must be finite, got {x!r}")
+        t = x.as_tuple()
+        if len(t.digits) > _MAX_CHARS or abs(t.exponent + len(t.digits)) > _MAX_EXPONENT:
+            raise InputError(f"{name}: exponent beyond +-{_MAX_EXPONENT} or more than {_MAX_CHARS} digits")
         return Fraction(x)
+    if isinstance(x, _Real):  # float, NumPy floats: the exact binary value
+        f = float(x)
+        if f != f or f in (float("inf"), float("-inf")):
+            raise InputError(f"{name}: must be finite, got {x!r}")
+        return Fraction(f)
     if isinstance(x, str):
-        try:
-            return Fraction(x.strip())
-        except (ValueError, ZeroDivisionError):
-            raise InputError(f"{name}: expected a decimal or p/q, got {x!r}") from None
+        t = x.strip()
+        if len(t) > _MAX_CHARS:
+            raise InputError(f"{name}: more than {_MAX_CHARS} characters")
+        if _FRACTION.fullmatch(t):
+            p, q = t.split("/")
+            if int(q) == 0:
+                raise InputError(f"{name}: zero denominator in {x!r}")
+            return Fraction(int(p), int(q))
+        m = _DECIMAL.fullmatch(t)
+        if not m:
+            raise InputError(f"{name}: expected a decimal or p/q, got {x!r}")
+        if m.group(2) and abs(int(m.group(2)[1:])) > _MAX_EXPONENT:
+            raise InputError(f"{name}: exponent beyond +-{_MAX_EXPONENT}")
+        return _exact(t)
     raise InputError(f"{name}: expected a number, got {type(x).__name__}")
 
 
@@ -127,27 +175,41 @@ def _exact_string(q: Fraction) -> str:
 
 
 def _point(p: Any, name: str) -> Tuple[Fraction, Fraction]:
-    if isinstance(p, (str, bytes)) or not isinstance(p, Sequence) or len(p) != 2:
+    if hasattr(p, "tolist"):  # a NumPy array
+        p = p.tolist()
+    if isinstance(p, (str, bytes, dict)) or not isinstance(p, (Sequence, tuple)) or len(p) != 2:
         raise InputError(f"{name}: expected a point [x, y]")
     return (_fraction(p[0], name + "[0]"), _fraction(p[1], name + "[1]"))
 
 
-def _jsonable(v: Any) -> Any:
-    """A dict instance's numbers as exact JSON: floats by their binary value."""
+def _jsonable(v: Any, path: str = "") -> Any:
+    """A dict instance as exact JSON: numbers by their exact value (floats by
+    their binary value), named by their field when they cannot be."""
+    if hasattr(v, "tolist") and not isinstance(v, (str, bytes)):  # NumPy arrays and scalars
+        v = v.tolist()
     if isinstance(v, dict):
-        return {k: _jsonable(x) for k, x in v.items()}
+        out = {}
+        for k, x in v.items():
+            field_path = f"{path}.{k}" if path else str(k)
+            if k == "id" and not isinstance(x, str):  # never made a string here
+                if isinstance(x, (bool, type(None), list, dict, int)):
+                    out[k] = x  # the parser names it
+                    continue
+                raise InputError(f"{field_path}: expected a string")
+            out[k] = _jsonable(x, field_path)
+        return out
     if isinstance(v, (list, tuple)):
-        return [_jsonable(x) for x in v]
-    if isinstance(v, bool) or v is None or isinstance(v, (str, int)):
+        return [_jsonable(x, f"{path}[{i}]") for i, x in enumerate(v)]
+    if isinstance(v, bool) or v is None or isinstance(v, str):
         return v
     if isinstance(v, float):
         if v != v or v in (float("inf"), float("-inf")):
             return repr(v)  # the parser names the field and refuses it
         return _exact_string(Fraction(v))
-    if isinstance(v, (Fraction, Decimal)) or isinstance(v, _Rational):
+    if isinstance(v, (int, Fraction, Decimal, _Rational)):
         if isinstance(v, Decimal) and not v.is_finite():
             return str(v)
-        return _exact_string(Fraction(v))
+        return _exact_string(_fraction(v, path or "input"))
     return v  # left for the parser to name
 
 
@@ -190,7 +252,7 @@ class Instance:
     @staticmethod
     def from_dict(d: Dict[str, Any]) -> "Instance":
         return Instance(d["source"], d["destination"],
-                        [Robot(r["id"], r["position"], r["speed"]) for r in d["robots"]])
+                        [Robot(r.get("id", f"r{i}"), r["position"], r["speed"]) for i, r in enumerate(d["robots"])])
 
     @staticmethod
     def load(path: Union[str, os.PathLike]) -> "Instance":
@@ -249,8 +311,9 @@ class CertifiedNumber:
         alg = None
         if a is not None:
             lo, hi = a["isolating_interval"]
-            alg = Algebraic(tuple(int(c) for c in a["polynomial"]), (Fraction(lo), Fraction(hi)))
-        return CertifiedNumber(Fraction(d["lower"]), Fraction(d["upper"]), d.get("value"), alg)
+            alg = Algebraic(tuple(_big_int(c.lstrip("-")) * (-1 if c.startswith("-") else 1)
+                                  for c in a["polynomial"]), (_exact(lo), _exact(hi)))
+        return CertifiedNumber(_exact(d["lower"]), _exact(d["upper"]), d.get("value"), alg)
 
     @property
     def exact(self) -> bool:
@@ -338,7 +401,7 @@ class Result:
         self.relative_gap: Optional[float] = data.get("relative_gap")
         self.guarantee: Optional[str] = data.get("guarantee")
         self.trajectories: List[Trajectory] = [
-            Trajectory(t["robot"], tuple(Waypoint(Fraction(w["x"]), Fraction(w["y"]),
+            Trajectory(t["robot"], tuple(Waypoint(_exact(w["x"]), _exact(w["y"]),
                                                   CertifiedNumber._from(w["time"])) for w in t["waypoints"]))
             for t in data.get("trajectories", [])]
         self.statistics: Dict[str, int] = dict(data.get("statistics", {}))
@@ -417,20 +480,55 @@ class WorstCase:
 
 # ---------------------------------------------------------------- solving --
 
+def _int_option(name: str, v: Any, lo: int, hi: int) -> int:
+    if isinstance(v, bool) or not isinstance(v, _Integral):
+        raise TypeError(f"{name}: expected an int, got {type(v).__name__}")
+    v = operator.index(v)
+    if not lo <= v <= hi:
+        raise InputError(f"{name}: must be between {lo} and {hi}, got {v}")
+    return v
+
+
+def _real_option(name: str, v: Any) -> float:
+    if isinstance(v, bool) or not isinstance(v, _Real):
+        raise TypeError(f"{name}: expected a number, got {type(v).__name__}")
+    v = float(v)
+    if v != v or v in (float("inf"), float("-inf")):
+        raise InputError(f"{name}: expected a finite number, got {v}")
+    return v
+
+
 def _options(method: Union[str, Method], bits: int, algebraic: str, statistics: bool, gap: float,
              max_nodes: Optional[int], epsilon: Exact, neighbours: int, timeout: Optional[float]) -> Dict[str, Any]:
-    if isinstance(bits, bool) or not isinstance(bits, int):
-        raise TypeError("bits: expected an int")
+    m = method.value if isinstance(method, Method) else method
+    if not isinstance(m, str):
+        raise TypeError(f"method: expected a str or ponyx.Method, got {type(method).__name__}")
+    if m == "single-robot":
+        raise InputError("--method: single-robot is what auto does with one robot (pass auto)")
+    if not isinstance(statistics, bool):
+        raise TypeError(f"statistics: expected a bool, got {type(statistics).__name__}")
+    if not isinstance(algebraic, str):
+        raise TypeError(f"algebraic: expected a str, got {type(algebraic).__name__}")
+    try:
+        eps = _exact_string(_fraction(epsilon, "--epsilon"))
+    except InputError:
+        raise InputError(f"--epsilon: expected a positive number, got {str(epsilon)!r}") from None
+    t = None if timeout is None else _real_option("timeout", timeout)
+    if t is not None and not 0 <= t <= 1e7:
+        raise InputError(f"--timeout: expected seconds from 0 to 10^7, got {t}")
+    g = _real_option("gap", gap)
+    if not 1e-30 <= g <= 0.5:
+        raise InputError(f"--gap: expected a number from 1e-30 to 0.5, got {g}")
     return {
-        "method": str(method.value if isinstance(method, Method) else method),
-        "bits": bits,
-        "algebraic": str(algebraic),
-        "statistics": bool(statistics),
-        "gap": float(gap),
-        "max_nodes": None if max_nodes is None else int(max_nodes),
-        "epsilon": _exact_string(_fraction(epsilon, "--epsilon")),
-        "neighbours": int(neighbours),
-        "timeout": None if timeout is None else float(timeout),
+        "method": m,
+        "bits": _int_option("--bits", bits, 1, 10000),
+        "algebraic": algebraic,
+        "statistics": statistics,
+        "gap": g,
+        "max_nodes": None if max_nodes is None else _int_option("--max-nodes", max_nodes, 1, 4000000000),
+        "epsilon": eps,
+        "neighbours": _int_option("--neighbours", neighbours, 4, 8),
+        "timeout": t,
     }
 
 
@@ -462,12 +560,24 @@ def online(instance: InstanceLike, *, bits: int = 64, algebraic: str = "none",
     return solve(instance, "online", bits=bits, algebraic=algebraic, timeout=timeout)
 
 
-def _texts(instances: Iterable[InstanceLike]) -> List[Union[str, bytes]]:
-    out = []
-    for x in instances:
-        t = _instance_text(x)
-        out.append(t)
-    return out
+def _texts(instances: Iterable[InstanceLike]) -> Tuple[List[Union[str, bytes]], Dict[int, BaseException]]:
+    """The texts of a batch; an entry that cannot be made one is kept aside
+    (its index -> the error) and solved as an empty line in its place."""
+    if isinstance(instances, (str, bytes, dict, Instance, os.PathLike)):
+        raise TypeError("instances: expected a list (an iterable) of instances, got one "
+                        f"{type(instances).__name__}")
+    out: List[Union[str, bytes]] = []
+    failed: Dict[int, BaseException] = {}
+    for i, x in enumerate(instances):
+        try:
+            out.append(_instance_text(x))
+        except (InputError, TypeError, ValueError) as e:
+            failed[i] = e
+            out.append("")
+    return out, failed
+
+
+_KINDS = {"input": InputError, "unsupported": UnsupportedError, "budget": BudgetError, "internal": InternalError}
 
 
 def batch(instances: Iterable[InstanceLike], method: Union[str, Method] = "auto", *, threads: int = 0,
@@ -475,20 +585,27 @@ def batch(instances: Iterable[InstanceLike], method: Union[str, Method] = "auto"
           gap: float = 1e-9, max_nodes: Optional[int] = None, epsilon: Exact = "1/10",
           neighbours: int = 4, timeout: Optional[float] = None) -> List[Union[Result, Failure]]:
     """Solves many instances on ``threads`` threads (0: all cores), results in
-    input order, like ``ponyx batch``. An instance that fails gives a
-    :class:`Failure` (``errors="return"``) or raises (``errors="raise"``).
-    ``timeout`` bounds the whole run: what is not finished is a Failure with
-    ``finished=False``."""
+    input order, like ``ponyx batch``. An instance that fails (also one that
+    cannot be read or converted here) gives a :class:`Failure`
+    (``errors="return"``) or raises its error, named with its 1-based place
+    (``errors="raise"``). ``timeout`` bounds the whole run: what is not
+    finished is a Failure with ``finished=False``."""
     if errors not in ("return", "raise"):
         raise ValueError("errors: expected 'return' or 'raise'")
     o = _options(method, bits, algebraic, statistics, gap, max_nodes, epsilon, neighbours, timeout)
-    texts = _texts(instances)
+    texts, failed = _texts(instances)
     out: List[Union[Result, Failure]] = []
     for i, r in enumerate(_ponyx.batch(texts, _threads(threads), **o), start=1):
-        if isinstance(r, str):
+        if i - 1 in failed:
+            e = failed[i - 1]
             if errors == "raise":
-                raise InputError(f"instance {i}: {r}")
-            out.append(Failure(i, r))
+                raise type(e)(f"instance {i}: {e}") from e
+            out.append(Failure(i, str(e)))
+        elif isinstance(r, tuple):
+            kind, message = r
+            if errors == "raise":
+                raise _KINDS[kind](f"instance {i}: {message}")
+            out.append(Failure(i, message))
         elif r is None:
             if errors == "raise":
                 raise DeadlineError(f"instance {i}: time limit exceeded (--timeout)")
@@ -499,9 +616,7 @@ def batch(instances: Iterable[InstanceLike], method: Union[str, Method] = "auto"
 
 
 def _threads(threads: int) -> int:
-    if isinstance(threads, bool) or not isinstance(threads, int) or not 0 <= threads <= 1024:
-        raise InputError(f"--threads: expected 0..1024, got {threads!r}")
-    return threads
+    return _int_option("--threads", threads, 0, 1024)
 
 
 def batch_values(instances: Iterable[InstanceLike], method: Union[str, Method] = "auto", *,
@@ -511,10 +626,13 @@ def batch_values(instances: Iterable[InstanceLike], method: Union[str, Method] =
     fields ``value``, ``lower``, ``upper`` (float64; lower and upper rounded
     outward from the certified bounds, so ``lower <= T <= upper`` still holds)
     and ``status`` (0 solved, 1 failed, 2 not finished before the timeout;
-    NaN values then). Memory: the array, not the results."""
+    NaN values then). No results are kept (the instance texts are)."""
     import numpy as np
     o = _options(method, bits, "none", False, gap, max_nodes, epsilon, neighbours, timeout)
-    value, lower, upper, status = _ponyx.batch_values(_texts(instances), _threads(threads), **o)
+    texts, failed = _texts(instances)
+    value, lower, upper, status = _ponyx.batch_values(texts, _threads(threads), **o)
+    for i in failed:
+        status[i] = 1
     a = np.empty(len(value), dtype=[("value", "f8"), ("lower", "f8"), ("upper", "f8"), ("status", "i1")])
     a["value"], a["lower"], a["upper"], a["status"] = value, lower, upper, status
     return a
@@ -524,6 +642,7 @@ def ratio(instance: InstanceLike, *, bits: int = 64, timeout: Optional[float] = 
     """The certified competitive ratio T_online / T_opt (``ponyx ratio``)."""
     o = _options("auto", bits, "none", False, 1e-9, None, "1/10", 4, timeout)
     del o["method"], o["algebraic"]
+    _int_option("--bits", bits, 1, 9998)
     compact, indented = _ponyx.ratio(_instance_text(instance), **o)
     d = json.loads(compact)
     return RatioResult(CertifiedNumber._from(d["ratio"]), Result(d["online"]), Result(d["optimum"]),
@@ -543,7 +662,7 @@ class GraphDelivery:
     """Earliest delivery on a graph (Carvalho, Erlebach, Papadopoulos):
     exact times as Fractions; ``chain`` lists agent indices."""
     reachable: bool
-    time: Fraction
+    time: Optional[Fraction]  #: None when the target cannot be reached
     chain: Tuple[int, ...]
     handovers: Tuple[Dict[str, Any], ...]
     legs: Tuple[Dict[str, Any], ...]
@@ -557,18 +676,25 @@ def fast_delivery(nodes: int, edges: Iterable[Tuple[int, int, Exact]],
     ``(id, start node, speed[, release time])`` carry a package from node
     ``source`` to node ``target``, handing it over at nodes or (by default)
     inside edges. Times are exact rationals."""
-    es = [(int(u), int(v), _exact_string(_fraction(l, f"edges[{i}].length")))
+    big = 2 ** 62
+    node = lambda name, v: _int_option(name, v, 0, big)
+    es = [(node(f"edges[{i}][0]", u), node(f"edges[{i}][1]", v), _exact_string(_fraction(l, f"edges[{i}].length")))
           for i, (u, v, l) in enumerate(edges)]
     ags = []
     for i, a in enumerate(agents):
         a = tuple(a)
+        if not 3 <= len(a) <= 4:
+            raise InputError(f"agents[{i}]: expected (id, start, speed[, release])")
+        if not isinstance(a[0], str) or not a[0]:
+            raise InputError(f"agents[{i}].id: expected a non-empty string")
         release = a[3] if len(a) > 3 else 0
-        ags.append((str(a[0]), int(a[1]), _exact_string(_fraction(a[2], f"agents[{i}].speed")),
+        ags.append((a[0], node(f"agents[{i}].start", a[1]), _exact_string(_fraction(a[2], f"agents[{i}].speed")),
                     _exact_string(_fraction(release, f"agents[{i}].release"))))
-    d = _ponyx.fast_delivery(int(nodes), es, ags, int(source), int(target), bool(inside_edges))
+    d = _ponyx.fast_delivery(_int_option("nodes", nodes, 1, 10 ** 8), es, ags, node("source", source),
+                             node("target", target), bool(inside_edges))
     conv = ("offset", "time", "length", "enter_offset", "exit_offset", "depart", "arrive")
-    fix = lambda e: {k: (Fraction(v) if k in conv else v) for k, v in e.items()}
-    return GraphDelivery(d["reachable"], Fraction(d["time"]), tuple(d["chain"]),
+    fix = lambda e: {k: (_exact(v) if k in conv else v) for k, v in e.items()}
+    return GraphDelivery(d["reachable"], _exact(d["time"]) if d["reachable"] else None, tuple(d["chain"]),
                          tuple(fix(h) for h in d["handovers"]), tuple(fix(l) for l in d["legs"]), d["settled"])
 
 
@@ -618,7 +744,7 @@ def graph(path: Union[str, "os.PathLike[str]"], *, agents: Union[None, str, "os.
             elif isinstance(v, dict):
                 out[k] = exact(v)
             elif k in ("length", "enter_offset", "exit_offset", "offset"):
-                out[k] = Fraction(v)
+                out[k] = _exact(v)
             else:
                 out[k] = v
         return out
@@ -628,9 +754,9 @@ def graph(path: Union[str, "os.PathLike[str]"], *, agents: Union[None, str, "os.
                        tuple(exact(l) for l in d.get("route", [])), dict(d["statistics"]), (compact, indented))
 
 
-def plot(result: Result, ax: Any = None, **kwargs: Any):
+def plot(result: Result, ax: Any = None, *, labels: bool = True, legend: bool = True):
     """Draws a result onto a Matplotlib axes (a new figure when ax is None):
     S, D, the robots, each carrier's way, the handover points. Drawing only
     (double precision). Returns the axes."""
     from .plotting import plot as _plot
-    return _plot(result, ax, **kwargs)
+    return _plot(result, ax, labels=labels, legend=legend)

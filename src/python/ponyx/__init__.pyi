@@ -20,25 +20,25 @@ class InternalError(RuntimeError): ...
 def dependency_versions() -> str: ...
 
 class Method(str, Enum):
-    AUTO: str
-    TWO_ROBOT: str
-    SINGLE_ROBOT: str
-    EXACT: str
-    GRID: str
-    ONLINE: str
+    AUTO = "auto"
+    TWO_ROBOT = "two-robot"
+    SINGLE_ROBOT = "single-robot"
+    EXACT = "exact"
+    GRID = "grid"
+    ONLINE = "online"
 
 class Case(str, Enum):
-    SOURCE_IS_DESTINATION: str
-    FAST_SOLO: str
-    SLOW_SOLO: str
-    STRAIGHT: str
-    TANGENT: str
-    SINGLE_ROBOT: str
-    SOLO: str
-    RELAY_CHAIN: str
-    ONLINE: str
-    GRID_4: str
-    GRID_8: str
+    SOURCE_IS_DESTINATION = "source-is-destination"
+    FAST_SOLO = "fast-solo"
+    SLOW_SOLO = "slow-solo"
+    STRAIGHT = "straight"
+    TANGENT = "tangent"
+    SINGLE_ROBOT = "single-robot"
+    SOLO = "solo"
+    RELAY_CHAIN = "relay-chain"
+    ONLINE = "online"
+    GRID_4 = "grid-4"
+    GRID_8 = "grid-8"
 
 Exact = Union[int, Fraction, Decimal, str, float]
 
@@ -149,7 +149,7 @@ class WorstCase:
 @dataclass(frozen=True)
 class GraphDelivery:
     reachable: bool
-    time: Fraction
+    time: Optional[Fraction]
     chain: Tuple[int, ...]
     handovers: Tuple[Dict[str, Any], ...]
     legs: Tuple[Dict[str, Any], ...]
