@@ -10,7 +10,8 @@ packages=(g++ make cmake libcgal-dev libgmp-dev libmpfr-dev libmpfi-dev libboost
           nlohmann-json3-dev libcli11-dev libgtest-dev libnlopt-cxx-dev libbenchmark-dev libtinyxml2-dev libeigen3-dev
           pkgconf python3 python3-jsonschema
           libcpp-httplib-dev pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
-          jupyter-nbconvert python3-ipykernel parallel)
+          jupyter-nbconvert python3-ipykernel parallel
+          chromium python3-websocket)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

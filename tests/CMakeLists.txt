@@ -39,6 +39,15 @@ target_compile_definitions(test_cli PRIVATE
   PONYX_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 add_dependencies(test_cli ponyx_cli)
 
+# ponyx serve over HTTP (cpp-httplib's client), against the command line.
+ponyx_test(test_serve unit test_serve.cpp)
+target_link_libraries(test_serve PRIVATE nlohmann_json::nlohmann_json PkgConfig::HTTPLIB)
+target_compile_definitions(test_serve PRIVATE
+  PONYX_CLI="$<TARGET_FILE:ponyx_cli>"
+  PONYX_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+add_dependencies(test_serve ponyx_cli)
+
+
 # A consumer built without the sanitizer runtime cannot load a sanitized
 # library: the packaging test runs in the normal build only.
 if(NOT PONYX_SANITIZE)
@@ -144,4 +153,14 @@ if(PONYX_GNU_PARALLEL)
   set_tests_properties(parallel_recipe PROPERTIES LABELS cli TIMEOUT 300)
 else()
   message(WARNING "GNU parallel not found: the parallel_recipe test is not registered")
+endif()
+
+# The explorer page in headless Chromium (Debian's chromium and
+# python3-websocket, installed by scripts/setup.sh): skipped, and shown as
+# skipped, without them. The screenshot stays in <build>/tests/browser.
+if(NOT PONYX_SANITIZE AND PONYX_PYTHON3)
+  add_test(NAME browser_explorer
+    COMMAND ${PONYX_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/browser/explorer_test.py $<TARGET_FILE:ponyx_cli>
+            ${CMAKE_CURRENT_BINARY_DIR}/browser)
+  set_tests_properties(browser_explorer PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 120 RUN_SERIAL TRUE)
 endif()
