@@ -227,3 +227,27 @@ TEST(Frame, CommonDenominatorMatchesRationalArithmetic) {
 
 }  // namespace
 }  // namespace ponyx::test
+
+#include "core/algebraic.hpp"
+
+namespace ponyx {
+namespace {
+
+// A repeated factor with coefficients beyond CGAL's table of 2000 primes:
+// its modular gcd never ended ("primes in the array exhausted"); the
+// square-free part is now taken by the subresultant gcd first. Roots of
+// (x - a)^2 (x - 1), a = 10^16000 + 7: exactly 1 and a.
+TEST(Algebraic, RepeatedFactorWithHugeCoefficientsIsIsolated) {
+  using internal::Polynomial_1;
+  CGAL::Gmpz a;
+  mpz_ui_pow_ui(a.mpz(), 10, 16000);
+  a += 7;
+  const Polynomial_1 x_minus_a(-a, CGAL::Gmpz(1)), x_minus_1(CGAL::Gmpz(-1), CGAL::Gmpz(1));
+  const auto roots = internal::real_roots(x_minus_a * x_minus_a * x_minus_1);
+  ASSERT_EQ(roots.size(), 2u);
+  EXPECT_EQ(roots[0].compare(internal::Algebraic_real_1(1)), CGAL::EQUAL);
+  EXPECT_EQ(roots[1].compare(internal::Algebraic_real_1(CGAL::Gmpq(a))), CGAL::EQUAL);
+}
+
+}  // namespace
+}  // namespace ponyx

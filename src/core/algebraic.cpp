@@ -50,10 +50,36 @@ std::vector<Integer> coefficients(const Polynomial_1& P) {
   return out;
 }
 
+namespace {
+// CGAL's modular gcd (square-free parts, root isolation) works with a table
+// of 2000 primes of about 26 bits: a gcd whose coefficients need more never
+// ends (it prints "primes in the array exhausted" and loops). That happens
+// for polynomials with a repeated factor and coefficients of tens of
+// thousands of bits (inputs whose numbers span hundreds of orders of
+// magnitude). For large polynomials the square-free part is computed here
+// with the subresultant gcd (exact, no primes); CGAL then meets only
+// square-free polynomials, whose gcd with the derivative is 1, found at the
+// first prime. Small ones keep CGAL's faster modular path. The size test:
+// the gcd's coefficients have at most about deg + log2 ||P|| bits
+// (Mignotte); 45 000 bits leave a margin.
+bool beyond_modular_gcd(const Polynomial_1& P) {
+  std::size_t bits = 0;
+  for (int i = 0; i <= P.degree(); ++i) bits = std::max(bits, mpz_sizeinbase(P[i].mpz(), 2));
+  return 2 * (bits + static_cast<std::size_t>(P.degree()) + 32) + bits > 45000;
+}
+
+Polynomial_1 square_free_part(const Polynomial_1& P) {
+  if (!beyond_modular_gcd(P)) return CGAL::Polynomial_traits_d<Polynomial_1>::Make_square_free()(P);
+  const Polynomial_1 g = CGAL::internal::gcd_utcf_UFD(P, CGAL::differentiate(P));
+  if (g.degree() <= 0) return CGAL::canonicalize(P);
+  return CGAL::canonicalize(CGAL::integral_division(CGAL::canonicalize(P), CGAL::canonicalize(g)));
+}
+}  // namespace
+
 std::vector<Algebraic_real_1> real_roots(const Polynomial_1& P) {
   if (P.is_zero()) throw Internal_error("root isolation of the zero polynomial");
   std::vector<std::pair<Algebraic_real_1, AK::Multiplicity_type>> roots;
-  AK().solve_1_object()(P, std::back_inserter(roots));
+  AK().solve_1_object()(beyond_modular_gcd(P) ? square_free_part(P) : P, std::back_inserter(roots));
   std::vector<Algebraic_real_1> out;
   for (auto& r : roots) out.push_back(r.first);
   return out;
@@ -166,7 +192,7 @@ Polynomial_1 eliminate(const Polynomial_1& P, const Polynomial_2& Q) {
   Polynomial_2 P2(pc.begin(), pc.end());
   Polynomial_1 R = CGAL::Polynomial_traits_d<Polynomial_2>::Resultant()(P2, Q);
   if (R.is_zero()) return R;
-  R = CGAL::Polynomial_traits_d<Polynomial_1>::Make_square_free()(R);
+  R = square_free_part(R);
   return R;
 }
 
@@ -174,7 +200,7 @@ Certified_number certify(const Enclosure_fn& enclose, int bits, const Polynomial
   if (P && P->is_zero()) P = nullptr;  // no usable relation: enclosure only
   Polynomial_1 square_free;
   if (P) {  // Descartes counts multiple roots with multiplicity
-    square_free = CGAL::Polynomial_traits_d<Polynomial_1>::Make_square_free()(*P);
+    square_free = square_free_part(*P);
     P = &square_free;
   }
   const mpfr_prec_t cap = static_cast<mpfr_prec_t>(16 * (bits + 64));
