@@ -109,6 +109,9 @@ def drive(ws_url, base, ponyx, out_dir):
             raise RuntimeError("the page did not load")
         time.sleep(0.05)
     first = settled()
+    drawn = js("[document.querySelectorAll('.boundary-F').length, document.querySelectorAll('.ellipse').length]")
+    if drawn != [1, 1]:
+        raise RuntimeError(f"the boundary of F and the tangent ellipse are not drawn: {drawn}")
     expected_first = cli_solve(ponyx, json.loads(js("JSON.stringify(inst)")))
     check(first, expected_first, "on load")
 
