@@ -44,6 +44,7 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS graph)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_path(MPFI_INCLUDE_DIR mpfi.h REQUIRED)
@@ -96,7 +97,8 @@ add_library(ponyx
   src/io/batch.cpp
   src/io/svg.cpp
   src/io/text.cpp
-  src/io/graph_io.cpp)
+  src/io/graph_io.cpp
+  src/io/graph_formats.cpp)
 add_library(ponyx::ponyx ALIAS ponyx)
 target_include_directories(ponyx PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -107,7 +109,7 @@ target_compile_features(ponyx PUBLIC cxx_std_17)
 target_link_libraries(ponyx
   PUBLIC gmpxx gmp
   PRIVATE CGAL::CGAL CGAL::CGAL_Core nlohmann_json::nlohmann_json ${MPFI_LIBRARY} mpfr
-          Threads::Threads Eigen3::Eigen)
+          Threads::Threads Eigen3::Eigen Boost::graph)
 
 # --- the lab: research tools above the library (float baselines, validation
 # campaigns, ratios and worst-case search, paper claims, lower bounds). NLopt

@@ -528,7 +528,7 @@ TEST(Cli, GraphCommand) {
   EXPECT_EQ(d["delivery_time"]["lower"], "1");
   EXPECT_EQ(d["handovers"][0]["edge"]["offset"], "0.5");
   // errors
-  EXPECT_EQ(run("graph " + tmp("p.gr")).err, "ponyx: error: --agents: required with a DIMACS graph\n");
+  EXPECT_EQ(run("graph " + tmp("p.gr")).err, "ponyx: error: --agents: required with a DIMACS or DOT graph\n");
   std::ofstream(tmp("bad.gr")) << "p sp 3 2\na 1 2 1\na 2 9 1\n";
   r = run("graph " + tmp("bad.gr") + " --agents " + tmp("agents.json"));
   EXPECT_EQ(r.status, 2);
@@ -541,6 +541,14 @@ TEST(Cli, GraphCommand) {
   EXPECT_EQ(run("graph " + tmp("p.gr") + " --agents " + tmp("agents.json") + " --svg " + tmp("x.svg")).status, 2);
   EXPECT_EQ(run("graph /nonexistent.json").status, 2);
   EXPECT_EQ(run_redirected("graph " + grid, ">/dev/full").status, 1);
+  // DOT, by its suffix, with the same agents file (node names as in the file)
+  std::ofstream(tmp("p.dot")) << "graph { s -- m [length=1]; m -- y [length=1] }\n";
+  std::ofstream(tmp("dot-agents.json"))
+      << R"({"source": "s", "target": "y", "agents": [{"id": "slow", "start": "s", "speed": 1}, {"id": "fast", "start": "y", "speed": 3}]})";
+  r = run("graph " + tmp("p.dot") + " --agents " + tmp("dot-agents.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["delivery_time"]["lower"], "1");
+  EXPECT_EQ(run("graph " + tmp("p.dot")).err, "ponyx: error: --agents: required with a DIMACS or DOT graph\n");
 }
 
 }  // namespace

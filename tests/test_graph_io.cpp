@@ -179,6 +179,57 @@ TEST(GraphIo, RoundTripsAndReplaysOnRandomGraphs) {
   }
 }
 
+// The same random graphs written as DOT here (quoted names, lengths as
+// exact strings, undirected and as digraphs) read back by Boost.Graph's
+// reader give the same delivery times.
+TEST(GraphIo, DotGraphsGiveTheSameTimes) {
+  std::mt19937_64 rng(99);
+  for (int trial = 0; trial < 100; ++trial) {
+    const Graph_instance g = random_graph(rng, trial % 2 == 0);
+    const bool directed = trial % 3 == 0;
+    std::string dot = std::string(directed ? "digraph" : "graph") + " t {\n";
+    for (std::size_t i = 0; i < g.node_ids.size(); ++i)
+      dot += "  \"" + g.node_ids[i] + "\" [pos=\"" + std::to_string(g.coordinates[i]->first) + "," +
+             std::to_string(g.coordinates[i]->second) + "\"];\n";
+    for (const Graph_edge& e : g.edges)
+      dot += "  \"" + g.node_ids[e.u] + "\" " + (directed ? "->" : "--") + " \"" + g.node_ids[e.v] +
+             "\" [length=\"" + to_exact_string(e.length) + "\"];\n";
+    dot += "}\n";
+    nlohmann::json as = nlohmann::json::array();
+    for (const Graph_agent& a : g.agents)
+      as.push_back({{"id", a.id}, {"start", g.node_ids[a.start]}, {"speed", to_exact_string(a.speed)},
+                    {"release", to_exact_string(a.release)}});
+    const std::string agents =
+        nlohmann::json{{"agents", as}, {"source", g.node_ids[g.source]}, {"target", g.node_ids[g.target]}}.dump();
+    std::istringstream in(dot);
+    const Graph_instance d = parse_dot(in, "t.dot", agents);
+    ASSERT_EQ(d.edges.size(), g.edges.size()) << dot;
+    ASSERT_EQ(d.coordinates.size(), g.node_ids.size());
+    const Graph_delivery a = solve(g), b = solve(d);
+    ASSERT_EQ(a.reachable, b.reachable) << trial;
+    if (a.reachable) {
+      EXPECT_EQ(a.time, b.time) << trial;
+    }
+  }
+  const auto message = [](const std::string& dot, const std::string& agents) {
+    std::istringstream in(dot);
+    try {
+      parse_dot(in, "x.dot", agents);
+    } catch (const Input_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string ab = R"({"source": "a", "target": "b", "agents": [{"start": "a", "speed": 1}]})";
+  EXPECT_EQ(message("graph { a -- b [length=\"3/2\"] }", ab), "no error");
+  EXPECT_EQ(message("graph { a -- b }", ab), "x.dot edge 0 (a - b): no length (an attribute 'length' or 'weight')");
+  EXPECT_EQ(message("graph { a -- b [length=0] }", ab), "x.dot edge 0 (a - b): length must be positive, got 0");
+  EXPECT_EQ(message("graph { a -- b [length=x] }", ab).rfind("x.dot edge 0 (a - b): length: ", 0), 0u);
+  EXPECT_EQ(message("graph { a -- ", ab).rfind("x.dot: ", 0), 0u);
+  EXPECT_EQ(message("graph { a -- b [length=1] }", R"({"source": "a", "target": "c", "agents": [{"start": "a", "speed": 1}]})"),
+            "target: unknown node 'c'");
+}
+
 TEST(GraphIo, InsideEdgeHandoverIsNamedWithItsOffset) {
   // s -1- m -1- y; slow at s (speed 1), fast at y (speed 3): they meet
   // inside edge s-m at 1/2 from s at time 1/2; the fast one is at y at 1.

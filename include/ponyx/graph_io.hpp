@@ -52,6 +52,15 @@ Graph_instance parse_graph_json(std::string_view text, const Graph_limits& limit
 Graph_instance parse_dimacs(std::istream& gr, const std::string& name, std::string_view agents_json,
                             std::istream* coordinates = nullptr, const Graph_limits& limits = {});
 
+/// A Graphviz DOT graph (Boost.Graph's reader): `graph { a -- b [length=2] }`
+/// or a digraph (each arc an undirected edge); nodes named as in the file;
+/// edge lengths from the attribute `length` (else `weight`), exact
+/// (quote fractions: length="3/2"); drawing coordinates from `pos="x,y"` or
+/// `x`, `y`. The agents, source and target come from `agents_json` as for
+/// parse_dimacs, with the file's node names.
+Graph_instance parse_dot(std::istream& dot, const std::string& name, std::string_view agents_json,
+                         const Graph_limits& limits = {});
+
 /// The instance in the JSON graph format (exact strings): parse_graph_json
 /// reads it back to the same instance.
 std::string to_json(const Graph_instance& instance, int indent = 2);

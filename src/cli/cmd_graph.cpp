@@ -21,10 +21,10 @@ Command add_graph(CLI::App& app) {
   auto f = std::make_shared<Flags>();
   CLI::App* sub = app.add_subcommand("graph", "Fast delivery on a graph file (JSON, or DIMACS with an agents file)");
   sub->add_option("FILE", f->file, "Graph file (JSON graph, or DIMACS .gr), or - for standard input")->required();
-  sub->add_option("--format", f->format, "json | dimacs | auto (dimacs for .gr files)")
-      ->check(CLI::IsMember({"auto", "json", "dimacs"}))
+  sub->add_option("--format", f->format, "json | dimacs | dot | auto (dimacs for .gr, dot for .dot and .gv files)")
+      ->check(CLI::IsMember({"auto", "json", "dimacs", "dot"}))
       ->capture_default_str();
-  sub->add_option("--agents", f->agents, "DIMACS: the agents, source and target (a JSON file)");
+  sub->add_option("--agents", f->agents, "DIMACS, DOT: the agents, source and target (a JSON file)");
   sub->add_option("--coordinates", f->coordinates, "DIMACS: node coordinates (.co file), for --svg");
   sub->add_flag("--nodes-only", f->nodes_only, "Hand over at nodes only (default: inside edges too)");
   sub->add_option("--svg", f->svg_out, "Also draw the route into OUT.svg (nodes need coordinates)");
@@ -36,7 +36,11 @@ Command add_graph(CLI::App& app) {
             std::string format = f->format;
             if (format == "auto") {
               const std::string& p = f->file;
-              format = p.size() > 3 && p.compare(p.size() - 3, 3, ".gr") == 0 ? "dimacs" : "json";
+              const auto ends = [&p](const char* e) {
+                const std::size_t k = std::char_traits<char>::length(e);
+                return p.size() > k && p.compare(p.size() - k, k, e) == 0;
+              };
+              format = ends(".gr") ? "dimacs" : ends(".dot") || ends(".gv") ? "dot" : "json";
             }
             Graph_instance g;
             if (format == "json") {
@@ -44,7 +48,7 @@ Command add_graph(CLI::App& app) {
                 throw Input_error("--agents, --coordinates: for --format dimacs only (a JSON graph holds its agents)");
               g = parse_graph_json(read_input(f->file));
             } else {
-              if (f->agents.empty()) throw Input_error("--agents: required with a DIMACS graph");
+              if (f->agents.empty()) throw Input_error("--agents: required with a DIMACS or DOT graph");
               if (f->file == "-") require_readable_stdin();
               std::ifstream file;
               if (f->file != "-") {
@@ -57,8 +61,13 @@ Command add_graph(CLI::App& app) {
                 co.open(f->coordinates, std::ios::binary);
                 if (!co) throw Input_error("--coordinates: cannot open '" + f->coordinates + "'");
               }
-              g = parse_dimacs(f->file == "-" ? std::cin : file, f->file, agents,
-                               f->coordinates.empty() ? nullptr : &co);
+              if (format == "dot") {
+                if (!f->coordinates.empty()) throw Input_error("--coordinates: DIMACS only (DOT nodes have pos)");
+                g = parse_dot(f->file == "-" ? std::cin : file, f->file, agents);
+              } else {
+                g = parse_dimacs(f->file == "-" ? std::cin : file, f->file, agents,
+                                 f->coordinates.empty() ? nullptr : &co);
+              }
             }
             Graph_delivery_options o;
             o.inside_edges = !f->nodes_only;

@@ -5,6 +5,7 @@
 #include <ponyx/graph_io.hpp>
 
 #include "io/json_dom.hpp"
+#include "io/graph_io_internal.hpp"
 #include "io/text.hpp"
 
 #include <nlohmann/json.hpp>
@@ -136,6 +137,7 @@ std::string name_of(const json* v, const std::string& field) {
   return s;
 }
 
+
 struct Node_index {
   std::unordered_map<std::string, std::size_t> index;
   std::size_t at(const json* v, const std::string& field) const {
@@ -177,6 +179,26 @@ void read_agents(const json* agents, Graph_instance& g, const Node_index& nodes,
 }
 
 }  // namespace
+
+namespace {
+Node_index read_agents_and_ends(Graph_instance& g, std::string_view agents_json, const Graph_limits& limits) {
+  Node_index nodes;
+  nodes.index.reserve(g.node_ids.size());
+  for (std::size_t i = 0; i < g.node_ids.size(); ++i)
+    if (!nodes.index.emplace(g.node_ids[i], i).second)
+      throw Input_error("node " + internal::escape_invalid_utf8(g.node_ids[i]) + ": a repeated name");
+  const json root = parse_tree(agents_json, limits, "agents file");
+  check_keys(root, "", {"agents", "source", "target", "name", "comment"});
+  read_agents(member(root, "agents"), g, nodes, limits);
+  g.source = nodes.at(member(root, "source"), "source");
+  g.target = nodes.at(member(root, "target"), "target");
+  return nodes;
+}
+}  // namespace
+
+void internal::read_agents_file(Graph_instance& g, std::string_view agents_json, const Graph_limits& limits) {
+  read_agents_and_ends(g, agents_json, limits);
+}
 
 Graph_instance parse_graph_json(std::string_view text, const Graph_limits& limits) {
   const json root = parse_tree(text, limits, "input");
@@ -303,18 +325,9 @@ Graph_instance parse_dimacs(std::istream& gr, const std::string& name, std::stri
   if (g.edges.size() != m)
     throw Input_error(name + ": " + std::to_string(g.edges.size()) + " arcs, the problem line says " +
                       std::to_string(m));
-  Node_index nodes;
   g.node_ids.reserve(n);
-  nodes.index.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    g.node_ids.push_back(std::to_string(i + 1));
-    nodes.index.emplace(g.node_ids.back(), i);
-  }
-  const json root = parse_tree(agents_json, limits, "agents file");
-  check_keys(root, "", {"agents", "source", "target", "name", "comment"});
-  read_agents(member(root, "agents"), g, nodes, limits);
-  g.source = nodes.at(member(root, "source"), "source");
-  g.target = nodes.at(member(root, "target"), "target");
+  for (std::size_t i = 0; i < n; ++i) g.node_ids.push_back(std::to_string(i + 1));
+  const Node_index nodes = read_agents_and_ends(g, agents_json, limits);
   if (coordinates) {
     g.coordinates.assign(n, std::nullopt);
     row = 0;

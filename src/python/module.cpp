@@ -360,18 +360,18 @@ PYBIND11_MODULE(_ponyx, m) {
   });
 
   // A graph file as `ponyx graph` reads it: (compact, indented) result JSON.
-  m.def("graph", [](const std::string& text, const std::string& dimacs_path, const std::string& agents,
-                    bool nodes_only) {
+  m.def("graph", [](const std::string& text, const std::string& path, const std::string& agents,
+                    bool nodes_only, const std::string& format) {
     Graph_instance g;
     Graph_delivery d;
     {
       py::gil_scoped_release release;
-      if (dimacs_path.empty()) {
+      if (format == "json") {
         g = parse_graph_json(text);
       } else {
-        std::ifstream gr(dimacs_path, std::ios::binary);
-        if (!gr) throw Input_error("FILE: cannot open '" + dimacs_path + "'");
-        g = parse_dimacs(gr, dimacs_path, agents);
+        std::ifstream file(path, std::ios::binary);
+        if (!file) throw Input_error("FILE: cannot open '" + path + "'");
+        g = format == "dot" ? parse_dot(file, path, agents) : parse_dimacs(file, path, agents);
       }
       Graph_delivery_options o;
       o.inside_edges = !nodes_only;

@@ -340,6 +340,12 @@ def test_graph_files_equal_the_cli(tmp_path):
     assert g.to_json() + "\n" == cli("graph", str(gr), "--agents", str(agents)).stdout
     with pytest.raises(ponyx.InputError, match="--agents: required"):
         ponyx.graph(gr)
+    dot, dot_agents = tmp_path / "p.dot", tmp_path / "d.json"
+    dot.write_text("graph { s -- m [length=1]; m -- y [length=1] }")
+    dot_agents.write_text('{"source": "s", "target": "y", "agents": [{"id": "slow", "start": "s", "speed": 1},'
+                          ' {"id": "fast", "start": "y", "speed": 3}]}')
+    g = ponyx.graph(dot, agents=dot_agents)
+    assert g.delivery_time.lower == 1 and g.to_json() + "\n" == cli("graph", str(dot), "--agents", str(dot_agents)).stdout
     bad = tmp_path / "bad.gr"
     bad.write_text("p sp 3 2\na 1 2 1\na 2 9 1\n")
     with pytest.raises(ponyx.InputError, match="line 3: node 9 out of range"):
