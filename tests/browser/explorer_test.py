@@ -132,13 +132,38 @@ def drive(ws_url, base, ponyx, out_dir):
     expected = cli_solve(ponyx, instance)
     check(after, expected, "after the drag")
     latency = js("$('latency').textContent")
-    shot = call("Page.captureScreenshot", format="png")["data"]
     import base64
+    shot = call("Page.captureScreenshot", format="png")["data"]
     with open(os.path.join(out_dir, "explorer.png"), "wb") as f:
         f.write(base64.b64decode(shot))
+
+    # Eight robots (the page's "add a robot" button), method exact: drag one
+    # and check again; the latency is measured for this size too.
+    for _ in range(6):
+        js("$('add').click()")
+        settled(previous="none")
+    js("$('method').value = 'exact'; $('method').onchange()")
+    before = settled(previous="none")
+    box = json.loads(js("JSON.stringify(document.querySelector('circle[data-id=\"r4\"]').getBoundingClientRect())"))
+    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    call("Input.dispatchMouseEvent", type="mousePressed", x=x, y=y, button="left", clickCount=1)
+    for k in range(1, 6):
+        call("Input.dispatchMouseEvent", type="mouseMoved", x=x + 15 * k, y=y + 10 * k, button="left")
+        time.sleep(0.05)
+    call("Input.dispatchMouseEvent", type="mouseReleased", x=x + 75, y=y + 50, button="left", clickCount=1)
+    time.sleep(0.3)
+    eight = settled(previous="none")
+    instance8 = json.loads(js("JSON.stringify(inst)"))
+    if len(instance8["robots"]) != 8:
+        raise RuntimeError(f"expected 8 robots on the page, got {len(instance8['robots'])}")
+    expected8 = json.loads(subprocess.run([ponyx, "solve", "-", "--method", "exact", "--algebraic", "none"],
+                                          input=json.dumps(instance8), capture_output=True, text=True,
+                                          check=True).stdout)
+    check(eight, expected8, "8 robots after a drag")
+    latency8 = js("$('latency').textContent")
     print(f"explorer_test: ok: on load {first['case']} T >= {first['lower']}; after dragging fast to {moved}: "
-          f"{after['case']} T >= {after['lower']} (as ponyx solve); drag-to-redraw latency {latency}; "
-          f"screenshot {os.path.join(out_dir, 'explorer.png')}")
+          f"{after['case']} T >= {after['lower']} (as ponyx solve); drag-to-redraw latency {latency} (2 robots), "
+          f"{latency8} (8 robots, exact: {eight['case']}); screenshot {os.path.join(out_dir, 'explorer.png')}")
     ws.close()
     return 0
 
