@@ -13,7 +13,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -549,6 +551,25 @@ TEST(Cli, GraphCommand) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["delivery_time"]["lower"], "1");
   EXPECT_EQ(run("graph " + tmp("p.dot")).err, "ponyx: error: --agents: required with a DIMACS or DOT graph\n");
+  // many agent sets on one graph: a result line each, errors as batch writes them
+  std::ofstream(tmp("sets.jsonl"))
+      << R"({"source": "s", "target": "y", "agents": [{"id": "slow", "start": "s", "speed": 1}, {"id": "fast", "start": "y", "speed": 3}]})"
+      << "\n"
+      << R"({"source": "s", "target": "y", "agents": [{"start": "m", "speed": 2}]})" << "\n"
+      << R"({"source": "s", "target": "nowhere", "agents": [{"start": "m", "speed": 2}]})" << "\n";
+  r = run("graph " + tmp("p.dot") + " --agents " + tmp("sets.jsonl"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::istringstream lines(r.out);
+  std::vector<nlohmann::json> got;
+  for (std::string l; std::getline(lines, l);) got.push_back(nlohmann::json::parse(l));
+  ASSERT_EQ(got.size(), 3u);
+  EXPECT_EQ(got[0]["line"], 1);
+  EXPECT_EQ(got[0]["delivery_time"]["lower"], "1");
+  EXPECT_EQ(got[1]["delivery_time"]["lower"], "1.5");  // m to s (1/2), then s to y (1)
+  EXPECT_EQ(got[2], nlohmann::json({{"line", 3}, {"error", "target: unknown node 'nowhere'"}}));
+  // the same with the JSON graph, whose own agents are then optional
+  std::ofstream(tmp("bare.json")) << R"({"nodes": ["s", "m", "y"], "edges": [["s", "m", 1], ["m", "y", 1]]})";
+  EXPECT_EQ(run("graph " + tmp("bare.json") + " --agents " + tmp("sets.jsonl")).out, r.out);
 }
 
 }  // namespace

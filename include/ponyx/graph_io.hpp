@@ -37,17 +37,27 @@ struct Graph_limits {
   Number_limits numbers;
 };
 
+/// Replaces the agents, source and target of `graph` by those of an agents
+/// file {"source", "target", "agents": [...]} naming its nodes (node names
+/// must be distinct); Input_error naming the field. One graph, many agent
+/// sets (`ponyx graph --agents FILE.jsonl`).
+void set_agents(Graph_instance& graph, std::string_view agents_json, const Graph_limits& limits = {});
+
 /// The JSON graph format: {"nodes": [...], "edges": [...], "agents": [...],
 /// "source": ID, "target": ID}. Numbers exact (literal text, or strings
 /// with decimals or p/q). Throws Input_error naming the field (e.g.
 /// "edges[3].length: must be positive, got -1").
 Graph_instance parse_graph_json(std::string_view text, const Graph_limits& limits = {});
+/// The same with `agents`, `source` and `target` optional (all three or
+/// none): a graph for set_agents.
+Graph_instance parse_graph_json(std::string_view text, bool agents_required, const Graph_limits& limits = {});
 
 /// The DIMACS shortest-path format (9th challenge): "c" comments, one
 /// "p sp N M" line, then "a U V W" arcs (nodes 1..N, integer W > 0; each arc
 /// an undirected edge of length W). `agents_json` holds
 /// {"source": U, "target": V, "agents": [{"id", "start", "speed"[, "release"]}]}
-/// with DIMACS node numbers. `coordinates` ("v ID X Y" lines of a .co
+/// with DIMACS node numbers (empty: the graph alone, for set_agents).
+/// `coordinates` ("v ID X Y" lines of a .co
 /// file) may be null. Errors name the file and line (`name` line K: ...).
 Graph_instance parse_dimacs(std::istream& gr, const std::string& name, std::string_view agents_json,
                             std::istream* coordinates = nullptr, const Graph_limits& limits = {});

@@ -6,6 +6,8 @@
 #include <ponyx/graph_delivery.hpp>
 #include <ponyx/graph_io.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -24,7 +26,9 @@ Command add_graph(CLI::App& app) {
   sub->add_option("--format", f->format, "json | dimacs | dot | auto (dimacs for .gr, dot for .dot and .gv files)")
       ->check(CLI::IsMember({"auto", "json", "dimacs", "dot"}))
       ->capture_default_str();
-  sub->add_option("--agents", f->agents, "DIMACS, DOT: the agents, source and target (a JSON file)");
+  sub->add_option("--agents", f->agents,
+                  "DIMACS, DOT: the agents, source and target (a JSON file); FILE.jsonl (any format): one agent "
+                  "set a line, one result line each");
   sub->add_option("--coordinates", f->coordinates, "DIMACS: node coordinates (.co file), for --svg");
   sub->add_flag("--nodes-only", f->nodes_only, "Hand over at nodes only (default: inside edges too)");
   sub->add_option("--svg", f->svg_out, "Also draw the route into OUT.svg (nodes need coordinates)");
@@ -42,11 +46,18 @@ Command add_graph(CLI::App& app) {
               };
               format = ends(".gr") ? "dimacs" : ends(".dot") || ends(".gv") ? "dot" : "json";
             }
+            const bool lines = f->agents.size() > 6 && f->agents.compare(f->agents.size() - 6, 6, ".jsonl") == 0;
             Graph_instance g;
             if (format == "json") {
-              if (!f->agents.empty() || !f->coordinates.empty())
-                throw Input_error("--agents, --coordinates: for --format dimacs only (a JSON graph holds its agents)");
-              g = parse_graph_json(read_input(f->file));
+              if ((!f->agents.empty() && !lines) || !f->coordinates.empty())
+                throw Input_error("--agents, --coordinates: for --format dimacs only (a JSON graph holds its agents; "
+                                  "--agents FILE.jsonl gives it many agent sets)");
+              g = parse_graph_json(read_input(f->file), !lines);
+            } else if (lines) {
+              std::ifstream file(f->file, std::ios::binary);
+              if (!file) throw Input_error("FILE: cannot open '" + f->file + "'");
+              // the graph alone (empty agents text): its agents come from the lines
+              g = format == "dot" ? parse_dot(file, f->file, "") : parse_dimacs(file, f->file, "");
             } else {
               if (f->agents.empty()) throw Input_error("--agents: required with a DIMACS or DOT graph");
               if (f->file == "-") require_readable_stdin();
@@ -71,6 +82,27 @@ Command add_graph(CLI::App& app) {
             }
             Graph_delivery_options o;
             o.inside_edges = !f->nodes_only;
+            if (lines) {  // one graph, an agent set a line: a result line each, as batch writes them
+              if (!f->svg_out.empty()) throw Input_error("--svg: one picture, one agent set (not with FILE.jsonl)");
+              std::ifstream in(f->agents, std::ios::binary);
+              if (!in) throw Input_error("--agents: cannot open '" + f->agents + "'");
+              std::size_t number = 0;
+              for (std::string line; std::getline(in, line);) {
+                ++number;
+                std::string out;
+                try {
+                  set_agents(g, line);
+                  out = to_json(g, fast_delivery(g.node_ids.size(), g.edges, g.agents, g.source, g.target, o), -1);
+                  out.replace(0, 1, "{\"line\":" + std::to_string(number) + ",");
+                } catch (const Input_error& e) {
+                  out = "{\"line\":" + std::to_string(number) + ",\"error\":" +
+                        nlohmann::json(std::string(e.what())).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "}";
+                }
+                std::cout << out << '\n';
+                if (!std::cout) return;  // main reports the write error
+              }
+              return;
+            }
             const Graph_delivery d = fast_delivery(g.node_ids.size(), g.edges, g.agents, g.source, g.target, o);
             if (!f->svg_out.empty()) write_svg(f->svg_out, render_graph_svg(g, d), "--svg");
             std::cout << to_json(g, d) << '\n';

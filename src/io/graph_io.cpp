@@ -187,6 +187,7 @@ Node_index read_agents_and_ends(Graph_instance& g, std::string_view agents_json,
   for (std::size_t i = 0; i < g.node_ids.size(); ++i)
     if (!nodes.index.emplace(g.node_ids[i], i).second)
       throw Input_error("node " + internal::escape_invalid_utf8(g.node_ids[i]) + ": a repeated name");
+  if (agents_json.empty()) return nodes;  // the graph alone (set_agents follows)
   const json root = parse_tree(agents_json, limits, "agents file");
   check_keys(root, "", {"agents", "source", "target", "name", "comment"});
   read_agents(member(root, "agents"), g, nodes, limits);
@@ -200,7 +201,16 @@ void internal::read_agents_file(Graph_instance& g, std::string_view agents_json,
   read_agents_and_ends(g, agents_json, limits);
 }
 
+void set_agents(Graph_instance& g, std::string_view agents_json, const Graph_limits& limits) {
+  g.agents.clear();
+  read_agents_and_ends(g, agents_json, limits);
+}
+
 Graph_instance parse_graph_json(std::string_view text, const Graph_limits& limits) {
+  return parse_graph_json(text, true, limits);
+}
+
+Graph_instance parse_graph_json(std::string_view text, bool agents_required, const Graph_limits& limits) {
   const json root = parse_tree(text, limits, "input");
   check_keys(root, "", {"nodes", "edges", "agents", "source", "target", "name", "comment"});
   Graph_instance g;
@@ -266,6 +276,8 @@ Graph_instance parse_graph_json(std::string_view text, const Graph_limits& limit
     if (ed.length <= 0) bad(f + (e.is_array() ? "[2]" : ".length"), "must be positive, got " + to_exact_string(ed.length));
     g.edges.push_back(std::move(ed));
   }
+  if (!agents_required && !member(root, "agents") && !member(root, "source") && !member(root, "target"))
+    return g;
   read_agents(member(root, "agents"), g, nodes, limits);
   g.source = nodes.at(member(root, "source"), "source");
   g.target = nodes.at(member(root, "target"), "target");
