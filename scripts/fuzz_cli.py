@@ -39,7 +39,8 @@ OPTIONS = {
     "--threads": INTS, "--shard": TEXTS, "--robots": INTS, "--trials": INTS, "--seed": INTS,
     "--evaluations": INTS, "--solver": TEXTS, "--random": INTS, "--random-n": INTS,
     "--family": TEXTS, "--output": TEXTS, "-o": TEXTS, "--svg": TEXTS, "--title": TEXTS,
-    "--instances": TEXTS, "--results": TEXTS, "--lines": INTS, "--wrong-above": FLOATS, "--fail-on": TEXTS + ["wrong", "failure"],
+    "--instances": TEXTS, "--results": TEXTS, "--lines": INTS, "--agents": TEXTS, "--coordinates": TEXTS,
+    "--format": TEXTS + ["json", "dimacs", "dot", "auto"], "--wrong-above": FLOATS, "--fail-on": TEXTS + ["wrong", "failure"],
 }
 FLAGS = ["--stats", "--progress", "--help", "--version", "-h"]
 COMMANDS = {
@@ -56,6 +57,7 @@ COMMANDS = {
     "paper-claims": ["--random", "--random-n", "--seed", "--output"],
     "compare": ["--robots", "--random", "--seed", "--epsilon", "--output"],
     "merge": ["--lines", "-o"],
+    "graph": ["--format", "--agents", "--coordinates", "--nodes-only", "--svg"],
 }
 # Options whose large values mean long, legitimate runs: kept small here.
 COSTLY = {"--random", "--random-n", "--trials", "--evaluations", "--robots"}
@@ -84,12 +86,12 @@ def check(rc, out, err, command):
         if len(lines) != 1 or not lines[0].startswith("ponyx: error: "):
             return "exit 2 without one 'ponyx: error:' line: %r" % err[:300]
         return None
-    if command in ("solve", "ratio") and out:
+    if (command in ("solve", "ratio") or (command == "graph" and not out.startswith(b'{"line":'))) and out:
         try:
             json.loads(out)
         except ValueError:
             return "stdout is not one JSON object"
-    if command in ("batch", "generate", "merge"):
+    if command in ("batch", "generate", "merge") or (command == "graph" and b'{"line":' in out[:8]):
         for line in out.splitlines():
             try:
                 json.loads(line)
@@ -112,6 +114,18 @@ def main():
         instance = os.path.join(scratch, "instance.json")
         with open(instance, "wb") as f:
             f.write(stdin_choices[0])
+        graph_file = os.path.join(ROOT, "data", "graphs", "street-grid.json")
+        dimacs_file, dot_file = os.path.join(scratch, "g.gr"), os.path.join(scratch, "g.dot")
+        agents_file, agents_lines = os.path.join(scratch, "agents.json"), os.path.join(scratch, "agents.jsonl")
+        with open(dimacs_file, "w") as f:
+            f.write("p sp 3 2\na 1 2 1\na 2 3 2\n")
+        with open(dot_file, "w") as f:
+            f.write('graph { 1 -- 2 [length=1]; 2 -- 3 [length="1/2"] }\n')
+        agents = '{"source": 1, "target": 3, "agents": [{"start": 1, "speed": 1}, {"start": 3, "speed": 3}]}'
+        with open(agents_file, "w") as f:
+            f.write(agents)
+        with open(agents_lines, "wb") as f:
+            f.write(agents.encode() + b"\n{\n\xff\n\n" + agents.encode() + b"\n")
         shards = [os.path.join(scratch, "shard-%d.jsonl" % i) for i in range(2)]
         for i, shard in enumerate(shards):
             lines = stdin_choices[3] + stdin_choices[1] * 2
@@ -135,6 +149,10 @@ def main():
                     args.append(name)
             if command in ("solve", "plot") and rng.random() < 0.9 or command == "batch" and rng.random() < 0.3:
                 args.insert(1, rng.choice(["-", instance, scratch, "/nonexistent"]))
+            if command == "graph":
+                args.insert(1, rng.choice([graph_file, dimacs_file, dot_file, instance, scratch, "/nonexistent", "-"]))
+                if rng.random() < 0.6:
+                    args += ["--agents", rng.choice([agents_file, agents_lines, graph_file, instance, "/nonexistent"])]
             if command == "merge":
                 args[1:1] = rng.sample([instance, shards[0], shards[1], shards[0], scratch, "/nonexistent", "-"],
                                        rng.randint(0, 3))
