@@ -297,7 +297,7 @@ TEST(Cli, BatchFileArgumentAndOutputFile) {
 
 // Surprises that did the wrong thing silently (each exit 0 before): a float
 // baseline drawn or batched as the certified answer, an SVG written to a
-// file named "-" or into x.png; and the argument parser's own wording.
+// file named "-" or into x.jpg; and the argument parser's own wording.
 TEST(Cli, NoSilentSurprisesInPlotBatchAndMethods) {
   const std::string example = data("instances/example-4-2.json");
   Cli_run p = run("plot " + example + " --method float-newton -o " + tmp("f.svg"));
@@ -310,10 +310,24 @@ TEST(Cli, NoSilentSurprisesInPlotBatchAndMethods) {
   EXPECT_EQ(out.status, 0);
   EXPECT_EQ(out.out.rfind("<?xml", 0), 0u);
   EXPECT_NE(out.err.find("wrote standard output"), std::string::npos);
-  Cli_run png = run("plot " + example + " -o " + tmp("x.png"));
-  EXPECT_EQ(png.status, 2);
-  EXPECT_NE(png.err.find("ponyx writes SVG, not .png"), std::string::npos) << png.err;
-  EXPECT_FALSE(std::ifstream(tmp("x.png")));
+  Cli_run jpg = run("plot " + example + " -o " + tmp("x.jpg"));
+  EXPECT_EQ(jpg.status, 2);
+  EXPECT_NE(jpg.err.find("ponyx writes SVG, PNG or PDF, not .jpg"), std::string::npos) << jpg.err;
+  EXPECT_FALSE(std::ifstream(tmp("x.jpg")));
+  // PNG and PDF through rsvg-convert (librsvg2-bin), when it is installed
+  if (std::system("command -v rsvg-convert >/dev/null 2>&1") == 0) {
+    for (const auto& [ext, magic] : {std::make_pair(std::string("png"), std::string("\x89PNG")),
+                                     std::make_pair(std::string("pdf"), std::string("%PDF"))}) {
+      Cli_run r = run("plot " + example + " -o " + tmp("x." + ext));
+      EXPECT_EQ(r.status, 0) << r.err;
+      EXPECT_EQ(slurp(tmp("x." + ext)).substr(0, magic.size()), magic) << ext;
+    }
+    EXPECT_EQ(run("plot " + example + " -o /nonexistent/x.pdf").status, 2);
+  } else {
+    Cli_run r = run("plot " + example + " -o " + tmp("x.pdf"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("needs rsvg-convert"), std::string::npos) << r.err;
+  }
   EXPECT_EQ(run("solve " + example + " --svg -").status, 2);
   Cli_run m = run("solve " + example + " --method foo");
   EXPECT_NE(m.err.find("float-newton"), std::string::npos) << m.err;  // every method solve takes

@@ -6,6 +6,7 @@
 #include <ponyx/number.hpp>
 
 #include <fcntl.h>
+#include <sys/wait.h>
 #include <sys/resource.h>
 #include <sys/time.h>
 #include <unistd.h>
@@ -196,11 +197,47 @@ void write_svg(const std::string& path, const std::string& svg, const std::strin
   const auto dot = path.rfind('.');
   std::string ext = dot == std::string::npos || path.find('/', dot) != std::string::npos ? "" : path.substr(dot + 1);
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  for (const char* other : {"png", "pdf", "jpg", "jpeg", "eps", "ps", "tex", "gif", "webp"})
+  if (ext == "png" || ext == "pdf") {  // converted by rsvg-convert (Debian librsvg2-bin)
+    convert_svg(path, svg, ext, option);
+    return;
+  }
+  for (const char* other : {"jpg", "jpeg", "eps", "ps", "tex", "gif", "webp"})
     if (ext == other)
-      throw Input_error(option + ": ponyx writes SVG, not ." + ext + " ('" + path +
-                        "'); name it .svg (rsvg-convert makes PNG or PDF from it)");
+      throw Input_error(option + ": ponyx writes SVG, PNG or PDF, not ." + ext + " ('" + path + "')");
   write_file(path, svg, option);
+}
+
+void convert_svg(const std::string& path, const std::string& svg, const std::string& format,
+                 const std::string& option) {
+  // rsvg-convert reads the SVG on its standard input (a pipe: no temporary
+  // file) and writes PATH; its exit status decides.
+  int in[2];
+  if (pipe(in) != 0) throw Input_error(option + ": cannot start rsvg-convert (pipe)");
+  const pid_t pid = fork();
+  if (pid < 0) throw Input_error(option + ": cannot start rsvg-convert (fork)");
+  if (pid == 0) {
+    dup2(in[0], 0);
+    close(in[0]);
+    close(in[1]);
+    execlp("rsvg-convert", "rsvg-convert", "-f", format.c_str(), "-o", path.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  close(in[0]);
+  const auto previous = std::signal(SIGPIPE, SIG_IGN);
+  std::size_t done = 0;
+  while (done < svg.size()) {
+    const ssize_t n = write(in[1], svg.data() + done, svg.size() - done);
+    if (n <= 0) break;
+    done += static_cast<std::size_t>(n);
+  }
+  close(in[1]);
+  std::signal(SIGPIPE, previous);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
+    throw Input_error(option + ": ." + format + " needs rsvg-convert (Debian librsvg2-bin), not found; or name it .svg");
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || done != svg.size())
+    throw Input_error(option + ": rsvg-convert could not write '" + path + "'");
 }
 
 void write_file(const std::string& path, const std::string& text, const std::string& option) {

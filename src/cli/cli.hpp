@@ -85,6 +85,9 @@ void require_readable_stdin();
 /// read: no such file, a directory, standard input closed).
 std::string read_input(const std::string& path);
 /// Writes text to a file (Input_error naming `option` if that fails).
+/// The SVG converted to `format` (png, pdf) into PATH by rsvg-convert.
+void convert_svg(const std::string& path, const std::string& svg, const std::string& format,
+                 const std::string& option);
 void write_file(const std::string& path, const std::string& text, const std::string& option);
 /// An SVG picture to `path`, "-" for standard output; a name ending in
 /// another picture format's extension (.png, .pdf, ...) is refused.
