@@ -570,13 +570,16 @@ TEST(Cli, GraphCommand) {
       << R"({"source": "s", "target": "y", "agents": [{"id": "slow", "start": "s", "speed": 1}, {"id": "fast", "start": "y", "speed": 3}]})"
       << "\n"
       << R"({"source": "s", "target": "y", "agents": [{"start": "m", "speed": 2}]})" << "\n"
-      << R"({"source": "s", "target": "nowhere", "agents": [{"start": "m", "speed": 2}]})" << "\n";
+      << R"({"source": "s", "target": "nowhere", "agents": [{"start": "m", "speed": 2}]})" << "\n"
+      << "\n" << "{\"source\": \"s\", \"target\": \"\xff\"}" << "\n";  // a byte that is no UTF-8
   r = run("graph " + tmp("p.dot") + " --agents " + tmp("sets.jsonl"));
   ASSERT_EQ(r.status, 0) << r.err;
   std::istringstream lines(r.out);
   std::vector<nlohmann::json> got;
   for (std::string l; std::getline(lines, l);) got.push_back(nlohmann::json::parse(l));
-  ASSERT_EQ(got.size(), 3u);
+  ASSERT_EQ(got.size(), 5u);
+  EXPECT_EQ(got[3], nlohmann::json({{"line", 4}, {"error", "empty line"}}));  // as batch says it
+  EXPECT_NE(got[4]["error"].get<std::string>().find("\\xff"), std::string::npos) << got[4];
   EXPECT_EQ(got[0]["line"], 1);
   EXPECT_EQ(got[0]["delivery_time"]["lower"], "1");
   EXPECT_EQ(got[1]["delivery_time"]["lower"], "1.5");  // m to s (1/2), then s to y (1)

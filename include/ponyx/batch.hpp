@@ -40,6 +40,10 @@ struct Batch_stats {
   std::size_t exact_fallbacks = 0;
 };
 
+/// The error line batch writes for input line `line`: {"line":N,"error":...}
+/// (bytes of the message that are no UTF-8 written as the text \xHH).
+std::string batch_error_line(std::size_t line, const std::string& message);
+
 /// What became of one instance text in solve_text and solve_many.
 struct Batch_outcome {
   enum class Status {

@@ -2,11 +2,10 @@
 // ponyx graph FILE: fast delivery on a graph file (docs/cli.md "graph").
 #include "cli/cli.hpp"
 
+#include <ponyx/batch.hpp>
 #include <ponyx/error.hpp>
 #include <ponyx/graph_delivery.hpp>
 #include <ponyx/graph_io.hpp>
-
-#include <nlohmann/json.hpp>
 
 #include <fstream>
 #include <iostream>
@@ -91,12 +90,12 @@ Command add_graph(CLI::App& app) {
                 ++number;
                 std::string out;
                 try {
+                  if (line.find_first_not_of(" \t\r") == std::string::npos) throw Input_error("empty line");
                   set_agents(g, line);
                   out = to_json(g, fast_delivery(g.node_ids.size(), g.edges, g.agents, g.source, g.target, o), -1);
                   out.replace(0, 1, "{\"line\":" + std::to_string(number) + ",");
                 } catch (const Input_error& e) {
-                  out = "{\"line\":" + std::to_string(number) + ",\"error\":" +
-                        nlohmann::json(std::string(e.what())).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "}";
+                  out = batch_error_line(number, e.what());
                 }
                 std::cout << out << '\n';
                 if (!std::cout) return;  // main reports the write error

@@ -22,15 +22,17 @@
 
 namespace ponyx {
 
+std::string batch_error_line(std::size_t line, const std::string& message) {
+  return "{\"line\":" + std::to_string(line) +
+         ",\"error\":" + nlohmann::json(internal::escape_invalid_utf8(message)).dump() + "}";
+}
+
 namespace {
 
 // An error line, "line" first as in result lines; the message may quote
 // input bytes that are no UTF-8 (JSON strings hold only UTF-8): those are
 // written as the text \xHH.
-std::string error_line(std::size_t line, const std::string& message) {
-  return "{\"line\":" + std::to_string(line) +
-         ",\"error\":" + nlohmann::json(internal::escape_invalid_utf8(message)).dump() + "}";
-}
+std::string error_line(std::size_t line, const std::string& message) { return batch_error_line(line, message); }
 
 struct Line_result {
   std::string json;
