@@ -51,11 +51,8 @@ class Literal_builder : public json::json_sax_t {
   bool start_array(std::size_t) override { return open(json::array()); }
   bool end_array() override { return close(); }
   bool parse_error(std::size_t pos, const std::string&, const nlohmann::detail::exception& e) override {
-    std::string m = e.what();
-    const auto p = m.find("] ");
-    if (p != std::string::npos) m = m.substr(p + 2);
-    if (m.size() > 300) m = m.substr(0, 300) + "... (cut)";
-    error = "malformed JSON at byte " + std::to_string(pos) + ": " + internal::escape_invalid_utf8(m);
+    error = "malformed JSON at byte " + std::to_string(pos) + ": " +
+            internal::escape_invalid_utf8(internal::json_error_message(e.what()));
     return false;
   }
 
@@ -469,6 +466,9 @@ std::string render_graph_svg(const Graph_instance& g, const Graph_delivery& d) {
   const auto dash = [&](std::size_t a) { return dashes[(a / 8) % 4]; };
   std::ostringstream o;
   o.precision(6);
+  // names as the file has them, made well-formed UTF-8 and XML
+  const auto esc = [](const std::string& s) { return internal::xml_escape(internal::escape_invalid_utf8(s)); };
+
   o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W
     << "\" height=\"" << H << "\" viewBox=\"0 0 " << W << " " << H << "\" font-family=\"sans-serif\">\n"
     << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
@@ -497,22 +497,11 @@ std::string render_graph_svg(const Graph_instance& g, const Graph_delivery& d) {
   for (const Graph_leg& l : d.legs) {
     if (!g.coordinates[l.u] || !g.coordinates[l.v]) continue;
     const auto a = point(l.u, l.v, l.enter_offset, l.length), b = point(l.u, l.v, l.exit_offset, l.length);
-    o << "<line class=\"trajectory\" data-agent=\"" << internal::escape_invalid_utf8(g.agents[l.agent].id)
+    o << "<line class=\"trajectory\" data-agent=\"" << esc(g.agents[l.agent].id)
       << "\" stroke=\"" << colour(l.agent) << "\"" << (*dash(l.agent) ? std::string(" stroke-dasharray=\"") + dash(l.agent) + "\"" : "")
       << " x1=\"" << a.first << "\" y1=\"" << a.second << "\" x2=\"" << b.first << "\" y2=\"" << b.second << "\"/>\n";
   }
   o << "</g>\n";
-  const auto esc = [](const std::string& s) {
-    std::string r;
-    for (char c : internal::escape_invalid_utf8(s)) {
-      if (c == '<') r += "&lt;";
-      else if (c == '>') r += "&gt;";
-      else if (c == '&') r += "&amp;";
-      else if (c == '"') r += "&quot;";
-      else if (static_cast<unsigned char>(c) >= 0x20) r += c;
-    }
-    return r;
-  };
   for (const Graph_handover& h : d.handovers) {
     const std::size_t v = h.offset == 0 ? h.u : h.v;
     if (!g.coordinates[h.u] || !g.coordinates[v]) continue;

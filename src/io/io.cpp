@@ -5,6 +5,7 @@
 
 #include "io/json_dom.hpp"
 #include "io/parse.hpp"
+#include "io/text.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -131,23 +132,11 @@ class Tree_builder : public json::json_sax_t {
   bool start_array(std::size_t) override { return open(Node::array); }
   bool end_array() override { return close(); }
   bool parse_error(std::size_t pos, const std::string&, const nlohmann::detail::exception& e) override {
-    error = "malformed JSON at byte " + std::to_string(pos) + ": " + strip(e.what());
+    error = "malformed JSON at byte " + std::to_string(pos) + ": " + internal::json_error_message(e.what());
     return false;
   }
 
  private:
-  // nlohmann's message without its "[json.exception...] " tag, at most 300
-  // bytes: its "last read: '...'" quotes the input, up to all of it.
-  static std::string strip(const std::string& w) {
-    auto p = w.find("] ");
-    std::string m = p == std::string::npos ? w : w.substr(p + 2);
-    if (m.size() > 300) {
-      std::size_t cut = 300;
-      while (cut > 0 && (static_cast<unsigned char>(m[cut]) & 0xC0) == 0x80) --cut;  // a UTF-8 boundary
-      m = m.substr(0, cut) + "... (cut)";
-    }
-    return m;
-  }
   bool fail(const std::string& m) { error = m; return false; }
   bool in_robot_array() const { return robots_ && !stack_.empty() && stack_.back() == robots_; }
   Node* attach(std::unique_ptr<Node> n) {

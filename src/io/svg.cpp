@@ -19,19 +19,7 @@ struct P {
   double x, y;
 };
 
-std::string esc(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else if (c == '"') o += "&quot;";
-    else if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r')
-      internal::append_hex_escape(o, static_cast<unsigned char>(c));  // XML 1.0 cannot hold these
-    else o += c;
-  }
-  return o;
-}
+std::string esc(const std::string& s) { return internal::xml_escape(s); }
 
 // World -> picture coordinates (y up), with a margin.
 struct View {

@@ -47,4 +47,29 @@ std::string escape_invalid_utf8(std::string_view text) {
   return out;
 }
 
+std::string xml_escape(std::string_view text) {
+  std::string o;
+  for (char c : text) {
+    if (c == '<') o += "&lt;";
+    else if (c == '>') o += "&gt;";
+    else if (c == '&') o += "&amp;";
+    else if (c == '"') o += "&quot;";
+    else if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r')
+      append_hex_escape(o, static_cast<unsigned char>(c));
+    else o += c;
+  }
+  return o;
+}
+
+std::string json_error_message(const std::string& what) {
+  const auto p = what.find("] ");
+  std::string m = p == std::string::npos ? what : what.substr(p + 2);
+  if (m.size() > 300) {
+    std::size_t cut = 300;
+    while (cut > 0 && (static_cast<unsigned char>(m[cut]) & 0xC0) == 0x80) --cut;  // a UTF-8 boundary
+    m = m.substr(0, cut) + "... (cut)";
+  }
+  return m;
+}
+
 }  // namespace ponyx::internal

@@ -20,6 +20,16 @@ void append_hex_escape(std::string& out, unsigned char byte);
 /// by append_hex_escape; well-formed text is returned unchanged.
 std::string escape_invalid_utf8(std::string_view text);
 
+/// `text` for XML character data and attribute values: < > & " as entities,
+/// control characters other than tab, newline and return (XML 1.0 cannot
+/// hold them) by append_hex_escape.
+std::string xml_escape(std::string_view text);
+
+/// nlohmann's exception message without its "[json.exception...] " tag, at
+/// most 300 bytes (cut at a UTF-8 boundary, marked "... (cut)"): its "last
+/// read: '...'" quotes the input, up to all of it.
+std::string json_error_message(const std::string& what);
+
 }  // namespace ponyx::internal
 PONYX_END_EXPORTS
 
