@@ -22,17 +22,14 @@
 
 namespace ponyx {
 
+// "line" first as in result lines; the message may quote input bytes that
+// are no UTF-8 (JSON strings hold only UTF-8): those are written as \xHH.
 std::string batch_error_line(std::size_t line, const std::string& message) {
   return "{\"line\":" + std::to_string(line) +
          ",\"error\":" + nlohmann::json(internal::escape_invalid_utf8(message)).dump() + "}";
 }
 
 namespace {
-
-// An error line, "line" first as in result lines; the message may quote
-// input bytes that are no UTF-8 (JSON strings hold only UTF-8): those are
-// written as the text \xHH.
-std::string error_line(std::size_t line, const std::string& message) { return batch_error_line(line, message); }
 
 struct Line_result {
   std::string json;
@@ -90,7 +87,7 @@ namespace {
 Line_result solve_line(const std::string& text, std::size_t line, const Batch_options& o) {
   Batch_outcome r = solve_text(text, o);
   if (r.status == Batch_outcome::Status::unfinished) return {"", false, false, false};
-  if (r.status == Batch_outcome::Status::failed) return {error_line(line, r.error)};
+  if (r.status == Batch_outcome::Status::failed) return {batch_error_line(line, r.error)};
   std::string json = to_json(r.result, -1);
   bool fallback = false;
   for (const auto& [name, count] : r.result.statistics) fallback |= name == "exact_fallbacks" && count > 0;

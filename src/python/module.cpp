@@ -27,13 +27,13 @@
 #include <chrono>
 #include <cfloat>
 #include <cmath>
-#include <cstring>
 #include <condition_variable>
 #include <exception>
 #include <fstream>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -169,6 +169,22 @@ Options options_from(const py::kwargs& kw) {
   return o;
 }
 
+// Text from the library as a Python str; bytes that are no UTF-8 (quoted
+// input) shown as \xHH, as the command line's batch writes them. Null with
+// the Python error set when even that fails.
+PyObject* decoded(std::string_view text) {
+  return PyUnicode_DecodeUTF8(text.data(), static_cast<Py_ssize_t>(text.size()), "backslashreplace");
+}
+
+Batch_options batch_options(const py::kwargs& kw, unsigned threads) {
+  const Options o = options_from(kw);
+  Batch_options bo;
+  bo.method = method_of(o.method);
+  bo.solve = solve_options(o);
+  bo.threads = threads;
+  return bo;
+}
+
 // Outward rounding of an exact bound to a double.
 // (beyond the double range: the largest double below, infinity above)
 double down(const Rational& q) {
@@ -203,7 +219,7 @@ PYBIND11_MODULE(_ponyx, m) {
   // the command line's batch writes them.
   py::register_exception_translator([](std::exception_ptr p) {
     const auto raise = [](PyObject* type, const char* what) {
-      PyObject* text = PyUnicode_DecodeUTF8(what, static_cast<Py_ssize_t>(std::strlen(what)), "backslashreplace");
+      PyObject* text = decoded(what);
       if (!text) return;  // the decoding error stays set
       PyErr_SetObject(type, text);
       Py_DECREF(text);
@@ -262,11 +278,7 @@ PYBIND11_MODULE(_ponyx, m) {
   // Outcomes in input order: a Solution, an error message (str), or None
   // (not finished before the timeout).
   m.def("batch", [](const std::vector<std::string>& texts, unsigned threads, const py::kwargs& kw) {
-    const Options o = options_from(kw);
-    Batch_options bo;
-    bo.method = method_of(o.method);
-    bo.solve = solve_options(o);
-    bo.threads = threads;
+    Batch_options bo = batch_options(kw, threads);
     std::vector<Batch_outcome> out = interruptible(true, [&](const std::atomic<bool>* cancel) {
       bo.solve.cancel = cancel;
       return solve_many(texts, bo);
@@ -280,8 +292,7 @@ PYBIND11_MODULE(_ponyx, m) {
                            : b.error_kind == Batch_outcome::Error_kind::unsupported ? "unsupported"
                            : b.error_kind == Batch_outcome::Error_kind::internal    ? "internal"
                                                                                     : "input";
-        py::object message = py::reinterpret_steal<py::object>(
-            PyUnicode_DecodeUTF8(b.error.data(), static_cast<Py_ssize_t>(b.error.size()), "backslashreplace"));
+        py::object message = py::reinterpret_steal<py::object>(decoded(b.error));
         if (!message) throw py::error_already_set();
         list.append(py::make_tuple(kind, message));
       }
@@ -295,11 +306,7 @@ PYBIND11_MODULE(_ponyx, m) {
   // rounded outward, so [lower, upper] still encloses T), and a status:
   // 0 solved, 1 failed, 2 unfinished. In chunks: memory stays bounded.
   m.def("batch_values", [](const std::vector<std::string>& texts, unsigned threads, const py::kwargs& kw) {
-    const Options o = options_from(kw);
-    Batch_options bo;
-    bo.method = method_of(o.method);
-    bo.solve = solve_options(o);
-    bo.threads = threads;
+    Batch_options bo = batch_options(kw, threads);
     const std::size_t n = texts.size();
     py::array_t<double> value(n), lower(n), upper(n);
     py::array_t<std::int8_t> status(n);
