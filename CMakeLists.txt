@@ -121,6 +121,7 @@ add_library(ponyx_lab
   src/lab/compare.cpp
   src/lab/paper_claims.cpp
   src/lab/lower_bounds.cpp
+  src/lab/relay_family.cpp
   src/lab/json.cpp)
 add_library(ponyx::lab ALIAS ponyx_lab)
 ponyx_library_settings(ponyx_lab)
@@ -135,7 +136,8 @@ add_executable(ponyx_cli
   src/cli/cmd_solve.cpp src/cli/cmd_plot.cpp src/cli/cmd_batch.cpp
   src/cli/cmd_ratio.cpp src/cli/cmd_worst_case.cpp src/cli/cmd_validate.cpp
   src/cli/cmd_generate.cpp src/cli/cmd_paper_claims.cpp src/cli/cmd_compare.cpp
-  src/cli/cmd_merge.cpp src/cli/cmd_graph.cpp src/cli/cmd_serve.cpp)
+  src/cli/cmd_merge.cpp src/cli/cmd_graph.cpp src/cli/cmd_serve.cpp
+  src/cli/cmd_relay_family.cpp)
 target_include_directories(ponyx_cli PRIVATE src)
 set_target_properties(ponyx_cli PROPERTIES OUTPUT_NAME ponyx
   # an installed ponyx finds its libraries from any prefix

@@ -466,6 +466,21 @@ class Checker:
         if "worst-case" in self.schemas.by_name:
             self.check_output("worst-case --robots 3", ["worst-case", "--robots", "3", "--trials", "1",
                                                         "--evaluations", "5"], "worst-case")
+            self.check_output("worst-case --robots 3 --algorithm crs2 --start relay-family",
+                              ["worst-case", "--robots", "3", "--trials", "2", "--evaluations", "5",
+                               "--algorithm", "crs2", "--start", "relay-family"], "worst-case")
+            self.expect_usage_error("worst-case --algorithm simplex",
+                                    ["worst-case", "--algorithm", "simplex"])
+        if "instance" in self.schemas.by_name:
+            rc, out, err = self.run(["relay-family", "--robots", "6"])
+            problems = [] if rc == 0 else ["exit status %s" % rc]
+            try:
+                doc = json.loads(out)
+                problems += self.schemas.errors("instance", doc) or instance_problems(doc)
+            except ValueError as e:
+                problems.append("not JSON: %s" % e)
+            self.record("relay-family --robots 6", problems)
+            self.expect_usage_error("relay-family --robots 0", ["relay-family", "--robots", "0"])
         for family in ("uniform", "near-line", "large-offset"):
             rc, out, err = self.run(["generate", "--family", family, "--random", "3", "--seed", "7"])
             problems = [] if rc == 0 else ["exit status %s" % rc]

@@ -26,6 +26,7 @@ target_include_directories(test_io PRIVATE ${PROJECT_SOURCE_DIR}/src)
 ponyx_test(test_torture torture test_torture.cpp)
 ponyx_test(test_online unit test_online.cpp)
 ponyx_test(test_ratio unit test_ratio.cpp)
+ponyx_test(test_relay_family unit test_relay_family.cpp)
 ponyx_test(test_paper_claims validation test_paper_claims.cpp)
 
 ponyx_test(test_cli unit test_cli.cpp)

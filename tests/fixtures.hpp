@@ -13,15 +13,20 @@
 
 namespace ponyx::test {
 
-/// data/instances/NAME.json, e.g. "example-4-2" (paper Example 4.2, √2 to 30
-/// digits) or "math-6-oval" (docs/math.md §6).
-inline Instance bundled_instance(const std::string& name) {
-  const std::string path = std::string(PONYX_DATA_DIR) + "/instances/" + name + ".json";
+/// The text of data/RELATIVE.
+inline std::string data_file(const std::string& relative) {
+  const std::string path = std::string(PONYX_DATA_DIR) + "/" + relative;
   std::ifstream file(path, std::ios::binary);
   if (!file) throw std::runtime_error("cannot open " + path);
   std::ostringstream text;
   text << file.rdbuf();
-  return parse_instance(text.str());
+  return text.str();
+}
+
+/// data/instances/NAME.json, e.g. "example-4-2" (paper Example 4.2, √2 to 30
+/// digits) or "math-6-oval" (docs/math.md §6).
+inline Instance bundled_instance(const std::string& name) {
+  return parse_instance(data_file("instances/" + name + ".json"));
 }
 
 }  // namespace ponyx::test

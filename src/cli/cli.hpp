@@ -105,6 +105,7 @@ Command add_compare(CLI::App& app);
 Command add_merge(CLI::App& app);
 Command add_graph(CLI::App& app);
 Command add_serve(CLI::App& app);
+Command add_relay_family(CLI::App& app);
 
 }  // namespace ponyx::cli
 

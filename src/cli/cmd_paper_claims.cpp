@@ -23,11 +23,14 @@ Command add_paper_claims(CLI::App& app) {
   sub->add_option("--random-n", f->claims.random_n_robot, "Random instances per n for Theorem 4.3")
       ->capture_default_str();
   sub->add_option("--seed", f->claims.seed, "Seed")->capture_default_str();
+  sub->add_option("--worst-cases", f->claims.worst_cases_dir,
+                  "Directory of worst-case-n<N>.json for \"Theorem 4.4 revisited\" (e.g. data/paper/online)");
   sub->add_option("--output", f->out, "Write the report to this file (default: standard output)");
   add_limit_options(*sub, f->limits);
   return {sub, [f] {
             apply_limits(f->limits);
-            const std::string md = paper_claims_markdown(check_paper_claims(f->claims), f->claims);
+            const std::string md = paper_claims_markdown(check_paper_claims(f->claims), f->claims) +
+                                   theorem44_markdown(theorem44_revisited(f->claims));
             if (f->out.empty()) {
               std::cout << md;
             } else {

@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
       cli::add_solve(app),    cli::add_plot(app),     cli::add_batch(app),
       cli::add_ratio(app),    cli::add_worst_case(app), cli::add_validate(app),
       cli::add_generate(app), cli::add_paper_claims(app), cli::add_compare(app),
-      cli::add_merge(app),    cli::add_graph(app),      cli::add_serve(app)};
+      cli::add_merge(app),    cli::add_graph(app),      cli::add_serve(app),
+      cli::add_relay_family(app)};
 
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;

@@ -41,6 +41,11 @@ std::string to_json(const Worst_case_result& w, int indent) {
   json j = ratio_json(w.ratio);
   j["instance"] = internal::instance_json(w.instance);
   j["evaluations"] = w.evaluations;
+  j["search"] = {{"algorithm", to_string(w.options.algorithm)}, {"start", to_string(w.options.start)},
+                 {"robots", w.options.robots}, {"trials", w.options.trials},
+                 {"evaluations_per_trial", w.options.evaluations}, {"seed", w.options.seed}};
+  j["convergence"] = json::array();
+  for (const auto& [evals, value] : w.convergence) j["convergence"].push_back({evals, value});
   // Theorem 4.1: the supremum of the two-robot ratio.
   j["two_robot_supremum"] = {{"value", (5 + 4 * std::sqrt(2.0)) / 7}, {"formula", "(5 + 4 sqrt 2) / 7"}};
   return j.dump(indent);

@@ -4,12 +4,15 @@
 #include <ponyx/online.hpp>
 #include <ponyx/lab/paper_claims.hpp>
 #include <ponyx/lab/ratio.hpp>
+#include <ponyx/lab/relay_family.hpp>
+#include <ponyx/io.hpp>
 #include <ponyx/solve.hpp>
 #include <ponyx/lab/validate.hpp>
 
 #include "core/interval.hpp"
 
 #include <cmath>
+#include <fstream>
 #include <random>
 #include <sstream>
 
@@ -183,6 +186,53 @@ std::vector<Claim> check_paper_claims(const Paper_claims_options& o) {
                       std::fabs(best.value - 1.04059) < 5e-5 ? "agrees" : "disagrees"});
   }
   return claims;
+}
+
+std::vector<Theorem44_row> theorem44_revisited(const Paper_claims_options& o) {
+  std::vector<Theorem44_row> rows;
+  for (int n = 2; n <= o.revisited_max_n; ++n) {
+    Theorem44_row row;
+    row.n = n;
+    row.claim = 2 - Rational(2, (Integer(1) << n) - 1);
+    if (n >= 3 && n <= 8) row.printed = competitive_ratio(theorem44_instance(n)).ratio;
+    if (!o.worst_cases_dir.empty()) {
+      const std::string path = o.worst_cases_dir + "/worst-case-n" + std::to_string(n) + ".json";
+      std::ifstream file(path, std::ios::binary);
+      if (file) {
+        std::ostringstream text;
+        text << file.rdbuf();
+        row.best_found = competitive_ratio(parse_instance(text.str())).ratio;
+        row.best_found_file = "worst-case-n" + std::to_string(n) + ".json";
+      }
+    }
+    Relay_family_result fam = optimise_relay_family(static_cast<std::size_t>(n));
+    row.family_lower = fam.ratio_lower;
+    if (n <= o.revisited_exact_max_n) row.family = competitive_ratio(fam.instance).ratio;
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+std::string theorem44_markdown(const std::vector<Theorem44_row>& rows) {
+  auto interval = [](const std::optional<Certified_number>& c) {
+    if (!c) return std::string("—");
+    return "[" + to_directed_decimal(c->lower, 13, true) + ", " + to_directed_decimal(c->upper, 13, false) + "]";
+  };
+  std::ostringstream md;
+  md << "\n## Theorem 4.4 revisited\n\n"
+     << "Certified ratios T_online / T_opt for n robots (docs/math.md §5.1, §5.2). "
+     << "*Printed*: the construction as printed. *Best found*: the worst instance the searches of "
+     << "`ponyx worst-case` found (`data/paper/online/worst-case-n<N>.json`). *Relay family*: the optimised "
+     << "relay family (`data/paper/online/relay-family-n<N>.json`), as the exact lower bound 1 / T_relay "
+     << "of its schedule and, where the exact method was run, as a certified interval. "
+     << "Intervals are rounded outward to 13 digits; bounds are rounded down.\n\n"
+     << "| n | paper's claim 2 − 2/(2^n − 1) | printed construction | best found | relay family ≥ | relay family |\n"
+     << "|---|---|---|---|---|---|\n";
+  for (const Theorem44_row& r : rows)
+    md << "| " << r.n << " | " << to_directed_decimal(r.claim, 13, true) << " | " << interval(r.printed) << " | "
+       << interval(r.best_found) << " | " << to_directed_decimal(r.family_lower, 13, true) << " | "
+       << interval(r.family) << " |\n";
+  return md.str();
 }
 
 std::string paper_claims_markdown(const std::vector<Claim>& claims, const Paper_claims_options& o) {

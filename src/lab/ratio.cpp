@@ -2,12 +2,14 @@
 #include <ponyx/error.hpp>
 #include <ponyx/online.hpp>
 #include <ponyx/lab/ratio.hpp>
+#include <ponyx/lab/relay_family.hpp>
 #include <ponyx/solve.hpp>
 
 #include <nlopt.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <random>
 
 namespace ponyx {
@@ -52,7 +54,35 @@ Instance make_instance(const std::vector<double>& x) {
   return in;
 }
 
+// The point of make_instance's parameter space that is the instance of
+// relay_family_instance (robot 0 at S, every robot on the ray SD).
+std::vector<double> relay_family_point(std::size_t n) {
+  Relay_family_result fam = optimise_relay_family(n);
+  std::vector<double> x{0, 0};
+  for (std::size_t i = 1; i < n; ++i) {
+    const double v = i < fam.speeds.size() ? fam.speeds[i].get_d() : fam.speeds.back().get_d() * 1.5;
+    x.insert(x.end(), {v - 1, 0, std::log(v)});
+  }
+  return x;
+}
+
+std::mutex nlopt_seed_lock;  // NLopt's generator is one per process
+
 }  // namespace
+
+const char* to_string(Search_algorithm a) {
+  switch (a) {
+    case Search_algorithm::multistart: return "multistart";
+    case Search_algorithm::crs2: return "crs2";
+    case Search_algorithm::isres: return "isres";
+    case Search_algorithm::mlsl: return "mlsl";
+  }
+  return "?";
+}
+
+const char* to_string(Search_start s) {
+  return s == Search_start::random ? "random" : "relay-family";
+}
 
 Worst_case_result worst_case_search(const Worst_case_options& o) {
   if (o.robots < 2 || o.robots > 8)
@@ -62,10 +92,20 @@ Worst_case_result worst_case_search(const Worst_case_options& o) {
     throw Input_error("--evaluations: must be between 1 and 10^6");
   Solve_options quick;
   quick.bits = 24;
+  quick.exact.gap = 1e-7;  // the objective needs no more; the result is recertified
+  Worst_case_result r;
   std::size_t evaluations = 0;
+  double best = -1;
+  std::vector<double> best_x;
   auto ratio_of = [&](const std::vector<double>& x) {
     ++evaluations;
-    return competitive_ratio(make_instance(x), quick).ratio.value;
+    const double v = competitive_ratio(make_instance(x), quick).ratio.value;
+    if (v > best) {
+      best = v;
+      best_x = x;
+      r.convergence.emplace_back(evaluations, v);
+    }
+    return v;
   };
   const double pi = std::acos(-1.0);
   std::vector<double> lo{0, -pi}, hi{3, pi};
@@ -76,47 +116,70 @@ Worst_case_result worst_case_search(const Worst_case_options& o) {
   const std::size_t dim = lo.size();
   std::mt19937_64 g(o.seed);
   std::uniform_real_distribution<double> u(0, 1);
-  std::vector<double> best_x;
-  double best = -1;
-  // Much of instance space is a plateau at ratio 1 (the online robot is
-  // optimal), where a local method cannot start: each restart begins at the
-  // best of 64 random samples.
+  std::normal_distribution<double> gauss(0, 1);
+  const std::vector<double> family =
+      o.start == Search_start::relay_family ? relay_family_point(o.robots) : std::vector<double>{};
+  const auto objective = [](const std::vector<double>& x, std::vector<double>&, void* data) {
+    return (*static_cast<decltype(ratio_of)*>(data))(x);
+  };
   for (std::size_t t = 0; t < o.trials; ++t) {
     std::vector<double> x(dim), sample(dim);
-    double start = -1;
-    for (int k = 0; k < 64; ++k) {
-      for (std::size_t i = 0; i < dim; ++i) sample[i] = lo[i] + (hi[i] - lo[i]) * u(g);
-      double v = ratio_of(sample);
-      if (v > start) {
-        start = v;
-        x = sample;
+    if (o.start == Search_start::relay_family) {
+      // Trial 0 at the family's point, then ever wider perturbations of it.
+      const double sigma = t == 0 ? 0.0 : 0.02 * std::min<double>(t, 25);
+      for (std::size_t i = 0; i < dim; ++i)
+        x[i] = std::clamp(family[i] + sigma * (hi[i] - lo[i]) * gauss(g), lo[i], hi[i]);
+    } else if (o.algorithm == Search_algorithm::multistart) {
+      // Much of instance space is a plateau at ratio 1 (the online robot is
+      // optimal), where a local method cannot start: begin at the best of
+      // 64 random samples.
+      double start = -1;
+      for (int k = 0; k < 64; ++k) {
+        for (std::size_t i = 0; i < dim; ++i) sample[i] = lo[i] + (hi[i] - lo[i]) * u(g);
+        double v = ratio_of(sample);
+        if (v > start) {
+          start = v;
+          x = sample;
+        }
       }
+    } else {
+      for (std::size_t i = 0; i < dim; ++i) x[i] = lo[i] + (hi[i] - lo[i]) * u(g);
     }
-    nlopt::opt opt(nlopt::LN_BOBYQA, static_cast<unsigned>(dim));
+    const unsigned d = static_cast<unsigned>(dim);
+    nlopt::opt opt;
+    nlopt::opt local(nlopt::LN_BOBYQA, d);
+    switch (o.algorithm) {
+      case Search_algorithm::multistart: opt = nlopt::opt(nlopt::LN_BOBYQA, d); break;
+      case Search_algorithm::crs2: opt = nlopt::opt(nlopt::GN_CRS2_LM, d); break;
+      case Search_algorithm::isres: opt = nlopt::opt(nlopt::GN_ISRES, d); break;
+      case Search_algorithm::mlsl:
+        opt = nlopt::opt(nlopt::G_MLSL_LDS, d);
+        local.set_xtol_rel(1e-6);
+        local.set_maxeval(static_cast<int>(std::max<std::size_t>(20, o.evaluations / 10)));
+        opt.set_local_optimizer(local);
+        break;
+    }
     opt.set_lower_bounds(lo);
     opt.set_upper_bounds(hi);
-    opt.set_initial_step(0.25);
+    if (o.algorithm == Search_algorithm::multistart) opt.set_initial_step(0.25);
     opt.set_maxeval(static_cast<int>(o.evaluations));
     opt.set_xtol_rel(1e-10);
-    opt.set_max_objective(
-        [](const std::vector<double>& x, std::vector<double>&, void* data) {
-          return (*static_cast<decltype(ratio_of)*>(data))(x);
-        },
-        &ratio_of);
+    opt.set_max_objective(objective, &ratio_of);
+    std::unique_lock<std::mutex> seeded;
+    if (o.algorithm != Search_algorithm::multistart) {
+      seeded = std::unique_lock<std::mutex>(nlopt_seed_lock);
+      nlopt::srand(o.seed * 1000003 + t);
+    }
     double value = 0;
     try {
       opt.optimize(x, value);
-    } catch (const std::exception&) {  // roundoff-limited or forced stop: keep x
-      value = ratio_of(x);
-    }
-    if (value > best) {
-      best = value;
-      best_x = x;
+    } catch (const Input_error&) {
+      throw;
+    } catch (const std::exception&) {  // roundoff-limited or forced stop: the best is kept
     }
   }
   // The reported instance has 15-digit decimals (readable); its ratio is
   // certified for exactly those numbers.
-  Worst_case_result r;
   r.instance = make_instance(best_x);
   for (Robot& rb : r.instance.robots) {
     for (Rational* c : {&rb.position.x, &rb.position.y, &rb.speed}) {
@@ -126,6 +189,7 @@ Worst_case_result worst_case_search(const Worst_case_options& o) {
   }
   r.ratio = competitive_ratio(r.instance);
   r.evaluations = evaluations;
+  r.options = o;
   return r;
 }
 

@@ -9,6 +9,7 @@
 #include <ponyx/instance.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,9 +42,30 @@ struct Paper_claims_options {
   unsigned game_restarts = 4;            ///< Section 5 parameter searches
   std::size_t algorithm1_per_family = 200;  ///< Algorithm 1 check: instances per family (3 families)
   int theorem44_max_n = 10;                 ///< Theorem 4.4's construction for n = 3 .. this
+  /// "Theorem 4.4 revisited": directory of the search's worst instances
+  /// `worst-case-n<N>.json` (data/paper/online); empty or missing files: no column entry.
+  std::string worst_cases_dir;
+  int revisited_max_n = 16;        ///< rows n = 2 .. this (the relay family's bound)
+  int revisited_exact_max_n = 8;   ///< certify the family's T_opt up to this n (exact method)
 };
 
 std::vector<Claim> check_paper_claims(const Paper_claims_options& options);
+
+/// One row of "Theorem 4.4 revisited" (docs/math.md §5.1, §5.2): for n
+/// robots, the paper's claim and three certified values.
+struct Theorem44_row {
+  int n = 0;
+  Rational claim;                            ///< 2 - 2/(2^n - 1)
+  std::optional<Certified_number> printed;   ///< ratio of the construction as printed (3 <= n <= 8)
+  std::optional<Certified_number> best_found;  ///< ratio of worst-case-n<N>.json
+  std::string best_found_file;
+  Rational family_lower;                     ///< relay family: T_on / T_opt >= this, exactly
+  std::optional<Certified_number> family;    ///< its ratio with T_opt certified (n <= revisited_exact_max_n)
+};
+
+std::vector<Theorem44_row> theorem44_revisited(const Paper_claims_options& options);
+/// The section "Theorem 4.4 revisited" of the report (a Markdown table).
+std::string theorem44_markdown(const std::vector<Theorem44_row>& rows);
 std::string paper_claims_markdown(const std::vector<Claim>& claims, const Paper_claims_options& options);
 
 }  // namespace ponyx
