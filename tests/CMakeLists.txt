@@ -28,6 +28,7 @@ ponyx_test(test_online unit test_online.cpp)
 ponyx_test(test_ratio unit test_ratio.cpp)
 ponyx_test(test_relay_family unit test_relay_family.cpp)
 ponyx_test(test_paper_claims validation test_paper_claims.cpp)
+target_compile_definitions(test_paper_claims PRIVATE PONYX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 ponyx_test(test_cli unit test_cli.cpp)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)

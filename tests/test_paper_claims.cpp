@@ -5,8 +5,14 @@
 #include <ponyx/lab/lower_bounds.hpp>
 #include <ponyx/lab/paper_claims.hpp>
 #include <ponyx/lab/ratio.hpp>
+#include <ponyx/lab/relay_family.hpp>
+
+#include "fixtures.hpp"
 
 #include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
 
 namespace ponyx {
 namespace {
@@ -88,6 +94,75 @@ TEST(PaperClaims, ReportVerdicts) {
   EXPECT_EQ(verdict("Theorem 5.2: the adversary's best"), "agrees");
   std::string md = paper_claims_markdown(claims, o);
   EXPECT_NE(md.find("| Theorem 4.4 construction, n = 6 |"), std::string::npos);
+}
+
+// The committed report's "Theorem 4.4 revisited" table, every cell
+// recomputed from the stored instances: each printed interval must enclose
+// the certified ratio computed now, each printed bound must be at most the
+// exact bound and within 10^-12 of it.
+std::vector<std::string> cells(const std::string& row) {
+  std::vector<std::string> out;
+  std::stringstream in(row);
+  std::string cell;
+  std::getline(in, cell, '|');
+  while (std::getline(in, cell, '|')) {
+    const auto a = cell.find_first_not_of(' '), b = cell.find_last_not_of(' ');
+    out.push_back(a == std::string::npos ? "" : cell.substr(a, b - a + 1));
+  }
+  if (!out.empty() && out.back().empty()) out.pop_back();
+  return out;
+}
+
+Rational number(const std::string& text) {
+  Rational q;
+  std::string why;
+  if (!parse_rational(text, q, why)) ADD_FAILURE() << "not a number: '" << text << "': " << why;
+  return q;
+}
+
+void expect_encloses(const std::string& cell, const Certified_number& now, const std::string& what) {
+  ASSERT_GE(cell.size(), 2u) << what;
+  ASSERT_EQ(cell.front(), '[') << what << ": " << cell;
+  const auto comma = cell.find(", ");
+  const Rational lo = number(cell.substr(1, comma - 1)), hi = number(cell.substr(comma + 2, cell.size() - comma - 3));
+  EXPECT_LE(lo, now.lower) << what;
+  EXPECT_GE(hi, now.upper) << what;
+  EXPECT_LT(hi - lo, Rational(1, 100000000000)) << what;
+}
+
+TEST(PaperClaims, Theorem44RevisitedReportIsRecomputed) {
+  std::ifstream file(std::string(PONYX_SOURCE_DIR) + "/validation/paper-claims.md");
+  ASSERT_TRUE(file) << "validation/paper-claims.md";
+  std::string line;
+  bool in_section = false;
+  int rows = 0;
+  while (std::getline(file, line)) {
+    if (line.rfind("## ", 0) == 0) in_section = line == "## Theorem 4.4 revisited";
+    if (!in_section || line.rfind("| ", 0) != 0 || line.rfind("| n ", 0) == 0) continue;
+    const std::vector<std::string> c = cells(line);
+    ASSERT_EQ(c.size(), 6u) << line;
+    const int n = std::stoi(c[0]);
+    const std::string tag = "n = " + std::to_string(n);
+    ++rows;
+    const Rational claim = 2 - Rational(2, (Integer(1) << n) - 1);
+    EXPECT_LE(number(c[1]), claim) << tag;
+    EXPECT_LT(claim - number(c[1]), Rational(1, 1000000000000)) << tag;
+    if (c[2] != "—") expect_encloses(c[2], competitive_ratio(theorem44_instance(n)).ratio, "printed, " + tag);
+    if (c[3] != "—") {
+      const Instance worst =
+          parse_instance(test::data_file("paper/online/worst-case-n" + std::to_string(n) + ".json"));
+      expect_encloses(c[3], competitive_ratio(worst).ratio, "best found, " + tag);
+    }
+    const Instance fam = parse_instance(test::data_file("paper/online/relay-family-n" + std::to_string(n) + ".json"));
+    std::vector<Rational> speeds;
+    for (const Robot& r : fam.robots) speeds.push_back(r.speed);
+    EXPECT_EQ(relay_family_instance(speeds).robots.size(), fam.robots.size());
+    const Rational bound = 1 / relay_family_schedule(speeds).time;
+    EXPECT_LE(number(c[4]), bound) << tag;
+    EXPECT_LT(bound - number(c[4]), Rational(1, 1000000000000)) << tag;
+    if (c[5] != "—") expect_encloses(c[5], competitive_ratio(fam).ratio, "relay family, " + tag);
+  }
+  EXPECT_GE(rows, 15) << "the table has rows n = 2 .. 16";
 }
 
 }  // namespace

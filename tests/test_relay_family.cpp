@@ -85,6 +85,9 @@ TEST(RelayFamily, GrowsTowardsTwo) {
     Relay_family_result r = optimise_relay_family(n);
     EXPECT_GT(r.ratio_lower, previous) << n;
     EXPECT_LT(r.ratio_lower, 2) << n;
+    // docs/math.md §5.1's table: 0.954 < n (2 - ratio) < 0.962.
+    EXPECT_GT(r.ratio_lower, 2 - Rational(962, 1000) / n) << n;
+    EXPECT_LT(r.ratio_lower, 2 - Rational(954, 1000) / n) << n;
     previous = r.ratio_lower;
   }
   EXPECT_GT(optimise_relay_family(64).ratio_lower, Rational(198, 100));

@@ -14,6 +14,7 @@
 #include <ponyx/io.hpp>
 #include <ponyx/lab/json.hpp>
 #include <ponyx/lab/ratio.hpp>
+#include <ponyx/lab/relay_family.hpp>
 #include <ponyx/number.hpp>
 #include <ponyx/solve.hpp>
 #include <ponyx/svg.hpp>
@@ -351,7 +352,8 @@ PYBIND11_MODULE(_ponyx, m) {
     });
   });
 
-  m.def("worst_case", [](std::size_t robots, std::size_t trials, std::uint64_t seed, std::size_t evaluations) {
+  m.def("worst_case", [](std::size_t robots, std::size_t trials, std::uint64_t seed, std::size_t evaluations,
+                         const std::string& algorithm, const std::string& start) {
     if (robots < 2 || robots > 8) throw Input_error("robots: must be between 2 and 8");
     if (trials < 1 || trials > 1000000) throw Input_error("trials: must be between 1 and 10^6");
     if (evaluations < 1 || evaluations > 1000000) throw Input_error("evaluations: must be between 1 and 10^6");
@@ -360,10 +362,37 @@ PYBIND11_MODULE(_ponyx, m) {
     o.trials = trials;
     o.seed = seed;
     o.evaluations = evaluations;
+    bool known = false;
+    for (Search_algorithm a : {Search_algorithm::multistart, Search_algorithm::crs2, Search_algorithm::isres,
+                               Search_algorithm::mlsl})
+      if (algorithm == to_string(a)) {
+        o.algorithm = a;
+        known = true;
+      }
+    if (!known)
+      throw Input_error("algorithm: '" + algorithm + "' is not multistart, crs2, isres or mlsl");
+    if (start == "relay-family")
+      o.start = Search_start::relay_family;
+    else if (start != "random")
+      throw Input_error("start: '" + start + "' is not random or relay-family");
     // NLopt's search cannot be cancelled: it runs with the GIL released.
     py::gil_scoped_release release;
     const Worst_case_result r = worst_case_search(o);
     return std::make_pair(to_json(r, -1), to_json(r, 2));
+  });
+
+  // The relay family (docs/math.md §5.1): (instance JSON, relay time, its
+  // handover times and points) as exact strings.
+  m.def("relay_family", [](std::size_t robots, int digits) {
+    Relay_family_result r;
+    {
+      py::gil_scoped_release release;
+      r = optimise_relay_family(robots, digits);
+    }
+    std::vector<std::pair<std::string, std::string>> handovers;
+    for (std::size_t i = 0; i < r.schedule.handover_time.size(); ++i)
+      handovers.emplace_back(to_exact_string(r.schedule.handover_time[i]), to_exact_string(r.schedule.handover_x[i]));
+    return py::make_tuple(to_json(r.instance, -1), to_exact_string(r.schedule.time), handovers);
   });
 
   // A graph file as `ponyx graph` reads it: (compact, indented) result JSON.

@@ -308,6 +308,29 @@ def test_worst_case_equals_the_cli():
     assert w.ratio.lower > 1
 
 
+def test_worst_case_algorithms_and_the_relay_family_equal_the_cli():
+    for alg, start in (("crs2", "random"), ("multistart", "relay-family")):
+        p = cli("worst-case", "--robots", "3", "--trials", "2", "--evaluations", "12", "--seed", "5",
+                "--algorithm", alg, "--start", start)
+        w = ponyx.worst_case(3, trials=2, evaluations=12, seed=5, algorithm=alg, start=start)
+        assert w.to_json() + "\n" == p.stdout
+        assert w.convergence and w.convergence[-1][1] >= w.convergence[0][1]
+    with pytest.raises(ponyx.InputError, match="algorithm"):
+        ponyx.worst_case(3, algorithm="simplex")
+    f = ponyx.relay_family(4)
+    p = cli("relay-family", "--robots", "4")
+    assert f.instance == ponyx.Instance.from_dict(json.loads(p.stdout))
+    assert f.speeds[0] == 1 and list(f.speeds) == sorted(f.speeds)
+    # every robot alone needs 1; the relay's exact time is the ratio's bound
+    assert ponyx.online(f.instance).delivery_time.lower == 1
+    assert f.ratio_lower == 1 / f.time and 1.76 < f.ratio_lower < 2
+    r = ponyx.ratio(f.instance)
+    assert r.ratio.lower <= f.ratio_lower <= r.ratio.upper
+    assert len(f.handovers) == 3
+    with pytest.raises(ponyx.InputError, match="--robots"):
+        ponyx.relay_family(0)
+
+
 def test_fast_delivery_on_a_path():
     # path 0 - 1 - 2 of lengths 1, 1; a slow agent at 0 (speed 1), a fast one
     # at 2 (speed 3): they meet where 1 * t = 2 - 3 t, t = 1/2, at distance 1/2

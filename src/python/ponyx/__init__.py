@@ -36,7 +36,7 @@ __all__ = [
     "__version__", "InputError", "UnsupportedError", "BudgetError", "DeadlineError", "InternalError",
     "Method", "Case", "Robot", "Instance", "CertifiedNumber", "Algebraic", "Handover",
     "Waypoint", "Trajectory", "Result", "Failure", "RatioResult", "WorstCase", "GraphDelivery",
-    "GraphResult", "solve", "online", "batch", "batch_values", "ratio", "worst_case", "fast_delivery",
+    "GraphResult", "solve", "online", "batch", "batch_values", "ratio", "worst_case", "relay_family", "RelayFamily", "fast_delivery",
     "graph", "plot",
     "dependency_versions",
 ]
@@ -473,9 +473,24 @@ class WorstCase:
     optimum: Result
     evaluations: int
     _json: Tuple[str, str] = field(repr=False, default=("", ""))
+    #: (evaluations so far, best objective value) at each improvement
+    convergence: Tuple[Tuple[int, float], ...] = ()
 
     def to_json(self, indent: Optional[int] = 2) -> str:
         return self._json[0] if indent is None else self._json[1]
+
+
+@dataclass(frozen=True)
+class RelayFamily:
+    """The relay family's instance for n robots (docs/math.md §5.1): every
+    robot alone needs time 1 (T_online = 1), the backward relay needs
+    ``time`` (exact), so ``ratio_lower = 1 / time <= T_online / T_opt``."""
+    instance: Instance
+    speeds: Tuple[Fraction, ...]
+    time: Fraction
+    ratio_lower: Fraction
+    #: (time, x) of each handover, the point being (x, 0)
+    handovers: Tuple[Tuple[Fraction, Fraction], ...]
 
 
 # ---------------------------------------------------------------- solving --
@@ -649,12 +664,26 @@ def ratio(instance: InstanceLike, *, bits: int = 64, timeout: Optional[float] = 
                        (compact, indented))
 
 
-def worst_case(robots: int = 2, *, trials: int = 20, seed: int = 1, evaluations: int = 300) -> WorstCase:
-    """Searches for instances with a large certified ratio (``ponyx worst-case``)."""
-    compact, indented = _ponyx.worst_case(int(robots), int(trials), int(seed), int(evaluations))
+def worst_case(robots: int = 2, *, trials: int = 20, seed: int = 1, evaluations: int = 300,
+               algorithm: str = "multistart", start: str = "random") -> WorstCase:
+    """Searches for instances with a large certified ratio (``ponyx worst-case``);
+    ``algorithm``: multistart, crs2, isres or mlsl; ``start``: random or relay-family."""
+    compact, indented = _ponyx.worst_case(int(robots), int(trials), int(seed), int(evaluations),
+                                          str(algorithm), str(start))
     d = json.loads(compact)
     return WorstCase(Instance.from_dict(d["instance"]), CertifiedNumber._from(d["ratio"]),
-                     Result(d["online"]), Result(d["optimum"]), int(d["evaluations"]), (compact, indented))
+                     Result(d["online"]), Result(d["optimum"]), int(d["evaluations"]), (compact, indented),
+                     tuple((int(e), float(v)) for e, v in d["convergence"]))
+
+
+def relay_family(robots: int = 3, *, digits: int = 12) -> RelayFamily:
+    """The relay family's instance for ``robots`` robots (``ponyx relay-family``)."""
+    text, time, handovers = _ponyx.relay_family(_int_option("--robots", robots, 1, 4096),
+                                                _int_option("--digits", digits, 4, 17))
+    inst = Instance.from_dict(json.loads(text))
+    t = Fraction(time)
+    return RelayFamily(inst, tuple(r.speed for r in inst.robots), t, 1 / t,
+                       tuple((Fraction(a), Fraction(b)) for a, b in handovers))
 
 
 @dataclass(frozen=True)

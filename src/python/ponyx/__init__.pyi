@@ -144,7 +144,16 @@ class WorstCase:
     online: Result
     optimum: Result
     evaluations: int
+    convergence: Tuple[Tuple[int, float], ...]
     def to_json(self, indent: Optional[int] = ...) -> str: ...
+
+@dataclass(frozen=True)
+class RelayFamily:
+    instance: Instance
+    speeds: Tuple[Fraction, ...]
+    time: Fraction
+    ratio_lower: Fraction
+    handovers: Tuple[Tuple[Fraction, Fraction], ...]
 
 @dataclass(frozen=True)
 class GraphDelivery:
@@ -168,7 +177,9 @@ def batch_values(instances: Iterable[InstanceLike], method: Union[str, Method] =
                  bits: int = ..., gap: float = ..., max_nodes: Optional[int] = ..., epsilon: Exact = ...,
                  neighbours: int = ..., timeout: Optional[float] = ...) -> numpy.ndarray: ...
 def ratio(instance: InstanceLike, *, bits: int = ..., timeout: Optional[float] = ...) -> RatioResult: ...
-def worst_case(robots: int = ..., *, trials: int = ..., seed: int = ..., evaluations: int = ...) -> WorstCase: ...
+def worst_case(robots: int = ..., *, trials: int = ..., seed: int = ..., evaluations: int = ...,
+               algorithm: str = ..., start: str = ...) -> WorstCase: ...
+def relay_family(robots: int = ..., *, digits: int = ...) -> RelayFamily: ...
 def fast_delivery(nodes: int, edges: Iterable[Tuple[int, int, Exact]],
                   agents: Iterable[Union[Tuple[str, int, Exact], Tuple[str, int, Exact, Exact]]],
                   source: int, target: int, *, inside_edges: bool = ...) -> GraphDelivery: ...
