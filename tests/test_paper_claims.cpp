@@ -11,7 +11,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 namespace ponyx {
@@ -140,7 +142,7 @@ TEST(PaperClaims, Theorem44RevisitedReportIsRecomputed) {
     if (line.rfind("## ", 0) == 0) in_section = line == "## Theorem 4.4 revisited";
     if (!in_section || line.rfind("| ", 0) != 0 || line.rfind("| n ", 0) == 0) continue;
     const std::vector<std::string> c = cells(line);
-    ASSERT_EQ(c.size(), 6u) << line;
+    ASSERT_EQ(c.size(), 7u) << line;
     const int n = std::stoi(c[0]);
     const std::string tag = "n = " + std::to_string(n);
     ++rows;
@@ -148,10 +150,13 @@ TEST(PaperClaims, Theorem44RevisitedReportIsRecomputed) {
     EXPECT_LE(number(c[1]), claim) << tag;
     EXPECT_LT(claim - number(c[1]), Rational(1, 1000000000000)) << tag;
     if (c[2] != "—") expect_encloses(c[2], competitive_ratio(theorem44_instance(n)).ratio, "printed, " + tag);
+    std::optional<Rational> best;
     if (c[3] != "—") {
       const Instance worst =
           parse_instance(test::data_file("paper/online/worst-case-n" + std::to_string(n) + ".json"));
-      expect_encloses(c[3], competitive_ratio(worst).ratio, "best found, " + tag);
+      const Certified_number r = competitive_ratio(worst).ratio;
+      expect_encloses(c[3], r, "best found, " + tag);
+      best = r.lower;
     }
     const Instance fam = parse_instance(test::data_file("paper/online/relay-family-n" + std::to_string(n) + ".json"));
     std::vector<Rational> speeds;
@@ -161,6 +166,14 @@ TEST(PaperClaims, Theorem44RevisitedReportIsRecomputed) {
     EXPECT_LE(number(c[4]), bound) << tag;
     EXPECT_LT(bound - number(c[4]), Rational(1, 1000000000000)) << tag;
     if (c[5] != "—") expect_encloses(c[5], competitive_ratio(fam).ratio, "relay family, " + tag);
+    // Which is larger, and by how much (4 significant digits).
+    if (best) {
+      const double d = Rational(bound - *best).get_d(), printed = std::stod(c[6]);
+      EXPECT_EQ(printed > 0, d > 0) << tag;
+      EXPECT_NEAR(printed, d, 1e-3 * std::fabs(d) + 1e-15) << tag;
+    } else {
+      EXPECT_EQ(c[6], "—") << tag;
+    }
   }
   EXPECT_GE(rows, 15) << "the table has rows n = 2 .. 16";
 }

@@ -3,7 +3,9 @@
 #include "reference.hpp"
 
 #include <ponyx/error.hpp>
+#include <ponyx/io.hpp>
 #include <ponyx/lab/ratio.hpp>
+#include <ponyx/lab/relay_family.hpp>
 
 #include "fixtures.hpp"
 
@@ -64,6 +66,51 @@ TEST(Ratio, WorstCaseSearchApproachesButNeverExceeds) {
   EXPECT_EQ(w3.instance.robots.size(), 3u);
   EXPECT_LT(w3.ratio.ratio.upper, 2);
   EXPECT_GT(w3.ratio.ratio.value, 1.0);
+}
+
+TEST(Ratio, EverySearchIsDeterministicForASeed) {
+  for (Search_algorithm a : {Search_algorithm::multistart, Search_algorithm::crs2, Search_algorithm::isres,
+                             Search_algorithm::mlsl}) {
+    Worst_case_options o;
+    o.robots = 3;
+    o.trials = 2;
+    o.evaluations = 25;
+    o.seed = 11;
+    o.algorithm = a;
+    Worst_case_result x = worst_case_search(o), y = worst_case_search(o);
+    EXPECT_EQ(to_json(x.instance), to_json(y.instance)) << to_string(a);
+    EXPECT_EQ(x.convergence, y.convergence) << to_string(a);
+    EXPECT_EQ(x.ratio.ratio.lower, y.ratio.ratio.lower) << to_string(a);
+    // The convergence trace only climbs, and its last value is the reported instance's
+    // (before the 15-digit rounding: within 1e-9).
+    for (std::size_t i = 1; i < x.convergence.size(); ++i) {
+      EXPECT_GT(x.convergence[i].first, x.convergence[i - 1].first);
+      EXPECT_GT(x.convergence[i].second, x.convergence[i - 1].second);
+    }
+    ASSERT_FALSE(x.convergence.empty());
+    EXPECT_NEAR(x.convergence.back().second, x.ratio.ratio.value, 1e-9) << to_string(a);
+    EXPECT_LE(x.convergence.back().first, x.evaluations);
+  }
+}
+
+TEST(Ratio, RelayFamilyStartBeginsAtTheFamily) {
+  // Run 0 evaluates the relay family's instance first (docs/math.md §5.1),
+  // also where BOBYQA would move a start near a bound (n = 6: robot 0 at
+  // a = 0, log v_1 = 0.25): the first point of the trace is its ratio.
+  for (std::size_t n : {3u, 6u}) {
+    Worst_case_options o;
+    o.robots = n;
+    o.trials = 1;
+    o.evaluations = 2;
+    o.start = Search_start::relay_family;
+    Worst_case_result w = worst_case_search(o);
+    ASSERT_FALSE(w.convergence.empty());
+    EXPECT_EQ(w.convergence.front().first, 1u);
+    const Rational family = optimise_relay_family(n).ratio_lower;
+    EXPECT_NEAR(w.convergence.front().second, family.get_d(), 1e-7) << n;
+    EXPECT_GE(w.ratio.ratio.upper, family - Rational(1, 10000000)) << n;
+    EXPECT_LT(w.ratio.ratio.upper, 2);
+  }
 }
 
 TEST(Ratio, UndefinedWhenSourceIsDestination) {

@@ -39,23 +39,29 @@ def main():
     times = {}
     if a.log:
         for line in open(a.log):
-            m = re.match(r"n=(\d+) (\S+) (\S+): ([\d.]+) s", line)
+            m = re.match(r"n=(\d+) (\S+) (\S+)( \(deep\))?: ([\d.]+) s", line)
             if m:
-                times[(int(m[1]), m[2], m[3])] = float(m[4])
+                times[(int(m[1]), m[2], m[3], bool(m[4]))] = float(m[5])
     runs = {}
     for path in sorted(glob.glob(os.path.join(a.campaign, "n*-*.json"))):
         doc = json.load(open(path))
         s = doc["search"]
         runs.setdefault(s["robots"], []).append(doc)
     family = {int(k): v for k, v in json.load(open(a.family)).items()} if a.family else {}
-    print("| n | algorithm | start | evaluations | best ratio (certified lower bound) | chain | time (s) |")
-    print("|---|---|---|---|---|---|---|")
+    print("# The worst-case campaign\n")
+    print("Made by `validation/worst-case-campaign.sh` (seed 1) and `validation/worst-case-report.py`. "
+          "Each row is one run of `ponyx worst-case`; the ratio is the certified lower bound of the "
+          "instance it reports (15-digit decimals, recertified at 64 bits); the chain is the optimum's "
+          "carriers; times are wall-clock on one core of a shared 2-core machine.\n")
+    print("| n | algorithm | start | runs × evaluations | evaluations spent | best ratio (certified lower bound) | chain | time (s) |")
+    print("|---|---|---|---|---|---|---|---|")
     for n in sorted(runs):
         for doc in sorted(runs[n], key=lambda d: (d["search"]["start"], d["search"]["algorithm"])):
             s = doc["search"]
-            t = times.get((n, s["algorithm"], s["start"]))
-            print("| %d | %s | %s | %d | %.10f | %s | %s |" % (
-                n, s["algorithm"], s["start"], doc["evaluations"], float(lower(doc)),
+            deep = s["trials"] * s["evaluations_per_trial"] > 10000
+            t = times.get((n, s["algorithm"], s["start"], deep))
+            print("| %d | %s | %s | %d × %d | %d | %.10f | %s | %s |" % (
+                n, s["algorithm"], s["start"], s["trials"], s["evaluations_per_trial"], doc["evaluations"], float(lower(doc)),
                 " ".join(doc["optimum"].get("chain", [])), "%.0f" % t if t is not None else "—"))
     if a.data:
         os.makedirs(a.data, exist_ok=True)
@@ -77,7 +83,11 @@ def main():
                 xs = [p[0] for p in pts] + [doc["evaluations"]]
                 ys = [p[1] for p in pts] + [pts[-1][1]]
                 label = s["algorithm"] + ("" if s["start"] == "random" else " (relay start)")
-                ax.step(xs, ys, where="post", label=label, color=COLOURS[s["algorithm"]],
+                if s["trials"] * s["evaluations_per_trial"] > 10000:
+                    label += " (%d × %d)" % (s["trials"], s["evaluations_per_trial"])
+                deep = s["trials"] * s["evaluations_per_trial"] > 10000
+                ax.step(xs, ys, where="post", label=label,
+                        color="tab:purple" if deep else COLOURS[s["algorithm"]],
                         linestyle="--" if s["start"] != "random" else "-")
             ax.axhline(sup2, color="grey", linewidth=0.8, linestyle=":")
             ax.text(1, sup2, " two-robot sup. 1.5224", color="grey", fontsize=7, va="bottom")

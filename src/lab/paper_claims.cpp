@@ -226,12 +226,23 @@ std::string theorem44_markdown(const std::vector<Theorem44_row>& rows) {
      << "relay family (`data/paper/online/relay-family-n<N>.json`), as the exact lower bound 1 / T_relay "
      << "of its schedule and, where the exact method was run, as a certified interval. "
      << "Intervals are rounded outward to 13 digits; bounds are rounded down.\n\n"
-     << "| n | paper's claim 2 − 2/(2^n − 1) | printed construction | best found | relay family ≥ | relay family |\n"
-     << "|---|---|---|---|---|---|\n";
-  for (const Theorem44_row& r : rows)
+     << "The last column compares the family's bound with the best found's lower end: positive when the family is "
+     << "the larger.\n\n"
+     << "| n | paper's claim 2 − 2/(2^n − 1) | printed construction | best found | relay family ≥ | relay family | family − best found |\n"
+     << "|---|---|---|---|---|---|---|\n";
+  for (const Theorem44_row& r : rows) {
+    std::string diff = "—";
+    if (r.best_found) {
+      const Rational d = r.family_lower - r.best_found->lower;
+      diff = (d >= 0 ? "+" : "") + num(d.get_d(), 4);
+    }
     md << "| " << r.n << " | " << to_directed_decimal(r.claim, 13, true) << " | " << interval(r.printed) << " | "
        << interval(r.best_found) << " | " << to_directed_decimal(r.family_lower, 13, true) << " | "
-       << interval(r.family) << " |\n";
+       << interval(r.family) << " | " << diff << " |\n";
+  }
+  md << "\nThe searches behind *best found*, run by `validation/worst-case-campaign.sh` and summarised by "
+     << "`validation/worst-case-report.py`: [worst-case-campaign.md](worst-case-campaign.md) (every run) and "
+     << "the best ratio against evaluations:\n\n![convergence of the worst-case searches](worst-case-convergence.png)\n";
   return md.str();
 }
 

@@ -161,7 +161,12 @@ Worst_case_result worst_case_search(const Worst_case_options& o) {
     }
     opt.set_lower_bounds(lo);
     opt.set_upper_bounds(hi);
-    if (o.algorithm == Search_algorithm::multistart) opt.set_initial_step(0.25);
+    // BOBYQA moves a start that lies within its initial step of a bound (the
+    // family's robot 0 is at a = 0): the start itself is evaluated first, and
+    // family starts take small steps.
+    if (o.start == Search_start::relay_family) ratio_of(x);
+    if (o.algorithm == Search_algorithm::multistart)
+      opt.set_initial_step(o.start == Search_start::relay_family ? 0.02 : 0.25);
     opt.set_maxeval(static_cast<int>(o.evaluations));
     opt.set_xtol_rel(1e-10);
     opt.set_max_objective(objective, &ratio_of);
