@@ -113,7 +113,7 @@ TEST(RelayFamily, RefusesOtherSpeeds) {
   EXPECT_THROW(relay_family_instance({Rational(1), Rational(1)}), Input_error);
   EXPECT_THROW(relay_family_schedule({Rational(1), Rational(3), Rational(2)}), Input_error);
   EXPECT_THROW(optimise_relay_family(0), Input_error);
-  EXPECT_THROW(optimise_relay_family(5000), Input_error);
+  EXPECT_THROW(optimise_relay_family(257), Input_error);
   EXPECT_THROW(optimise_relay_family(4, 3), Input_error);
 }
 

@@ -3,7 +3,7 @@
 a table, a convergence figure and the stored worst instances.
 
 Usage: worst-case-report.py CAMPAIGN_DIR [--log CAMPAIGN.log] [--data data/paper/online]
-                            [--figure validation/worst-case-convergence]
+                            [--figure validation/worst-case-convergence] [--ponyx build/ponyx]
 
 Writes FIGURE.png and FIGURE.svg (best ratio against evaluations, one panel
 per n), prints the campaign table as Markdown, and writes the instance of
@@ -13,6 +13,7 @@ import glob
 import json
 import os
 import re
+import subprocess
 from fractions import Fraction
 
 import matplotlib
@@ -34,7 +35,8 @@ def main():
     ap.add_argument("--log")
     ap.add_argument("--data")
     ap.add_argument("--figure")
-    ap.add_argument("--family", help="ponyx relay-family ratios: JSON {n: value}")
+    ap.add_argument("--family", help="the relay family's ratios, JSON {n: value} (default: from PONYX relay-family)")
+    ap.add_argument("--ponyx", help="the ponyx binary, for the relay family's ratios")
     a = ap.parse_args()
     times = {}
     if a.log:
@@ -48,8 +50,13 @@ def main():
         s = doc["search"]
         runs.setdefault(s["robots"], []).append(doc)
     family = {int(k): v for k, v in json.load(open(a.family)).items()} if a.family else {}
+    if a.ponyx and not family:  # "T_online / T_opt >= X" on relay-family's standard error
+        for n in runs:
+            p = subprocess.run([a.ponyx, "relay-family", "--robots", str(n)], capture_output=True, text=True,
+                               check=True)
+            family[n] = float(p.stderr.rsplit(">= ", 1)[1])
     print("# The worst-case campaign\n")
-    print("Made by `validation/worst-case-campaign.sh` (seed 1) and `validation/worst-case-report.py`. "
+    print("Made by `validation/worst-case-campaign.sh` (seed 1; the deep run seed 7) and `validation/worst-case-report.py`. "
           "Each row is one run of `ponyx worst-case`; the ratio is the certified lower bound of the "
           "instance it reports (15-digit decimals, recertified at 64 bits); the chain is the optimum's "
           "carriers; times are wall-clock on one core of a shared 2-core machine.\n")

@@ -20,7 +20,7 @@ Command add_relay_family(CLI::App& app) {
   auto f = std::make_shared<Flags>();
   CLI::App* sub = app.add_subcommand(
       "relay-family", "Print the relay family's instance for n robots (T_online = 1; its relay's exact time on stderr)");
-  sub->add_option("--robots", f->robots, "Number of robots (1..4096)")->capture_default_str();
+  sub->add_option("--robots", f->robots, "Number of robots (1..256)")->capture_default_str();
   sub->add_option("--digits", f->digits, "Significant digits of the speeds (4..17)")->capture_default_str();
   add_limit_options(*sub, f->limits);
   return {sub, [f] {

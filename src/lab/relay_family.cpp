@@ -75,7 +75,7 @@ Relay_schedule relay_family_schedule(const std::vector<Rational>& speeds) {
 }
 
 Relay_family_result optimise_relay_family(std::size_t n, int digits) {
-  if (n < 1 || n > 4096) throw Input_error("relay family: robots must be between 1 and 4096");
+  if (n < 1 || n > 256) throw Input_error("relay family: robots must be between 1 and 256 (the optimisation grows like n^3: 256 take about a minute)");
   if (digits < 4 || digits > 17) throw Input_error("relay family: digits must be between 4 and 17");
   auto speeds_of = [](const std::vector<double>& z) {
     std::vector<double> v{1.0};

@@ -44,7 +44,7 @@ struct Relay_family_result {
   Rational ratio_lower;          ///< 1 / schedule.time: T_on / T_opt >= this, exactly
 };
 
-/// The speeds that minimise the relay's time for n robots (n = 1 .. 4096):
+/// The speeds that minimise the relay's time for n robots (n = 1 .. 256; about a minute for 256):
 /// a local search (NLopt BOBYQA over log(v_i / v_{i-1}), from the
 /// continuous relay v(t) = 1 / (1 - t)^2), rounded to `digits` significant
 /// digits (4 .. 17); the bound is exact for the rounded speeds. Deterministic.

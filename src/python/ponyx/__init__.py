@@ -678,7 +678,7 @@ def worst_case(robots: int = 2, *, trials: int = 20, seed: int = 1, evaluations:
 
 def relay_family(robots: int = 3, *, digits: int = 12) -> RelayFamily:
     """The relay family's instance for ``robots`` robots (``ponyx relay-family``)."""
-    text, time, handovers = _ponyx.relay_family(_int_option("--robots", robots, 1, 4096),
+    text, time, handovers = _ponyx.relay_family(_int_option("--robots", robots, 1, 256),
                                                 _int_option("--digits", digits, 4, 17))
     inst = Instance.from_dict(json.loads(text))
     t = Fraction(time)
