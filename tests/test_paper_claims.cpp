@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 // The paper-claims report: computed verdicts, checked.
+#include <ponyx/io.hpp>
 #include <ponyx/online.hpp>
 #include <ponyx/error.hpp>
 #include <ponyx/lab/lower_bounds.hpp>
@@ -12,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -176,6 +178,36 @@ TEST(PaperClaims, Theorem44RevisitedReportIsRecomputed) {
     }
   }
   EXPECT_GE(rows, 15) << "the table has rows n = 2 .. 16";
+}
+
+TEST(PaperClaims, WorstCasesDirectoryIsChecked) {
+  Paper_claims_options o;
+  o.revisited_max_n = 4;
+  o.revisited_exact_max_n = 2;
+  o.worst_cases_dir = "/nonexistent/ponyx-worst-cases";
+  EXPECT_THROW(theorem44_revisited(o), Input_error);
+  const std::string dir = ::testing::TempDir() + "ponyx-worst-cases";
+  std::filesystem::create_directories(dir);
+  o.worst_cases_dir = dir;
+  {
+    std::ofstream(dir + "/worst-case-n4.json") << to_json(optimise_relay_family(5).instance);
+  }
+  try {
+    theorem44_revisited(o);
+    ADD_FAILURE() << "a 5-robot instance was taken as n = 4's";
+  } catch (const Input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("worst-case-n4.json has 5 robots"), std::string::npos) << e.what();
+  }
+  {
+    std::ofstream(dir + "/worst-case-n4.json") << "{\"convergence\": []}";
+  }
+  try {
+    theorem44_revisited(o);
+    ADD_FAILURE() << "not an instance";
+  } catch (const Input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("worst-case-n4.json"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -6,9 +6,10 @@
 # Usage: validation/worst-case-campaign.sh PONYX OUTDIR [TRIALS] [EVALUATIONS]
 # Writes OUTDIR/n<N>-<algorithm>-<start>.json (the worst-case output) and
 # skips the runs whose file exists. Random starts get TRIALS x EVALUATIONS
-# (default 5 x 2000); relay-family starts get 5 x 2000 up to n = 5, 2 x 300
-# for n = 6 and 2 x 150 beyond, as the exact method needs up to seconds per
-# collinear instance there.
+# (default 5 x 2000); relay-family starts get 5 x 2000 up to n = 4, 2 x 300
+# for n = 5, 6 and 1 x 100 beyond, as the exact method needs up to seconds
+# per collinear instance there. Standard error has each run's time: keep it
+# (2> CAMPAIGN.log) for worst-case-report.py --log.
 set -euo pipefail
 ponyx=${1:?usage: worst-case-campaign.sh PONYX OUTDIR [TRIALS] [EVALUATIONS]}
 out=${2:?usage: worst-case-campaign.sh PONYX OUTDIR [TRIALS] [EVALUATIONS]}
@@ -19,8 +20,8 @@ for n in 3 4 5 6 7 8; do
   for run in multistart:random crs2:random isres:random mlsl:random multistart:relay-family; do
     alg=${run%%:*} start=${run#*:}
     t=$trials e=$evaluations
-    if [[ $start == relay-family && $n -eq 6 ]]; then t=2 e=300; fi
-    if [[ $start == relay-family && $n -gt 6 ]]; then t=2 e=150; fi
+    if [[ $start == relay-family && ( $n -eq 5 || $n -eq 6 ) ]]; then t=2 e=300; fi
+    if [[ $start == relay-family && $n -gt 6 ]]; then t=1 e=100; fi
     f="$out/n$n-$alg-$start.json"
     [[ -s $f ]] && continue
     /usr/bin/time -f "n=$n $alg $start: %e s" \

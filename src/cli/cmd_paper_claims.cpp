@@ -30,7 +30,7 @@ Command add_paper_claims(CLI::App& app) {
   return {sub, [f] {
             apply_limits(f->limits);
             const std::string md = paper_claims_markdown(check_paper_claims(f->claims), f->claims) +
-                                   theorem44_markdown(theorem44_revisited(f->claims));
+                                   theorem44_markdown(theorem44_revisited(f->claims), f->claims);
             if (f->out.empty()) {
               std::cout << md;
             } else {

@@ -27,8 +27,9 @@ Command add_relay_family(CLI::App& app) {
             apply_limits(f->limits);
             const Relay_family_result r = optimise_relay_family(f->robots, f->digits);
             std::cout << to_json(r.instance) << '\n';
-            std::cerr << "ponyx: relay family, " << r.instance.robots.size()
-                      << " robots: T_online = 1, relay time " << to_exact_string(r.schedule.time) << " ("
+            const std::size_t n = r.instance.robots.size();
+            std::cerr << "ponyx: relay family, " << n << (n == 1 ? " robot" : " robots")
+                      << ": T_online = 1, relay time " << to_exact_string(r.schedule.time) << " ("
                       << to_directed_decimal(r.schedule.time, 13, false) << "), so T_online / T_opt >= "
                       << to_directed_decimal(r.ratio_lower, 13, true) << "\n";
           }};

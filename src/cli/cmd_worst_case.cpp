@@ -7,7 +7,6 @@
 #include <ponyx/lab/ratio.hpp>
 
 #include <iostream>
-#include <map>
 #include <memory>
 
 namespace ponyx::cli {
@@ -15,6 +14,7 @@ namespace ponyx::cli {
 Command add_worst_case(CLI::App& app) {
   struct Flags {
     Worst_case_options search;
+    std::string algorithm = "multistart", start = "random";
     Limits limits;
   };
   auto f = std::make_shared<Flags>();
@@ -25,25 +25,17 @@ Command add_worst_case(CLI::App& app) {
   sub->add_option("--seed", f->search.seed, "Random seed")->capture_default_str();
   sub->add_option("--evaluations", f->search.evaluations, "Objective evaluations per restart")
       ->capture_default_str();
-  sub->add_option("--algorithm", f->search.algorithm,
+  sub->add_option("--algorithm", f->algorithm,
                   "multistart (random samples + BOBYQA), crs2, isres or mlsl (NLopt's global methods)")
-      ->transform(CLI::CheckedTransformer(
-          std::map<std::string, Search_algorithm>{{"multistart", Search_algorithm::multistart},
-                                                  {"crs2", Search_algorithm::crs2},
-                                                  {"isres", Search_algorithm::isres},
-                                                  {"mlsl", Search_algorithm::mlsl}},
-          CLI::ignore_case))
-      ->default_str("multistart");
-  sub->add_option("--start", f->search.start,
-                  "random, or relay-family (trial 0 at the relay family's instance, later trials near it)")
-      ->transform(CLI::CheckedTransformer(
-          std::map<std::string, Search_start>{{"random", Search_start::random},
-                                              {"relay-family", Search_start::relay_family}},
-          CLI::ignore_case))
-      ->default_str("random");
+      ->capture_default_str();
+  sub->add_option("--start", f->start,
+                  "random, or relay-family (run 0 at the relay family's instance, later runs near it)")
+      ->capture_default_str();
   add_limit_options(*sub, f->limits);
   return {sub, [f] {
             apply_limits(f->limits);
+            f->search.algorithm = search_algorithm_named(f->algorithm);
+            f->search.start = search_start_named(f->start);
             std::cout << to_json(worst_case_search(f->search)) << '\n';
           }};
 }

@@ -12,6 +12,7 @@
 #include "core/interval.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -189,6 +190,10 @@ std::vector<Claim> check_paper_claims(const Paper_claims_options& o) {
 }
 
 std::vector<Theorem44_row> theorem44_revisited(const Paper_claims_options& o) {
+  if (!o.worst_cases_dir.empty()) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(o.worst_cases_dir, ec)) throw Input_error("--worst-cases: '" + o.worst_cases_dir + "' is not a readable directory");
+  }
   std::vector<Theorem44_row> rows;
   for (int n = 2; n <= o.revisited_max_n; ++n) {
     Theorem44_row row;
@@ -201,8 +206,17 @@ std::vector<Theorem44_row> theorem44_revisited(const Paper_claims_options& o) {
       if (file) {
         std::ostringstream text;
         text << file.rdbuf();
-        row.best_found = competitive_ratio(parse_instance(text.str())).ratio;
-        row.best_found_file = "worst-case-n" + std::to_string(n) + ".json";
+        Instance worst;
+        try {
+          worst = parse_instance(text.str());
+        } catch (const Input_error& e) {
+          throw Input_error("--worst-cases: " + path + ": " + e.what());
+        }
+        if (worst.robots.size() != static_cast<std::size_t>(n))
+          throw Input_error("--worst-cases: " + path + " has " + std::to_string(worst.robots.size()) +
+                            " robots, not " + std::to_string(n));
+        row.best_found = competitive_ratio(worst).ratio;
+        row.best_found_file = path;
       }
     }
     Relay_family_result fam = optimise_relay_family(static_cast<std::size_t>(n));
@@ -213,7 +227,7 @@ std::vector<Theorem44_row> theorem44_revisited(const Paper_claims_options& o) {
   return rows;
 }
 
-std::string theorem44_markdown(const std::vector<Theorem44_row>& rows) {
+std::string theorem44_markdown(const std::vector<Theorem44_row>& rows, const Paper_claims_options& o) {
   auto interval = [](const std::optional<Certified_number>& c) {
     if (!c) return std::string("—");
     return "[" + to_directed_decimal(c->lower, 13, true) + ", " + to_directed_decimal(c->upper, 13, false) + "]";
@@ -222,12 +236,14 @@ std::string theorem44_markdown(const std::vector<Theorem44_row>& rows) {
   md << "\n## Theorem 4.4 revisited\n\n"
      << "Certified ratios T_online / T_opt for n robots (docs/math.md §5.1, §5.2). "
      << "*Printed*: the construction as printed. *Best found*: the worst instance the searches of "
-     << "`ponyx worst-case` found (`data/paper/online/worst-case-n<N>.json`). *Relay family*: the optimised "
-     << "relay family (`data/paper/online/relay-family-n<N>.json`), as the exact lower bound 1 / T_relay "
+     << "`ponyx worst-case` found (`" << (o.worst_cases_dir.empty() ? std::string("none given") : o.worst_cases_dir + "/worst-case-n<N>.json")
+     << "`). *Relay family*: the optimised "
+     << "relay family (`ponyx relay-family`, stored as `data/paper/online/relay-family-n<N>.json`), as the exact lower bound 1 / T_relay "
      << "of its schedule and, where the exact method was run, as a certified interval. "
      << "Intervals are rounded outward to 13 digits; bounds are rounded down.\n\n"
-     << "The last column compares the family's bound with the best found's lower end: positive when the family is "
-     << "the larger.\n\n"
+     << "The last column is the family's bound minus the best found's lower end: positive when the family is "
+     << "the larger; below about 10^-18 (the width of the enclosures) when the best found is the family's own "
+     << "instance, which a search reports when nothing it found beats it.\n\n"
      << "| n | paper's claim 2 − 2/(2^n − 1) | printed construction | best found | relay family ≥ | relay family | family − best found |\n"
      << "|---|---|---|---|---|---|---|\n";
   for (const Theorem44_row& r : rows) {

@@ -8,6 +8,7 @@
 #include <nlopt.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <mutex>
 #include <random>
@@ -60,7 +61,7 @@ std::vector<double> relay_family_point(std::size_t n) {
   Relay_family_result fam = optimise_relay_family(n);
   std::vector<double> x{0, 0};
   for (std::size_t i = 1; i < n; ++i) {
-    const double v = i < fam.speeds.size() ? fam.speeds[i].get_d() : fam.speeds.back().get_d() * 1.5;
+    const double v = fam.speeds[i].get_d();
     x.insert(x.end(), {v - 1, 0, std::log(v)});
   }
   return x;
@@ -82,6 +83,28 @@ const char* to_string(Search_algorithm a) {
 
 const char* to_string(Search_start s) {
   return s == Search_start::random ? "random" : "relay-family";
+}
+
+namespace {
+std::string lower_case(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+}  // namespace
+
+Search_algorithm search_algorithm_named(const std::string& name) {
+  const std::string n = lower_case(name);
+  for (Search_algorithm a : {Search_algorithm::multistart, Search_algorithm::crs2, Search_algorithm::isres,
+                             Search_algorithm::mlsl})
+    if (n == to_string(a)) return a;
+  throw Input_error("--algorithm: '" + name + "' is not multistart, crs2, isres or mlsl");
+}
+
+Search_start search_start_named(const std::string& name) {
+  const std::string n = lower_case(name);
+  for (Search_start s : {Search_start::random, Search_start::relay_family})
+    if (n == to_string(s)) return s;
+  throw Input_error("--start: '" + name + "' is not random or relay-family");
 }
 
 Worst_case_result worst_case_search(const Worst_case_options& o) {
@@ -193,6 +216,16 @@ Worst_case_result worst_case_search(const Worst_case_options& o) {
     }
   }
   r.ratio = competitive_ratio(r.instance);
+  // The family's own instance (exact rationals, not a 15-digit image of the
+  // parameters) is a candidate too: the better certified one is reported.
+  if (o.start == Search_start::relay_family) {
+    const Instance fam = optimise_relay_family(o.robots).instance;
+    Ratio_result at_family = competitive_ratio(fam);
+    if (at_family.ratio.lower > r.ratio.ratio.lower) {
+      r.instance = fam;
+      r.ratio = std::move(at_family);
+    }
+  }
   r.evaluations = evaluations;
   r.options = o;
   return r;

@@ -75,8 +75,11 @@ Relay_schedule relay_family_schedule(const std::vector<Rational>& speeds) {
 }
 
 Relay_family_result optimise_relay_family(std::size_t n, int digits) {
-  if (n < 1 || n > 256) throw Input_error("relay family: robots must be between 1 and 256 (the optimisation grows like n^3: 256 take about a minute)");
-  if (digits < 4 || digits > 17) throw Input_error("relay family: digits must be between 4 and 17");
+  if (n < 1 || n > 256)
+    throw Input_error("--robots: must be between 1 and 256 (the optimisation grows like n^3: 256 take about a "
+                      "minute), got " + std::to_string(n));
+  if (digits < 4 || digits > 17)
+    throw Input_error("--digits: must be between 4 and 17, got " + std::to_string(digits));
   auto speeds_of = [](const std::vector<double>& z) {
     std::vector<double> v{1.0};
     for (double zi : z) v.push_back(v.back() * std::exp(zi));
@@ -118,8 +121,13 @@ Relay_family_result optimise_relay_family(std::size_t n, int digits) {
   r.speeds.push_back(1);
   const std::vector<double> v = speeds_of(z);
   for (std::size_t i = 1; i < v.size(); ++i) {
-    Rational q = round_to_decimal(exact_rational(v[i]), digits, false);
-    if (!(r.speeds.back() < q)) break;  // rounding merged two speeds: keep the prefix
+    // The nearest decimal of `digits` significant digits.
+    const Rational exact = exact_rational(v[i]);
+    const Rational down = round_to_decimal(exact, digits, true), up = round_to_decimal(exact, digits, false);
+    Rational q = exact - down <= up - exact ? down : up;
+    if (!(r.speeds.back() < q))
+      throw Input_error("--digits: " + std::to_string(digits) + " digits do not separate the speeds of robots " +
+                        std::to_string(i - 1) + " and " + std::to_string(i) + "; ask for more");
     r.speeds.push_back(q);
   }
   r.instance = relay_family_instance(r.speeds);

@@ -362,19 +362,8 @@ PYBIND11_MODULE(_ponyx, m) {
     o.trials = trials;
     o.seed = seed;
     o.evaluations = evaluations;
-    bool known = false;
-    for (Search_algorithm a : {Search_algorithm::multistart, Search_algorithm::crs2, Search_algorithm::isres,
-                               Search_algorithm::mlsl})
-      if (algorithm == to_string(a)) {
-        o.algorithm = a;
-        known = true;
-      }
-    if (!known)
-      throw Input_error("algorithm: '" + algorithm + "' is not multistart, crs2, isres or mlsl");
-    if (start == "relay-family")
-      o.start = Search_start::relay_family;
-    else if (start != "random")
-      throw Input_error("start: '" + start + "' is not random or relay-family");
+    o.algorithm = search_algorithm_named(algorithm);
+    o.start = search_start_named(start);
     // NLopt's search cannot be cancelled: it runs with the GIL released.
     py::gil_scoped_release release;
     const Worst_case_result r = worst_case_search(o);

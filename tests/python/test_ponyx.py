@@ -315,8 +315,16 @@ def test_worst_case_algorithms_and_the_relay_family_equal_the_cli():
         w = ponyx.worst_case(3, trials=2, evaluations=12, seed=5, algorithm=alg, start=start)
         assert w.to_json() + "\n" == p.stdout
         assert w.convergence and w.convergence[-1][1] >= w.convergence[0][1]
-    with pytest.raises(ponyx.InputError, match="algorithm"):
+    with pytest.raises(ponyx.InputError, match="--algorithm"):
         ponyx.worst_case(3, algorithm="simplex")
+    with pytest.raises(TypeError, match="--robots"):
+        ponyx.worst_case(2.9)
+    with pytest.raises(ponyx.InputError, match="--seed"):
+        ponyx.worst_case(2, seed=-1)
+    with pytest.raises(ponyx.InputError, match="--trials"):
+        ponyx.worst_case(2, trials=2 ** 64)
+    assert ponyx.worst_case(2, trials=1, evaluations=3, algorithm="CRS2").to_json() == \
+        ponyx.worst_case(2, trials=1, evaluations=3, algorithm="crs2").to_json()
     f = ponyx.relay_family(4)
     p = cli("relay-family", "--robots", "4")
     assert f.instance == ponyx.Instance.from_dict(json.loads(p.stdout))

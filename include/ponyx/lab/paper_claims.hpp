@@ -43,7 +43,9 @@ struct Paper_claims_options {
   std::size_t algorithm1_per_family = 200;  ///< Algorithm 1 check: instances per family (3 families)
   int theorem44_max_n = 10;                 ///< Theorem 4.4's construction for n = 3 .. this
   /// "Theorem 4.4 revisited": directory of the search's worst instances
-  /// `worst-case-n<N>.json` (data/paper/online); empty or missing files: no column entry.
+  /// `worst-case-n<N>.json` of N robots (data/paper/online); empty: no
+  /// column. A missing file leaves its cell empty; an unreadable directory, a
+  /// file that is no instance or has another robot count: Input_error.
   std::string worst_cases_dir;
   int revisited_max_n = 16;        ///< rows n = 2 .. this (the relay family's bound)
   int revisited_exact_max_n = 8;   ///< certify the family's T_opt up to this n (exact method)
@@ -65,7 +67,7 @@ struct Theorem44_row {
 
 std::vector<Theorem44_row> theorem44_revisited(const Paper_claims_options& options);
 /// The section "Theorem 4.4 revisited" of the report (a Markdown table).
-std::string theorem44_markdown(const std::vector<Theorem44_row>& rows);
+std::string theorem44_markdown(const std::vector<Theorem44_row>& rows, const Paper_claims_options& options);
 std::string paper_claims_markdown(const std::vector<Claim>& claims, const Paper_claims_options& options);
 
 }  // namespace ponyx

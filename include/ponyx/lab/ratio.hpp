@@ -11,6 +11,7 @@
 #include <ponyx/options.hpp>
 
 #include <cstdint>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -41,7 +42,8 @@ enum class Search_algorithm {
 enum class Search_start {
   random,       ///< a random point (multistart: the best of 64)
   relay_family  ///< trial 0 at the relay family's instance (relay_family.hpp),
-                ///< trial t > 0 at that point randomly perturbed
+                ///< trial t > 0 at that point randomly perturbed; the family's
+                ///< exact instance is reported when no instance found beats it
 };
 
 struct Worst_case_options {
@@ -76,6 +78,10 @@ Worst_case_result worst_case_search(const Worst_case_options& options);
 /// "multistart", "crs2", "isres", "mlsl"; "random", "relay-family".
 const char* to_string(Search_algorithm algorithm);
 const char* to_string(Search_start start);
+/// The inverses, in any case; Input_error naming --algorithm / --start and
+/// the choices otherwise.
+Search_algorithm search_algorithm_named(const std::string& name);
+Search_start search_start_named(const std::string& name);
 
 }  // namespace ponyx
 

@@ -46,8 +46,12 @@ struct Relay_family_result {
 
 /// The speeds that minimise the relay's time for n robots (n = 1 .. 256; about a minute for 256):
 /// a local search (NLopt BOBYQA over log(v_i / v_{i-1}), from the
-/// continuous relay v(t) = 1 / (1 - t)^2), rounded to `digits` significant
-/// digits (4 .. 17); the bound is exact for the rounded speeds. Deterministic.
+/// continuous relay v(t) = 1 / (1 - t)^2), rounded to the nearest decimals
+/// of `digits` significant digits (4 .. 17); the bound is exact for the
+/// rounded speeds. The relay time is flat at its minimum: the speeds are
+/// optimal to about 1e-8, so digits beyond 9 or so do not raise the bound.
+/// Deterministic. Input_error for n or digits out of range, or when the
+/// digits do not separate two speeds.
 Relay_family_result optimise_relay_family(std::size_t robots, int digits = 12);
 
 }  // namespace ponyx

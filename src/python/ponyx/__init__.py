@@ -668,8 +668,13 @@ def worst_case(robots: int = 2, *, trials: int = 20, seed: int = 1, evaluations:
                algorithm: str = "multistart", start: str = "random") -> WorstCase:
     """Searches for instances with a large certified ratio (``ponyx worst-case``);
     ``algorithm``: multistart, crs2, isres or mlsl; ``start``: random or relay-family."""
-    compact, indented = _ponyx.worst_case(int(robots), int(trials), int(seed), int(evaluations),
-                                          str(algorithm), str(start))
+    if not isinstance(algorithm, str) or not isinstance(start, str):
+        raise TypeError("algorithm and start are names (str)")
+    compact, indented = _ponyx.worst_case(_int_option("--robots", robots, 2, 8),
+                                          _int_option("--trials", trials, 1, 1000000),
+                                          _int_option("--seed", seed, 0, 2 ** 64 - 1),
+                                          _int_option("--evaluations", evaluations, 1, 1000000),
+                                          algorithm, start)
     d = json.loads(compact)
     return WorstCase(Instance.from_dict(d["instance"]), CertifiedNumber._from(d["ratio"]),
                      Result(d["online"]), Result(d["optimum"]), int(d["evaluations"]), (compact, indented),
