@@ -11,6 +11,7 @@
 #include <cctype>
 #include <cmath>
 #include <mutex>
+#include <optional>
 #include <random>
 
 namespace ponyx {
@@ -55,12 +56,11 @@ Instance make_instance(const std::vector<double>& x) {
   return in;
 }
 
-// The point of make_instance's parameter space that is the instance of
-// relay_family_instance (robot 0 at S, every robot on the ray SD).
-std::vector<double> relay_family_point(std::size_t n) {
-  Relay_family_result fam = optimise_relay_family(n);
+// The point of make_instance's parameter space that is the relay family's
+// instance (robot 0 at S, every robot on the ray SD).
+std::vector<double> relay_family_point(const Relay_family_result& fam) {
   std::vector<double> x{0, 0};
-  for (std::size_t i = 1; i < n; ++i) {
+  for (std::size_t i = 1; i < fam.speeds.size(); ++i) {
     const double v = fam.speeds[i].get_d();
     x.insert(x.end(), {v - 1, 0, std::log(v)});
   }
@@ -140,8 +140,9 @@ Worst_case_result worst_case_search(const Worst_case_options& o) {
   std::mt19937_64 g(o.seed);
   std::uniform_real_distribution<double> u(0, 1);
   std::normal_distribution<double> gauss(0, 1);
-  const std::vector<double> family =
-      o.start == Search_start::relay_family ? relay_family_point(o.robots) : std::vector<double>{};
+  std::optional<Relay_family_result> fam;
+  if (o.start == Search_start::relay_family) fam = optimise_relay_family(o.robots);
+  const std::vector<double> family = fam ? relay_family_point(*fam) : std::vector<double>{};
   const auto objective = [](const std::vector<double>& x, std::vector<double>&, void* data) {
     return (*static_cast<decltype(ratio_of)*>(data))(x);
   };
@@ -218,11 +219,10 @@ Worst_case_result worst_case_search(const Worst_case_options& o) {
   r.ratio = competitive_ratio(r.instance);
   // The family's own instance (exact rationals, not a 15-digit image of the
   // parameters) is a candidate too: the better certified one is reported.
-  if (o.start == Search_start::relay_family) {
-    const Instance fam = optimise_relay_family(o.robots).instance;
-    Ratio_result at_family = competitive_ratio(fam);
+  if (fam) {
+    Ratio_result at_family = competitive_ratio(fam->instance);
     if (at_family.ratio.lower > r.ratio.ratio.lower) {
-      r.instance = fam;
+      r.instance = fam->instance;
       r.ratio = std::move(at_family);
     }
   }

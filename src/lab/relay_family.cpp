@@ -8,6 +8,8 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <tuple>
+#include <utility>
 
 namespace ponyx {
 
@@ -23,11 +25,13 @@ void check_speeds(const std::vector<Rational>& v) {
 // The relay of math.md §5.1 over any ordered field (double for the search,
 // Rational for the bound). Robot i at p_i = v_i - 1 walks towards S at v_i;
 // the message, carried at v_{i-1} from x_{i-1} at t_{i-1}, meets it at
-// t_i = (p_i - x_{i-1} + v_{i-1} t_{i-1}) / (v_{i-1} + v_i).
+// t_i = (p_i - x_{i-1} + v_{i-1} t_{i-1}) / (v_{i-1} + v_i). Returns the
+// delivery time of the best prefix and its number of carriers.
 template <class FT, class Visit>
-FT relay_time(const std::vector<FT>& v, Visit&& visit) {
+std::pair<FT, std::size_t> relay_time(const std::vector<FT>& v, Visit&& visit) {
   FT x = 0, t = 0;
   FT best = 1 / v[0];  // robot 0 alone
+  std::size_t carriers = 1;
   for (std::size_t i = 1; i < v.size(); ++i) {
     FT ti = (v[i] - 1 - x + v[i - 1] * t) / (v[i - 1] + v[i]);
     FT xi = x + v[i - 1] * (ti - t);
@@ -36,9 +40,12 @@ FT relay_time(const std::vector<FT>& v, Visit&& visit) {
     x = xi;
     visit(i, t, x);
     FT done = t + (1 - x) / v[i];
-    if (done < best) best = done;
+    if (done < best) {
+      best = done;
+      carriers = i + 1;
+    }
   }
-  return best;
+  return {best, carriers};
 }
 
 }  // namespace
@@ -54,22 +61,14 @@ Instance relay_family_instance(const std::vector<Rational>& speeds) {
 Relay_schedule relay_family_schedule(const std::vector<Rational>& speeds) {
   check_speeds(speeds);
   Relay_schedule s;
-  std::vector<Rational> times, xs;
-  s.time = relay_time<Rational>(speeds, [&](std::size_t, const Rational& t, const Rational& x) {
-    times.push_back(t);
-    xs.push_back(x);
-  });
-  // Keep the prefix that attains the minimum.
-  s.carriers = 1;
-  for (std::size_t k = 0; k < times.size(); ++k) {
-    Rational done = times[k] + (1 - xs[k]) / speeds[k + 1];
-    if (done == s.time) {
-      s.carriers = k + 2;
-      break;
-    }
-  }
-  s.handover_time.assign(times.begin(), times.begin() + (s.carriers - 1));
-  s.handover_x.assign(xs.begin(), xs.begin() + (s.carriers - 1));
+  std::tie(s.time, s.carriers) =
+      relay_time<Rational>(speeds, [&](std::size_t, const Rational& t, const Rational& x) {
+        s.handover_time.push_back(t);
+        s.handover_x.push_back(x);
+      });
+  // Keep the handovers of the prefix that attains the minimum.
+  s.handover_time.resize(s.carriers - 1);
+  s.handover_x.resize(s.carriers - 1);
   s.time.canonicalize();
   return s;
 }
@@ -94,7 +93,7 @@ Relay_family_result optimise_relay_family(std::size_t n, int digits) {
   }
   if (n > 1) {
     auto objective = [&](const std::vector<double>& zz) {
-      return relay_time<double>(speeds_of(zz), [](std::size_t, double, double) {});
+      return relay_time<double>(speeds_of(zz), [](std::size_t, double, double) {}).first;
     };
     nlopt::opt opt(nlopt::LN_BOBYQA, static_cast<unsigned>(n - 1));
     opt.set_lower_bounds(std::vector<double>(n - 1, 1e-9));
