@@ -354,9 +354,8 @@ PYBIND11_MODULE(_ponyx, m) {
 
   m.def("worst_case", [](std::size_t robots, std::size_t trials, std::uint64_t seed, std::size_t evaluations,
                          const std::string& algorithm, const std::string& start) {
-    if (robots < 2 || robots > 8) throw Input_error("robots: must be between 2 and 8");
-    if (trials < 1 || trials > 1000000) throw Input_error("trials: must be between 1 and 10^6");
-    if (evaluations < 1 || evaluations > 1000000) throw Input_error("evaluations: must be between 1 and 10^6");
+    // The ranges are checked by worst_case_search (and before, with the
+    // option names, by the Python wrapper).
     Worst_case_options o;
     o.robots = robots;
     o.trials = trials;
