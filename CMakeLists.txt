@@ -95,7 +95,7 @@ add_library(ponyx
   src/solve/solve.cpp
   src/io/io.cpp
   src/io/batch.cpp
-  src/io/svg.cpp
+  src/io/figure.cpp
   src/io/text.cpp
   src/io/graph_io.cpp
   src/io/graph_formats.cpp)

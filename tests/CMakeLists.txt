@@ -69,6 +69,7 @@ target_compile_definitions(test_validate PRIVATE PONYX_TEST_TMP="${CMAKE_CURRENT
 find_package(tinyxml2 REQUIRED)
 ponyx_test(test_svg unit test_svg.cpp)
 target_link_libraries(test_svg PRIVATE tinyxml2::tinyxml2)
+target_compile_definitions(test_svg PRIVATE PONYX_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 
 ponyx_test(test_n_robot validation test_n_robot.cpp)
 target_link_libraries(test_n_robot PRIVATE NLopt::nlopt)

@@ -298,6 +298,37 @@ TEST(Cli, BatchFileArgumentAndOutputFile) {
 // Surprises that did the wrong thing silently (each exit 0 before): a float
 // baseline drawn or batched as the certified answer, an SVG written to a
 // file named "-" or into x.jpg; and the argument parser's own wording.
+// plot's figure options: style, sizes, a compared schedule, TikZ; bad values
+// named, exit 2, nothing written.
+TEST(Cli, PlotStylesSizesCompareAndTikz) {
+  const std::string inst = data("paper/lowerbound-speed.json");
+  Cli_run screen = run("plot " + inst + " --style screen --width 900 --font-size 16 -o -");
+  ASSERT_EQ(screen.status, 0) << screen.err;
+  EXPECT_NE(screen.out.find("width=\"900\""), std::string::npos);
+  EXPECT_NE(screen.out.find("font-size=\"16\""), std::string::npos);
+  Cli_run paper = run("plot " + inst + " --compare online -o -");
+  ASSERT_EQ(paper.status, 0) << paper.err;
+  EXPECT_NE(paper.out.find("width=\"240pt\""), std::string::npos);
+  EXPECT_NE(paper.out.find("class=\"compare\""), std::string::npos);
+  EXPECT_NE(paper.err.find("online, T = "), std::string::npos) << paper.err;
+  Cli_run tikz = run("plot " + inst + " -o " + tmp("fig.TeX"));
+  ASSERT_EQ(tikz.status, 0) << tikz.err;
+  EXPECT_NE(slurp(tmp("fig.TeX")).find("\\begin{tikzpicture}"), std::string::npos);
+  EXPECT_EQ(run("solve " + inst + " --svg " + tmp("x.tikz")).status, 2);  // solve --svg writes SVG only
+  for (const auto& [flags, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--style print", "--style: expected paper or screen, got 'print'"},
+           {"--width 10", "--width: expected 50 to 10000"},
+           {"--width nan", "--width: expected 50 to 10000"},
+           {"--font-size 0.5", "--font-size: expected 2 to 200"},
+           {"--compare foo", "--compare: unknown method 'foo'"},
+           {"--compare float-newton", "--compare: float-newton is a floating-point baseline"}}) {
+    Cli_run r = run("plot " + inst + " " + flags + " -o " + tmp("bad.svg"));
+    EXPECT_EQ(r.status, 2) << flags;
+    EXPECT_NE(r.err.find(message), std::string::npos) << flags << ": " << r.err;
+    EXPECT_FALSE(std::ifstream(tmp("bad.svg"))) << flags;
+  }
+}
+
 TEST(Cli, NoSilentSurprisesInPlotBatchAndMethods) {
   const std::string example = data("instances/example-4-2.json");
   Cli_run p = run("plot " + example + " --method float-newton -o " + tmp("f.svg"));
@@ -491,8 +522,9 @@ TEST(Cli, ExactAndGridMethods) {
 }
 
 TEST(Cli, GalleryRegeneratesDeterministically) {
-  // data/paper/figures.txt lists name | method | options | title; the SVGs in
-  // docs/figures/ must be exactly what `ponyx plot` makes of them now.
+  // data/paper/figures.txt lists name | method | options | caption; the SVGs
+  // and TikZ files in docs/figures/ must be exactly what `ponyx plot` makes
+  // of them now.
   std::ifstream list(data("paper/figures.txt"));
   ASSERT_TRUE(list) << "data/paper/figures.txt";
   auto trim = [](std::string s) {
@@ -507,12 +539,13 @@ TEST(Cli, GalleryRegeneratesDeterministically) {
     std::stringstream ss(line);
     for (std::string part; std::getline(ss, part, '|');) f.push_back(trim(part));
     ASSERT_EQ(f.size(), 4u) << line;
-    std::string out = std::string(PONYX_TEST_TMP) + "/" + f[0] + ".svg", title;
-    for (char c : f[3]) title += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    Cli_run r = run("plot " + data("paper/" + f[0] + ".json") + " -o " + out + " --method " + f[1] + " " + f[2] +
-                    " --title '" + title + "'");
+    std::string out = std::string(PONYX_TEST_TMP) + "/" + f[0] + ".svg";
+    Cli_run r = run("plot " + data("paper/" + f[0] + ".json") + " -o " + out + " --method " + f[1] + " " + f[2]);
     ASSERT_EQ(r.status, 0) << f[0] << ": " << r.err;
     EXPECT_EQ(slurp(out), slurp(std::string(PONYX_DATA_DIR) + "/../docs/figures/" + f[0] + ".svg")) << f[0];
+    const std::string tikz = std::string(PONYX_TEST_TMP) + "/" + f[0] + ".tikz";
+    ASSERT_EQ(run("plot " + data("paper/" + f[0] + ".json") + " -o " + tikz + " --method " + f[1] + " " + f[2]).status, 0);
+    EXPECT_EQ(slurp(tikz), slurp(std::string(PONYX_DATA_DIR) + "/../docs/figures/" + f[0] + ".tikz")) << f[0];
     ++figures;
   }
   EXPECT_GE(figures, 12);

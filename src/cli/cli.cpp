@@ -201,7 +201,7 @@ void write_svg(const std::string& path, const std::string& svg, const std::strin
     convert_svg(path, svg, ext, option);
     return;
   }
-  for (const char* other : {"jpg", "jpeg", "eps", "ps", "tex", "gif", "webp"})
+  for (const char* other : {"jpg", "jpeg", "eps", "ps", "tex", "tikz", "gif", "webp"})
     if (ext == other)
       throw Input_error(option + ": ponyx writes SVG, PNG or PDF, not ." + ext + " ('" + path + "')");
   write_file(path, svg, option);

@@ -2,36 +2,88 @@
 // ponyx plot FILE -o OUT.svg: solve and draw (docs/cli.md "plot").
 #include "cli/cli.hpp"
 
+#include <ponyx/error.hpp>
 #include <ponyx/io.hpp>
 #include <ponyx/svg.hpp>
 
+#include <cctype>
+#include <cmath>
 #include <iostream>
 #include <memory>
 
 namespace ponyx::cli {
 
+namespace {
+bool is_tikz(std::string path) {
+  for (char& c : path) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const std::string ext : {".tikz", ".tex"})
+    if (path.size() > ext.size() && path.compare(path.size() - ext.size(), std::string::npos, ext) == 0) return true;
+  return false;
+}
+}  // namespace
+
 Command add_plot(CLI::App& app) {
   struct Flags {
     Solver_flags solver;
-    std::string file, out, title;
+    std::string file, out, title, style = "paper", compare;
+    double width = 0, font_size = 0;
+    bool no_notation = false;
   };
   auto f = std::make_shared<Flags>();
   CLI::App* sub = app.add_subcommand("plot", "Solve a JSON instance and draw it: ponyx plot FILE -o OUT.svg");
   sub->add_option("FILE", f->file, "Instance file (JSON), or - for standard input")->required();
-  sub->add_option("-o,--output", f->out, "SVG file to write, or - for standard output")->required();
-  sub->add_option("--title", f->title, "Heading of the picture");
+  sub->add_option("-o,--output", f->out,
+                  "File to write: .svg, .png or .pdf (PNG and PDF by rsvg-convert), .tikz or .tex (a tikzpicture); - for "
+                  "SVG on standard output")
+      ->required();
+  sub->add_option("--title", f->title, "Heading of the picture (none by default)");
+  sub->add_option("--style", f->style, "paper (pt, 240 wide, 9 pt text) | screen (px, 720 wide, 13 px text)")
+      ->capture_default_str();
+  sub->add_option("--width", f->width, "Canvas width in the style's unit (pt or px); default: the style's");
+  sub->add_option("--font-size", f->font_size, "Text size in the style's unit; default: the style's");
+  sub->add_option("--compare", f->compare,
+                  "Also solve with this method and draw its schedule in thin lines (e.g. online against the optimum)");
+  sub->add_flag("--no-notation", f->no_notation, "Leave out the paper's construction (K, L, C, R, Q, beta, alpha)");
   add_solver_options(*sub, f->solver);
   return {sub, [f] {
             apply_limits(f->solver.limits);
             const Method m = method_of(f->solver, false);
             check_bits(f->solver.bits);
+            Svg_options svg;
+            svg.title = f->title;
+            if (f->style == "paper") svg.style = Figure_style::paper;
+            else if (f->style == "screen") svg.style = Figure_style::screen;
+            else throw Input_error("--style: expected paper or screen, got '" + f->style + "'");
+            if (!(f->width == 0 || (std::isfinite(f->width) && f->width >= 50 && f->width <= 10000)))
+              throw Input_error("--width: expected 50 to 10000 (pt or px)");
+            if (!(f->font_size == 0 || (std::isfinite(f->font_size) && f->font_size >= 2 && f->font_size <= 200)))
+              throw Input_error("--font-size: expected 2 to 200 (pt or px)");
+            svg.width = f->width;
+            svg.font_size = f->font_size;
+            svg.notation = !f->no_notation;
+            std::optional<Method> other;
+            if (!f->compare.empty()) {
+              Solver_flags c = f->solver;
+              c.method = f->compare;
+              try {
+                other = method_of(c, false);
+              } catch (const Input_error& e) {
+                throw Input_error(std::string(e.what()).replace(0, std::string("--method").size(), "--compare"));
+              }
+            }
             const Instance instance = parse_instance(read_input(f->file));
             Solve_options options = solve_options_of(f->solver);
             options.algebraic = Algebraic_output::none;
             const Result r = solve(instance, m, options);
-            write_svg(f->out, render_svg(instance, r, {f->title}), "--output");
+            if (other) svg.compare = solve(instance, *other, options);
+            if (is_tikz(f->out))
+              write_file(f->out, render_tikz(instance, r, svg), "--output");
+            else
+              write_svg(f->out, render_svg(instance, r, svg), "--output");
             std::cerr << "ponyx: wrote " << (f->out == "-" ? std::string("standard output") : f->out) << " ("
-                      << r.method << ", T = " << r.delivery_time.value << ")\n";
+                      << r.method << ", T = " << r.delivery_time.value;
+            if (svg.compare) std::cerr << "; " << svg.compare->method << ", T = " << svg.compare->delivery_time.value;
+            std::cerr << ")\n";
           }};
 }
 

@@ -247,12 +247,14 @@ PYBIND11_MODULE(_ponyx, m) {
       .def("instance_json", [](const Solution& s, int indent) { return to_json(s.instance, indent); },
            py::arg("indent") = -1)
       .def("svg",
-           [](const Solution& s, const std::string& title) {
+           [](const Solution& s, const std::string& title, const std::string& style, bool tikz) {
              Svg_options o;
              o.title = title;
-             return render_svg(s.instance, s.result, o);
+             if (style == "screen") o.style = Figure_style::screen;
+             else if (style != "paper") throw Input_error("style: expected paper or screen, got '" + style + "'");
+             return tikz ? render_tikz(s.instance, s.result, o) : render_svg(s.instance, s.result, o);
            },
-           py::arg("title") = "");
+           py::arg("title") = "", py::arg("style") = "paper", py::arg("tikz") = false);
 
   m.def("version", [] { return std::string(version()); });
   m.def("dependency_versions", [] { return dependency_versions(); });

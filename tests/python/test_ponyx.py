@@ -389,7 +389,11 @@ def test_svg_and_matplotlib():
     ex = os.path.join(DATA, "instances", "example-4-2.json")
     r = ponyx.solve(ex)
     p = cli("plot", ex, "-o", "-")
-    assert r._repr_svg_() == p.stdout
+    assert r.svg() == p.stdout
+    assert r._repr_svg_() == cli("plot", ex, "--style", "screen", "-o", "-").stdout
+    assert r.tikz().startswith("% ponyx") and "\\begin{tikzpicture}" in r.tikz()
+    with pytest.raises(ponyx.InputError, match="style: expected paper or screen"):
+        r.svg(style="print")
     import matplotlib
     matplotlib.use("Agg")
     ax = ponyx.plot(r)

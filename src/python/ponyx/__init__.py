@@ -428,14 +428,21 @@ class Result:
             return self._native.json(-1 if indent is None else indent)
         return json.dumps(self._data, indent=indent, sort_keys=True)
 
-    def svg(self, title: str = "") -> str:
-        """The picture of `ponyx plot` (drawn in double precision: not a proof)."""
+    def svg(self, title: str = "", style: str = "paper") -> str:
+        """The picture of `ponyx plot` (drawn in double precision: not a proof);
+        style "paper" (pt, 240 wide, 9 pt text) or "screen" (px, 720 wide)."""
         if self._native is None:
             raise ValueError("this result was not produced by a solve here: no picture")
-        return self._native.svg(title)
+        return self._native.svg(title, style, False)
+
+    def tikz(self, title: str = "", style: str = "paper") -> str:
+        """The same picture as a tikzpicture (needs \\usetikzlibrary{arrows.meta})."""
+        if self._native is None:
+            raise ValueError("this result was not produced by a solve here: no picture")
+        return self._native.svg(title, style, True)
 
     def _repr_svg_(self) -> Optional[str]:
-        return self._native.svg("") if self._native is not None else None
+        return self._native.svg("", "screen", False) if self._native is not None else None
 
     def __repr__(self) -> str:
         return (f"<ponyx.Result {self.method.value} {self.case.value} T={self.delivery_time} "
