@@ -298,6 +298,49 @@ TEST(Cli, BatchFileArgumentAndOutputFile) {
 // Surprises that did the wrong thing silently (each exit 0 before): a float
 // baseline drawn or batched as the certified answer, an SVG written to a
 // file named "-" or into x.jpg; and the argument parser's own wording.
+// Integer options read decimal digits only (CLI11 alone read 010 as eight,
+// 0x10 as sixteen, and --random -3 as 2^64 - 3, which ran out of memory);
+// range messages in ponyx's words; a closed pipe, a full disk and a lost
+// standard error are write errors (exit 1), a path that cannot be opened is
+// bad usage (exit 2).
+TEST(Cli, DecimalIntegersAndWriteErrors) {
+  const std::string example = data("instances/example-4-2.json");
+  const Cli_run ten = run("solve " + example + " --bits 010 --algebraic none");
+  const Cli_run decimal = run("solve " + example + " --bits 10 --algebraic none");
+  ASSERT_EQ(ten.status, 0) << ten.err;
+  EXPECT_EQ(ten.out, decimal.out);
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {"solve " + example + " --bits 0x10", "--bits: expected an integer in decimal digits, got '0x10'"},
+           {"solve " + example + " --bits 1e3", "--bits: expected an integer in decimal digits, got '1e3'"},
+           {"solve " + example + " --max-nodes -5", "--max-nodes: expected a non-negative integer, got '-5'"},
+           {"solve " + example + " --max-nodes 0", "--max-nodes: expected 1 to 4000000000, got '0'"},
+           {"paper-claims --random -3", "--random: expected a non-negative integer, got '-3'"},
+           {"validate --random 10 --wrong-above 5", "--wrong-above: expected 0 to 1, got '5'"}}) {
+    const Cli_run r = run(args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_NE(r.err.find("ponyx: error: " + message + " (try ponyx --help)"), std::string::npos) << args << ": " << r.err;
+  }
+  // A reader that closes the pipe early: exit 1 with the reason, not SIGPIPE.
+  std::string many;
+  for (int i = 0; i < 3000; ++i) many += "{\"source\":[0,0],\"destination\":[1,0],\"robots\":[{\"id\":\"a\",\"position\":[0,0],\"speed\":1}]}\n";
+  std::ofstream(tmp("many.jsonl")) << many;
+  const std::string base = tmp("pipe");
+  const int raw = std::system(("bash -c '" + std::string(PONYX_CLI) + " batch " + tmp("many.jsonl") + " 2>" + base +
+                               ".err | head -c 10 >/dev/null; exit ${PIPESTATUS[0]}'").c_str());
+  EXPECT_EQ(WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, 1);
+  EXPECT_NE(slurp(base + ".err").find("cannot write the results: Broken pipe (standard output)"), std::string::npos)
+      << slurp(base + ".err");
+  const Cli_run tikz_full = run("plot " + example + " -o /dev/full");
+  EXPECT_EQ(tikz_full.status, 1) << tikz_full.err;
+  EXPECT_NE(tikz_full.err.find("cannot write the results: No space left on device (/dev/full)"), std::string::npos)
+      << tikz_full.err;
+  const Cli_run no_dir = run("plot " + example + " -o /nonexistent/x.tikz");
+  EXPECT_EQ(no_dir.status, 2);
+  EXPECT_NE(no_dir.err.find("--output: cannot open '/nonexistent/x.tikz' for writing"), std::string::npos) << no_dir.err;
+  const int lost = std::system(("bash -c '" + std::string(PONYX_CLI) + " relay-family --robots 3 >/dev/null 2>/dev/full'").c_str());
+  EXPECT_EQ(WIFEXITED(lost) ? WEXITSTATUS(lost) : -1, 1);  // its exact time goes to standard error
+}
+
 // plot's figure options: style, sizes, a compared schedule, TikZ; bad values
 // named, exit 2, nothing written.
 TEST(Cli, PlotStylesSizesCompareAndTikz) {
@@ -363,7 +406,7 @@ TEST(Cli, NoSilentSurprisesInPlotBatchAndMethods) {
   Cli_run m = run("solve " + example + " --method foo");
   EXPECT_NE(m.err.find("float-newton"), std::string::npos) << m.err;  // every method solve takes
   Cli_run bits = run("solve " + example + " --bits abc");
-  EXPECT_NE(bits.err.find("ponyx: error: --bits: expected a number, got 'abc'"), std::string::npos) << bits.err;
+  EXPECT_NE(bits.err.find("ponyx: error: --bits: expected an integer in decimal digits, got 'abc'"), std::string::npos) << bits.err;
 }
 
 // Regression tests of failures an adversarial run found: each failed before

@@ -87,6 +87,50 @@ void apply_limits(const Limits& limits, double grace) {
   }
 }
 
+void decimal_integers_only(CLI::App& app) {
+  for (CLI::App* sub : app.get_subcommands({})) {
+    for (CLI::Option* opt : sub->get_options({})) {
+      const std::string type = opt->get_type_name();
+      const bool is_unsigned = type.rfind("UINT", 0) == 0, is_int = is_unsigned || type.rfind("INT", 0) == 0;
+      if (!is_int) continue;
+      opt->transform(CLI::Validator(
+          [is_unsigned](std::string& text) -> std::string {
+            std::size_t at = 0;
+            const bool negative = !text.empty() && text[0] == '-';
+            if (!text.empty() && (text[0] == '+' || text[0] == '-')) at = 1;
+            const bool digits = at < text.size() && text.find_first_not_of("0123456789", at) == std::string::npos;
+            if (!digits)
+              return std::string("expected ") + (is_unsigned ? "a non-negative" : "an") + " integer in decimal digits, got '" +
+                     text + "'";
+            if (negative && is_unsigned && text.find_first_not_of('0', 1) != std::string::npos)
+              return "expected a non-negative integer, got '" + text + "'";
+            const std::size_t first = std::min(text.find_first_not_of('0', at), text.size() - 1);
+            text = (negative ? "-" : "") + text.substr(first);  // 010 is ten
+            return "";
+          },
+          ""));
+    }
+    decimal_integers_only(*sub);
+  }
+}
+
+std::string parser_message(std::string what) {
+  const std::string value = "Value ", range = " not in range ", to = " to ";
+  const auto v = what.find(value), r = what.find(range);
+  if (v == std::string::npos || r == std::string::npos || r < v) return what;
+  const auto t = what.find(to, r + range.size());
+  if (t == std::string::npos) return what;
+  auto trim = [](std::string n) {  // std::to_string's 0.000000 -> 0
+    if (n.find('.') != std::string::npos) {
+      while (!n.empty() && n.back() == '0') n.pop_back();
+      if (!n.empty() && n.back() == '.') n.pop_back();
+    }
+    return n;
+  };
+  return what.substr(0, v) + "expected " + trim(what.substr(r + range.size(), t - r - range.size())) + " to " +
+         trim(what.substr(t + to.size())) + ", got '" + what.substr(v + value.size(), r - v - value.size()) + "'";
+}
+
 void add_solver_options(CLI::App& sub, Solver_flags& f) {
   sub.add_option("--method", f.method,
                  "auto | two-robot | online | exact | grid | float-closed-form | float-sampling | float-nlopt | float-newton")
@@ -216,6 +260,7 @@ void convert_svg(const std::string& path, const std::string& svg, const std::str
   const pid_t pid = fork();
   if (pid < 0) throw Input_error(option + ": cannot start rsvg-convert (fork)");
   if (pid == 0) {
+    std::signal(SIGPIPE, SIG_DFL);  // the parent ignores it; rsvg-convert expects the default
     dup2(in[0], 0);
     close(in[0]);
     close(in[1]);
@@ -241,8 +286,14 @@ void convert_svg(const std::string& path, const std::string& svg, const std::str
 }
 
 void write_file(const std::string& path, const std::string& text, const std::string& option) {
-  std::ofstream f(path);
-  if (!(f << text)) throw Input_error(option + ": cannot write '" + path + "'");
+  errno = 0;
+  std::ofstream f(path, std::ios::binary);
+  if (!f.is_open())
+    throw Input_error(option + ": cannot open '" + path + "' for writing" + (errno ? std::string(": ") + std::strerror(errno) : ""));
+  errno = 0;
+  f << text;
+  f.close();
+  if (!f) throw Output_file_error("cannot write the results: " + std::string(errno ? std::strerror(errno) : "write failed") + " (" + path + ")");
 }
 
 }  // namespace ponyx::cli

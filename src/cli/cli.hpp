@@ -67,6 +67,14 @@ struct Solver_flags {
   Limits limits;
 };
 void add_solver_options(CLI::App& sub, Solver_flags& flags);
+/// Every integer option of every command reads decimal digits only: CLI11
+/// alone takes 010 as octal, 0x10 as hex and wraps -3 for an unsigned option
+/// to 2^64 - 3. Leading zeros are decimal; a sign on an unsigned option, a
+/// prefix or anything else is refused with the option's name.
+void decimal_integers_only(CLI::App& app);
+/// CLI11's "--x: Value 5 not in range 0.000000 to 1.000000" in ponyx's words:
+/// "--x: expected 0 to 1, got '5'"; other messages unchanged.
+std::string parser_message(std::string what);
 /// --bits within 1..10000 (Input_error otherwise).
 void check_bits(int bits);
 bool is_float_method(const Solver_flags& flags);

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -54,6 +55,11 @@ int main(int argc, char** argv) {
       cli::add_merge(app),    cli::add_graph(app),      cli::add_serve(app),
       cli::add_relay_family(app)};
 
+  cli::decimal_integers_only(app);
+  // A closed pipe is a write error (exit 1, "cannot write the results"),
+  // not a silent death by SIGPIPE.
+  std::signal(SIGPIPE, SIG_IGN);
+
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
     for (const cli::Command& c : commands) known = known || c.app->check_name(argv[1]);
@@ -77,6 +83,7 @@ int main(int argc, char** argv) {
     if (const auto eq = what.find(" = "); what.rfind(prefix, 0) == 0 && eq != std::string::npos)
       what = what.substr(prefix.size(), eq - prefix.size()) + ": expected a number, got '" +
              what.substr(eq + 3) + "'";
+    what = cli::parser_message(what);
     for (char& c : what)
       if (c == '\n') c = ' ';
     std::cerr << "ponyx: error: " << what << " (try ponyx --help)\n";
@@ -89,6 +96,7 @@ int main(int argc, char** argv) {
       if (c.app->parsed()) c.run();
     std::cout.flush();
     if (!std::cout) throw ponyx::Output_error(errno);
+    if (!std::cerr) return 1;  // a summary or a result on standard error was lost
     return 0;
   } catch (const cli::Validation_failed& e) {
     std::cout.flush();
