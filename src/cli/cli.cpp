@@ -153,7 +153,7 @@ void add_solver_options(CLI::App& sub, Solver_flags& f) {
   sub.add_option("--max-nodes", f.max_nodes,
                  "Budget (exit 2 beyond): method exact, branch-and-bound nodes (default 10^6); "
                  "method grid, grid vertices labelled (default 5*10^6, about 1 GB)")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{4000000000}));
+      ->check(ranged(std::size_t{1}, std::size_t{4000000000}));
   sub.add_option("--epsilon", f.epsilon, "Method grid: epsilon' of Theorem 3.2 (a time; exact decimal or p/q)")
       ->capture_default_str();
   sub.add_option("--neighbours", f.neighbours, "Method grid: 4 (the paper's grid) or 8 (with diagonals)")

@@ -16,6 +16,7 @@
 #include <chrono>
 #include <functional>
 #include <stdexcept>
+#include <sstream>
 #include <string>
 
 PONYX_BEGIN_EXPORTS
@@ -75,6 +76,19 @@ void decimal_integers_only(CLI::App& app);
 /// CLI11's "--x: Value 5 not in range 0.000000 to 1.000000" in ponyx's words:
 /// "--x: expected 0 to 1, got '5'"; other messages unchanged.
 std::string parser_message(std::string what);
+/// CLI::Range(lo, hi) whose help reads "lo..hi" (CLI11's own reads
+/// "UINT in [1 - 4000000000]").
+template <class T>
+CLI::Validator ranged(T lo, T hi) {
+  auto text = [](T x) {
+    std::ostringstream o;
+    o << x;
+    return o.str();
+  };
+  CLI::Validator v = CLI::Range(lo, hi);
+  v.description(text(lo) + ".." + text(hi));
+  return v;
+}
 /// --bits within 1..10000 (Input_error otherwise).
 void check_bits(int bits);
 bool is_float_method(const Solver_flags& flags);

@@ -49,7 +49,7 @@ Command add_batch(CLI::App& app) {
       ->check(CLI::IsMember({"all", "parameter", "none"}))
       ->capture_default_str();
   sub->add_option("--threads", f->threads, "Worker threads (0: all cores)")
-      ->check(CLI::Range(0u, 1024u))
+      ->check(ranged(0u, 1024u))
       ->capture_default_str();
   sub->add_option("--shard", f->shard, "Process only lines L with (L-1) % N == I, as I/N")->capture_default_str();
   sub->add_flag("--progress", f->progress, "Progress on stderr (default when stderr is a terminal)");

@@ -25,7 +25,7 @@ Command add_merge(CLI::App& app) {
   sub->add_option("FILES", f->files, "Batch outputs of the shards (--shard I/N), any order")->required();
   sub->add_option("-o,--output", f->out, "Merged results file, or - for standard output")->capture_default_str();
   sub->add_option("--lines", f->lines, "Check that the input had this many lines (0: not checked)")
-      ->check(CLI::Range(std::size_t{0}, std::size_t{1} << 62))
+      ->check(ranged(std::size_t{0}, std::size_t{1} << 62))
       ->capture_default_str();
   return {sub, [f] {
             std::vector<std::unique_ptr<std::ifstream>> files;

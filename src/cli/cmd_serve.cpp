@@ -104,19 +104,19 @@ Command add_serve(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("serve", "A local HTTP server: the explorer page and a JSON API (/solve, /ratio, /plot)");
   sub->add_option("--host", f->host, "Address to listen on (127.0.0.1: this machine only)")->capture_default_str();
   sub->add_option("--port", f->port, "Port (0: any free port, printed on standard error)")
-      ->check(CLI::Range(0, 65535))
+      ->check(ranged(0, 65535))
       ->capture_default_str();
   sub->add_option("--max-body", f->max_body, "Largest request body in bytes (larger: 413)")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 30))
+      ->check(ranged(std::size_t{1}, std::size_t{1} << 30))
       ->capture_default_str();
   sub->add_option("--max-robots", f->max_robots, "Most robots of a request's instance")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}))
+      ->check(ranged(std::size_t{1}, std::size_t{1000000}))
       ->capture_default_str();
   sub->add_option("--max-bits", f->max_bits, "Largest --bits a request may ask")
-      ->check(CLI::Range(1, 10000))
+      ->check(ranged(1, 10000))
       ->capture_default_str();
   sub->add_option("--request-timeout", f->request_timeout, "Seconds a solve may take (then 400, time limit exceeded)")
-      ->check(CLI::Range(0.001, 3600.0))
+      ->check(ranged(0.001, 3600.0))
       ->capture_default_str();
   return {sub, [f] {
             const Serve_flags& s = *f;

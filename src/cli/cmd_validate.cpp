@@ -87,7 +87,7 @@ Command add_validate(CLI::App& app) {
                                   "(\"delivery_time\": a number)");
   results->needs(files)->excludes(solver);
   sub->add_option("--wrong-above", f->wrong_above, "An answer is wrong beyond this relative error")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(ranged(0.0, 1.0))
       ->capture_default_str();
   sub->add_option("--fail-on", f->fail_on, "Exit 3 if an answer is wrong, or fails too: none | wrong | failure")
       ->check(CLI::IsMember({"none", "wrong", "failure"}))
