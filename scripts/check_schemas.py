@@ -279,6 +279,7 @@ class Checker:
     def instance_files(self):
         files = sorted(glob.glob(os.path.join(self.data, "instances", "*.json")))
         files += sorted(glob.glob(os.path.join(self.data, "paper", "*.json")))
+        files += sorted(glob.glob(os.path.join(self.data, "point-sets", "*.json")))
         return files
 
     def load(self, name, path):
@@ -326,13 +327,16 @@ class Checker:
             if not isinstance(instance, dict) or not isinstance(instance.get("robots"), list):
                 continue
             n = len(instance["robots"])
-            runs = [["--method", "auto"], ["--method", "auto", "--stats", "--algebraic", "none"],
-                    ["--method", "online"]]
+            # point sets: online (Algorithm 4) and the float baselines take single points
+            single = not any(isinstance(instance.get(k), dict) for k in ("source", "destination"))
+            runs = [["--method", "auto"], ["--method", "auto", "--stats", "--algebraic", "none"]]
+            if single:
+                runs.append(["--method", "online"])
             if n <= 8:
                 runs.append(["--method", "exact"])
             if n <= 3:
                 runs.append(["--method", "grid"])
-            if n == 2:
+            if n == 2 and single:
                 runs += [["--method", m] for m in
                          ("float-closed-form", "float-sampling", "float-nlopt", "float-newton")]
             for extra in runs:

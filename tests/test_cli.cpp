@@ -298,6 +298,29 @@ TEST(Cli, BatchFileArgumentAndOutputFile) {
 // Surprises that did the wrong thing silently (each exit 0 before): a float
 // baseline drawn or batched as the certified answer, an SVG written to a
 // file named "-" or into x.jpg; and the argument parser's own wording.
+// Point sets through the command line: solve and batch print the same
+// result (the DOM and the compact writer), plot draws the other points.
+TEST(Cli, PointSetsInSolveBatchAndPlot) {
+  for (const char* name : {"point-sets/two-sources.json", "point-sets/three-destinations.json"}) {
+    const Cli_run s = run(std::string("solve ") + data(name) + " --algebraic none");
+    ASSERT_EQ(s.status, 0) << s.err;
+    const auto doc = nlohmann::json::parse(s.out);
+    EXPECT_TRUE(doc.contains("source_choice") || doc.contains("destination_choice")) << name;
+    EXPECT_TRUE(doc.contains("point_sets")) << name;
+    const Cli_run b = run("batch", nlohmann::json::parse(slurp(data(name))).dump() + "\n");
+    ASSERT_EQ(b.status, 0) << b.err;
+    auto line = nlohmann::json::parse(b.out);
+    line.erase("line");
+    EXPECT_EQ(line, doc) << name;
+    const Cli_run p = run(std::string("plot ") + data(name) + " -o -");
+    ASSERT_EQ(p.status, 0) << p.err;
+    EXPECT_NE(p.out.find("-choice\""), std::string::npos) << name;
+  }
+  const Cli_run online = run("solve " + data("point-sets/two-sources.json") + " --method online");
+  EXPECT_EQ(online.status, 2);
+  EXPECT_NE(online.err.find("online: Algorithm 4 takes a single source and destination"), std::string::npos) << online.err;
+}
+
 // Integer options read decimal digits only (CLI11 alone read 010 as eight,
 // 0x10 as sixteen, and --random -3 as 2^64 - 3, which ran out of memory);
 // range messages in ponyx's words; a closed pipe, a full disk and a lost

@@ -43,9 +43,18 @@ struct Instance {
   Point_2 source;
   Point_2 destination;
   std::vector<Robot> robots;
+  /// Point sets (docs/cli.md "The instance"): the message may be picked up at
+  /// any one of `source_points` and delivered to any one of
+  /// `destination_points`. Empty: the single `source` (`destination`);
+  /// otherwise `source` is `source_points[0]`. solve() takes the minimum over
+  /// the choices; the single solvers (solve_exact, …) take single points
+  /// only and throw Unsupported_error otherwise.
+  std::vector<Point_2> source_points{}, destination_points{};
+  bool has_point_sets() const { return !source_points.empty() || !destination_points.empty(); }
   /// The same data (ids, exact values, robots in the same order).
   friend bool operator==(const Instance& a, const Instance& b) {
-    return a.source == b.source && a.destination == b.destination && a.robots == b.robots;
+    return a.source == b.source && a.destination == b.destination && a.robots == b.robots &&
+           a.source_points == b.source_points && a.destination_points == b.destination_points;
   }
   friend bool operator!=(const Instance& a, const Instance& b) { return !(a == b); }
 };
@@ -54,6 +63,14 @@ struct Instance {
 /// robot, speeds > 0, distinct ids. Throws Input_error naming the field
 /// (e.g. "robots[1].speed: must be positive, got -2").
 void validate_instance(const Instance& instance);
+
+/// Unsupported_error naming `method` unless the instance has a single source
+/// and a single destination.
+void require_single_endpoints(const Instance& instance, const char* method);
+
+/// The plain instance of one choice: source_points[i] and
+/// destination_points[j] (each index 0 when that side is a single point).
+Instance with_endpoints(const Instance& instance, std::size_t i, std::size_t j);
 
 }  // namespace ponyx
 

@@ -76,6 +76,13 @@ struct Result {
   /// The bound an approximation meets, in words (grid: the paper's
   /// √2 T_opt + ε'); JSON field "guarantee".
   std::string guarantee_bound;
+  /// For an instance with point sets: the indices of the source and the
+  /// destination point the schedule uses (into Instance::source_points and
+  /// destination_points); unset for a single point.
+  std::optional<std::size_t> source_choice{}, destination_choice{};
+  /// For point sets: the number of (source, destination) choices, and of
+  /// those solved (the others were pruned by a proved lower bound).
+  std::size_t point_set_choices = 0, point_set_choices_solved = 0;
   /// Robots' routes (grid method).
   std::vector<Trajectory> trajectories;
   /// Counters of the search (e.g. branch-and-bound nodes), for --stats.

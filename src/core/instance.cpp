@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <functional>
+#include <string>
+#include <tuple>
 #include <utility>
 
 namespace ponyx {
@@ -60,6 +62,26 @@ void validate_instance(const Instance& in) {
     if (i == repeat)
       throw Input_error("robots[" + std::to_string(i) + "].id: duplicate id '" + r.id + "'");
   }
+  for (const auto& [points, single, name] : {std::tuple{&in.source_points, &in.source, "source"},
+                                             std::tuple{&in.destination_points, &in.destination, "destination"}}) {
+    if (points->empty()) continue;
+    if (points->front() != *single)
+      throw Input_error(std::string(name) + ": the single point must be the first of the point set");
+  }
+}
+
+void require_single_endpoints(const Instance& in, const char* method) {
+  if (in.has_point_sets())
+    throw Unsupported_error(std::string(method) +
+                            ": takes a single source and destination (solve() takes point sets)");
+}
+
+Instance with_endpoints(const Instance& in, std::size_t i, std::size_t j) {
+  Instance one;
+  one.source = in.source_points.empty() ? in.source : in.source_points.at(i);
+  one.destination = in.destination_points.empty() ? in.destination : in.destination_points.at(j);
+  one.robots = in.robots;
+  return one;
 }
 
 }  // namespace ponyx

@@ -16,6 +16,7 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <tuple>
 #include <vector>
 
 namespace ponyx {
@@ -325,8 +326,15 @@ void add_notation(Scene& sc, const Instance& in, const Result& r, const Sizes& z
   }
 }
 
-Scene build(const Instance& in, const Result& r, const Svg_options& o, const Sizes& z) {
+// The plain instance of the choice a result made (point sets).
+Instance plain_for(const Instance& in, const Result& r) {
+  if (!in.has_point_sets()) return in;
+  return with_endpoints(in, r.source_choice.value_or(0), r.destination_choice.value_or(0));
+}
+
+Scene build(const Instance& given, const Result& r, const Svg_options& o, const Sizes& z) {
   Scene sc;
+  const Instance in = plain_for(given, r);
   const P S = pt(in.source), D = pt(in.destination);
   sc.extent = {S, D};
   for (const Robot& rb : in.robots) sc.extent.push_back(pt(rb.position));
@@ -404,7 +412,7 @@ Scene build(const Instance& in, const Result& r, const Svg_options& o, const Siz
   // Trajectories: the schedule bold, the compared one thin.
   std::vector<bool> moves(in.robots.size(), false);
   auto draw_routes = [&](const Result& res, bool main) {
-    for (auto& [who, ps] : routes_of(in, res)) {
+    for (auto& [who, ps] : routes_of(plain_for(given, res), res)) {
       const std::size_t i = robot_index(in, who);
       const Robot_style st = robot_style(i);
       if (i < moves.size()) moves[i] = true;
@@ -442,6 +450,21 @@ Scene build(const Instance& in, const Result& r, const Svg_options& o, const Siz
   }
   sc.marks.push_back({S, Shape::square, 0.22 * z.fs, "#000000", "", "source"});
   sc.marks.push_back({D, Shape::disc, 0.3 * z.fs, "#000000", "", "destination"});
+  // The other points of point sets: hollow, the chosen ones filled.
+  for (const auto& [points, shape, cls, what] :
+       {std::tuple{&given.source_points, Shape::square, "source-choice", "other sources"},
+        std::tuple{&given.destination_points, Shape::disc, "destination-choice", "other destinations"}}) {
+    bool any = false;
+    for (const Point_2& q : *points) {
+      const P p = pt(q);
+      if (p.x == S.x && p.y == S.y && shape == Shape::square) continue;
+      if (p.x == D.x && p.y == D.y && shape == Shape::disc) continue;
+      sc.marks.push_back({p, shape, shape == Shape::square ? 0.22 * z.fs : 0.3 * z.fs, "#FFFFFF", "#000000", cls});
+      sc.extent.push_back(p);
+      any = true;
+    }
+    if (any) sc.legend.push_back({false, {}, {{0, 0}, shape, shape == Shape::square ? 0.22 * z.fs : 0.3 * z.fs, "#FFFFFF", "#000000"}, plain(what)});
+  }
   auto handovers = [&](const Result& res, bool main) {
     const std::size_t n = res.handovers.size();
     for (std::size_t j = 0; j < n; ++j) {

@@ -95,6 +95,35 @@ Point_2 point(const Node* n, const std::string& field, const char* suffix,
           number(n->items[1].get(), Name{field, suffix, "[1]"}, limits)};
 }
 
+// "source" and "destination": a point [x, y], or {"points": [[x, y], ...]}
+// (any one of them; at most max_endpoint_points, no point twice).
+constexpr std::size_t max_endpoint_points = 10000;
+void endpoint(const Node* n, const std::string& field, const Number_limits& limits, Point_2& single,
+              std::vector<Point_2>& points) {
+  if (n && n->kind == Node::object) {
+    check_keys(*n, field, {"points", "polygon"});
+    if (member(*n, "polygon"))
+      bad(field + ".polygon", "polygon regions are not supported yet (a point set is: {\"points\": [[x, y], ...]})");
+    const Node* ps = member(*n, "points");
+    if (!ps) bad(field + ".points", "missing");
+    if (ps->kind != Node::array) bad(field + ".points", "expected an array of [x, y], got " + std::string(kind_name(ps->kind)));
+    if (ps->items.empty()) bad(field + ".points", "at least one point is required");
+    if (ps->items.size() > max_endpoint_points)
+      bad(field + ".points", "more than " + std::to_string(max_endpoint_points) + " points");
+    for (std::size_t i = 0; i < ps->items.size(); ++i) {
+      const std::string suffix = "[" + std::to_string(i) + "]";
+      points.push_back(point(ps->items[i].get(), field + ".points", suffix.c_str(), limits));
+      for (std::size_t j = 0; j < i; ++j)
+        if (points[j] == points[i]) bad(field + ".points" + suffix, "the same point as " + field + ".points[" + std::to_string(j) + "]");
+    }
+    single = points.front();
+    if (points.size() == 1) points.clear();  // one point: the plain form
+    return;
+  }
+  if (n && n->kind != Node::array) bad(field, "expected [x, y] or {\"points\": [...]}, got " + std::string(kind_name(n->kind)));
+  single = point(n, field, "", limits);
+}
+
 // nlohmann's SAX parser is iterative; we build the tree with an explicit
 // stack and a depth limit, so deep nesting is an error, never a stack overflow.
 // The elements of the root's "robots" array are read into Robots as each one
@@ -394,8 +423,8 @@ Instance internal::parse_instance_tree(std::string_view text, const Parse_limits
   check_keys(root, "", {"source", "destination", "robots", "name", "comment", "meta"});
 
   Instance in;
-  in.source = point(member(root, "source"), "source", "", limits.numbers);
-  in.destination = point(member(root, "destination"), "destination", "", limits.numbers);
+  endpoint(member(root, "source"), "source", limits.numbers, in.source, in.source_points);
+  endpoint(member(root, "destination"), "destination", limits.numbers, in.destination, in.destination_points);
   const Node* robots = member(root, "robots");
   if (!robots) bad("robots", "missing");
   if (robots->kind != Node::array)
@@ -514,7 +543,8 @@ class Compact_writer {
     close('}');
   }
   // Result keys in sorted order: case, certified, chain, delivery_time,
-  // guarantee, handovers, method, notes, parameter, relative_gap, statistics
+  // destination_choice, guarantee, handovers, method, notes, parameter,
+  // point_sets, relative_gap, schema_version, source_choice, statistics
   // (trajectories: the DOM path).
   void result(const Result& r) {
     open('{');
@@ -526,6 +556,10 @@ class Compact_writer {
     strings(r.chain);
     key("delivery_time");
     certified(r.delivery_time);
+    if (r.destination_choice) {
+      key("destination_choice");
+      out_ += std::to_string(*r.destination_choice);
+    }
     if (!r.guarantee_bound.empty()) {
       key("guarantee");
       string(r.guarantee_bound);
@@ -566,12 +600,25 @@ class Compact_writer {
       certified(*r.parameter);
       close('}');
     }
+    if (r.point_set_choices) {  // keys: choices, solved
+      key("point_sets");
+      open('{');
+      key("choices");
+      out_ += std::to_string(r.point_set_choices);
+      key("solved");
+      out_ += std::to_string(r.point_set_choices_solved);
+      close('}');
+    }
     if (r.relative_gap) {
       key("relative_gap");
       number(*r.relative_gap);
     }
     key("schema_version");
     out_ += std::to_string(result_schema_version);
+    if (r.source_choice) {
+      key("source_choice");
+      out_ += std::to_string(*r.source_choice);
+    }
     if (!r.statistics.empty()) {  // a map: sorted, a repeated name keeps its last count
       std::map<std::string, std::size_t> st;
       for (const auto& [name, count] : r.statistics) st[name] = count;
@@ -608,7 +655,15 @@ json internal::instance_json(const Instance& in) {
   json robots = json::array();
   for (const Robot& r : in.robots)
     robots.push_back({{"id", r.id}, {"position", pt(r.position)}, {"speed", to_exact_string(r.speed)}});
-  return {{"source", pt(in.source)}, {"destination", pt(in.destination)}, {"robots", robots}};
+  auto end = [&](const Point_2& single, const std::vector<Point_2>& points) {
+    if (points.empty()) return pt(single);
+    json ps = json::array();
+    for (const Point_2& p : points) ps.push_back(pt(p));
+    return json{{"points", ps}};
+  };
+  return {{"source", end(in.source, in.source_points)},
+          {"destination", end(in.destination, in.destination_points)},
+          {"robots", robots}};
 }
 
 std::string to_json(const Instance& in, int indent) { return internal::instance_json(in).dump(indent); }
@@ -627,6 +682,10 @@ json internal::result_json(const Result& r) {
   if (r.parameter)
     j["parameter"] = {{"name", r.parameter_name}, {"value", certified_json(*r.parameter)}};
   if (r.relative_gap) j["relative_gap"] = *r.relative_gap;
+  if (r.source_choice) j["source_choice"] = *r.source_choice;
+  if (r.point_set_choices)
+    j["point_sets"] = {{"choices", r.point_set_choices}, {"solved", r.point_set_choices_solved}};
+  if (r.destination_choice) j["destination_choice"] = *r.destination_choice;
   j["schema_version"] = result_schema_version;
   if (!r.guarantee_bound.empty()) j["guarantee"] = r.guarantee_bound;
   if (!r.trajectories.empty()) {

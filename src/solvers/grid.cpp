@@ -527,6 +527,7 @@ Result run_grid(const Instance& in, const Solve_options& so, const Grid_options&
 }  // namespace
 
 Result solve_grid(const Instance& in, const Solve_options& so, Grid_stats* stats_out) {
+  require_single_endpoints(in, "grid");
   const Grid_options& o = so.grid;
   if (in.robots.empty()) throw Input_error("robots: at least one robot is required");
   if (o.neighbours != 4 && o.neighbours != 8) throw Input_error("--neighbours: must be 4 or 8");

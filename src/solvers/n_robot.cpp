@@ -657,6 +657,7 @@ Certified_number schedule_time(const Instance& in, const std::vector<std::size_t
 }
 
 Result solve_exact(const Instance& in, const Solve_options& so, Exact_stats* stats_out) {
+  require_single_endpoints(in, "exact");
   const Exact_options& o = so.exact;
   if (in.robots.empty()) throw Input_error("robots: at least one robot is required");
   for (std::size_t i = 0; i < in.robots.size(); ++i)

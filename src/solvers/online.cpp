@@ -9,6 +9,7 @@
 namespace ponyx {
 
 Result solve_online(const Instance& in, const Solve_options& options) {
+  require_single_endpoints(in, "online");
   if (in.robots.empty()) throw Input_error("robots: at least one robot is required");
   Result r;
   r.method = "online";

@@ -383,6 +383,7 @@ Two_robot_configuration normalized(Two_robot_configuration c) {
 }  // namespace
 
 Two_robot_configuration make_two_robot_configuration(const Instance& in) {
+  require_single_endpoints(in, "two-robot");
   check_two_robots(in);
   const Robot& r0 = in.robots[0];
   const Robot& r1 = in.robots[1];
