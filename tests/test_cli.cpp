@@ -409,7 +409,7 @@ TEST(Cli, NoSilentSurprisesInPlotBatchAndMethods) {
   EXPECT_NE(out.err.find("wrote standard output"), std::string::npos);
   Cli_run jpg = run("plot " + example + " -o " + tmp("x.jpg"));
   EXPECT_EQ(jpg.status, 2);
-  EXPECT_NE(jpg.err.find("ponyx writes SVG, PNG or PDF, not .jpg"), std::string::npos) << jpg.err;
+  EXPECT_NE(jpg.err.find("--output: ponyx writes .svg, .png or .pdf (or .tikz, .tex), not"), std::string::npos) << jpg.err;
   EXPECT_FALSE(std::ifstream(tmp("x.jpg")));
   // PNG and PDF through rsvg-convert (librsvg2-bin), when it is installed
   if (std::system("command -v rsvg-convert >/dev/null 2>&1") == 0) {

@@ -311,6 +311,72 @@ TEST(Svg, ComparedScheduleInThinLines) {
   EXPECT_TRUE(named);
 }
 
+// Coordinates of any magnitude (the input allows exponents to +-1000, far
+// beyond double) draw the same picture, with the time printed right; a huge
+// Apollonius circle (v near 1) is clipped instead of shrinking the rest.
+TEST(Svg, AnyMagnitudeDrawsTheSamePicture) {
+  const Instance base = paper_instance("m_cases-right");
+  auto scaled = [&](const char* factor) {
+    Rational f;
+    std::string why;
+    EXPECT_TRUE(parse_rational(factor, f, why));
+    Instance in = base;
+    for (Point_2* p : {&in.source, &in.destination}) *p = {p->x * f, p->y * f};
+    for (Robot& r : in.robots) r.position = {r.position.x * f, r.position.y * f};
+    return in;
+  };
+  const std::string reference = render_svg(base, solve(base, Method::automatic, Solve_options{}));
+  for (const char* factor : {"1e1000", "1e-600", "1e160", "1e-320"}) {
+    const Instance in = scaled(factor);
+    const Result r = solve(in, Method::automatic, Solve_options{});
+    const std::string svg = render_svg(in, r);
+    EXPECT_EQ(svg.find("inf"), std::string::npos) << factor;
+    EXPECT_EQ(svg.find("nan"), std::string::npos) << factor;
+    // The same geometry: every polyline as in the unscaled picture.
+    auto polylines = [](const std::string& text) {
+      std::vector<std::string> out;
+      for (std::size_t at = 0; (at = text.find("<polyline", at)) != std::string::npos; ++at)
+        out.push_back(text.substr(at, text.find("/>", at) - at));
+      return out;
+    };
+    EXPECT_EQ(polylines(svg), polylines(reference)) << factor;
+    const std::string exponent = std::string(factor).substr(1);
+    EXPECT_NE(svg.find("e" + std::string(exponent[1] == '-' ? "-" : "+") + exponent.substr(exponent[1] == '-' ? 2 : 1)), std::string::npos)
+        << factor << ": the caption's T";
+  }
+  const Instance near_one{{0, 0}, {1, 0}, {{"a", {0, 0}, 1}, {"b", {2, -1}, Rational(1000001, 1000000)}}};
+  const Figure_layout f = layout_figure(near_one, solve(near_one, Method::automatic, Solve_options{}));
+  double sx = 0, dx = 0;
+  for (const Figure_mark& m : f.marks) {
+    if (m.cls == "source") sx = m.x;
+    if (m.cls == "destination") dx = m.x;
+  }
+  EXPECT_GT(dx - sx, 0.2 * f.width);  // S and D apart, not one dot beside a huge circle
+}
+
+// Ids and titles that are no XML or TeX text as they stand: the SVG stays
+// well-formed XML 1.0 (U+FFFE, DEL and invalid UTF-8 written \xHH), the TikZ
+// prints them literally (no ligatures, no unknown characters), long ones are
+// shortened.
+TEST(Svg, HostileTextStaysText) {
+  const std::string long_id(500, 'x');
+  const Instance in{{0, 0}, {10, 0}, {{"\xef\xbf\xbe\x7f<&>", {1, 1}, 1}, {"a--b``c''<<d>>,,e", {2, 3}, 2}, {long_id, {5, -2}, 3}}};
+  const Result r = solve(in, Method::exact, Solve_options{});
+  Svg_options o;
+  o.title = "bad \xff byte";
+  tinyxml2::XMLDocument doc;
+  ASSERT_EQ(doc.Parse(render_svg(in, r, o).c_str()), tinyxml2::XML_SUCCESS) << doc.ErrorStr();
+  const std::string svg = render_svg(in, r, o);
+  EXPECT_EQ(svg.find("\xef\xbf\xbe"), std::string::npos);
+  EXPECT_NE(svg.find("\\xef\\xbf\\xbe\\x7f&lt;&amp;&gt;"), std::string::npos);
+  for (const Figure_label& l : layout_figure(in, r, o).labels)  // shown shortened to 20 characters and …
+    EXPECT_EQ(l.text.find(long_id.substr(0, 21)), std::string::npos) << l.text;
+  const std::string tikz = render_tikz(in, r, o);
+  EXPECT_NE(tikz.find("a-{}-b\\textasciigrave{}\\textasciigrave{}c\\textquotesingle{}\\textquotesingle{}<{}<d>{}>,{},e"),
+            std::string::npos);
+  for (const Figure_label& l : layout_figure(in, r, o).labels) EXPECT_LE(l.x1, 240) << l.text;
+}
+
 // TikZ: one \draw per polyline of the SVG, one node per label, balanced
 // braces; compiled by pdflatex when it is installed (Debian texlive-pictures).
 TEST(Tikz, SameLayoutAndLatexCompilesIt) {

@@ -6,6 +6,7 @@
 #include <ponyx/number.hpp>
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <sys/resource.h>
 #include <sys/time.h>
@@ -14,6 +15,7 @@
 #include <cerrno>
 #include <cmath>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <cstring>
@@ -233,6 +235,18 @@ std::string read_input(const std::string& path) {
   return ss.str();
 }
 
+namespace {
+// Writing PATH through a temporary file beside it, renamed at the end, so
+// that a failed write leaves no truncated file (and an existing file as it
+// was). Devices and pipes (/dev/stdout, /dev/full, a fifo) are written
+// directly.
+bool write_in_place(const std::string& path) {
+  struct stat st {};
+  return stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode);
+}
+std::string temporary_beside(const std::string& path) { return path + ".ponyx-tmp-" + std::to_string(getpid()); }
+}  // namespace
+
 void write_svg(const std::string& path, const std::string& svg, const std::string& option) {
   if (path == "-") {
     std::cout << svg;
@@ -245,16 +259,25 @@ void write_svg(const std::string& path, const std::string& svg, const std::strin
     convert_svg(path, svg, ext, option);
     return;
   }
-  for (const char* other : {"jpg", "jpeg", "eps", "ps", "tex", "tikz", "gif", "webp"})
-    if (ext == other)
-      throw Input_error(option + ": ponyx writes SVG, PNG or PDF, not ." + ext + " ('" + path + "')");
+  if (ext != "svg" && !write_in_place(path))  // a device or a pipe takes SVG whatever its name
+    throw Input_error(option + ": ponyx writes .svg, .png or .pdf" +
+                      std::string(option == "--output" ? " (or .tikz, .tex)" : "") + ", not '" + path + "'");
   write_file(path, svg, option);
 }
+
 
 void convert_svg(const std::string& path, const std::string& svg, const std::string& format,
                  const std::string& option) {
   // rsvg-convert reads the SVG on its standard input (a pipe: no temporary
   // file) and writes PATH; its exit status decides.
+  const bool direct = write_in_place(path);
+  const std::string target = direct ? path : temporary_beside(path);
+  {  // can it be written at all? (no such directory, no permission: bad usage)
+    errno = 0;
+    std::ofstream probe(target, std::ios::binary | std::ios::app);
+    if (!probe.is_open())
+      throw Input_error(option + ": cannot open '" + path + "' for writing" + (errno ? std::string(": ") + std::strerror(errno) : ""));
+  }
   int in[2];
   if (pipe(in) != 0) throw Input_error(option + ": cannot start rsvg-convert (pipe)");
   const pid_t pid = fork();
@@ -264,7 +287,7 @@ void convert_svg(const std::string& path, const std::string& svg, const std::str
     dup2(in[0], 0);
     close(in[0]);
     close(in[1]);
-    execlp("rsvg-convert", "rsvg-convert", "-f", format.c_str(), "-o", path.c_str(), static_cast<char*>(nullptr));
+    execlp("rsvg-convert", "rsvg-convert", "-f", format.c_str(), "-o", target.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
   close(in[0]);
@@ -279,21 +302,35 @@ void convert_svg(const std::string& path, const std::string& svg, const std::str
   std::signal(SIGPIPE, previous);
   int status = 0;
   waitpid(pid, &status, 0);
+  const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && done == svg.size();
+  if (!ok && !direct) std::remove(target.c_str());
   if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
     throw Input_error(option + ": ." + format + " needs rsvg-convert (Debian librsvg2-bin), not found; or name it .svg");
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || done != svg.size())
-    throw Input_error(option + ": rsvg-convert could not write '" + path + "'");
+  if (!ok) throw Output_file_error("cannot write the results: rsvg-convert failed (" + path + ")");
+  if (!direct && std::rename(target.c_str(), path.c_str()) != 0) {
+    const int e = errno;
+    std::remove(target.c_str());
+    throw Output_file_error("cannot write the results: " + std::string(std::strerror(e)) + " (" + path + ")");
+  }
 }
 
 void write_file(const std::string& path, const std::string& text, const std::string& option) {
+  const bool direct = write_in_place(path);
+  const std::string target = direct ? path : temporary_beside(path);
   errno = 0;
-  std::ofstream f(path, std::ios::binary);
+  std::ofstream f(target, std::ios::binary);
   if (!f.is_open())
     throw Input_error(option + ": cannot open '" + path + "' for writing" + (errno ? std::string(": ") + std::strerror(errno) : ""));
   errno = 0;
   f << text;
   f.close();
-  if (!f) throw Output_file_error("cannot write the results: " + std::string(errno ? std::strerror(errno) : "write failed") + " (" + path + ")");
+  int e = errno;
+  bool ok = static_cast<bool>(f);
+  if (ok && !direct && std::rename(target.c_str(), path.c_str()) != 0) ok = false, e = errno;
+  if (!ok) {
+    if (!direct) std::remove(target.c_str());
+    throw Output_file_error("cannot write the results: " + std::string(e ? std::strerror(e) : "write failed") + " (" + path + ")");
+  }
 }
 
 }  // namespace ponyx::cli

@@ -7,13 +7,20 @@
 #include <ponyx/svg.hpp>
 
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 namespace ponyx::cli {
 
 namespace {
+std::string text_of(double x) {
+  std::ostringstream o;
+  o << x;
+  return o.str();
+}
 bool is_tikz(std::string path) {
   for (char& c : path) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   for (const std::string ext : {".tikz", ".tex"})
@@ -39,13 +46,13 @@ Command add_plot(CLI::App& app) {
   sub->add_option("--title", f->title, "Heading of the picture (none by default)");
   sub->add_option("--style", f->style, "paper (pt, 240 wide, 9 pt text) | screen (px, 720 wide, 13 px text)")
       ->capture_default_str();
-  sub->add_option("--width", f->width, "Canvas width in the style's unit (pt or px); default: the style's");
-  sub->add_option("--font-size", f->font_size, "Text size in the style's unit; default: the style's");
-  sub->add_option("--compare", f->compare,
+  CLI::Option* width = sub->add_option("--width", f->width, "Canvas width in the style's unit (pt or px), 50..10000; default: the style's");
+  CLI::Option* font = sub->add_option("--font-size", f->font_size, "Text size in the style's unit, 2..200; default: the style's");
+  CLI::Option* compare = sub->add_option("--compare", f->compare,
                   "Also solve with this method and draw its schedule in thin lines (e.g. online against the optimum)");
   sub->add_flag("--no-notation", f->no_notation, "Leave out the paper's construction (K, L, C, R, Q, beta, alpha)");
   add_solver_options(*sub, f->solver);
-  return {sub, [f] {
+  return {sub, [f, width, font, compare] {
             apply_limits(f->solver.limits);
             const Method m = method_of(f->solver, false);
             check_bits(f->solver.bits);
@@ -54,10 +61,16 @@ Command add_plot(CLI::App& app) {
             if (f->style == "paper") svg.style = Figure_style::paper;
             else if (f->style == "screen") svg.style = Figure_style::screen;
             else throw Input_error("--style: expected paper or screen, got '" + f->style + "'");
-            if (!(f->width == 0 || (std::isfinite(f->width) && f->width >= 50 && f->width <= 10000)))
-              throw Input_error("--width: expected 50 to 10000 (pt or px)");
-            if (!(f->font_size == 0 || (std::isfinite(f->font_size) && f->font_size >= 2 && f->font_size <= 200)))
-              throw Input_error("--font-size: expected 2 to 200 (pt or px)");
+            auto text = [](double x) {
+              std::ostringstream o;
+              o << x;
+              return o.str();
+            };
+            if (width->count() && !(std::isfinite(f->width) && f->width >= 50 && f->width <= 10000))
+              throw Input_error("--width: expected 50 to 10000 (pt or px), got '" + text(f->width) + "'");
+            if (font->count() && !(std::isfinite(f->font_size) && f->font_size >= 2 && f->font_size <= 200))
+              throw Input_error("--font-size: expected 2 to 200 (pt or px), got '" + text(f->font_size) + "'");
+            if (compare->count() && f->compare.empty()) throw Input_error("--compare: expected a method, got ''");
             svg.width = f->width;
             svg.font_size = f->font_size;
             svg.notation = !f->no_notation;
@@ -75,14 +88,27 @@ Command add_plot(CLI::App& app) {
             Solve_options options = solve_options_of(f->solver);
             options.algebraic = Algebraic_output::none;
             const Result r = solve(instance, m, options);
-            if (other) svg.compare = solve(instance, *other, options);
+            if (other) {
+              try {
+                svg.compare = solve(instance, *other, options);
+              } catch (const Input_error& e) {  // e.g. two-robot on three robots: say which option
+                throw Input_error("--compare " + f->compare + ": " + e.what());
+              }
+            }
             if (is_tikz(f->out))
               write_file(f->out, render_tikz(instance, r, svg), "--output");
             else
               write_svg(f->out, render_svg(instance, r, svg), "--output");
+            std::cout.flush();  // a failed write is reported, not a success
+            if (!std::cout) throw Output_error(errno);
+            auto time = [](const Certified_number& t) {  // any magnitude (a double overflows past 1e308)
+              return std::isfinite(t.value) && (t.value == 0 || std::abs(t.value) > 1e-300)
+                         ? text_of(t.value)
+                         : to_directed_decimal((t.lower + t.upper) / 2, 6, true);
+            };
             std::cerr << "ponyx: wrote " << (f->out == "-" ? std::string("standard output") : f->out) << " ("
-                      << r.method << ", T = " << r.delivery_time.value;
-            if (svg.compare) std::cerr << "; " << svg.compare->method << ", T = " << svg.compare->delivery_time.value;
+                      << r.method << ", T = " << time(r.delivery_time);
+            if (svg.compare) std::cerr << "; " << svg.compare->method << ", T = " << time(svg.compare->delivery_time);
             std::cerr << ")\n";
           }};
 }

@@ -9,6 +9,8 @@
 #include "io/text.hpp"
 #include "solvers/oval.hpp"
 
+#include <mpfr.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -41,9 +43,33 @@ struct Run {
 };
 using Text = std::vector<Run>;
 
+// Text for TeX's text mode, printed as it reads: specials escaped, the
+// ligatures of -- << >> ,, broken, quotes and backticks literal (no `` ''
+// !` ?` ligatures), control bytes written \xHH,
+// characters beyond ASCII that a pdflatex T1 font lacks written [U+XXXX].
 std::string tex_escape(const std::string& s) {
   std::string out;
-  for (unsigned char c : s) {
+  for (std::size_t i = 0; i < s.size();) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    if (c >= 0x80) {  // ponyx's own signs, else the code point by number
+      int len = c < 0xE0 ? 2 : c < 0xF0 ? 3 : 4;
+      if (i + len > s.size()) len = static_cast<int>(s.size() - i);
+      const std::string ch = s.substr(i, len);
+      if (ch == "≈") out += "$\\approx$";
+      else if (ch == "′") out += "$'$";
+      else if (ch == "…") out += "\\dots{}";
+      else if (ch == "β") out += "$\\beta$";
+      else if (ch == "α") out += "$\\alpha$";
+      else {
+        char32_t cp = c & (0x7F >> len);
+        for (int k = 1; k < len; ++k) cp = (cp << 6) | (static_cast<unsigned char>(ch[k]) & 0x3F);
+        char buf[16];
+        std::snprintf(buf, sizeof buf, "[U+%04X]", static_cast<unsigned>(cp));
+        out += buf;
+      }
+      i += len;
+      continue;
+    }
     switch (c) {
       case '\\': out += "\\textbackslash{}"; break;
       case '{': case '}': case '#': case '$': case '%': case '&': case '_':
@@ -52,21 +78,33 @@ std::string tex_escape(const std::string& s) {
         break;
       case '~': out += "\\textasciitilde{}"; break;
       case '^': out += "\\textasciicircum{}"; break;
+      case '`': out += "\\textasciigrave{}"; break;
+      case '\'': out += "\\textquotesingle{}"; break;
+      case '"': out += "\\textquotedbl{}"; break;
+      case '-': case '<': case '>': case ',':  // -- << >> ,, would join
+        out += static_cast<char>(c);
+        if (i + 1 < s.size() && s[i + 1] == static_cast<char>(c)) out += "{}";
+        break;
       default:
-        if (c < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\x%02X", c);
-          out += tex_escape(buf);
+        if (c < 0x20 || c == 0x7F) {
+          char buf[32];
+          std::snprintf(buf, sizeof buf, "\\textbackslash{}x%02X", c);
+          out += buf;
         } else {
           out += static_cast<char>(c);
         }
     }
-  }
-  // The few non-ASCII signs ponyx writes itself.
-  for (auto [from, to] : {std::pair<const char*, const char*>{"≈", "$\\approx$"}, {"′", "$'$"}}) {
-    for (std::size_t at; (at = out.find(from)) != std::string::npos;) out.replace(at, std::string(from).size(), to);
+    ++i;
   }
   return out;
+}
+
+// At most `max` characters of a name (UTF-8 aware), then "…".
+std::string shortened(const std::string& s, std::size_t max = 20) {
+  std::size_t chars = 0, i = 0;
+  for (; i < s.size(); ++i)
+    if ((static_cast<unsigned char>(s[i]) & 0xC0) != 0x80 && chars++ == max) break;
+  return i < s.size() ? s.substr(0, i) + "…" : s;
 }
 
 Text plain(const std::string& s) { return {Run{s, tex_escape(s)}}; }
@@ -121,20 +159,29 @@ double text_width(const Text& t, double fs) {
 }
 
 // Numbers for people: exact when short, else rounded to `digits`.
+// q to `digits` significant digits, nearest, at any magnitude (MPFR's
+// exponent range, not double's: 1e1000 and 1e-320 print right).
+std::string rounded(const Rational& q, int digits) {
+  mpfr_t x;
+  mpfr_init2(x, 128);
+  mpfr_set_q(x, q.get_mpq_t(), MPFR_RNDN);
+  char* text = nullptr;
+  const int n = mpfr_asprintf(&text, "%.*Rg", digits, x);
+  std::string out = n >= 0 ? std::string(text) : std::string("?");
+  if (text) mpfr_free_str(text);
+  mpfr_clear(x);
+  return out;
+}
 std::string shown(const Rational& q, int digits) {
   const std::string exact = to_exact_string(q, digits);
   if (exact.find('/') == std::string::npos && exact.find('e') == std::string::npos &&
       exact.size() <= static_cast<std::size_t>(digits + 2))
     return "= " + exact;
-  std::ostringstream o;
-  o << std::setprecision(digits) << q.get_d();
-  return "≈ " + o.str();
+  return "≈ " + rounded(q, digits);
 }
 std::string shown(const Certified_number& c, int digits) {
   if (c.exact) return shown(c.lower, digits);
-  std::ostringstream o;
-  o << std::setprecision(digits) << c.value;
-  return "≈ " + o.str();
+  return "≈ " + rounded((c.lower + c.upper) / 2, digits);
 }
 // The number alone (for lists after one sign).
 std::string bare(const std::string& shown_text) { return shown_text.substr(shown_text.find(' ') + 1); }
@@ -161,6 +208,7 @@ struct Mark {
   Shape shape;
   double r;
   std::string fill{}, stroke{}, cls{}, robot{}, attrs{};
+  bool under = false;  // drawn before the lines (robots that do not move)
 };
 struct Label_request {
   Text text;
@@ -193,7 +241,8 @@ struct Scene {
   std::vector<Label_request> labels;
   std::vector<Legend_item> legend;
   std::vector<std::string> caption;
-  std::vector<P> extent;  // world points that must be in view
+  std::vector<P> extent;        // world points that must be in view
+  std::vector<P> construction;  // in view too unless far larger (then clipped)
 };
 
 struct Sizes {
@@ -270,8 +319,10 @@ void add_notation(Scene& sc, const Instance& in, const Result& r, const Sizes& z
   auto angle = [&](P at, P to1, P to2, Text label, const std::string& cls) {
     // An arc of radius 2.2 em drawn later in canvas units: here its ends and
     // the label's direction (world), as a polyline of unit directions.
+    if (!(norm(to1 - at) > 1e-9 && norm(to2 - at) > 1e-9)) return;  // a leg of no length: no angle
     double t1 = std::atan2(to1.y - at.y, to1.x - at.x), t2 = std::atan2(to2.y - at.y, to2.x - at.x);
     double d = std::remainder(t2 - t1, 2 * M_PI);
+    if (std::abs(d) < 0.02) return;  // collinear: an angle of zero is not drawn
     Line arc{{}, construction, "notation " + cls};
     for (int i = 0; i <= 24; ++i) {
       double t = t1 + d * i / 24;
@@ -322,7 +373,7 @@ void add_notation(Scene& sc, const Instance& in, const Result& r, const Sizes& z
     sc.labels.push_back({name("C", "β", ""), "notation", Cb, 0.28 * z.fs});
     sc.labels.back().text.back().tex = "\\beta";
     for (const Line& l : sc.lines)
-      if (l.cls.rfind("notation circle", 0) == 0) sc.extent.insert(sc.extent.end(), l.pts.begin(), l.pts.end());
+      if (l.cls.rfind("notation circle", 0) == 0) sc.construction.insert(sc.construction.end(), l.pts.begin(), l.pts.end());
   }
 }
 
@@ -332,7 +383,8 @@ Instance plain_for(const Instance& in, const Result& r) {
   return with_endpoints(in, r.source_choice.value_or(0), r.destination_choice.value_or(0));
 }
 
-Scene build(const Instance& given, const Result& r, const Svg_options& o, const Sizes& z) {
+Scene build(const Instance& given, const Result& r, const Svg_options& o, const Sizes& z,
+            const std::vector<std::string>& attrs, const std::vector<std::string>& compare_attrs) {
   Scene sc;
   const Instance in = plain_for(given, r);
   const P S = pt(in.source), D = pt(in.destination);
@@ -384,7 +436,7 @@ Scene build(const Instance& given, const Result& r, const Svg_options& o, const 
                                                        [](double x) { return std::sqrt(x); });
         b.pts.push_back({S.x + rr * ux, S.y + rr * uy});
       }
-      sc.extent.insert(sc.extent.end(), b.pts.begin(), b.pts.end());
+      sc.construction.insert(sc.construction.end(), b.pts.begin(), b.pts.end());
       sc.lines.push_back(b);
       sc.legend.push_back({true, b.stroke, {}, plain(a == 0 ? "boundary of F (Apollonius circle)" : "boundary of F (Cartesian oval)")});
     }
@@ -402,7 +454,7 @@ Scene build(const Instance& given, const Result& r, const Svg_options& o, const 
         el.pts.push_back({C.x + A * std::cos(t) * std::cos(ang) - B * std::sin(t) * std::sin(ang),
                           C.y + A * std::cos(t) * std::sin(ang) + B * std::sin(t) * std::cos(ang)});
       }
-      sc.extent.insert(sc.extent.end(), el.pts.begin(), el.pts.end());
+      sc.construction.insert(sc.construction.end(), el.pts.begin(), el.pts.end());
       sc.lines.push_back(el);
       sc.legend.push_back({true, el.stroke, {}, plain("ellipse, foci ") + name("K") + plain(", ") + name("D")});
     }
@@ -431,8 +483,8 @@ Scene build(const Instance& given, const Result& r, const Svg_options& o, const 
   for (std::size_t i = 0; i < in.robots.size(); ++i) {
     const Robot& rb = in.robots[i];
     const Robot_style st = robot_style(i);
-    sc.marks.push_back({pt(rb.position), Shape::ring, z.mark, "#FFFFFF", st.colour, "robot", rb.id});
-    Text id = plain(rb.id);
+    sc.marks.push_back({pt(rb.position), Shape::ring, z.mark, "#FFFFFF", st.colour, "robot", rb.id, "", !moves[i]});
+    Text id = plain(shortened(rb.id));
     if (have_c && o.notation) {
       if (rb.id == c.fast_id) id = name("K");
       else if (c.L != c.S) id = name("L");
@@ -440,9 +492,9 @@ Scene build(const Instance& given, const Result& r, const Svg_options& o, const 
     }
     if (!id.empty() && (label_robots || moves[i])) sc.labels.push_back({id, "robot", pt(rb.position), z.mark});
     if (label_robots || moves[i]) {
-      Text entry = plain(rb.id);
+      Text entry = plain(shortened(rb.id));
       if (have_c && o.notation && !id.empty()) entry = entry + plain(" (") + id + plain(")");
-      entry = entry + plain(", v " + shown(rb.speed, 4));
+      entry = entry + plain(", v " + shown(rb.speed, 7));
       Legend_item li{moves[i], Stroke{st.colour, z.lw, st.dash}, {}, entry};
       if (!moves[i]) li.mark = {{0, 0}, Shape::ring, z.mark, "#FFFFFF", st.colour};
       sc.legend.push_back(li);
@@ -469,11 +521,10 @@ Scene build(const Instance& given, const Result& r, const Svg_options& o, const 
     const std::size_t n = res.handovers.size();
     for (std::size_t j = 0; j < n; ++j) {
       const Handover& h = res.handovers[j];
-      std::ostringstream extra;
-      extra << std::setprecision(17) << " data-x=\"" << h.x.value << "\" data-y=\"" << h.y.value << "\"";
+      const std::vector<std::string>& extra = main ? attrs : compare_attrs;
       const P at = handover_point(h);
       sc.marks.push_back({at, main ? Shape::diamond : Shape::ring, (main ? 0.36 : 0.24) * z.fs, "#FFFFFF", "#000000",
-                          main ? "handover" : "compare-handover", "", extra.str()});
+                          main ? "handover" : "compare-handover", "", j < extra.size() ? extra[j] : ""});
       const std::string base = main ? "M" : "M′";
       Text t = name(base, n == 1 ? "" : std::to_string(j + 1));
       if (!main) t.front().tex = "M'";
@@ -558,9 +609,9 @@ bool clip(P& a, P& b, const Box& r) {
     }
   }
   if (t0 > t1) return false;
-  const P a0 = a;
-  a = {a0.x + t0 * dx, a0.y + t0 * dy};
-  b = {a0.x + t1 * dx, a0.y + t1 * dy};
+  const P a0 = a;  // ends inside stay exactly as they were
+  if (t0 > 0) a = {a0.x + t0 * dx, a0.y + t0 * dy};
+  if (t1 < 1) b = {a0.x + t1 * dx, a0.y + t1 * dy};
   return true;
 }
 
@@ -572,9 +623,74 @@ struct Canvas {
   std::string title;
 };
 
-Canvas lay_out(const Instance& in, const Result& r, const Svg_options& o) {
-  const Sizes z = sizes_of(o);
-  Scene sc = build(in, r, o, z);
+// The drawing frame: S at the origin, lengths divided by the largest
+// coordinate difference, in exact rationals, so that the doubles the drawing
+// uses are O(1) at any magnitude of the input (1e1000 or 1e-320 included).
+// Times are left as they are.
+struct Normalised {
+  Instance in;
+  Result r;
+  std::optional<Result> compare;
+  std::vector<std::string> attrs, compare_attrs;  // data-x/-y of the handovers, in the input's frame
+};
+Normalised normalise(const Instance& in, const Result& r, const std::optional<Result>& compare) {
+  const Point_2 O = in.source;
+  Rational L = 0;
+  auto grow = [&](const Rational& x, const Rational& y) {
+    const Rational dx = abs(x - O.x), dy = abs(y - O.y);
+    if (dx > L) L = dx;
+    if (dy > L) L = dy;
+  };
+  auto grow_p = [&](const Point_2& p) { grow(p.x, p.y); };
+  grow_p(in.destination);
+  for (const Robot& rb : in.robots) grow_p(rb.position);
+  for (const Point_2& p : in.source_points) grow_p(p);
+  for (const Point_2& p : in.destination_points) grow_p(p);
+  for (const Result* res : {&r, compare ? &*compare : nullptr}) {
+    if (!res) continue;
+    for (const Handover& h : res->handovers) grow((h.x.lower + h.x.upper) / 2, (h.y.lower + h.y.upper) / 2);
+    for (const Trajectory& t : res->trajectories)
+      for (const Waypoint& w : t.waypoints) grow_p(w.point);
+  }
+  if (L == 0) L = 1;
+  auto map = [&](const Point_2& p) { return Point_2{(p.x - O.x) / L, (p.y - O.y) / L}; };
+  auto map_c = [&](const Certified_number& c, const Rational& o) {
+    Certified_number m = c;
+    m.lower = (c.lower - o) / L;
+    m.upper = (c.upper - o) / L;
+    m.value = Rational((m.lower + m.upper) / 2).get_d();
+    m.algebraic.reset();
+    return m;
+  };
+  Normalised n{in, r, compare, {}, {}};
+  for (const auto& [res, attrs] : {std::pair{&r, &n.attrs}, std::pair{compare ? &*compare : nullptr, &n.compare_attrs}}) {
+    if (!res) continue;
+    for (const Handover& h : res->handovers)
+      attrs->push_back(" data-x=\"" + rounded((h.x.lower + h.x.upper) / 2, 17) + "\" data-y=\"" +
+                       rounded((h.y.lower + h.y.upper) / 2, 17) + "\"");
+  }
+  n.in.source = map(in.source);
+  n.in.destination = map(in.destination);
+  for (Robot& rb : n.in.robots) rb.position = map(rb.position);
+  for (Point_2& p : n.in.source_points) p = map(p);
+  for (Point_2& p : n.in.destination_points) p = map(p);
+  for (Result* res : {&n.r, n.compare ? &*n.compare : nullptr}) {
+    if (!res) continue;
+    for (Handover& h : res->handovers) h.x = map_c(h.x, O.x), h.y = map_c(h.y, O.y);
+    for (Trajectory& t : res->trajectories)
+      for (Waypoint& w : t.waypoints) w.point = map(w.point);
+  }
+  return n;
+}
+
+Canvas lay_out(const Instance& given, const Result& given_r, const Svg_options& given_o) {
+  const Sizes z = sizes_of(given_o);
+  const Normalised norm_ = normalise(given, given_r, given_o.compare);
+  const Instance& in = norm_.in;
+  const Result& r = norm_.r;
+  Svg_options o = given_o;
+  o.compare = norm_.compare;
+  Scene sc = build(in, r, o, z, norm_.attrs, norm_.compare_attrs);
   Canvas cv;
   cv.W = z.W;
   cv.fs = z.fs;
@@ -603,15 +719,35 @@ Canvas lay_out(const Instance& in, const Result& r, const Svg_options& o) {
     }
     if (!line.empty()) caption.push_back(line);
   }
-  const double top = z.margin + (o.title.empty() ? 0 : 1.6 * fs);
+  // The title, wrapped to the canvas (at most 500 characters).
+  std::vector<std::string> title_lines;
+  {
+    std::istringstream words(shortened(o.title, 500));
+    std::string line;
+    for (std::string w; words >> w;) {
+      if (!line.empty() && text_width(plain(line + " " + w), 1.1 * fs) > inner) title_lines.push_back(line), line.clear();
+      line += (line.empty() ? "" : " ") + w;
+    }
+    if (!line.empty()) title_lines.push_back(line);
+  }
+  const double top = z.margin + (title_lines.empty() ? 0 : 1.4 * fs * title_lines.size() + 0.2 * fs);
   const double below = rows.size() * line_h + caption.size() * line_h + 0.6 * fs;
 
   // World -> canvas: fit the extent into the plot area (height from the
   // aspect, between 0.3 and 1.25 of the width).
   double minx = 1e300, miny = 1e300, maxx = -1e300, maxy = -1e300;
-  for (P p : sc.extent) {
-    if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
-    minx = std::min(minx, p.x), maxx = std::max(maxx, p.x), miny = std::min(miny, p.y), maxy = std::max(maxy, p.y);
+  auto extend = [](const std::vector<P>& ps, double& x0, double& y0, double& x1, double& y1) {
+    for (P p : ps) {
+      if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
+      x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+    }
+  };
+  extend(sc.extent, minx, miny, maxx, maxy);
+  {  // the construction joins the view unless it is far larger (v near 1: a huge circle)
+    double x0 = minx, y0 = miny, x1 = maxx, y1 = maxy;
+    extend(sc.construction, x0, y0, x1, y1);
+    const double core = std::max({maxx - minx, maxy - miny, 1e-300});
+    if (std::max(x1 - x0, y1 - y0) <= 4 * core) minx = x0, miny = y0, maxx = x1, maxy = y1;
   }
   const double pad = 1.6 * fs;  // room for labels at the edge
   const double pw = inner - 2 * pad;
@@ -635,12 +771,36 @@ Canvas lay_out(const Instance& in, const Result& r, const Svg_options& o) {
     } else {
       for (P& p : l.pts) p = X(p);
     }
-    if (l.cls == "grid" && !clip(l.pts[0], l.pts[1], Box{z.margin, top, z.W - z.margin, plot_bottom})) continue;
-    cv.lines.push_back(std::move(l));
+    // Every line is clipped to the plot (split where it leaves and re-enters).
+    const Box view{z.margin * 0.5, top, z.W - z.margin * 0.5, plot_bottom};
+    std::vector<P> piece;
+    auto flush = [&] {
+      if (piece.size() >= 2) {
+        Line part = l;
+        part.pts = piece;
+        part.arrow = l.arrow && piece.back().x == l.pts.back().x && piece.back().y == l.pts.back().y;
+        cv.lines.push_back(std::move(part));
+      }
+      piece.clear();
+    };
+    for (std::size_t i = 0; i + 1 < l.pts.size(); ++i) {
+      P a = l.pts[i], b = l.pts[i + 1];
+      if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(b.x) || !std::isfinite(b.y) || !clip(a, b, view)) {
+        flush();
+        continue;
+      }
+      if (piece.empty() || piece.back().x != a.x || piece.back().y != a.y) {
+        flush();
+        piece.push_back(a);
+      }
+      piece.push_back(b);
+    }
+    flush();
   }
-  for (Mark m : sc.marks) {
+  const Box in_view{z.margin * 0.5, top, z.W - z.margin * 0.5, plot_bottom};
+  for (Mark m : sc.marks) {  // a construction point out of view (a clipped circle's centre) is left out
     m.at = X(m.at);
-    cv.marks.push_back(m);
+    if (in_view.contains(m.at)) cv.marks.push_back(m);
   }
 
   // Labels: greedy, in order (S, D, robots, handovers, notation); each takes
@@ -677,6 +837,7 @@ Canvas lay_out(const Instance& in, const Result& r, const Svg_options& o) {
   for (const Label_request& q : sc.labels) {
     const double w = text_width(q.text, fs), h = asc + desc;
     const P a = X(q.at);
+    if (!in_view.contains(a)) continue;
     std::vector<std::pair<Box, double>> cands;  // box, preference cost
     if (q.place == Label_request::along) {
       for (int ring = 0; ring < 3; ++ring) {
@@ -759,11 +920,11 @@ Canvas lay_out(const Instance& in, const Result& r, const Svg_options& o) {
                         {c, "caption", tx, y + line_h * 0.75 - asc, tx + w, y + line_h * 0.75 + desc, fs}});
     y += line_h;
   }
-  if (!o.title.empty()) {
-    const Text t = plain(o.title);
+  for (std::size_t i = 0; i < title_lines.size(); ++i) {
+    const Text t = plain(title_lines[i]);
     const double tfs = 1.1 * fs, w = text_width(t, tfs), tx = std::max(0.3 * fs, (z.W - w) / 2);
-    cv.texts.push_back({t, "title", "title", tx, z.margin + 0.8 * tfs, tfs,
-                        {o.title, "title", tx, z.margin, tx + w, z.margin + 1.1 * tfs, tfs}});
+    const double y0 = z.margin + 1.4 * fs * static_cast<double>(i);
+    cv.texts.push_back({t, "title", "title", tx, y0 + 0.8 * tfs, tfs, {title_lines[i], "title", tx, y0, tx + w, y0 + 1.1 * tfs, tfs}});
   }
   return cv;
 }
@@ -819,18 +980,7 @@ std::string render_svg(const Instance& in, const Result& r, const Svg_options& o
     s << "<marker id=\"arrow-" << c.substr(1) << "\" viewBox=\"0 0 10 10\" refX=\"8\" refY=\"5\" markerWidth=\"5\" "
       << "markerHeight=\"5\" orient=\"auto\"><path d=\"M0,0 L10,5 L0,10 z\" fill=\"" << c << "\"/></marker>\n";
   s << "</defs>\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  for (const Line& l : cv.lines) {
-    s << "<polyline class=\"" << l.cls << "\"";
-    if (!l.robot.empty()) s << " data-robot=\"" << esc(l.robot) << "\"";
-    s << " fill=\"none\" stroke=\"" << l.stroke.colour << "\" stroke-width=\"" << num(l.stroke.width) << "\"";
-    if (const std::string d = dash_of(l.stroke); !d.empty()) s << " stroke-dasharray=\"" << d << "\"";
-    s << " stroke-linejoin=\"round\" stroke-linecap=\"round\"";
-    if (l.arrow) s << " marker-end=\"url(#arrow-" << l.stroke.colour.substr(1) << ")\"";
-    s << " points=\"";
-    for (std::size_t i = 0; i < l.pts.size(); ++i) s << (i ? " " : "") << num(l.pts[i].x) << "," << num(l.pts[i].y);
-    s << "\"/>\n";
-  }
-  for (const Mark& m : cv.marks) {
+  auto mark = [&](const Mark& m) {
     const std::string cls = " class=\"" + m.cls + "\"" + (m.robot.empty() ? "" : " data-robot=\"" + esc(m.robot) + "\"");
     const std::string paint = " fill=\"" + (m.fill.empty() ? std::string("none") : m.fill) + "\"" +
                               (m.stroke.empty() ? "" : " stroke=\"" + m.stroke + "\" stroke-width=\"" + num(0.09 * cv.fs) + "\"");
@@ -854,7 +1004,22 @@ std::string render_svg(const Instance& in, const Result& r, const Svg_options& o
           << " V" << num(y + r) << "\" stroke=\"" << m.stroke << "\" stroke-width=\"" << num(0.07 * cv.fs) << "\"" << m.attrs << "/>\n";
         break;
     }
+  };
+  for (const Mark& m : cv.marks)
+    if (m.under) mark(m);
+  for (const Line& l : cv.lines) {
+    s << "<polyline class=\"" << l.cls << "\"";
+    if (!l.robot.empty()) s << " data-robot=\"" << esc(l.robot) << "\"";
+    s << " fill=\"none\" stroke=\"" << l.stroke.colour << "\" stroke-width=\"" << num(l.stroke.width) << "\"";
+    if (const std::string d = dash_of(l.stroke); !d.empty()) s << " stroke-dasharray=\"" << d << "\"";
+    s << " stroke-linejoin=\"round\" stroke-linecap=\"round\"";
+    if (l.arrow) s << " marker-end=\"url(#arrow-" << l.stroke.colour.substr(1) << ")\"";
+    s << " points=\"";
+    for (std::size_t i = 0; i < l.pts.size(); ++i) s << (i ? " " : "") << num(l.pts[i].x) << "," << num(l.pts[i].y);
+    s << "\"/>\n";
   }
+  for (const Mark& m : cv.marks)
+    if (!m.under) mark(m);
   for (const Placed_text& t : cv.texts) {
     s << "<text xml:space=\"preserve\" class=\"" << t.cls << "\" data-role=\"" << t.role << "\" x=\"" << num(t.x) << "\" y=\"" << num(t.y) << "\"";
     if (t.fs != cv.fs) s << " font-size=\"" << num(t.fs) << "\"";
@@ -891,21 +1056,7 @@ std::string render_tikz(const Instance& in, const Result& r, const Svg_options& 
     return names[hex] = n;
   };
   s << "\\path[use as bounding box] (0,0) rectangle (" << num(cv.W) << "," << num(cv.H) << ");\n";
-  for (const Line& l : cv.lines) {
-    const std::string c = colour(l.stroke.colour);
-    s << "\\draw[" << c << ", line width=" << num(l.stroke.width) << "pt";
-    if (!l.stroke.dash.empty()) {
-      std::istringstream d(dash_of(l.stroke));
-      s << ", dash pattern=";
-      bool on = true;
-      for (std::string x; d >> x; on = !on) s << (on ? "on " : " off ") << x << "pt";
-    }
-    if (l.arrow) s << ", -{Stealth[length=" << num(4 * l.stroke.width + 1) << "pt]}";
-    s << "] ";
-    for (std::size_t i = 0; i < l.pts.size(); ++i) s << (i ? " -- " : "") << "(" << num(l.pts[i].x) << "," << num(l.pts[i].y) << ")";
-    s << ";\n";
-  }
-  for (const Mark& m : cv.marks) {
+  auto mark = [&](const Mark& m) {
     const double x = m.at.x, y = m.at.y, r = m.r;
     std::string opts;
     if (!m.fill.empty()) opts += "fill=" + colour(m.fill);
@@ -926,7 +1077,25 @@ std::string render_tikz(const Instance& in, const Result& r, const Svg_options& 
           << num(x + r) << "," << num(y) << ") (" << num(x) << "," << num(y - r) << ") -- (" << num(x) << "," << num(y + r) << ");\n";
         break;
     }
+  };
+  for (const Mark& m : cv.marks)
+    if (m.under) mark(m);
+  for (const Line& l : cv.lines) {
+    const std::string c = colour(l.stroke.colour);
+    s << "\\draw[" << c << ", line width=" << num(l.stroke.width) << "pt";
+    if (!l.stroke.dash.empty()) {
+      std::istringstream d(dash_of(l.stroke));
+      s << ", dash pattern=";
+      bool on = true;
+      for (std::string x; d >> x; on = !on) s << (on ? "on " : " off ") << x << "pt";
+    }
+    if (l.arrow) s << ", -{Stealth[length=" << num(4 * l.stroke.width + 1) << "pt]}";
+    s << "] ";
+    for (std::size_t i = 0; i < l.pts.size(); ++i) s << (i ? " -- " : "") << "(" << num(l.pts[i].x) << "," << num(l.pts[i].y) << ")";
+    s << ";\n";
   }
+  for (const Mark& m : cv.marks)
+    if (!m.under) mark(m);
   for (const Placed_text& t : cv.texts) {
     s << "\\node[anchor=base west, inner sep=0pt, font=\\fontsize{" << num(t.fs) << "}{" << num(1.2 * t.fs) << "}\\selectfont] at ("
       << num(t.x) << "," << num(t.y) << ") {";

@@ -48,15 +48,39 @@ std::string escape_invalid_utf8(std::string_view text) {
 }
 
 std::string xml_escape(std::string_view text) {
+  // XML 1.0 characters only: a byte that starts no valid UTF-8 sequence, a
+  // control character and the noncharacters U+FFFE, U+FFFF are written \xHH.
   std::string o;
-  for (char c : text) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else if (c == '"') o += "&quot;";
-    else if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r')
-      append_hex_escape(o, static_cast<unsigned char>(c));
-    else o += c;
+  const std::size_t n = text.size();
+  for (std::size_t i = 0; i < n;) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c < 0x80) {
+      if (c == '<') o += "&lt;";
+      else if (c == '>') o += "&gt;";
+      else if (c == '&') o += "&amp;";
+      else if (c == '"') o += "&quot;";
+      else if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F) append_hex_escape(o, c);
+      else o += static_cast<char>(c);
+      ++i;
+      continue;
+    }
+    const int len = c >= 0xC2 && c <= 0xDF ? 2 : c >= 0xE0 && c <= 0xEF ? 3 : c >= 0xF0 && c <= 0xF4 ? 4 : 0;
+    char32_t cp = len == 2 ? c & 0x1F : len == 3 ? c & 0x0F : c & 0x07;
+    bool ok = len > 0 && i + len <= n;
+    for (int k = 1; ok && k < len; ++k) {
+      const unsigned char t = static_cast<unsigned char>(text[i + k]);
+      ok = (t & 0xC0) == 0x80;
+      cp = (cp << 6) | (t & 0x3F);
+    }
+    ok = ok && !(len == 3 && cp < 0x800) && !(len == 4 && (cp < 0x10000 || cp > 0x10FFFF)) &&
+         !(cp >= 0xD800 && cp <= 0xDFFF) && cp != 0xFFFE && cp != 0xFFFF;
+    if (!ok) {
+      append_hex_escape(o, c);
+      ++i;
+      continue;
+    }
+    o.append(text.substr(i, len));
+    i += len;
   }
   return o;
 }
