@@ -326,7 +326,7 @@ TEST(Svg, AnyMagnitudeDrawsTheSamePicture) {
     return in;
   };
   const std::string reference = render_svg(base, solve(base, Method::automatic, Solve_options{}));
-  for (const char* factor : {"1e1000", "1e-600", "1e160", "1e-320"}) {
+  for (const char* factor : {"1e1000", "1e-1000", "1e160", "1e-320"}) {
     const Instance in = scaled(factor);
     const Result r = solve(in, Method::automatic, Solve_options{});
     const std::string svg = render_svg(in, r);

@@ -219,6 +219,34 @@ TEST(TwoRobot, ScaleAndTranslationInvariance) {
   EXPECT_GE(r.handovers[0].x.upper, base.handovers[0].x.lower + t);
 }
 
+// Scales far beyond double (the input allows exponents to +-1000): the
+// enclosures keep their relative width 2^-64. Root refinement was absolute
+// (width 2^-prec), which at 1e-950 left T 12 % wide at the precision cap.
+TEST(TwoRobot, ExtremeScalesKeepTheirRelativeWidth) {
+  const Instance paper = parse_instance(data_file("paper/m_cases-right.json"));  // tangent, a = 0
+  const Result base = solve(paper, Method::two_robot, Solve_options{});
+  for (const char* lam : {"1e-1000", "1e-950", "1e-400", "1e1000"}) {
+    const Rational l = q(lam);
+    Instance in = paper;
+    for (Point_2* p : {&in.source, &in.destination}) *p = {p->x * l, p->y * l};
+    for (Robot& rb : in.robots) rb.position = {rb.position.x * l, rb.position.y * l};
+    // The exact path's polynomials once (their coefficients grow with the scale's digits).
+    const bool exact_path = std::string(lam) == "1e-950";
+    for (const Solve_options& o : exact_path ? std::vector<Solve_options>{Solve_options{}, all_values}
+                                             : std::vector<Solve_options>{Solve_options{}}) {
+      const Result r = solve(in, Method::two_robot, o);
+      EXPECT_EQ(r.case_label, base.case_label) << lam;
+      EXPECT_TRUE(r.delivery_time.relative_width_at_most(64)) << lam;
+      EXPECT_LE(r.delivery_time.lower, base.delivery_time.upper * l) << lam;
+      EXPECT_GE(r.delivery_time.upper, base.delivery_time.lower * l) << lam;
+      ASSERT_EQ(r.handovers.size(), 1u);
+      EXPECT_TRUE(r.handovers[0].x.relative_width_at_most(64)) << lam;
+      EXPECT_LE(r.handovers[0].y.lower, base.handovers[0].y.upper * l) << lam;
+      EXPECT_GE(r.handovers[0].y.upper, base.handovers[0].y.lower * l) << lam;
+    }
+  }
+}
+
 TEST(TwoRobot, BitsOption) {
   Instance in = bundled_instance("math-6-oval");
   for (int bits : {8, 64, 200, 1000}) {

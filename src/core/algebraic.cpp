@@ -86,9 +86,13 @@ std::vector<Algebraic_real_1> real_roots(const Polynomial_1& P) {
 }
 
 Interval enclosure(const Algebraic_real_1& x, mpfr_prec_t prec) {
-  auto bounds = AK().approximate_absolute_1_object()(x, static_cast<int>(prec));
-  // Absolute width 2^-prec; enough for relative precision as long as |x| is
-  // not tiny, and callers raise prec until their target is met.
+  // Width at most 2^-prec |x| and at most 2^-prec: relative for |x| < 1 (an
+  // absolute width alone says nothing of a root near 1e-1000, whatever the
+  // precision), absolute beyond. x = 0 is returned exactly.
+  AK ak;
+  auto bounds = ak.approximate_relative_1_object()(x, static_cast<int>(prec));
+  const auto magnitude = (CGAL::min)(CGAL::abs(bounds.first), CGAL::abs(bounds.second));
+  if (magnitude >= 1) bounds = ak.approximate_absolute_1_object()(x, static_cast<int>(prec));
   return Interval(to_rational(bounds.first), to_rational(bounds.second), prec + 16);
 }
 
