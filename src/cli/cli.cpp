@@ -12,6 +12,7 @@
 #include <sys/time.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <csignal>
@@ -29,7 +30,13 @@ namespace ponyx::cli {
 bool memory_limited = false;
 
 namespace {
+// Set when the run ends: the hard stop then has nothing left to report (an
+// alarm can reach any thread, so blocking it in one is not enough).
+std::atomic<bool> finished{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "used in a signal handler");
+
 void on_timeout(int) {
+  if (finished.exchange(true)) return;
   const char msg[] = "ponyx: error: time limit exceeded (--timeout)\n";
   ssize_t ignored = write(2, msg, sizeof msg - 1);
   (void)ignored;
@@ -70,6 +77,14 @@ std::chrono::steady_clock::time_point deadline_of(const Limits& limits) {
   if (!(limits.timeout_seconds > 0)) return std::chrono::steady_clock::time_point::max();
   return process_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                              std::chrono::duration<double>(limits.timeout_seconds));
+}
+
+void disarm_timeout() {
+  if (finished.exchange(true)) {  // the alarm came first: it reports and exits
+    for (;;) pause();
+  }
+  itimerval off{};
+  setitimer(ITIMER_REAL, &off, nullptr);
 }
 
 void apply_limits(const Limits& limits, double grace) {

@@ -50,6 +50,9 @@ void add_limit_options(CLI::App& sub, Limits& limits);
 /// with exit status 2 and a message. `grace` (seconds) delays the timer's
 /// hard stop past --timeout, for commands that stop by themselves at the
 /// deadline (Solve_options::deadline) and then write what they have.
+/// Stops the --timeout alarm: the run has ended (with a result or an error
+/// already being reported), so the hard stop must not report a second time.
+void disarm_timeout();
 void apply_limits(const Limits& limits, double grace = 0);
 /// The --timeout deadline as the library takes it (none without --timeout).
 std::chrono::steady_clock::time_point deadline_of(const Limits& limits);

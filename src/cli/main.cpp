@@ -94,26 +94,32 @@ int main(int argc, char** argv) {
     errno = 0;
     for (const cli::Command& c : commands)
       if (c.app->parsed()) c.run();
+    cli::disarm_timeout();
     std::cout.flush();
     if (!std::cout) throw ponyx::Output_error(errno);
     if (!std::cerr) return 1;  // a summary or a result on standard error was lost
     return 0;
   } catch (const cli::Validation_failed& e) {
+    cli::disarm_timeout();
     std::cout.flush();
     std::cerr << "ponyx: error: " << e.what() << '\n';
     return 3;
   } catch (const cli::Output_file_error& e) {
+    cli::disarm_timeout();
     std::cerr << "ponyx: error: " << e.what() << '\n';
     return 1;
   } catch (const ponyx::Output_error& e) {
+    cli::disarm_timeout();
     std::cerr << "ponyx: error: " << e.what() << " (standard output)\n";
     return 1;
   } catch (const ponyx::Input_error& e) {
+    cli::disarm_timeout();
     std::cerr << "ponyx: error: " << e.what() << '\n';
     return 2;
   } catch (const std::bad_alloc&) {
     out_of_memory();
   } catch (const std::exception& e) {
+    cli::disarm_timeout();
     std::cerr << "ponyx: internal error: " << e.what() << '\n';
     return 1;
   }
