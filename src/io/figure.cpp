@@ -823,7 +823,7 @@ Canvas lay_out(const Instance& given, const Result& given_r, const Svg_options& 
     for (const Mark& m : cv.marks)
       if (b.overlaps(mark_box(m), 0.05 * fs)) return 1e9;
     double c = 0;
-    for (std::size_t i = 0; i < cv.lines.size(); ++i) {
+    for (std::size_t i = 0; i < cv.lines.size() && i < line_boxes.size(); ++i) {  // a leader is a line too
       const Line& l = cv.lines[i];
       if (l.cls == "grid" || !b.overlaps(line_boxes[i])) continue;
       for (std::size_t j = 0; j + 1 < l.pts.size(); ++j)
@@ -885,6 +885,7 @@ Canvas lay_out(const Instance& given, const Result& given_r, const Svg_options& 
     if (q.place == Label_request::around && gap_to > q.clear + 0.8 * fs) {
       const P from = a + ((q.clear + 0.1 * fs) / gap_to) * (near - a);
       cv.lines.push_back({{from, near}, Stroke{"#888888", 0.05 * fs, ""}, "leader"});
+      line_boxes.push_back({std::min(from.x, near.x), std::min(from.y, near.y), std::max(from.x, near.x), std::max(from.y, near.y)});
     }
     cv.texts.push_back({q.text, q.role, q.role == "notation" ? "label notation" : "label", pick.x0, pick.y1 - desc, fs,
                         {flat(q.text), q.role, pick.x0, pick.y0, pick.x1, pick.y1, fs}});
