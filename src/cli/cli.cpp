@@ -30,13 +30,15 @@ namespace ponyx::cli {
 bool memory_limited = false;
 
 namespace {
-// Set when the run ends: the hard stop then has nothing left to report (an
-// alarm can reach any thread, so blocking it in one is not enough).
-std::atomic<bool> finished{false};
-static_assert(std::atomic<bool>::is_always_lock_free, "used in a signal handler");
+// Who reports the end of the run: 0 nobody yet, 1 the run itself (the hard
+// stop then stays silent), 2 the hard stop (an alarm can reach any thread,
+// so blocking it in one is not enough).
+std::atomic<int> reporter{0};
+static_assert(std::atomic<int>::is_always_lock_free, "used in a signal handler");
 
 void on_timeout(int) {
-  if (finished.exchange(true)) return;
+  int nobody = 0;
+  if (!reporter.compare_exchange_strong(nobody, 2)) return;
   const char msg[] = "ponyx: error: time limit exceeded (--timeout)\n";
   ssize_t ignored = write(2, msg, sizeof msg - 1);
   (void)ignored;
@@ -80,10 +82,11 @@ std::chrono::steady_clock::time_point deadline_of(const Limits& limits) {
 }
 
 void disarm_timeout() {
-  if (finished.exchange(true)) {  // the alarm came first: it reports and exits
-    for (;;) pause();
+  int nobody = 0;
+  if (!reporter.compare_exchange_strong(nobody, 1) && nobody == 2) {
+    for (;;) pause();  // the alarm came first: it reports and exits
   }
-  itimerval off{};
+  itimerval off{};  // (called again on a later error: nothing changes)
   setitimer(ITIMER_REAL, &off, nullptr);
 }
 
