@@ -61,15 +61,10 @@ Command add_plot(CLI::App& app) {
             if (f->style == "paper") svg.style = Figure_style::paper;
             else if (f->style == "screen") svg.style = Figure_style::screen;
             else throw Input_error("--style: expected paper or screen, got '" + f->style + "'");
-            auto text = [](double x) {
-              std::ostringstream o;
-              o << x;
-              return o.str();
-            };
             if (width->count() && !(std::isfinite(f->width) && f->width >= 50 && f->width <= 10000))
-              throw Input_error("--width: expected 50 to 10000 (pt or px), got '" + text(f->width) + "'");
+              throw Input_error("--width: expected 50 to 10000 (pt or px), got '" + text_of(f->width) + "'");
             if (font->count() && !(std::isfinite(f->font_size) && f->font_size >= 2 && f->font_size <= 200))
-              throw Input_error("--font-size: expected 2 to 200 (pt or px), got '" + text(f->font_size) + "'");
+              throw Input_error("--font-size: expected 2 to 200 (pt or px), got '" + text_of(f->font_size) + "'");
             if (compare->count() && f->compare.empty()) throw Input_error("--compare: expected a method, got ''");
             svg.width = f->width;
             svg.font_size = f->font_size;

@@ -708,28 +708,21 @@ Canvas lay_out(const Instance& given, const Result& given_r, const Svg_options& 
     used += w + sep;
   }
   if (rows.back().empty()) rows.pop_back();
-  // Caption lines wrapped at spaces to the canvas.
-  std::vector<std::string> caption;
-  for (const std::string& c : sc.caption) {
-    std::istringstream words(c);
+  // Text wrapped at spaces to the canvas (caption and title).
+  auto wrap = [&](const std::string& text, double size, std::vector<std::string>& lines) {
+    std::istringstream words(text);
     std::string line;
     for (std::string w; words >> w;) {
-      if (!line.empty() && text_width(plain(line + " " + w), fs) > inner) caption.push_back(line), line.clear();
+      if (!line.empty() && text_width(plain(line + " " + w), size) > inner) lines.push_back(line), line.clear();
       line += (line.empty() ? "" : " ") + w;
     }
-    if (!line.empty()) caption.push_back(line);
-  }
+    if (!line.empty()) lines.push_back(line);
+  };
+  std::vector<std::string> caption;
+  for (const std::string& c : sc.caption) wrap(c, fs, caption);
   // The title, wrapped to the canvas (at most 500 characters).
   std::vector<std::string> title_lines;
-  {
-    std::istringstream words(shortened(o.title, 500));
-    std::string line;
-    for (std::string w; words >> w;) {
-      if (!line.empty() && text_width(plain(line + " " + w), 1.1 * fs) > inner) title_lines.push_back(line), line.clear();
-      line += (line.empty() ? "" : " ") + w;
-    }
-    if (!line.empty()) title_lines.push_back(line);
-  }
+  wrap(shortened(o.title, 500), 1.1 * fs, title_lines);
   const double top = z.margin + (title_lines.empty() ? 0 : 1.4 * fs * title_lines.size() + 0.2 * fs);
   const double below = rows.size() * line_h + caption.size() * line_h + 0.6 * fs;
 
