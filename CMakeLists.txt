@@ -49,6 +49,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_path(MPFI_INCLUDE_DIR mpfi.h REQUIRED)
 find_library(MPFI_LIBRARY mpfi REQUIRED)
+find_path(FLINT_INCLUDE_DIR flint/fmpz_poly.h REQUIRED)
+find_library(FLINT_LIBRARY flint REQUIRED)
 
 # Floating-point hygiene: interval arithmetic relies on directed rounding,
 # so no contraction into FMA and no fast-math anywhere (cf. geogram).
@@ -67,7 +69,7 @@ endif()
 # headers next to the sources, MPFI, the same CGAL defines in every
 # translation unit, directed-rounding hygiene, the warnings, hidden symbols.
 function(ponyx_library_settings target)
-  target_include_directories(${target} PRIVATE ${MPFI_INCLUDE_DIR} ${PROJECT_SOURCE_DIR}/src)
+  target_include_directories(${target} PRIVATE ${MPFI_INCLUDE_DIR} ${FLINT_INCLUDE_DIR} ${PROJECT_SOURCE_DIR}/src)
   target_compile_definitions(${target} PRIVATE CGAL_USE_MPFI)
   target_compile_options(${target} PRIVATE ${PONYX_FP_FLAGS} ${PONYX_WARN_FLAGS} ${PONYX_CGAL_WARN_FLAGS})
   # Only what the ponyx headers declare is exported (include/ponyx/export.hpp).
@@ -76,13 +78,14 @@ function(ponyx_library_settings target)
 endfunction()
 
 # --- the library: layers core <- solvers <- solve <- io (docs/architecture.md) ---
-# CGAL, CORE, MPFI stay private: the public headers need only GMP's C++ types.
+# CGAL, CORE, MPFI, FLINT stay private: the public headers need only GMP's C++ types.
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/ponyx/version.hpp @ONLY)
 add_library(ponyx
   src/core/number.cpp
   src/core/ball_decimal.cpp
   src/core/certified.cpp
   src/core/algebraic.cpp
+  src/core/flint_poly.cpp
   src/core/instance.cpp
   src/core/version.cpp
   src/solvers/frame.cpp
@@ -108,7 +111,7 @@ ponyx_library_settings(ponyx)
 target_compile_features(ponyx PUBLIC cxx_std_17)
 target_link_libraries(ponyx
   PUBLIC gmpxx gmp
-  PRIVATE CGAL::CGAL CGAL::CGAL_Core nlohmann_json::nlohmann_json ${MPFI_LIBRARY} mpfr
+  PRIVATE CGAL::CGAL CGAL::CGAL_Core nlohmann_json::nlohmann_json ${MPFI_LIBRARY} ${FLINT_LIBRARY} mpfr
           Threads::Threads Eigen3::Eigen Boost::graph)
 
 # --- the lab: research tools above the library (float baselines, validation

@@ -3,6 +3,7 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_two_robot bench_two_robot.cpp)
 target_link_libraries(bench_two_robot PRIVATE ponyx::lab benchmark::benchmark)
+target_compile_definitions(bench_two_robot PRIVATE PONYX_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 add_executable(bench_n_robot bench_n_robot.cpp)
 target_link_libraries(bench_n_robot PRIVATE ponyx::lab benchmark::benchmark)
 add_executable(bench_grid bench_grid.cpp)

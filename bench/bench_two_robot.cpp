@@ -4,6 +4,7 @@
 // random instances (fixed seed; a = 0 and a > 0; all cases), with the
 // exact-fallback rate and the ratio of median times.
 // Run: ./build/bench/bench_two_robot
+#include <ponyx/io.hpp>
 #include <ponyx/lab/float_solvers.hpp>
 #include <ponyx/solve.hpp>
 #include <ponyx/lab/validate.hpp>
@@ -12,6 +13,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <fstream>
+#include <sstream>
 
 namespace {
 
@@ -47,6 +50,18 @@ void BM_TwoRobotCertified(benchmark::State& state) {
 }
 void BM_TwoRobotCertifiedWithParameter(benchmark::State& state) {
   run_certified(state, ponyx::Algebraic_output::parameter);
+}
+// Descriptions of every value of data/paper/circle3.json (a tangent case:
+// s of degree 24, x, y and T of degree 90 after the norm over Q(a)).
+void BM_TwoRobotDescribeAllCircle3(benchmark::State& state) {
+  std::ifstream file(std::string(PONYX_DATA_DIR) + "/paper/circle3.json");
+  std::stringstream text;
+  text << file.rdbuf();
+  const ponyx::Instance in = ponyx::parse_instance(text.str());
+  for (auto _ : state) {
+    ponyx::Result r = ponyx::solve(in, ponyx::Method::two_robot, ponyx::describing(ponyx::Algebraic_output::all));
+    benchmark::DoNotOptimize(r.delivery_time.lower);
+  }
 }
 void run_double(benchmark::State& state, ponyx::Float_result (*solver)(const ponyx::Instance&)) {
   const auto& all = instances();
@@ -117,6 +132,7 @@ void BM_TwoRobotMedianRatio(benchmark::State& state) {
 
 BENCHMARK(BM_TwoRobotCertified)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 BENCHMARK(BM_TwoRobotCertifiedWithParameter)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+BENCHMARK(BM_TwoRobotDescribeAllCircle3)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_TwoRobotDouble)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 BENCHMARK(BM_TwoRobotDoubleNewton)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 BENCHMARK(BM_Online)->Unit(benchmark::kMicrosecond)->MinTime(2.0);

@@ -6,7 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(g++ make cmake libcgal-dev libgmp-dev libmpfr-dev libmpfi-dev libboost-dev libboost-graph-dev
+packages=(g++ make cmake libcgal-dev libgmp-dev libmpfr-dev libmpfi-dev libflint-dev libboost-dev libboost-graph-dev
           nlohmann-json3-dev libcli11-dev libgtest-dev libnlopt-cxx-dev libbenchmark-dev libtinyxml2-dev libeigen3-dev
           pkgconf python3 python3-jsonschema
           libcpp-httplib-dev pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib

@@ -13,6 +13,7 @@ endfunction()
 
 ponyx_test(test_random_reference validation test_random_reference.cpp)
 ponyx_test(test_two_robot unit test_two_robot.cpp)
+target_include_directories(test_two_robot PRIVATE ${PROJECT_SOURCE_DIR}/src ${MPFI_INCLUDE_DIR})  # Tangent_filter_off
 # The fast path's proof called directly (internal header: MPFI, the frame).
 ponyx_test(test_fast_path_internal validation test_fast_path_internal.cpp)
 target_include_directories(test_fast_path_internal PRIVATE ${PROJECT_SOURCE_DIR}/src ${MPFI_INCLUDE_DIR})

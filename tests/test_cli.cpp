@@ -138,10 +138,10 @@ TEST(Cli, BadInputExitsTwoWithAMessage) {
 }
 
 TEST(Cli, ResourceLimitsAreCleanErrors) {
-  // 10000-bit enclosures by the exact kernel take seconds: a tiny --timeout
-  // stops the run cleanly.
-  std::string oval = slurp(data("instances/math-6-oval.json"));
-  Cli_run t = run("solve - --bits 10000 --algebraic parameter --timeout 0.2", oval);
+  // 10000-bit enclosures of degree-90 descriptions take seconds: a tiny
+  // --timeout stops the run cleanly.
+  std::string circle = slurp(data("paper/circle3.json"));
+  Cli_run t = run("solve - --bits 10000 --algebraic all --timeout 0.2", circle);
   EXPECT_EQ(t.status, 2);
   EXPECT_NE(t.err.find("time limit exceeded"), std::string::npos) << t.err;
 #ifndef PONYX_UNDER_SANITIZER  // ASan needs terabytes of address space: no RLIMIT_AS
@@ -153,8 +153,8 @@ TEST(Cli, ResourceLimitsAreCleanErrors) {
   EXPECT_EQ(m.status, 2);
   EXPECT_NE(m.err.find("out of memory (--max-memory"), std::string::npos) << m.err;
 #endif
-  EXPECT_EQ(run("solve - --timeout -1", oval).status, 2);
-  EXPECT_EQ(run("solve - --bits 10001", oval).status, 2);
+  EXPECT_EQ(run("solve - --timeout -1", circle).status, 2);
+  EXPECT_EQ(run("solve - --bits 10001", circle).status, 2);
   // batch at its --timeout: the results finished so far, then the error.
   std::string lines;
   for (int i = 0; i < 3; ++i) lines += R"({"source":[0,0],"destination":[3,0],"robots":[{"position":[0,1],"speed":1}]})" "\n";
@@ -195,9 +195,11 @@ TEST(Cli, StatsOption) {
   auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["statistics"]["exact_fallbacks"], 0);
   EXPECT_GT(j["statistics"]["filter_evaluations"], 0);
-  // The exact kernel (polynomials requested) is counted as a fallback.
-  auto exact = nlohmann::json::parse(run("solve - --algebraic parameter --stats", in).out);
-  EXPECT_GT(exact["statistics"]["exact_fallbacks"], 0);
+  // Polynomials requested: still the filtered path (no fallback), with s's
+  // polynomial from the critical polynomial's factors.
+  auto described = nlohmann::json::parse(run("solve - --algebraic parameter --stats", in).out);
+  EXPECT_EQ(described["statistics"]["exact_fallbacks"], 0);
+  EXPECT_TRUE(described["parameter"]["value"].contains("algebraic"));
   // batch: statistics per line and a summary on stderr.
   std::string lines;
   for (int i = 0; i < 3; ++i) lines += nlohmann::json::parse(in).dump() + "\n";

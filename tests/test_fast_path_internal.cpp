@@ -235,7 +235,7 @@ namespace {
 
 // A repeated factor with coefficients beyond CGAL's table of 2000 primes:
 // its modular gcd never ended ("primes in the array exhausted"); the
-// square-free part is now taken by the subresultant gcd first. Roots of
+// square-free part is now taken by FLINT first. Roots of
 // (x - a)^2 (x - 1), a = 10^16000 + 7: exactly 1 and a.
 TEST(Algebraic, RepeatedFactorWithHugeCoefficientsIsIsolated) {
   using internal::Polynomial_1;
@@ -247,6 +247,129 @@ TEST(Algebraic, RepeatedFactorWithHugeCoefficientsIsIsolated) {
   ASSERT_EQ(roots.size(), 2u);
   EXPECT_EQ(roots[0].compare(internal::Algebraic_real_1(1)), CGAL::EQUAL);
   EXPECT_EQ(roots[1].compare(internal::Algebraic_real_1(CGAL::Gmpq(a))), CGAL::EQUAL);
+}
+
+// FLINT's square-free parts, resultants and Descartes counts against
+// CGAL's generic polynomials (an independent implementation) on random
+// integer polynomials, products with repeated factors included.
+TEST(Algebraic, FlintAgreesWithCgalPolynomials) {
+  using internal::Polynomial_1;
+  using internal::Polynomial_2;
+  std::mt19937_64 g(171217);
+  std::uniform_int_distribution<int> coeff(-40, 40), deg(1, 6);
+  auto random_poly = [&](int d) {
+    std::vector<CGAL::Gmpz> c;
+    for (int i = 0; i <= d; ++i) c.emplace_back(coeff(g));
+    if (c.back() == 0) c.back() = 1;
+    return Polynomial_1(c.begin(), c.end());
+  };
+  for (int trial = 0; trial < 60; ++trial) {
+    const Polynomial_1 a = random_poly(deg(g)), b = random_poly(deg(g));
+    const Polynomial_1 P = trial % 3 == 0 ? a * a * b : a * b;
+    SCOPED_TRACE(trial);
+    const Polynomial_1 flint_sf = internal::eliminate(P, Polynomial_2(Polynomial_1(CGAL::Gmpz(0), CGAL::Gmpz(1)),
+                                                                      Polynomial_1(CGAL::Gmpz(-1))));
+    // Res_s(P(s), x − s) = ±P(x): the elimination's square-free part is P's.
+    const Polynomial_1 cgal_sf = CGAL::Polynomial_traits_d<Polynomial_1>::Make_square_free()(P);
+    EXPECT_EQ(flint_sf, CGAL::canonicalize(cgal_sf));
+    // A bivariate Q(x, s) = b(s) x² + a(s) x + s: the resultant against CGAL's.
+    const Polynomial_2 Q(Polynomial_1(CGAL::Gmpz(0), a[0], b[0]),
+                         Polynomial_1(CGAL::Gmpz(1), a.degree() >= 1 ? a[1] : CGAL::Gmpz(0),
+                                      b.degree() >= 1 ? b[1] : CGAL::Gmpz(0)));
+    std::vector<Polynomial_1> pc;
+    for (int i = 0; i <= P.degree(); ++i) pc.emplace_back(P[i]);
+    const Polynomial_1 R = CGAL::Polynomial_traits_d<Polynomial_2>::Resultant()(
+        Polynomial_2(pc.begin(), pc.end()), Q);
+    const Polynomial_1 E = internal::eliminate(P, Q);
+    if (R.is_zero()) {
+      EXPECT_TRUE(E.is_zero());
+    } else {
+      EXPECT_EQ(E, CGAL::canonicalize(CGAL::Polynomial_traits_d<Polynomial_1>::Make_square_free()(R)));
+    }
+    // Descartes on (lo, hi) against CGAL's exact real roots of P.
+    const Rational lo(coeff(g), 7), hi = lo + Rational(1 + trial % 5, 3);
+    std::size_t inside = 0;
+    for (const auto& root : internal::real_roots(P))
+      if (root > internal::to_bound(lo) && root < internal::to_bound(hi)) ++inside;
+    const int v = internal::descartes_variations(cgal_sf, lo, hi);
+    EXPECT_GE(v, static_cast<int>(inside));
+    EXPECT_EQ(v % 2, static_cast<int>(inside % 2));
+  }
+}
+
+}  // namespace
+}  // namespace ponyx
+
+#include <ponyx/lab/validate.hpp>
+#include <ponyx/solve.hpp>
+
+namespace ponyx {
+namespace {
+
+// With descriptions, the tangent case's filtered path takes s's polynomial
+// from the critical polynomial's square-free factors and resultants against
+// it, the exact kernel from its own root isolation: both must give the same
+// polynomials (or the filtered one a divisor: tighter), enclosures that
+// meet, and the filtered ones 2^-bits tight.
+TEST(FastPath, DescriptionsMatchTheExactKernel) {
+  std::size_t compared = 0, identical = 0, tighter = 0, by_filter = 0;
+  auto poly = [](const Certified_number& c) {
+    std::vector<CGAL::Gmpz> z;
+    for (const Integer& k : c.algebraic->coefficients) z.emplace_back(k.get_mpz_t());
+    return internal::Polynomial_1(z.begin(), z.end());
+  };
+  auto compare = [&](const Certified_number& a, const Certified_number& b, const char* what) {
+    SCOPED_TRACE(what);
+    EXPECT_FALSE(a.upper < b.lower || b.upper < a.lower);
+    EXPECT_TRUE(a.exact || a.relative_width_at_most(64));
+    if (!b.algebraic) {
+      EXPECT_FALSE(a.algebraic && !b.exact);
+      return;
+    }
+    ASSERT_TRUE(a.algebraic.has_value() || a.exact);
+    if (a.exact) return;
+    ++compared;
+    if (a.algebraic->coefficients == b.algebraic->coefficients) {
+      ++identical;
+    } else {
+      const internal::Polynomial_1 pa = poly(a), pb = poly(b);
+      EXPECT_LT(pa.degree(), pb.degree());
+      EXPECT_TRUE(CGAL::divides(pa, pb));
+      ++tighter;
+    }
+  };
+  std::vector<std::string> families = validation_families();
+  for (const std::string& family : families) {
+    std::size_t i = 0;
+    for (const Instance& in : make_family(family, 8, 4242)) {
+      SCOPED_TRACE(family + " " + std::to_string(i));
+      Solve_options o = describing(i++ % 4 == 0 ? Algebraic_output::all : Algebraic_output::parameter);
+      o.statistics = true;
+      const Result a = solve(in, Method::two_robot, o);
+      if (a.case_label != "tangent") continue;
+      std::size_t fallbacks = 1;
+      for (const auto& [name, count] : a.statistics)
+        if (name == "exact_fallbacks") fallbacks = count;
+      if (fallbacks != 0) continue;
+      ++by_filter;
+      Result b;
+      {
+        internal::Tangent_filter_off exact_kernel;
+        b = solve(in, Method::two_robot, o);
+      }
+      ASSERT_EQ(a.handovers.size(), 1u);
+      ASSERT_EQ(b.handovers.size(), 1u);
+      compare(*a.parameter, *b.parameter, "s");
+      compare(a.delivery_time, b.delivery_time, "T");
+      compare(a.handovers[0].x, b.handovers[0].x, "x");
+      compare(a.handovers[0].y, b.handovers[0].y, "y");
+      compare(a.handovers[0].time, b.handovers[0].time, "t");
+    }
+  }
+  std::cout << "  tangent instances by the filtered path: " << by_filter << ", descriptions compared: "
+            << compared << ", identical: " << identical << ", tighter: " << tighter << "\n";
+  EXPECT_GE(by_filter, 30u);
+  EXPECT_GE(compared, 50u);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <ponyx/lab/validate.hpp>
 
 #include "fixtures.hpp"
+#include "solvers/two_robot_fast.hpp"
 
 #include <gtest/gtest.h>
 
@@ -398,7 +399,11 @@ TEST(FastPath, AgreesWithTheExactPathOnEveryFamily) {
       Solve_options o{};
       o.statistics = true;
       Result a = solve_two_robot(in, o);
-      Result b = solve_two_robot(in, describing(Algebraic_output::parameter));
+      Result b;
+      {
+        internal::Tangent_filter_off exact_kernel;
+        b = solve_two_robot(in, describing(Algebraic_output::parameter));
+      }
       EXPECT_EQ(a.case_label, b.case_label);
       EXPECT_EQ(a.chain, b.chain);
       EXPECT_TRUE(overlap(a.delivery_time, b.delivery_time));

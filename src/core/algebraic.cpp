@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 #include "core/algebraic.hpp"
 
+#include "core/flint_poly.hpp"
+
+#include <flint/fmpz_poly_factor.h>
+
 #include <cstring>
 
 #include <algorithm>
@@ -28,6 +32,59 @@ Polynomial_1 to_integer_polynomial(const Rational_polynomial& P) {
   return Polynomial_1(coeffs.begin(), coeffs.end());
 }
 
+namespace {
+Polynomial_1 to_cgal(const Zpoly& z);
+}
+
+Polynomial_1 to_integer_polynomial(const Qpoly& P) {
+  Zpoly z;
+  fmpq_poly_get_numerator(z.get(), P.get());
+  if (!z.is_zero()) {  // the content is positive: the signs stay
+    fmpz_t g;
+    fmpz_init(g);
+    fmpz_poly_content(g, z.get());
+    fmpz_poly_scalar_divexact_fmpz(z.get(), z.get(), g);
+    fmpz_clear(g);
+  }
+  return to_cgal(z);
+}
+
+Polynomial_2 to_integer_bivariate(const std::vector<Qpoly>& by_x) {
+  fmpz_t l, c;
+  fmpz_init_set_ui(l, 1);
+  fmpz_init(c);
+  slong ns = 0;
+  for (const Qpoly& p : by_x) {
+    fmpz_lcm(l, l, fmpq_poly_denref(p.get()));
+    ns = std::max(ns, fmpq_poly_length(p.get()));
+  }
+  std::vector<Zpoly> scaled;  // l · P_k, integer
+  for (const Qpoly& p : by_x) {
+    Zpoly z;
+    fmpq_poly_get_numerator(z.get(), p.get());
+    fmpz_divexact(c, l, fmpq_poly_denref(p.get()));
+    fmpz_poly_scalar_mul_fmpz(z.get(), z.get(), c);
+    scaled.push_back(std::move(z));
+  }
+  std::vector<Polynomial_1> outer;  // by power of s
+  mpz_t t;
+  mpz_init(t);
+  for (slong j = 0; j < ns; ++j) {
+    std::vector<CGAL::Gmpz> inner;  // by power of x
+    for (const Zpoly& z : scaled) {
+      fmpz_poly_get_coeff_fmpz(c, z.get(), j);
+      fmpz_get_mpz(t, c);
+      inner.emplace_back(t);
+    }
+    outer.emplace_back(inner.begin(), inner.end());
+  }
+  mpz_clear(t);
+  fmpz_clear(l);
+  fmpz_clear(c);
+  if (outer.empty()) outer.emplace_back(0);
+  return Polynomial_2(outer.begin(), outer.end());
+}
+
 Rational_polynomial compose_linear(const Rational_polynomial& P, const Rational& alpha,
                                    const Rational& beta) {
   // Horner: R = (...((c_n) y + c_{n-1}) y + ...) with y = alpha x + beta.
@@ -51,28 +108,52 @@ std::vector<Integer> coefficients(const Polynomial_1& P) {
 }
 
 namespace {
-// CGAL's modular gcd (square-free parts, root isolation) works with a table
-// of 2000 primes of about 26 bits: a gcd whose coefficients need more never
+// CGAL's modular gcd (inside its root isolation) works with a table of
+// 2000 primes of about 26 bits: a gcd whose coefficients need more never
 // ends (it prints "primes in the array exhausted" and loops). That happens
 // for polynomials with a repeated factor and coefficients of tens of
 // thousands of bits (inputs whose numbers span hundreds of orders of
-// magnitude). For large polynomials the square-free part is computed here
-// with the subresultant gcd (exact, no primes); CGAL then meets only
-// square-free polynomials, whose gcd with the derivative is 1, found at the
-// first prime. Small ones keep CGAL's faster modular path. The size test:
-// the gcd's coefficients have at most about deg + log2 ||P|| bits
-// (Mignotte); 45 000 bits leave a margin.
+// magnitude). Such polynomials are made square-free here first (by FLINT,
+// which takes as many primes as it needs); CGAL then meets only square-free
+// polynomials, whose gcd with the derivative is 1, found at the first
+// prime. The size test: the gcd's coefficients have at most about
+// deg + log2 ||P|| bits (Mignotte); 45 000 bits leave a margin.
 bool beyond_modular_gcd(const Polynomial_1& P) {
   std::size_t bits = 0;
   for (int i = 0; i <= P.degree(); ++i) bits = std::max(bits, mpz_sizeinbase(P[i].mpz(), 2));
   return 2 * (bits + static_cast<std::size_t>(P.degree()) + 32) + bits > 45000;
 }
 
+Zpoly to_zpoly(const Polynomial_1& P) {
+  Zpoly z;
+  if (P.is_zero()) return z;
+  fmpz_poly_fit_length(z.get(), P.degree() + 1);
+  for (int i = 0; i <= P.degree(); ++i) fmpz_set_mpz(z.get()->coeffs + i, P[i].mpz());
+  _fmpz_poly_set_length(z.get(), P.degree() + 1);
+  _fmpz_poly_normalise(z.get());
+  return z;
+}
+
+Polynomial_1 to_cgal(const Zpoly& z) {
+  std::vector<CGAL::Gmpz> coeffs;
+  const slong n = fmpz_poly_length(z.get());
+  coeffs.reserve(static_cast<std::size_t>(n > 0 ? n : 1));
+  mpz_t t;
+  mpz_init(t);
+  for (slong i = 0; i < n; ++i) {
+    fmpz_get_mpz(t, z.get()->coeffs + i);
+    coeffs.emplace_back(t);
+  }
+  mpz_clear(t);
+  if (coeffs.empty()) coeffs.emplace_back(0);
+  return Polynomial_1(coeffs.begin(), coeffs.end());
+}
+
+// The square-free part by FLINT (multi-modular gcd with as many primes as
+// it needs, so also the large polynomials CGAL's fixed prime table cannot
+// handle), in CGAL's canonical form.
 Polynomial_1 square_free_part(const Polynomial_1& P) {
-  if (!beyond_modular_gcd(P)) return CGAL::Polynomial_traits_d<Polynomial_1>::Make_square_free()(P);
-  const Polynomial_1 g = CGAL::internal::gcd_utcf_UFD(P, CGAL::differentiate(P));
-  if (g.degree() <= 0) return CGAL::canonicalize(P);
-  return CGAL::canonicalize(CGAL::integral_division(CGAL::canonicalize(P), CGAL::canonicalize(g)));
+  return to_cgal(flint_square_free_part(to_zpoly(P)));
 }
 }  // namespace
 
@@ -133,6 +214,8 @@ Rational simplest_between(Rational lo, Rational hi) {
 }
 
 bool vanishes_at(const Polynomial_1& P, const Rational& x) {
+  // A root p/q in lowest terms of an integer polynomial has q | lc(P).
+  if (P.degree() >= 1 && !mpz_divisible_p(P[P.degree()].mpz(), x.get_den().get_mpz_t())) return false;
   Rational acc = 0;
   for (int i = P.degree(); i >= 0; --i) acc = acc * x + Rational(Integer(P[i].mpz()));
   return acc == 0;
@@ -148,56 +231,22 @@ Rational evaluate(const Polynomial_1& P, const Rational& x) {
 }  // namespace
 
 int descartes_variations(const Polynomial_1& P, const Rational& lo, const Rational& hi) {
-  // x = (lo + hi w) / (1 + w) maps w in (0, inf) onto (lo, hi). With
-  // lo = p1/q1, hi = p2/q2, L(w) = p1 q2 + p2 q1 w, M(w) = q1 q2 (1 + w):
-  // H(w) = sum_j c_j L^j M^(n-j) (Horner: H <- H L + c_i M^(n-i)), whose
-  // sign variations bound the roots in (lo, hi) (Descartes' rule of signs).
-  const int n = P.degree();
-  const Integer p1 = lo.get_num(), q1 = lo.get_den(), p2 = hi.get_num(), q2 = hi.get_den();
-  const Integer L0 = p1 * q2, L1 = p2 * q1, M0 = q1 * q2;
-  std::vector<Integer> H{Integer(P[n].mpz())};
-  std::vector<Integer> Mp{1};  // M^(n-i)
-  for (int i = n - 1; i >= 0; --i) {
-    std::vector<Integer> next(H.size() + 1, Integer(0));
-    for (std::size_t k = 0; k < H.size(); ++k) {
-      next[k] += H[k] * L0;
-      next[k + 1] += H[k] * L1;
-    }
-    std::vector<Integer> nm(Mp.size() + 1, Integer(0));
-    for (std::size_t k = 0; k < Mp.size(); ++k) {
-      nm[k] += Mp[k] * M0;
-      nm[k + 1] += Mp[k] * M0;
-    }
-    Mp = std::move(nm);
-    const Integer ci(P[i].mpz());
-    for (std::size_t k = 0; k < Mp.size(); ++k) next[k] += ci * Mp[k];
-    H = std::move(next);
-  }
-  int variations = 0, last = 0;
-  for (const Integer& h : H) {
-    int sg = sgn(h);
-    if (sg == 0) continue;
-    if (last != 0 && sg != last) ++variations;
-    last = sg;
-  }
-  return variations;
+  return flint_descartes(to_zpoly(P), lo, hi).variations;
 }
 
 Isolation isolates_one_root(const Polynomial_1& P, const Rational& lo, const Rational& hi) {
   if (lo == hi) return evaluate(P, lo) == 0 ? Isolation::one : Isolation::none;
-  if (evaluate(P, lo) == 0 || evaluate(P, hi) == 0) return Isolation::unknown;
-  int v = descartes_variations(P, lo, hi);
-  return v == 0 ? Isolation::none : v == 1 ? Isolation::one : Isolation::unknown;
+  const Descartes_test d = flint_descartes(to_zpoly(P), lo, hi);
+  if (d.zero_at_lo || d.zero_at_hi) return Isolation::unknown;
+  return d.variations == 0 ? Isolation::none : d.variations == 1 ? Isolation::one : Isolation::unknown;
 }
 
 Polynomial_1 eliminate(const Polynomial_1& P, const Polynomial_2& Q) {
-  std::vector<Polynomial_1> pc;
-  for (int i = 0; i <= P.degree(); ++i) pc.emplace_back(P[i]);
-  Polynomial_2 P2(pc.begin(), pc.end());
-  Polynomial_1 R = CGAL::Polynomial_traits_d<Polynomial_2>::Resultant()(P2, Q);
-  if (R.is_zero()) return R;
-  R = square_free_part(R);
-  return R;
+  std::vector<Zpoly> by_s;
+  for (int j = 0; j <= Q.degree(); ++j) by_s.push_back(to_zpoly(Q[j]));
+  Zpoly R = flint_resultant_in_s(to_zpoly(P), by_s);
+  if (R.is_zero()) return to_cgal(R);
+  return to_cgal(flint_square_free_part(R));
 }
 
 Certified_number certify(const Enclosure_fn& enclose, int bits, const Polynomial_1* P) {
@@ -241,6 +290,53 @@ Certified_number certify(const Enclosure_fn& enclose, int bits, const Polynomial
   }
   if (!have) throw Internal_error("no bounded enclosure reached at the precision cap");
   return best;  // straddles zero (or is not isolating) at the cap: absolute width only
+}
+
+void describe_isolated(Certified_number& c, const Polynomial_1& P, int bits) {
+  if (c.lower == c.upper) return;  // exact already: no description
+  if (bits <= 4096) {  // as certify(): a rational root is reported exactly
+    Rational r = simplest_between(c.lower, c.upper);
+    if (vanishes_at(P, r)) {
+      c = Certified_number::from_rational(r);
+      return;
+    }
+  }
+  c.algebraic = Algebraic_description{coefficients(P), c.lower, c.upper};
+}
+
+bool describe_enclosure(Certified_number& c, const Polynomial_1& P, int bits) {
+  if (P.is_zero()) return false;
+  if (c.lower == c.upper) return evaluate(P, c.lower) == 0;  // exact: no description
+  if (isolates_one_root(P, c.lower, c.upper) != Isolation::one) return false;
+  describe_isolated(c, P, bits);
+  return true;
+}
+
+std::optional<Polynomial_1> factor_isolating(const Polynomial_1& P, const Rational& lo,
+                                             const Rational& hi) {
+  if (P.is_zero()) return std::nullopt;
+  fmpz_poly_factor_t fac;
+  fmpz_poly_factor_init(fac);
+  fmpz_poly_factor_squarefree(fac, to_zpoly(P).get());
+  std::optional<Polynomial_1> found;
+  bool ambiguous = false;
+  for (slong i = 0; i < fac->num && !ambiguous; ++i) {
+    Zpoly g;
+    fmpz_poly_primitive_part(g.get(), fac->p + i);
+    if (g.degree() <= 0) continue;
+    Polynomial_1 G = to_cgal(g);
+    switch (isolates_one_root(G, lo, hi)) {
+      case Isolation::none: break;
+      case Isolation::one:
+        if (found) ambiguous = true;
+        found = std::move(G);
+        break;
+      case Isolation::unknown: ambiguous = true; break;
+    }
+  }
+  fmpz_poly_factor_clear(fac);
+  if (ambiguous) return std::nullopt;
+  return found;
 }
 
 Algebraic_real_1 identify_root(const Polynomial_1& P, const Enclosure_fn& enclose) {

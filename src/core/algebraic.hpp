@@ -10,6 +10,7 @@
 #include <ponyx/certified.hpp>
 #include <ponyx/error.hpp>
 
+#include "core/flint_poly.hpp"
 #include "core/interval.hpp"
 
 #include <CGAL/Algebraic_kernel_d_1.h>
@@ -18,6 +19,7 @@
 #include <CGAL/Polynomial_traits_d.h>
 
 #include <functional>
+#include <optional>
 #include <vector>
 
 PONYX_BEGIN_EXPORTS
@@ -38,6 +40,11 @@ inline Bound to_bound(const Rational& q) { return Bound(q.get_mpq_t()); }
 
 /// Primitive integer polynomial proportional to P (denominators cleared).
 Polynomial_1 to_integer_polynomial(const Rational_polynomial& P);
+/// The same for a FLINT rational polynomial.
+Polynomial_1 to_integer_polynomial(const Qpoly& P);
+/// The bivariate integer polynomial (outer s, inner x) l · sum_k x^k P_k(s),
+/// with l the least common multiple of all denominators; P_k by power of x.
+Polynomial_2 to_integer_bivariate(const std::vector<Qpoly>& by_x);
 /// P(alpha x + beta).
 Rational_polynomial compose_linear(const Rational_polynomial& P, const Rational& alpha,
                                    const Rational& beta);
@@ -68,6 +75,23 @@ using Enclosure_fn = std::function<Interval(mpfr_prec_t prec)>;
 /// the tightest absolute width reached at the precision cap.
 Certified_number certify(const Enclosure_fn& enclose, int bits,
                          const Polynomial_1* P = nullptr);
+
+/// Attaches the description (P, [c.lower, c.upper]) to `c`, an enclosure
+/// certified by another route (2^-bits tight) whose interval is known to
+/// isolate one root of P (square-free); c becomes that root exactly
+/// instead when it is rational (as certify() decides).
+void describe_isolated(Certified_number& c, const Polynomial_1& P, int bits);
+/// The same when [c.lower, c.upper] is proved here to isolate one root of
+/// P (square-free): true then; false, `c` unchanged, when it isolates no
+/// single root (the caller then refines with certify()).
+bool describe_enclosure(Certified_number& c, const Polynomial_1& P, int bits);
+
+/// The square-free factor of P (by multiplicity, primitive) that has a root
+/// in [lo, hi], when exactly one has and that root is isolated; nullopt
+/// otherwise. It is the polynomial CGAL's root isolation gives the root
+/// (unless CGAL found other roots of that factor exactly and divided them out).
+std::optional<Polynomial_1> factor_isolating(const Polynomial_1& P, const Rational& lo,
+                                             const Rational& hi);
 
 /// The root of P that `enclose` encloses (refined until unique).
 Algebraic_real_1 identify_root(const Polynomial_1& P, const Enclosure_fn& enclose);

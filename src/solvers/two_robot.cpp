@@ -47,6 +47,7 @@ namespace {
 // thread: read by solve_two_robot for its statistics.
 thread_local std::size_t exact_fallbacks = 0;
 thread_local std::size_t filter_evaluations = 0;
+thread_local bool tangent_filter_off = false;  // internal::Tangent_filter_off
 
 // ---- number-type adaptors: one formula, three evaluations ----------------
 // Expr_ops decides exactly; Interval_ops encloses at a given precision.
@@ -126,44 +127,81 @@ std::optional<Rational> exact_sqrt(const Rational& x) {
   return Rational(n, d);
 }
 
-// Polynomials over Q(a), a² = A: coefficient r + i·a.
+// Polynomials in s over Q(a), a² = A: r(s) + a·i(s), both halves rational
+// polynomials in FLINT (fmpq_poly: one common denominator each).
 struct Qa {
   Rational r, i;
 };
-using Poly_qa = std::vector<Qa>;
+struct Poly_qa {
+  internal::Qpoly r, i;
+  Poly_qa() = default;
+  Poly_qa(std::initializer_list<Qa> coefficients) {
+    slong k = 0;
+    for (const Qa& c : coefficients) {
+      fmpq_poly_set_coeff_mpq(r.get(), k, c.r.get_mpq_t());
+      fmpq_poly_set_coeff_mpq(i.get(), k, c.i.get_mpq_t());
+      ++k;
+    }
+  }
+  slong size() const { return std::max(fmpq_poly_length(r.get()), fmpq_poly_length(i.get())); }
+  bool empty() const { return size() == 0; }
+};
 
 struct Qa_algebra {
   Rational A;
   /// a itself when it is rational (A a perfect square): then Q(a) = Q and
   /// no norm is needed (it would square every polynomial's degree).
   std::optional<Rational> a = exact_sqrt(A);
-  Rational fold(const Qa& t) const { return t.r + t.i * *a; }
   Poly_qa add(const Poly_qa& x, const Poly_qa& y, int sy = 1) const {
-    Poly_qa z(std::max(x.size(), y.size()), Qa{0, 0});
-    for (std::size_t k = 0; k < x.size(); ++k) { z[k].r += x[k].r; z[k].i += x[k].i; }
-    for (std::size_t k = 0; k < y.size(); ++k) { z[k].r += sy * y[k].r; z[k].i += sy * y[k].i; }
+    Poly_qa z;
+    if (sy > 0) {
+      fmpq_poly_add(z.r.get(), x.r.get(), y.r.get());
+      fmpq_poly_add(z.i.get(), x.i.get(), y.i.get());
+    } else {
+      fmpq_poly_sub(z.r.get(), x.r.get(), y.r.get());
+      fmpq_poly_sub(z.i.get(), x.i.get(), y.i.get());
+    }
     return z;
   }
   Poly_qa sub(const Poly_qa& x, const Poly_qa& y) const { return add(x, y, -1); }
   Poly_qa mul(const Poly_qa& x, const Poly_qa& y) const {
-    if (x.empty() || y.empty()) return {};
-    Poly_qa z(x.size() + y.size() - 1, Qa{0, 0});
-    for (std::size_t j = 0; j < x.size(); ++j)
-      for (std::size_t k = 0; k < y.size(); ++k) {
-        z[j + k].r += x[j].r * y[k].r + A * x[j].i * y[k].i;
-        z[j + k].i += x[j].r * y[k].i + x[j].i * y[k].r;
-      }
+    // (xr + a xi)(yr + a yi) = xr yr + A xi yi + a (xr yi + xi yr)
+    Poly_qa z;
+    internal::Qpoly t;
+    fmpq_poly_mul(z.r.get(), x.r.get(), y.r.get());
+    fmpq_poly_mul(t.get(), x.i.get(), y.i.get());
+    fmpq_poly_scalar_mul_mpq(t.get(), t.get(), A.get_mpq_t());
+    fmpq_poly_add(z.r.get(), z.r.get(), t.get());
+    fmpq_poly_mul(z.i.get(), x.r.get(), y.i.get());
+    fmpq_poly_mul(t.get(), x.i.get(), y.r.get());
+    fmpq_poly_add(z.i.get(), z.i.get(), t.get());
     return z;
   }
   Poly_qa scale(const Poly_qa& x, const Rational& c) const {
-    Poly_qa z = x;
-    for (Qa& t : z) { t.r *= c; t.i *= c; }
+    Poly_qa z;
+    fmpq_poly_scalar_mul_mpq(z.r.get(), x.r.get(), c.get_mpq_t());
+    fmpq_poly_scalar_mul_mpq(z.i.get(), x.i.get(), c.get_mpq_t());
     return z;
   }
   Poly_qa conj(const Poly_qa& x) const {
     Poly_qa z = x;
-    for (Qa& t : z) t.i = -t.i;
+    fmpq_poly_neg(z.i.get(), z.i.get());
     return z;
+  }
+  /// The norm from Q(a) to Q, x · conj(x) = r² − A i², or x itself with a
+  /// rational a folded in (r + a i).
+  internal::Qpoly norm(const Poly_qa& x) const {
+    internal::Qpoly n, t;
+    if (a) {
+      fmpq_poly_scalar_mul_mpq(t.get(), x.i.get(), a->get_mpq_t());
+      fmpq_poly_add(n.get(), x.r.get(), t.get());
+      return n;
+    }
+    fmpq_poly_mul(n.get(), x.r.get(), x.r.get());
+    fmpq_poly_mul(t.get(), x.i.get(), x.i.get());
+    fmpq_poly_scalar_mul_mpq(t.get(), t.get(), A.get_mpq_t());
+    fmpq_poly_sub(n.get(), n.get(), t.get());
+    return n;
   }
 };
 
@@ -175,7 +213,7 @@ struct Oval_polynomials {
     Qa_algebra Q{f.A};
     auto c = [](const Rational& r, const Rational& i = 0) { return Qa{r, i}; };
     alpha = {c((f.k2 - f.v2 * f.A) / (2 * f.k2)), c(0, -f.v2 / f.k2), c((1 - f.v2) / (2 * f.k2))};
-    dalpha = {alpha[1], c(2 * alpha[2].r)};
+    dalpha = {c(0, -f.v2 / f.k2), c((1 - f.v2) / f.k2)};
     B = Q.sub(Poly_qa{c(0), c(0), c(1 / f.k2)}, Q.mul(alpha, alpha));
     G = Q.sub(Poly_qa{c(f.W), c(0), c(1)}, Q.scale(alpha, 2 * f.p));
   }
@@ -224,51 +262,31 @@ struct Bi_algebra {
   Bi_qa linear_X(const Rational& c, const Poly_qa& p) const {  // c X + p(s)
     return {p, Poly_qa{Qa{c, 0}}};
   }
-  // Norm over Q(a) (times the conjugate), then the integer bivariate polynomial.
+  // Norm over Q(a) (times the conjugate), then the integer bivariate
+  // polynomial: every coefficient over one common denominator.
   internal::Polynomial_2 to_integer(Bi_qa x) const {
-    if (Q.a) {
-      for (Poly_qa& p : x)
-        for (Qa& t : p) t = Qa{Q.fold(t), 0};
-    } else {
+    if (!Q.a) {
       Bi_qa cx = x;
       for (Poly_qa& p : cx) p = Q.conj(p);
       x = mul(x, cx);
     }
-    Integer l = 1;
-    for (const Poly_qa& p : x)
-      for (const Qa& t : p) {
-        if (t.i != 0) throw Internal_error("norm is not rational");
-        mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), t.r.get_den().get_mpz_t());
+    std::vector<internal::Qpoly> rational;  // by power of X
+    for (const Poly_qa& p : x) {
+      if (Q.a) {
+        rational.push_back(Q.norm(p));  // r + a i
+      } else {
+        if (!fmpq_poly_is_zero(p.i.get())) throw Internal_error("norm is not rational");
+        rational.push_back(p.r);
       }
-    std::size_t ns = 0;
-    for (const Poly_qa& p : x) ns = std::max(ns, p.size());
-    std::vector<internal::Polynomial_1> outer;  // by power of s
-    for (std::size_t j = 0; j < ns; ++j) {
-      std::vector<CGAL::Gmpz> inner;  // by power of X
-      for (const Poly_qa& p : x) {
-        Rational c = j < p.size() ? p[j].r * l : Rational(0);
-        inner.emplace_back(c.get_num().get_mpz_t());  // c is an integer now
-      }
-      outer.emplace_back(inner.begin(), inner.end());
     }
-    return internal::Polynomial_2(outer.begin(), outer.end());
+    return internal::to_integer_bivariate(rational);
   }
 };
 
-internal::Rational_polynomial critical_polynomial(const Frame& f) {
+/// The critical polynomial (below) as a primitive integer polynomial.
+internal::Polynomial_1 critical_polynomial(const Frame& f) {
   Qa_algebra Q{f.A};
-  Poly_qa P = critical_polynomial_qa(f);
-  internal::Rational_polynomial R;
-  if (Q.a) {  // a rational (a = 0 included): evaluate in Q
-    for (const Qa& t : P) R.push_back(Q.fold(t));
-    return R;
-  }
-  P = Q.mul(P, Q.conj(P));  // the norm from Q(a) to Q
-  for (const Qa& t : P) {
-    if (t.i != 0) throw Internal_error("conjugate product is not rational");
-    R.push_back(t.r);
-  }
-  return R;
+  return internal::to_integer_polynomial(Q.norm(critical_polynomial_qa(f)));
 }
 
 // The oval's points on line SK: s± = (k − v a)/(v ± 1) (s+ towards K, s−
@@ -321,6 +339,9 @@ Result base_result(const Roles& c, Two_robot_case k) {
 // ===========================================================================
 
 namespace internal {
+
+Tangent_filter_off::Tangent_filter_off() : previous_(tangent_filter_off) { tangent_filter_off = true; }
+Tangent_filter_off::~Tangent_filter_off() { tangent_filter_off = previous_; }
 
 // (√p + √q)/c, with its defining polynomial (c²x² − p − q)² − 4pq.
 
@@ -575,43 +596,85 @@ void solve_straight(const Roles& c, const Frame& f, const Classification& cl,
   r.handovers.push_back(h);
 }
 
-// §2 item 3b by the filtered path (enclosures only): s* proved in double
-// intervals, the outputs from balls up to 64 bits, by MPFI beyond. False
-// when the proof declines (the exact path then answers).
+struct Tangent_descriptions {
+  internal::Polynomial_1 x, y, T, t;
+};
+Tangent_descriptions describe_tangent(const Frame& f, const internal::Polynomial_1& s_poly,
+                                      bool on_axis, bool separated);
+// Resultant cost grows with the size of s's polynomial: past a budget
+// (about 12000 decimal digits in all) the descriptions are skipped, noted.
+bool descriptions_within_budget(const internal::Polynomial_1& s_poly) {
+  std::size_t poly_bits = 0;
+  for (int i = 0; i <= s_poly.degree(); ++i) poly_bits += mpz_sizeinbase(s_poly[i].mpz(), 2);
+  return poly_bits <= 40000;
+}
+
+// §2 item 3b by the filtered path: s* proved in double intervals, the
+// outputs from balls up to 64 bits, by MPFI beyond. With descriptions, s's
+// polynomial is the square-free factor of the critical polynomial
+// (docs/math.md §2.2) with a root in s's enclosure, and each output's
+// polynomial must have one root in its enclosure (refined by MPFI until it
+// has). False, `r` unchanged, when the proof declines or s's factor is not
+// isolated (the exact path then answers).
 bool solve_tangent_filtered(const Roles& c, const Frame& f, int side, const Solve_options& options,
                             Result& r) {
   const int bits = options.bits;
-  if (options.algebraic != Algebraic_output::none || f.q == 0) return false;
-  {
-    std::size_t evaluations = 0;
-    const auto iso = internal::isolate_tangent_minimiser(f, side, &evaluations);
-    filter_evaluations += evaluations;
-    if (iso) {
-      // The outputs are written in place (moving a Certified_number in allocates).
-      r.parameter_name = "s";
-      r.parameter.emplace();
-      Handover& h = r.handovers.emplace_back();
-      h.from = c.slow_id;
-      h.to = c.fast_id;
-      // s* is the unique global minimiser of f on the arc, so T = f(s*)/u_f.
-      if (internal::tangent_outputs_dd(f, side, *iso, bits,
-                                       {&*r.parameter, &h.x, &h.y, &r.delivery_time, &h.time}))
-        return true;  // up to 64 bits
-      Memo<internal::Tangent_point> memo;  // shared by the five outputs
-      auto at = [&](mpfr_prec_t p) -> const internal::Tangent_point& {
-        return at_precision(memo, p, [&](mpfr_prec_t q) {
-          return internal::tangent_point(f, side, *iso, q);  // MPFI
-        });
-      };
-      r.parameter = internal::certify([&](mpfr_prec_t p) { return at(p).s; }, bits, nullptr);
-      r.delivery_time = internal::certify([&](mpfr_prec_t p) { return at(p).T; }, bits, nullptr);
-      h.x = internal::certify([&](mpfr_prec_t p) { return at(p).x; }, bits, nullptr);
-      h.y = internal::certify([&](mpfr_prec_t p) { return at(p).y; }, bits, nullptr);
-      h.time = internal::certify([&](mpfr_prec_t p) { return at(p).t; }, bits, nullptr);
-      return true;
-    }
+  if (f.q == 0 || tangent_filter_off) return false;
+  std::size_t evaluations = 0;
+  const auto iso = internal::isolate_tangent_minimiser(f, side, &evaluations);
+  filter_evaluations += evaluations;
+  if (!iso) return false;
+  // The outputs are written in place (moving a Certified_number in allocates).
+  r.parameter_name = "s";
+  r.parameter.emplace();
+  Handover& h = r.handovers.emplace_back();
+  h.from = c.slow_id;
+  h.to = c.fast_id;
+  Memo<internal::Tangent_point> memo;  // shared by the five outputs
+  auto at = [&](mpfr_prec_t p) -> const internal::Tangent_point& {
+    return at_precision(memo, p, [&](mpfr_prec_t q) {
+      return internal::tangent_point(f, side, *iso, q);  // MPFI
+    });
+  };
+  // s* is the unique global minimiser of f on the arc, so T = f(s*)/u_f.
+  if (!internal::tangent_outputs_dd(f, side, *iso, bits,
+                                    {&*r.parameter, &h.x, &h.y, &r.delivery_time, &h.time})) {
+    r.parameter = internal::certify([&](mpfr_prec_t p) { return at(p).s; }, bits, nullptr);
+    r.delivery_time = internal::certify([&](mpfr_prec_t p) { return at(p).T; }, bits, nullptr);
+    h.x = internal::certify([&](mpfr_prec_t p) { return at(p).x; }, bits, nullptr);
+    h.y = internal::certify([&](mpfr_prec_t p) { return at(p).y; }, bits, nullptr);
+    h.time = internal::certify([&](mpfr_prec_t p) { return at(p).t; }, bits, nullptr);
   }
-  return false;
+  if (options.algebraic == Algebraic_output::none) return true;
+
+  const internal::Polynomial_1 P = critical_polynomial(f);
+  const std::optional<internal::Polynomial_1> s_poly =
+      internal::factor_isolating(P, r.parameter->lower, r.parameter->upper);
+  if (!s_poly) {  // s's factor not told apart at this width: the exact path decides
+    r.parameter.reset();
+    r.handovers.pop_back();
+    r.delivery_time = Certified_number{};
+    return false;
+  }
+  // Each output keeps its enclosure when that isolates a root of its
+  // polynomial; otherwise certify() refines it in MPFI until it does.
+  using Pick = internal::Interval (*)(const internal::Tangent_point&);
+  auto describe = [&](Certified_number& out, const internal::Polynomial_1& Q, Pick pick) {
+    if (!internal::describe_enclosure(out, Q, bits))
+      out = internal::certify([&](mpfr_prec_t p) { return pick(at(p)); }, bits, &Q);
+  };
+  internal::describe_isolated(*r.parameter, *s_poly, bits);  // isolated by factor_isolating
+  if (options.algebraic != Algebraic_output::all) return true;
+  if (!descriptions_within_budget(*s_poly)) {
+    r.notes.push_back("algebraic_descriptions_skipped_too_large");
+    return true;
+  }
+  const Tangent_descriptions d = describe_tangent(f, *s_poly, false, true);
+  describe(r.delivery_time, d.T, [](const internal::Tangent_point& t) { return t.T; });
+  describe(h.x, d.x, [](const internal::Tangent_point& t) { return t.x; });
+  describe(h.y, d.y, [](const internal::Tangent_point& t) { return t.y; });
+  describe(h.time, d.t, [](const internal::Tangent_point& t) { return t.t; });
+  return true;
 }
 
 // §2 item 3b exactly: the candidates are the oval's two axis points and the
@@ -639,7 +702,7 @@ std::vector<Tangent_candidate> tangent_candidates(const Frame& f, int side) {
   auto poly_of = internal::AK().compute_polynomial_1_object();
   std::vector<Tangent_candidate> cands{{s_plus, poly_of(s_plus), true, side},
                                        {s_minus, poly_of(s_minus), true, side}};
-  internal::Polynomial_1 P = internal::to_integer_polynomial(critical_polynomial(f));
+  internal::Polynomial_1 P = critical_polynomial(f);
   if (!P.is_zero()) {
     for (const Algebraic_real_1& root : internal::real_roots(P))
       if (cmp(root, s_plus) == CGAL::LARGER && cmp(root, s_minus) == CGAL::SMALLER)
@@ -652,10 +715,8 @@ std::vector<Tangent_candidate> tangent_candidates(const Frame& f, int side) {
 // is tied to s by a relation Q(X, s) = 0 over Q(a) (from M = S + αe + βe⊥,
 // β² = B, |MD|² = G − 2βq), normed over Q(a); eliminating s against s's
 // polynomial gives X's.
-struct Tangent_descriptions {
-  internal::Polynomial_1 x, y, T, t;
-};
-Tangent_descriptions describe_tangent(const Frame& f, const Tangent_candidate& win, bool separated) {
+Tangent_descriptions describe_tangent(const Frame& f, const internal::Polynomial_1& s_poly,
+                                      bool on_axis, bool separated) {
   internal::Polynomial_1 Px, Py, PT, Pt;
   Qa_algebra Q{f.A};
   Bi_algebra BA{Q};
@@ -665,10 +726,10 @@ Tangent_descriptions describe_tangent(const Frame& f, const Tangent_candidate& w
   auto coordinate = [&](const Rational& S0, const Rational& e_along, const Rational& e_across) {
     // X − S0 − α e_along = ∓β e_across, squared unless β = 0.
     Bi_qa base = BA.linear_X(1, Q.add(cq(-S0), Q.scale(op.alpha, -e_along)));
-    Bi_qa rel = win.on_axis ? base
+    Bi_qa rel = on_axis ? base
                             : BA.sub(BA.mul(base, base),
                                      BA.constant(Q.scale(op.B, e_across * e_across)));
-    return internal::eliminate(win.poly, BA.to_integer(rel));
+    return internal::eliminate(s_poly, BA.to_integer(rel));
   };
   Px = coordinate(f.S.x, f.ex, f.ey);
   Py = coordinate(f.S.y, f.ey, f.ex);
@@ -676,7 +737,7 @@ Tangent_descriptions describe_tangent(const Frame& f, const Tangent_candidate& w
   // (the winner, when separated) Uβ − V = −v|MD|β gives |MD| = V/(vβ) − U/v,
   // so (u_f T − v(a + s) + U/v)² v² B = V²: degree 2 in T, not 4.
   Bi_qa relT;
-  if (win.on_axis) {
+  if (on_axis) {
     Bi_qa u = BA.linear_X(f.uf, Q.scale(a_plus_s, -f.v));
     relT = BA.sub(BA.mul(u, u), BA.constant(op.G));
   } else if (separated) {
@@ -686,9 +747,9 @@ Tangent_descriptions describe_tangent(const Frame& f, const Tangent_candidate& w
     relT = BA.sub(BA.mul(BA.mul(u, u), BA.constant(Q.scale(op.B, f.v2))),
                   BA.constant(Q.mul(V, V)));
   }
-  if (!relT.empty()) PT = internal::eliminate(win.poly, BA.to_integer(relT));
+  if (!relT.empty()) PT = internal::eliminate(s_poly, BA.to_integer(relT));
   // t: u_s t − (a + s) = 0.
-  Pt = internal::eliminate(win.poly,
+  Pt = internal::eliminate(s_poly,
                            BA.to_integer(BA.linear_X(f.us, Q.scale(a_plus_s, -1))));
   return {Px, Py, PT, Pt};
 }
@@ -733,16 +794,11 @@ void solve_tangent_exact(const Roles& c, const Frame& f, int side, const Solve_o
   Handover h;
   h.from = c.slow_id;
   h.to = c.fast_id;
-  // Resultant cost grows with the size of s's polynomial: past a budget
-  // (about 12000 decimal digits in all) the descriptions are skipped, noted.
-  std::size_t poly_bits = 0;
-  for (int i = 0; i <= win.poly.degree(); ++i)
-    poly_bits += mpz_sizeinbase(win.poly[i].mpz(), 2);
-  if (describe_all && poly_bits > 40000) {
+  if (describe_all && !descriptions_within_budget(win.poly)) {
     describe_all = false;
     r.notes.push_back("algebraic_descriptions_skipped_too_large");
   }
-  const Tangent_descriptions d = describe_all ? describe_tangent(f, win, separated) : Tangent_descriptions{};
+  const Tangent_descriptions d = describe_all ? describe_tangent(f, win.poly, win.on_axis, separated) : Tangent_descriptions{};
   const internal::Polynomial_1 &Px = d.x, &Py = d.y, &PT = d.T, &Pt = d.t;
   auto described = [&](const internal::Polynomial_1& P) { return describe_all ? &P : nullptr; };
   r.delivery_time = internal::certify(

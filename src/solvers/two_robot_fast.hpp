@@ -111,6 +111,20 @@ struct Tangent_outputs {
 bool tangent_outputs_dd(const Frame& f, int side, const Tangent_isolation& iso, int bits,
                         const Tangent_outputs& out);
 
+/// While one is alive, this thread's two-robot solves leave the tangent
+/// case's filtered path out (the exact kernel answers, with its own
+/// polynomials): the tests compare both paths with it.
+class Tangent_filter_off {
+ public:
+  Tangent_filter_off();
+  ~Tangent_filter_off();
+  Tangent_filter_off(const Tangent_filter_off&) = delete;
+  Tangent_filter_off& operator=(const Tangent_filter_off&) = delete;
+
+ private:
+  bool previous_;
+};
+
 }  // namespace ponyx::internal
 
 PONYX_END_EXPORTS

@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Integer polynomial arithmetic by FLINT (fmpz_poly, fmpz_mpoly): square-free
+// parts, resultants and Descartes tests, exact like CGAL's generic
+// polynomials and much faster on the sizes the solvers meet. Private header
+// of the core layer (the library links FLINT privately).
+#ifndef PONYX_INTERNAL_FLINT_POLY_HPP
+#define PONYX_INTERNAL_FLINT_POLY_HPP
+
+#include <flint/fmpq_poly.h>
+#include <flint/fmpz_poly.h>
+
+#include <gmpxx.h>
+
+#include <utility>
+#include <vector>
+
+namespace ponyx::internal {
+
+/// An owned fmpz_poly_t (integer polynomial, ascending powers).
+class Zpoly {
+ public:
+  Zpoly() { fmpz_poly_init(p_); }
+  Zpoly(const Zpoly& o) {
+    fmpz_poly_init(p_);
+    fmpz_poly_set(p_, o.p_);
+  }
+  Zpoly(Zpoly&& o) noexcept {
+    fmpz_poly_init(p_);
+    fmpz_poly_swap(p_, o.p_);
+  }
+  Zpoly& operator=(Zpoly o) noexcept {
+    fmpz_poly_swap(p_, o.p_);
+    return *this;
+  }
+  ~Zpoly() { fmpz_poly_clear(p_); }
+  fmpz_poly_struct* get() { return p_; }
+  const fmpz_poly_struct* get() const { return p_; }
+  long degree() const { return fmpz_poly_degree(p_); }
+  bool is_zero() const { return fmpz_poly_is_zero(p_) != 0; }
+
+ private:
+  fmpz_poly_t p_;
+};
+
+/// An owned fmpq_poly_t (rational polynomial: integer coefficients over one
+/// common denominator).
+class Qpoly {
+ public:
+  Qpoly() { fmpq_poly_init(p_); }
+  Qpoly(const Qpoly& o) {
+    fmpq_poly_init(p_);
+    fmpq_poly_set(p_, o.p_);
+  }
+  Qpoly(Qpoly&& o) noexcept {
+    fmpq_poly_init(p_);
+    fmpq_poly_swap(p_, o.p_);
+  }
+  Qpoly& operator=(Qpoly o) noexcept {
+    fmpq_poly_swap(p_, o.p_);
+    return *this;
+  }
+  ~Qpoly() { fmpq_poly_clear(p_); }
+  fmpq_poly_struct* get() { return p_; }
+  const fmpq_poly_struct* get() const { return p_; }
+
+ private:
+  fmpq_poly_t p_;
+};
+
+/// Square-free part P / gcd(P, P'), primitive, with positive leading
+/// coefficient (CGAL's canonical form). The zero polynomial stays zero.
+Zpoly flint_square_free_part(const Zpoly& P);
+
+/// Res_s(P(s), Q(x, s)) as a polynomial in x; Q is given by powers of s,
+/// each entry a polynomial in x.
+Zpoly flint_resultant_in_s(const Zpoly& P, const std::vector<Zpoly>& Q_by_s);
+
+/// Descartes' rule of signs on (lo, hi), lo < hi: the sign variations of
+/// H(w) = (1 + w)^n P((lo + hi w)/(1 + w)), n = deg P, bound the number of
+/// roots of P in (lo, hi) with the same parity (0 or 1 is exact); H(0) and
+/// H's w^n coefficient are P(lo) and P(hi) times a positive factor.
+struct Descartes_test {
+  int variations = 0;
+  bool zero_at_lo = false, zero_at_hi = false;
+};
+Descartes_test flint_descartes(const Zpoly& P, const mpq_class& lo, const mpq_class& hi);
+
+}  // namespace ponyx::internal
+
+#endif
