@@ -138,10 +138,10 @@ TEST(Cli, BadInputExitsTwoWithAMessage) {
 }
 
 TEST(Cli, ResourceLimitsAreCleanErrors) {
-  // 10000-bit enclosures of degree-90 descriptions take seconds: a tiny
-  // --timeout stops the run cleanly.
-  std::string circle = slurp(data("paper/circle3.json"));
-  Cli_run t = run("solve - --bits 10000 --algebraic all --timeout 0.2", circle);
+  // A grid of spacing |SD|/20000 takes seconds to label: a tiny --timeout
+  // stops the run cleanly.
+  std::string oval = slurp(data("instances/math-6-oval.json"));
+  Cli_run t = run("solve - --method grid --epsilon 1/1000 --max-nodes 4000000 --timeout 0.2", oval);
   EXPECT_EQ(t.status, 2);
   EXPECT_NE(t.err.find("time limit exceeded"), std::string::npos) << t.err;
 #ifndef PONYX_UNDER_SANITIZER  // ASan needs terabytes of address space: no RLIMIT_AS
@@ -153,8 +153,8 @@ TEST(Cli, ResourceLimitsAreCleanErrors) {
   EXPECT_EQ(m.status, 2);
   EXPECT_NE(m.err.find("out of memory (--max-memory"), std::string::npos) << m.err;
 #endif
-  EXPECT_EQ(run("solve - --timeout -1", circle).status, 2);
-  EXPECT_EQ(run("solve - --bits 10001", circle).status, 2);
+  EXPECT_EQ(run("solve - --timeout -1", oval).status, 2);
+  EXPECT_EQ(run("solve - --bits 10001", oval).status, 2);
   // batch at its --timeout: the results finished so far, then the error.
   std::string lines;
   for (int i = 0; i < 3; ++i) lines += R"({"source":[0,0],"destination":[3,0],"robots":[{"position":[0,1],"speed":1}]})" "\n";

@@ -307,18 +307,22 @@ namespace ponyx {
 namespace {
 
 // With descriptions, the tangent case's filtered path takes s's polynomial
-// from the critical polynomial's square-free factors and resultants against
-// it, the exact kernel from its own root isolation: both must give the same
-// polynomials (or the filtered one a divisor: tighter), enclosures that
-// meet, and the filtered ones 2^-bits tight.
+// from the critical polynomial's square-free factors, the exact kernel from
+// its own root isolation: both must be the same polynomial. The outputs'
+// polynomials are norms of resultants over Q(a) (multi-modular); each must
+// divide the resultant over Q against s's polynomial (FLINT's evaluation and
+// interpolation, itself checked against CGAL above), and the enclosures of
+// both paths meet, the filtered ones 2^-bits tight.
 TEST(FastPath, DescriptionsMatchTheExactKernel) {
-  std::size_t compared = 0, identical = 0, tighter = 0, by_filter = 0;
+  std::size_t compared = 0, identical = 0, divisors = 0, by_filter = 0;
+  long degree_new = 0, degree_over_q = 0;
   auto poly = [](const Certified_number& c) {
     std::vector<CGAL::Gmpz> z;
     for (const Integer& k : c.algebraic->coefficients) z.emplace_back(k.get_mpz_t());
     return internal::Polynomial_1(z.begin(), z.end());
   };
-  auto compare = [&](const Certified_number& a, const Certified_number& b, const char* what) {
+  auto compare = [&](const Certified_number& a, const Certified_number& b, const Certified_number& q,
+                     const char* what) {
     SCOPED_TRACE(what);
     EXPECT_FALSE(a.upper < b.lower || b.upper < a.lower);
     EXPECT_TRUE(a.exact || a.relative_width_at_most(64));
@@ -329,14 +333,14 @@ TEST(FastPath, DescriptionsMatchTheExactKernel) {
     ASSERT_TRUE(a.algebraic.has_value() || a.exact);
     if (a.exact) return;
     ++compared;
-    if (a.algebraic->coefficients == b.algebraic->coefficients) {
-      ++identical;
-    } else {
-      const internal::Polynomial_1 pa = poly(a), pb = poly(b);
-      EXPECT_LT(pa.degree(), pb.degree());
-      EXPECT_TRUE(CGAL::divides(pa, pb));
-      ++tighter;
-    }
+    if (a.algebraic->coefficients == b.algebraic->coefficients) ++identical;
+    if (!q.algebraic) return;
+    const internal::Polynomial_1 pa = poly(a), pq = poly(q);
+    EXPECT_LE(pa.degree(), pq.degree());
+    EXPECT_TRUE(CGAL::divides(pa, pq));
+    ++divisors;
+    degree_new += pa.degree();
+    degree_over_q += pq.degree();
   };
   std::vector<std::string> families = validation_families();
   for (const std::string& family : families) {
@@ -352,24 +356,31 @@ TEST(FastPath, DescriptionsMatchTheExactKernel) {
         if (name == "exact_fallbacks") fallbacks = count;
       if (fallbacks != 0) continue;
       ++by_filter;
-      Result b;
+      Result b, q;
       {
         internal::Tangent_filter_off exact_kernel;
         b = solve(in, Method::two_robot, o);
       }
+      {
+        internal::Norm_resultants_off over_q;
+        q = solve(in, Method::two_robot, o);
+      }
       ASSERT_EQ(a.handovers.size(), 1u);
       ASSERT_EQ(b.handovers.size(), 1u);
-      compare(*a.parameter, *b.parameter, "s");
-      compare(a.delivery_time, b.delivery_time, "T");
-      compare(a.handovers[0].x, b.handovers[0].x, "x");
-      compare(a.handovers[0].y, b.handovers[0].y, "y");
-      compare(a.handovers[0].time, b.handovers[0].time, "t");
+      ASSERT_EQ(q.handovers.size(), 1u);
+      compare(*a.parameter, *b.parameter, *q.parameter, "s");
+      compare(a.delivery_time, b.delivery_time, q.delivery_time, "T");
+      compare(a.handovers[0].x, b.handovers[0].x, q.handovers[0].x, "x");
+      compare(a.handovers[0].y, b.handovers[0].y, q.handovers[0].y, "y");
+      compare(a.handovers[0].time, b.handovers[0].time, q.handovers[0].time, "t");
     }
   }
   std::cout << "  tangent instances by the filtered path: " << by_filter << ", descriptions compared: "
-            << compared << ", identical: " << identical << ", tighter: " << tighter << "\n";
+            << compared << ", identical on both paths: " << identical << ", divisors of the resultant over Q: "
+            << divisors << " (degrees " << degree_new << " against " << degree_over_q << " in all)\n";
   EXPECT_GE(by_filter, 30u);
   EXPECT_GE(compared, 50u);
+  EXPECT_EQ(identical, compared);
 }
 
 }  // namespace

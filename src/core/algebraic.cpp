@@ -249,6 +249,12 @@ Polynomial_1 eliminate(const Polynomial_1& P, const Polynomial_2& Q) {
   return to_cgal(flint_square_free_part(R));
 }
 
+Polynomial_1 eliminate_norm(const Zt_poly& P, const std::vector<Zt_poly>& Q_by_x, const fmpz* t2) {
+  Zpoly R = flint_norm_resultant(P, Q_by_x, t2);
+  if (R.is_zero()) return to_cgal(R);
+  return to_cgal(flint_square_free_part(R));
+}
+
 Certified_number certify(const Enclosure_fn& enclose, int bits, const Polynomial_1* P) {
   if (P && P->is_zero()) P = nullptr;  // no usable relation: enclosure only
   Polynomial_1 square_free;
@@ -315,9 +321,17 @@ bool describe_enclosure(Certified_number& c, const Polynomial_1& P, int bits) {
 std::optional<Polynomial_1> factor_isolating(const Polynomial_1& P, const Rational& lo,
                                              const Rational& hi) {
   if (P.is_zero()) return std::nullopt;
+  const Zpoly Z = to_zpoly(P);
+  if (Z.degree() >= 1 && flint_proved_square_free(Z)) {  // one factor: P itself
+    Zpoly g;
+    fmpz_poly_primitive_part(g.get(), Z.get());
+    Polynomial_1 G = to_cgal(g);
+    if (isolates_one_root(G, lo, hi) == Isolation::one) return G;
+    return std::nullopt;
+  }
   fmpz_poly_factor_t fac;
   fmpz_poly_factor_init(fac);
-  fmpz_poly_factor_squarefree(fac, to_zpoly(P).get());
+  fmpz_poly_factor_squarefree(fac, Z.get());
   std::optional<Polynomial_1> found;
   bool ambiguous = false;
   for (slong i = 0; i < fac->num && !ambiguous; ++i) {

@@ -64,6 +64,11 @@ Isolation isolates_one_root(const Polynomial_1& P, const Rational& lo, const Rat
 /// P(s) = 0 and Q(x, s) = 0. Zero when P and Q share a factor.
 Polynomial_1 eliminate(const Polynomial_1& P, const Polynomial_2& Q);
 
+/// Square-free part of N(Res_s(P(s), Q(x, s))), the norm from Q(√t2) to Q
+/// (flint_norm_resultant): it vanishes at x whenever P(s) = 0 and
+/// Q(x, s) = 0 under either sign of √t2. Zero when that norm vanishes.
+Polynomial_1 eliminate_norm(const Zt_poly& P, const std::vector<Zt_poly>& Q_by_x, const fmpz* t2);
+
 /// Enclosure of a value at working precision `prec` (bits).
 using Enclosure_fn = std::function<Interval(mpfr_prec_t prec)>;
 

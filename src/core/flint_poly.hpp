@@ -67,6 +67,11 @@ class Qpoly {
   fmpq_poly_t p_;
 };
 
+/// True when P (degree >= 1) is proved square-free: for a word prime p not
+/// dividing deg P · lc(P), P mod p and P' mod p are coprime, so Res(P, P')
+/// is not 0 mod p, hence not 0. Two fixed primes; false leaves it open.
+bool flint_proved_square_free(const Zpoly& P);
+
 /// Square-free part P / gcd(P, P'), primitive, with positive leading
 /// coefficient (CGAL's canonical form). The zero polynomial stays zero.
 Zpoly flint_square_free_part(const Zpoly& P);
@@ -74,6 +79,23 @@ Zpoly flint_square_free_part(const Zpoly& P);
 /// Res_s(P(s), Q(x, s)) as a polynomial in x; Q is given by powers of s,
 /// each entry a polynomial in x.
 Zpoly flint_resultant_in_s(const Zpoly& P, const std::vector<Zpoly>& Q_by_s);
+
+/// A polynomial over Z[t], t² = t2 (an integer that is not a square): u + t·w.
+struct Zt_poly {
+  Zpoly u, w;
+};
+
+/// N(x) = Res_s(P₊, Q₊) · Res_s(P₋, Q₋) in Z[x], where ₊ and ₋ send t to
+/// +√t2 and −√t2: the norm from Q(√t2) to Q of Res_s(P(s), Q(x, s)), for
+/// P in Z[t][s] and Q = Σ_j x^j Q_j(s), Q_j in Z[t][s] (by power of x).
+/// Multi-modular: at word primes where t2 is a non-zero square r² (t ↦ ±r),
+/// values at points x_i where neither leading coefficient in s vanishes,
+/// interpolation (deg N <= 2 deg_s P · deg_x Q), and Chinese remaindering
+/// until the modulus exceeds twice a proved bound on N's coefficients:
+/// ||Res_s(P±, Q±)||₁ <= ||P±||₁^deg_s Q · ||Q±||₁^deg_s P (the Sylvester
+/// matrix's row norms, over the reals with √t2 bounded above). The zero
+/// polynomial when P has degree < 1 in s or N vanishes identically.
+Zpoly flint_norm_resultant(const Zt_poly& P, const std::vector<Zt_poly>& Q_by_x, const fmpz* t2);
 
 /// Descartes' rule of signs on (lo, hi), lo < hi: the sign variations of
 /// H(w) = (1 + w)^n P((lo + hi w)/(1 + w)), n = deg P, bound the number of

@@ -48,6 +48,7 @@ namespace {
 thread_local std::size_t exact_fallbacks = 0;
 thread_local std::size_t filter_evaluations = 0;
 thread_local bool tangent_filter_off = false;  // internal::Tangent_filter_off
+thread_local bool norm_resultants_off = false;  // internal::Norm_resultants_off
 
 // ---- number-type adaptors: one formula, three evaluations ----------------
 // Expr_ops decides exactly; Interval_ops encloses at a given precision.
@@ -127,24 +128,48 @@ std::optional<Rational> exact_sqrt(const Rational& x) {
   return Rational(n, d);
 }
 
-// Polynomials in s over Q(a), a² = A: r(s) + a·i(s), both halves rational
-// polynomials in FLINT (fmpq_poly: one common denominator each).
+// Polynomials in s over Q(a), a² = A, written (r(s) + ã·i(s))/d with
+// integer polynomials r, i (FLINT), a positive integer d and ã = A_den·a, so
+// that ã² = A_num·A_den is an integer: no operation takes a gcd (FLINT's
+// rational polynomials canonicalise after every step, the main cost here);
+// the content is removed once, at the end.
 struct Qa {
   Rational r, i;
 };
-struct Poly_qa {
-  internal::Qpoly r, i;
-  Poly_qa() = default;
-  Poly_qa(std::initializer_list<Qa> coefficients) {
-    slong k = 0;
-    for (const Qa& c : coefficients) {
-      fmpq_poly_set_coeff_mpq(r.get(), k, c.r.get_mpq_t());
-      fmpq_poly_set_coeff_mpq(i.get(), k, c.i.get_mpq_t());
-      ++k;
-    }
+class Fmpz {
+ public:
+  Fmpz() { fmpz_init(v_); }
+  Fmpz(const Fmpz& o) { fmpz_init_set(v_, o.v_); }
+  Fmpz& operator=(const Fmpz& o) {
+    fmpz_set(v_, o.v_);
+    return *this;
   }
-  slong size() const { return std::max(fmpq_poly_length(r.get()), fmpq_poly_length(i.get())); }
+  ~Fmpz() { fmpz_clear(v_); }
+  fmpz* get() { return v_; }
+  const fmpz* get() const { return v_; }
+
+ private:
+  fmpz_t v_;
+};
+struct Poly_qa {
+  internal::Zpoly r, i;
+  Fmpz d;  // positive
+  Poly_qa() { fmpz_one(d.get()); }
+  slong size() const { return std::max(fmpz_poly_length(r.get()), fmpz_poly_length(i.get())); }
   bool empty() const { return size() == 0; }
+  /// (r + ã·c)/d as a FLINT rational polynomial, for a rational ã (c = i),
+  /// or r/d (c null).
+  internal::Qpoly rational(const Rational* a_tilde) const {
+    internal::Qpoly out, t;
+    fmpq_poly_set_fmpz_poly(out.get(), r.get());
+    if (a_tilde) {
+      fmpq_poly_set_fmpz_poly(t.get(), i.get());
+      fmpq_poly_scalar_mul_mpq(t.get(), t.get(), a_tilde->get_mpq_t());
+      fmpq_poly_add(out.get(), out.get(), t.get());
+    }
+    fmpq_poly_scalar_div_fmpz(out.get(), out.get(), d.get());
+    return out;
+  }
 };
 
 struct Qa_algebra {
@@ -152,56 +177,106 @@ struct Qa_algebra {
   /// a itself when it is rational (A a perfect square): then Q(a) = Q and
   /// no norm is needed (it would square every polynomial's degree).
   std::optional<Rational> a = exact_sqrt(A);
+  Fmpz A_tilde, A_den;  // ã² = A_num·A_den, ã = A_den·a
+  std::optional<Rational> a_tilde;  // ã when a is rational
+  explicit Qa_algebra(const Rational& A_) : A(A_) {
+    fmpz_set_mpz(A_den.get(), A.get_den_mpz_t());
+    fmpz_set_mpz(A_tilde.get(), A.get_num_mpz_t());
+    fmpz_mul(A_tilde.get(), A_tilde.get(), A_den.get());
+    if (a) a_tilde = *a * Rational(A.get_den());
+  }
+  /// Σ_k (r_k + a i_k) s^k = Σ_k (r_k + ã i_k/A_den) s^k, over one denominator.
+  Poly_qa make(std::initializer_list<Qa> coefficients) const {
+    Poly_qa z;
+    mpz_class l = 1, den_i;
+    for (const Qa& c : coefficients) {
+      mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), c.r.get_den_mpz_t());
+      const Rational ci = c.i / Rational(A.get_den());
+      mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), ci.get_den_mpz_t());
+    }
+    fmpz_set_mpz(z.d.get(), l.get_mpz_t());
+    slong k = 0;
+    Fmpz t;
+    for (const Qa& c : coefficients) {
+      const Rational rk = c.r * l, ik = c.i / Rational(A.get_den()) * l;  // integers
+      fmpz_set_mpz(t.get(), rk.get_num_mpz_t());
+      fmpz_poly_set_coeff_fmpz(z.r.get(), k, t.get());
+      fmpz_set_mpz(t.get(), ik.get_num_mpz_t());
+      fmpz_poly_set_coeff_fmpz(z.i.get(), k, t.get());
+      ++k;
+    }
+    return z;
+  }
   Poly_qa add(const Poly_qa& x, const Poly_qa& y, int sy = 1) const {
     Poly_qa z;
-    if (sy > 0) {
-      fmpq_poly_add(z.r.get(), x.r.get(), y.r.get());
-      fmpq_poly_add(z.i.get(), x.i.get(), y.i.get());
-    } else {
-      fmpq_poly_sub(z.r.get(), x.r.get(), y.r.get());
-      fmpq_poly_sub(z.i.get(), x.i.get(), y.i.get());
+    auto combine = [&](fmpz_poly_struct* out, const fmpz_poly_struct* xp, const fmpz_poly_struct* yp,
+                       const fmpz* cx, const fmpz* cy) {
+      internal::Zpoly t;
+      fmpz_poly_scalar_mul_fmpz(out, xp, cx);
+      fmpz_poly_scalar_mul_fmpz(t.get(), yp, cy);
+      if (sy > 0)
+        fmpz_poly_add(out, out, t.get());
+      else
+        fmpz_poly_sub(out, out, t.get());
+    };
+    if (fmpz_equal(x.d.get(), y.d.get())) {
+      Fmpz one;
+      fmpz_one(one.get());
+      combine(z.r.get(), x.r.get(), y.r.get(), one.get(), one.get());
+      combine(z.i.get(), x.i.get(), y.i.get(), one.get(), one.get());
+      z.d = x.d;
+      return z;
     }
+    Fmpz cx, cy;  // the lcm over each denominator
+    fmpz_lcm(z.d.get(), x.d.get(), y.d.get());
+    fmpz_divexact(cx.get(), z.d.get(), x.d.get());
+    fmpz_divexact(cy.get(), z.d.get(), y.d.get());
+    combine(z.r.get(), x.r.get(), y.r.get(), cx.get(), cy.get());
+    combine(z.i.get(), x.i.get(), y.i.get(), cx.get(), cy.get());
     return z;
   }
   Poly_qa sub(const Poly_qa& x, const Poly_qa& y) const { return add(x, y, -1); }
   Poly_qa mul(const Poly_qa& x, const Poly_qa& y) const {
-    // (xr + a xi)(yr + a yi) = xr yr + A xi yi + a (xr yi + xi yr)
+    // (xr + ã xi)(yr + ã yi) = xr yr + ã² xi yi + ã (xr yi + xi yr)
     Poly_qa z;
-    internal::Qpoly t;
-    fmpq_poly_mul(z.r.get(), x.r.get(), y.r.get());
-    fmpq_poly_mul(t.get(), x.i.get(), y.i.get());
-    fmpq_poly_scalar_mul_mpq(t.get(), t.get(), A.get_mpq_t());
-    fmpq_poly_add(z.r.get(), z.r.get(), t.get());
-    fmpq_poly_mul(z.i.get(), x.r.get(), y.i.get());
-    fmpq_poly_mul(t.get(), x.i.get(), y.r.get());
-    fmpq_poly_add(z.i.get(), z.i.get(), t.get());
+    internal::Zpoly t;
+    fmpz_poly_mul(z.r.get(), x.r.get(), y.r.get());
+    fmpz_poly_mul(t.get(), x.i.get(), y.i.get());
+    fmpz_poly_scalar_addmul_fmpz(z.r.get(), t.get(), A_tilde.get());
+    fmpz_poly_mul(z.i.get(), x.r.get(), y.i.get());
+    fmpz_poly_mul(t.get(), x.i.get(), y.r.get());
+    fmpz_poly_add(z.i.get(), z.i.get(), t.get());
+    fmpz_mul(z.d.get(), x.d.get(), y.d.get());
     return z;
   }
   Poly_qa scale(const Poly_qa& x, const Rational& c) const {
     Poly_qa z;
-    fmpq_poly_scalar_mul_mpq(z.r.get(), x.r.get(), c.get_mpq_t());
-    fmpq_poly_scalar_mul_mpq(z.i.get(), x.i.get(), c.get_mpq_t());
+    Fmpz n;
+    fmpz_set_mpz(n.get(), c.get_num_mpz_t());
+    fmpz_poly_scalar_mul_fmpz(z.r.get(), x.r.get(), n.get());
+    fmpz_poly_scalar_mul_fmpz(z.i.get(), x.i.get(), n.get());
+    fmpz_set_mpz(n.get(), c.get_den_mpz_t());
+    fmpz_mul(z.d.get(), x.d.get(), n.get());
     return z;
   }
   Poly_qa conj(const Poly_qa& x) const {
     Poly_qa z = x;
-    fmpq_poly_neg(z.i.get(), z.i.get());
+    fmpz_poly_neg(z.i.get(), z.i.get());
     return z;
   }
-  /// The norm from Q(a) to Q, x · conj(x) = r² − A i², or x itself with a
-  /// rational a folded in (r + a i).
+  /// d·x = r + ã i in Z[ã][s] (a positive multiple of x).
+  internal::Zt_poly integral(const Poly_qa& x) const { return {x.r, x.i}; }
+  /// The norm from Q(a) to Q, x · conj(x) = (r² − ã² i²)/d², or x itself
+  /// with a rational a folded in.
   internal::Qpoly norm(const Poly_qa& x) const {
-    internal::Qpoly n, t;
-    if (a) {
-      fmpq_poly_scalar_mul_mpq(t.get(), x.i.get(), a->get_mpq_t());
-      fmpq_poly_add(n.get(), x.r.get(), t.get());
-      return n;
-    }
-    fmpq_poly_mul(n.get(), x.r.get(), x.r.get());
-    fmpq_poly_mul(t.get(), x.i.get(), x.i.get());
-    fmpq_poly_scalar_mul_mpq(t.get(), t.get(), A.get_mpq_t());
-    fmpq_poly_sub(n.get(), n.get(), t.get());
-    return n;
+    if (a_tilde) return x.rational(&*a_tilde);
+    Poly_qa n;
+    internal::Zpoly t;
+    fmpz_poly_mul(n.r.get(), x.r.get(), x.r.get());
+    fmpz_poly_mul(t.get(), x.i.get(), x.i.get());
+    fmpz_poly_scalar_submul_fmpz(n.r.get(), t.get(), A_tilde.get());
+    fmpz_mul(n.d.get(), x.d.get(), x.d.get());
+    return n.rational(nullptr);
   }
 };
 
@@ -209,13 +284,12 @@ struct Qa_algebra {
 // G = s² − 2αp + W (so that |MD|² = G − 2βq).
 struct Oval_polynomials {
   Poly_qa alpha, dalpha, B, G;
-  explicit Oval_polynomials(const Frame& f) {
-    Qa_algebra Q{f.A};
+  explicit Oval_polynomials(const Qa_algebra& Q, const Frame& f) {
     auto c = [](const Rational& r, const Rational& i = 0) { return Qa{r, i}; };
-    alpha = {c((f.k2 - f.v2 * f.A) / (2 * f.k2)), c(0, -f.v2 / f.k2), c((1 - f.v2) / (2 * f.k2))};
-    dalpha = {c(0, -f.v2 / f.k2), c((1 - f.v2) / f.k2)};
-    B = Q.sub(Poly_qa{c(0), c(0), c(1 / f.k2)}, Q.mul(alpha, alpha));
-    G = Q.sub(Poly_qa{c(f.W), c(0), c(1)}, Q.scale(alpha, 2 * f.p));
+    alpha = Q.make({c((f.k2 - f.v2 * f.A) / (2 * f.k2)), c(0, -f.v2 / f.k2), c((1 - f.v2) / (2 * f.k2))});
+    dalpha = Q.make({c(0, -f.v2 / f.k2), c((1 - f.v2) / f.k2)});
+    B = Q.sub(Q.make({c(0), c(0), c(1 / f.k2)}), Q.mul(alpha, alpha));
+    G = Q.sub(Q.make({c(f.W), c(0), c(1)}), Q.scale(alpha, 2 * f.p));
   }
 };
 
@@ -225,12 +299,11 @@ struct Oval_polynomials {
 // Q(a)), and times its conjugate a → −a, degree 24 over Q. Its roots contain
 // every critical point of f on the boundary of F (and spurious ones,
 // harmless: each root in (s+, s−) is a feasible meeting point).
-Poly_qa critical_polynomial_qa(const Frame& f) {
-  Qa_algebra Q{f.A};
-  const Oval_polynomials o(f);
+Poly_qa critical_polynomial_qa(const Qa_algebra& Q, const Frame& f) {
+  const Oval_polynomials o(Q, f);
   auto c = [](const Rational& r) { return Qa{r, 0}; };
-  Poly_qa U = Q.sub(Poly_qa{c(0), c(1)}, Q.scale(o.dalpha, f.p));
-  Poly_qa V = Q.scale(Q.sub(Poly_qa{c(0), c(1 / f.k2)}, Q.mul(o.alpha, o.dalpha)), f.q);
+  Poly_qa U = Q.sub(Q.make({c(0), c(1)}), Q.scale(o.dalpha, f.p));
+  Poly_qa V = Q.scale(Q.sub(Q.make({c(0), c(1 / f.k2)}), Q.mul(o.alpha, o.dalpha)), f.q);
   Poly_qa X = Q.sub(Q.add(Q.mul(o.B, Q.mul(U, U)), Q.mul(V, V)), Q.scale(Q.mul(o.B, o.G), f.v2));
   Poly_qa Y = Q.sub(Q.scale(o.B, 2 * f.v2 * f.q), Q.scale(Q.mul(U, V), 2));
   return Q.sub(Q.mul(X, X), Q.mul(o.B, Q.mul(Y, Y)));
@@ -260,7 +333,23 @@ struct Bi_algebra {
   }
   Bi_qa constant(const Poly_qa& p) const { return {p}; }
   Bi_qa linear_X(const Rational& c, const Poly_qa& p) const {  // c X + p(s)
-    return {p, Poly_qa{Qa{c, 0}}};
+    return {p, Q.make({Qa{c, 0}})};
+  }
+  /// L·x in Z[ã][X, s] by power of X, L the least common multiple of the
+  /// entries' denominators.
+  std::vector<internal::Zt_poly> integral(const Bi_qa& x) const {
+    Fmpz L, c;
+    fmpz_one(L.get());
+    for (const Poly_qa& p : x) fmpz_lcm(L.get(), L.get(), p.d.get());
+    std::vector<internal::Zt_poly> out;
+    for (const Poly_qa& p : x) {
+      fmpz_divexact(c.get(), L.get(), p.d.get());
+      internal::Zt_poly z;
+      fmpz_poly_scalar_mul_fmpz(z.u.get(), p.r.get(), c.get());
+      fmpz_poly_scalar_mul_fmpz(z.w.get(), p.i.get(), c.get());
+      out.push_back(std::move(z));
+    }
+    return out;
   }
   // Norm over Q(a) (times the conjugate), then the integer bivariate
   // polynomial: every coefficient over one common denominator.
@@ -275,8 +364,8 @@ struct Bi_algebra {
       if (Q.a) {
         rational.push_back(Q.norm(p));  // r + a i
       } else {
-        if (!fmpq_poly_is_zero(p.i.get())) throw Internal_error("norm is not rational");
-        rational.push_back(p.r);
+        if (!fmpz_poly_is_zero(p.i.get())) throw Internal_error("norm is not rational");
+        rational.push_back(p.rational(nullptr));
       }
     }
     return internal::to_integer_bivariate(rational);
@@ -285,8 +374,8 @@ struct Bi_algebra {
 
 /// The critical polynomial (below) as a primitive integer polynomial.
 internal::Polynomial_1 critical_polynomial(const Frame& f) {
-  Qa_algebra Q{f.A};
-  return internal::to_integer_polynomial(Q.norm(critical_polynomial_qa(f)));
+  const Qa_algebra Q{f.A};
+  return internal::to_integer_polynomial(Q.norm(critical_polynomial_qa(Q, f)));
 }
 
 // The oval's points on line SK: s± = (k − v a)/(v ± 1) (s+ towards K, s−
@@ -342,6 +431,8 @@ namespace internal {
 
 Tangent_filter_off::Tangent_filter_off() : previous_(tangent_filter_off) { tangent_filter_off = true; }
 Tangent_filter_off::~Tangent_filter_off() { tangent_filter_off = previous_; }
+Norm_resultants_off::Norm_resultants_off() : previous_(norm_resultants_off) { norm_resultants_off = true; }
+Norm_resultants_off::~Norm_resultants_off() { norm_resultants_off = previous_; }
 
 // (√p + √q)/c, with its defining polynomial (c²x² − p − q)² − 4pq.
 
@@ -584,7 +675,7 @@ void solve_straight(const Roles& c, const Frame& f, const Classification& cl,
   internal::Polynomial_1 Pt;
   if (describe_all) {
     Bi_algebra BA{Qa_algebra{0}};
-    Bi_qa rel{Poly_qa{Qa{0, 0}, Qa{0, 0}, Qa{-f.d2, 0}}, Poly_qa{}, Poly_qa{Qa{f.uf * f.uf, 0}}};
+    Bi_qa rel{BA.Q.make({Qa{0, 0}, Qa{0, 0}, Qa{-f.d2, 0}}), Poly_qa{}, BA.Q.make({Qa{f.uf * f.uf, 0}})};
     Pt = internal::eliminate(Il, BA.to_integer(rel));
   }
   h.time = internal::certify(
@@ -720,16 +811,32 @@ Tangent_descriptions describe_tangent(const Frame& f, const internal::Polynomial
   internal::Polynomial_1 Px, Py, PT, Pt;
   Qa_algebra Q{f.A};
   Bi_algebra BA{Q};
-  const Oval_polynomials op(f);
-  auto cq = [](const Rational& x) { return Poly_qa{Qa{x, 0}}; };
-  const Poly_qa a_plus_s{Qa{0, 1}, Qa{1, 0}};
+  const Oval_polynomials op(Q, f);
+  auto cq = [&](const Rational& x) { return Q.make({Qa{x, 0}}); };
+  // Off the axis with a irrational, s* is a root of the critical polynomial
+  // over Q(a) itself (degree 12, a = +√A): each output's polynomial is the
+  // norm of the resultant over Q(a) against it, degree <= 2 · 12 · deg_X
+  // (the resultant over Q against s's polynomial of degree 24 would hold
+  // the conjugate branch's values too: twice that degree). On the axis, or
+  // with a rational, the resultant over Q against s's polynomial.
+  const bool over_qa = !on_axis && !Q.a && !norm_resultants_off;
+  const Poly_qa critical = over_qa ? critical_polynomial_qa(Q, f) : Poly_qa{};
+  auto eliminate = [&](const Bi_qa& rel) {
+    if (over_qa) {
+      internal::Polynomial_1 P = internal::eliminate_norm(Q.integral(critical), BA.integral(rel),
+                                                          Q.A_tilde.get());
+      if (!P.is_zero()) return P;
+    }
+    return internal::eliminate(s_poly, BA.to_integer(rel));
+  };
+  const Poly_qa a_plus_s = Q.make({Qa{0, 1}, Qa{1, 0}});
   auto coordinate = [&](const Rational& S0, const Rational& e_along, const Rational& e_across) {
     // X − S0 − α e_along = ∓β e_across, squared unless β = 0.
     Bi_qa base = BA.linear_X(1, Q.add(cq(-S0), Q.scale(op.alpha, -e_along)));
     Bi_qa rel = on_axis ? base
                             : BA.sub(BA.mul(base, base),
                                      BA.constant(Q.scale(op.B, e_across * e_across)));
-    return internal::eliminate(s_poly, BA.to_integer(rel));
+    return eliminate(rel);
   };
   Px = coordinate(f.S.x, f.ex, f.ey);
   Py = coordinate(f.S.y, f.ey, f.ex);
@@ -741,16 +848,15 @@ Tangent_descriptions describe_tangent(const Frame& f, const internal::Polynomial
     Bi_qa u = BA.linear_X(f.uf, Q.scale(a_plus_s, -f.v));
     relT = BA.sub(BA.mul(u, u), BA.constant(op.G));
   } else if (separated) {
-    Poly_qa U = Q.sub(Poly_qa{Qa{0, 0}, Qa{1, 0}}, Q.scale(op.dalpha, f.p));
-    Poly_qa V = Q.scale(Q.sub(Poly_qa{Qa{0, 0}, Qa{1 / f.k2, 0}}, Q.mul(op.alpha, op.dalpha)), f.q);
+    Poly_qa U = Q.sub(Q.make({Qa{0, 0}, Qa{1, 0}}), Q.scale(op.dalpha, f.p));
+    Poly_qa V = Q.scale(Q.sub(Q.make({Qa{0, 0}, Qa{1 / f.k2, 0}}), Q.mul(op.alpha, op.dalpha)), f.q);
     Bi_qa u = BA.linear_X(f.uf, Q.add(Q.scale(a_plus_s, -f.v), Q.scale(U, 1 / f.v)));
     relT = BA.sub(BA.mul(BA.mul(u, u), BA.constant(Q.scale(op.B, f.v2))),
                   BA.constant(Q.mul(V, V)));
   }
-  if (!relT.empty()) PT = internal::eliminate(s_poly, BA.to_integer(relT));
+  if (!relT.empty()) PT = eliminate(relT);
   // t: u_s t − (a + s) = 0.
-  Pt = internal::eliminate(s_poly,
-                           BA.to_integer(BA.linear_X(f.us, Q.scale(a_plus_s, -1))));
+  Pt = eliminate(BA.linear_X(f.us, Q.scale(a_plus_s, -1)));
   return {Px, Py, PT, Pt};
 }
 

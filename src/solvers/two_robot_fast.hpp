@@ -125,6 +125,21 @@ class Tangent_filter_off {
   bool previous_;
 };
 
+/// While one is alive, this thread's tangent-case descriptions come from
+/// resultants over Q against s's polynomial (twice the degree where a is
+/// irrational) instead of norms of resultants over Q(a): the tests check
+/// that the latter divide the former.
+class Norm_resultants_off {
+ public:
+  Norm_resultants_off();
+  ~Norm_resultants_off();
+  Norm_resultants_off(const Norm_resultants_off&) = delete;
+  Norm_resultants_off& operator=(const Norm_resultants_off&) = delete;
+
+ private:
+  bool previous_;
+};
+
 }  // namespace ponyx::internal
 
 PONYX_END_EXPORTS
