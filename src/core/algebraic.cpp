@@ -36,9 +36,8 @@ namespace {
 Polynomial_1 to_cgal(const Zpoly& z);
 }
 
-Polynomial_1 to_integer_polynomial(const Qpoly& P) {
-  Zpoly z;
-  fmpq_poly_get_numerator(z.get(), P.get());
+Polynomial_1 to_integer_polynomial(const Zpoly& P) {
+  Zpoly z = P;
   if (!z.is_zero()) {  // the content is positive: the signs stay
     fmpz_t g;
     fmpz_init(g);
@@ -47,6 +46,12 @@ Polynomial_1 to_integer_polynomial(const Qpoly& P) {
     fmpz_clear(g);
   }
   return to_cgal(z);
+}
+
+Polynomial_1 to_integer_polynomial(const Qpoly& P) {
+  Zpoly z;
+  fmpq_poly_get_numerator(z.get(), P.get());
+  return to_integer_polynomial(z);
 }
 
 Polynomial_2 to_integer_bivariate(const std::vector<Qpoly>& by_x) {

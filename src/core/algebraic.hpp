@@ -40,8 +40,9 @@ inline Bound to_bound(const Rational& q) { return Bound(q.get_mpq_t()); }
 
 /// Primitive integer polynomial proportional to P (denominators cleared).
 Polynomial_1 to_integer_polynomial(const Rational_polynomial& P);
-/// The same for a FLINT rational polynomial.
+/// The same for a FLINT rational or integer polynomial.
 Polynomial_1 to_integer_polynomial(const Qpoly& P);
+Polynomial_1 to_integer_polynomial(const Zpoly& P);
 /// The bivariate integer polynomial (outer s, inner x) l · sum_k x^k P_k(s),
 /// with l the least common multiple of all denominators; P_k by power of x.
 Polynomial_2 to_integer_bivariate(const std::vector<Qpoly>& by_x);

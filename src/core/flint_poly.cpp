@@ -10,22 +10,77 @@
 
 namespace ponyx::internal {
 
+namespace {
+// Res(A, B) mod p by the Euclidean algorithm on the stack (the solvers'
+// resultants are of degree <= 24; FLINT's general routine spends most of
+// its time allocating and inverting): Res(A, B) = (−1)^(nm) Res(B, A),
+// Res(B, A) = lc(B)^(n − deg R) Res(B, R) for R = A mod B, Res(A, b0) = b0^n.
+// R is taken as a pseudo-remainder lc(B)^e R (no inverse per step), and
+// Res(B, lc^e R) = lc^(e m) Res(B, R) is divided out once at the end.
+// Lengths without leading zeros; FLINT's routine beyond 64 coefficients.
+ulong resultant_mod(const nmod_poly_t a, const nmod_poly_t b, const nmod_t& mod) {
+  slong la = a->length, lb = b->length;
+  if (la == 0 || lb == 0) return 0;
+  if (la > 64 || lb > 64) return nmod_poly_resultant(a, b);
+  mp_limb_t A[64], B[64];
+  std::copy(a->coeffs, a->coeffs + la, A);
+  std::copy(b->coeffs, b->coeffs + lb, B);
+  mp_limb_t* x = A;
+  mp_limb_t* y = B;
+  ulong num = 1, den = 1;
+  auto negate_if = [&](bool odd) {
+    if (odd && num != 0) num = mod.n - num;
+  };
+  if (la < lb) {  // Res(A, B) = (−1)^(nm) Res(B, A)
+    std::swap(x, y);
+    std::swap(la, lb);
+    negate_if(((la - 1) * (lb - 1)) % 2 == 1);
+  }
+  for (;;) {
+    const slong n = la - 1, m = lb - 1;
+    if (m == 0) {
+      num = nmod_mul(num, nmod_pow_ui(y[0], static_cast<ulong>(n), mod), mod);
+      return nmod_mul(num, n_invmod(den, mod.n), mod);
+    }
+    const mp_limb_t lc = y[m];
+    ulong e = 0;
+    for (slong i = n; i >= m; --i) {  // x <- lc^e (x mod y)
+      const mp_limb_t c = x[i];
+      if (c == 0) continue;
+      ++e;
+      for (slong k = 0; k < i; ++k) x[k] = nmod_mul(x[k], lc, mod);
+      for (slong k = 0; k < m; ++k) x[i - m + k] = nmod_sub(x[i - m + k], nmod_mul(c, y[k], mod), mod);
+      x[i] = 0;
+    }
+    slong lr = m;
+    while (lr > 0 && x[lr - 1] == 0) --lr;
+    if (lr == 0) return 0;
+    // Res(x, y) = (−1)^(nm) lc^(n − r) Res(y, R), Res(y, lc^e R) = lc^(e m) Res(y, R)
+    negate_if((n * m) % 2 == 1);
+    num = nmod_mul(num, nmod_pow_ui(lc, static_cast<ulong>(n - (lr - 1)), mod), mod);
+    den = nmod_mul(den, nmod_pow_ui(lc, e * static_cast<ulong>(m), mod), mod);
+    std::swap(x, y);
+    la = lb;
+    lb = lr;
+  }
+}
+
+}  // namespace
+
 bool flint_proved_square_free(const Zpoly& P) {
+  static const ulong primes[2] = {n_nextprime(UWORD(1) << 62, 1), n_nextprime(UWORD(3) << 61, 1)};
   const slong n = P.degree();
-  for (ulong p : {n_nextprime(UWORD(1) << 62, 1), n_nextprime(UWORD(3) << 61, 1)}) {
+  for (ulong p : primes) {
     if (static_cast<ulong>(n) >= p) continue;  // p must not divide deg P · lc
     if (fmpz_fdiv_ui(P.get()->coeffs + n, p) == 0) continue;
-    nmod_poly_t a, d, g;
+    nmod_poly_t a, d;
     nmod_poly_init(a, p);
     nmod_poly_init(d, p);
-    nmod_poly_init(g, p);
     fmpz_poly_get_nmod_poly(a, P.get());
     nmod_poly_derivative(d, a);
-    nmod_poly_gcd(g, a, d);
-    const bool coprime = nmod_poly_degree(g) == 0;
+    const bool coprime = resultant_mod(a, d, a->mod) != 0;  // deg a, deg d kept
     nmod_poly_clear(a);
     nmod_poly_clear(d);
-    nmod_poly_clear(g);
     if (coprime) return true;
   }
   return false;
@@ -114,60 +169,6 @@ void add_norm1(fmpz* acc, const Zt_poly& p, const fmpz* t_up) {
   }
   fmpz_clear(a);
 }
-// Res(A, B) mod p by the Euclidean algorithm on the stack (the solvers'
-// resultants are of degree <= 24; FLINT's general routine spends most of
-// its time allocating and inverting): Res(A, B) = (−1)^(nm) Res(B, A),
-// Res(B, A) = lc(B)^(n − deg R) Res(B, R) for R = A mod B, Res(A, b0) = b0^n.
-// R is taken as a pseudo-remainder lc(B)^e R (no inverse per step), and
-// Res(B, lc^e R) = lc^(e m) Res(B, R) is divided out once at the end.
-// Lengths without leading zeros; FLINT's routine beyond 64 coefficients.
-ulong resultant_mod(const nmod_poly_t a, const nmod_poly_t b, const nmod_t& mod) {
-  slong la = a->length, lb = b->length;
-  if (la == 0 || lb == 0) return 0;
-  if (la > 64 || lb > 64) return nmod_poly_resultant(a, b);
-  mp_limb_t A[64], B[64];
-  std::copy(a->coeffs, a->coeffs + la, A);
-  std::copy(b->coeffs, b->coeffs + lb, B);
-  mp_limb_t* x = A;
-  mp_limb_t* y = B;
-  ulong num = 1, den = 1;
-  auto negate_if = [&](bool odd) {
-    if (odd && num != 0) num = mod.n - num;
-  };
-  if (la < lb) {  // Res(A, B) = (−1)^(nm) Res(B, A)
-    std::swap(x, y);
-    std::swap(la, lb);
-    negate_if(((la - 1) * (lb - 1)) % 2 == 1);
-  }
-  for (;;) {
-    const slong n = la - 1, m = lb - 1;
-    if (m == 0) {
-      num = nmod_mul(num, nmod_pow_ui(y[0], static_cast<ulong>(n), mod), mod);
-      return nmod_mul(num, n_invmod(den, mod.n), mod);
-    }
-    const mp_limb_t lc = y[m];
-    ulong e = 0;
-    for (slong i = n; i >= m; --i) {  // x <- lc^e (x mod y)
-      const mp_limb_t c = x[i];
-      if (c == 0) continue;
-      ++e;
-      for (slong k = 0; k < i; ++k) x[k] = nmod_mul(x[k], lc, mod);
-      for (slong k = 0; k < m; ++k) x[i - m + k] = nmod_sub(x[i - m + k], nmod_mul(c, y[k], mod), mod);
-      x[i] = 0;
-    }
-    slong lr = m;
-    while (lr > 0 && x[lr - 1] == 0) --lr;
-    if (lr == 0) return 0;
-    // Res(x, y) = (−1)^(nm) lc^(n − r) Res(y, R), Res(y, lc^e R) = lc^(e m) Res(y, R)
-    negate_if((n * m) % 2 == 1);
-    num = nmod_mul(num, nmod_pow_ui(lc, static_cast<ulong>(n - (lr - 1)), mod), mod);
-    den = nmod_mul(den, nmod_pow_ui(lc, e * static_cast<ulong>(m), mod), mod);
-    std::swap(x, y);
-    la = lb;
-    lb = lr;
-  }
-}
-
 // u + rho·w mod p.
 void image(nmod_poly_t out, const Zt_poly& q, ulong rho) {
   nmod_poly_t w;

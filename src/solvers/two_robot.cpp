@@ -372,10 +372,18 @@ struct Bi_algebra {
   }
 };
 
-/// The critical polynomial (below) as a primitive integer polynomial.
+/// The critical polynomial (below) as a primitive integer polynomial: the
+/// norm's numerator r² − ã² i² (or r + ã i for a rational ã), the content
+/// divided out, signs kept.
 internal::Polynomial_1 critical_polynomial(const Frame& f) {
   const Qa_algebra Q{f.A};
-  return internal::to_integer_polynomial(Q.norm(critical_polynomial_qa(Q, f)));
+  const Poly_qa C = critical_polynomial_qa(Q, f);
+  if (Q.a_tilde) return internal::to_integer_polynomial(Q.norm(C));
+  internal::Zpoly n, t;
+  fmpz_poly_mul(n.get(), C.r.get(), C.r.get());
+  fmpz_poly_mul(t.get(), C.i.get(), C.i.get());
+  fmpz_poly_scalar_submul_fmpz(n.get(), t.get(), Q.A_tilde.get());
+  return internal::to_integer_polynomial(n);
 }
 
 // The oval's points on line SK: s± = (k − v a)/(v ± 1) (s+ towards K, s−
