@@ -645,7 +645,7 @@ TEST(Cli, GraphCommand) {
   EXPECT_EQ(d["delivery_time"]["lower"], "1");
   EXPECT_EQ(d["handovers"][0]["edge"]["offset"], "0.5");
   // errors
-  EXPECT_EQ(run("graph " + tmp("p.gr")).err, "ponyx: error: --agents: required with a DIMACS or DOT graph\n");
+  EXPECT_EQ(run("graph " + tmp("p.gr")).err, "ponyx: error: --agents: required with a DIMACS, DOT or GraphML graph\n");
   std::ofstream(tmp("bad.gr")) << "p sp 3 2\na 1 2 1\na 2 9 1\n";
   r = run("graph " + tmp("bad.gr") + " --agents " + tmp("agents.json"));
   EXPECT_EQ(r.status, 2);
@@ -665,7 +665,20 @@ TEST(Cli, GraphCommand) {
   r = run("graph " + tmp("p.dot") + " --agents " + tmp("dot-agents.json"));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["delivery_time"]["lower"], "1");
-  EXPECT_EQ(run("graph " + tmp("p.dot")).err, "ponyx: error: --agents: required with a DIMACS or DOT graph\n");
+  EXPECT_EQ(run("graph " + tmp("p.dot")).err, "ponyx: error: --agents: required with a DIMACS, DOT or GraphML graph\n");
+  // GraphML, by its suffix, with the same agents file
+  std::ofstream(tmp("p.graphml"))
+      << R"(<?xml version="1.0"?><graphml><key id="d0" for="edge" attr.name="length"/>)"
+      << R"(<graph edgedefault="undirected"><node id="s"/><node id="m"/><node id="y"/>)"
+      << R"(<edge source="s" target="m"><data key="d0">1</data></edge>)"
+      << R"(<edge source="m" target="y"><data key="d0"> 1 </data></edge></graph></graphml>)";
+  r = run("graph " + tmp("p.graphml") + " --agents " + tmp("dot-agents.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["delivery_time"]["lower"], "1");
+  std::ofstream(tmp("bad.graphml")) << R"(<graphml><graph><node id="s"/><edge source="s" target="q"/></graph></graphml>)";
+  r = run("graph " + tmp("bad.graphml") + " --agents " + tmp("dot-agents.json"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "ponyx: error: " + tmp("bad.graphml") + " edge 0 (s - q): unknown node 'q'\n");
   // many agent sets on one graph: a result line each, errors as batch writes them
   std::ofstream(tmp("sets.jsonl"))
       << R"({"source": "s", "target": "y", "agents": [{"id": "slow", "start": "s", "speed": 1}, {"id": "fast", "start": "y", "speed": 3}]})"

@@ -230,6 +230,81 @@ TEST(GraphIo, DotGraphsGiveTheSameTimes) {
             "target: unknown node 'c'");
 }
 
+// The same random graphs written as GraphML here (lengths and coordinates
+// as <data> of declared keys, the agents file with the node ids) give the
+// same delivery times; malformed files name the element.
+TEST(GraphIo, GraphmlGraphsGiveTheSameTimes) {
+  std::mt19937_64 rng(314);
+  auto xml_escape = [](const std::string& t) {
+    std::string o;
+    for (char c : t) o += c == '&' ? "&amp;" : c == '<' ? "&lt;" : c == '"' ? "&quot;" : std::string(1, c);
+    return o;
+  };
+  for (int trial = 0; trial < 100; ++trial) {
+    const Graph_instance g = random_graph(rng, trial % 2 == 0);
+    std::string xml = R"(<?xml version="1.0" encoding="UTF-8"?>
+<graphml xmlns="http://graphml.graphdrawing.org/xmlns">
+  <key id="len" for="edge" attr.name="length" attr.type="string"/>
+  <key id="kx" for="node" attr.name="x" attr.type="double"/>
+  <key id="ky" for="node" attr.name="y" attr.type="double"/>
+  <graph id="G" edgedefault=")" + std::string(trial % 3 == 0 ? "directed" : "undirected") + "\">\n";
+    for (std::size_t i = 0; i < g.node_ids.size(); ++i)
+      xml += "    <node id=\"" + xml_escape(g.node_ids[i]) + "\"><data key=\"kx\">" +
+             std::to_string(g.coordinates[i]->first) + "</data><data key=\"ky\">" +
+             std::to_string(g.coordinates[i]->second) + "</data></node>\n";
+    for (const Graph_edge& e : g.edges)
+      xml += "    <edge source=\"" + xml_escape(g.node_ids[e.u]) + "\" target=\"" + xml_escape(g.node_ids[e.v]) +
+             "\"><data key=\"len\">" + to_exact_string(e.length) + "</data></edge>\n";
+    xml += "  </graph>\n</graphml>\n";
+    nlohmann::json as = nlohmann::json::array();
+    for (const Graph_agent& a : g.agents)
+      as.push_back({{"id", a.id}, {"start", g.node_ids[a.start]}, {"speed", to_exact_string(a.speed)},
+                    {"release", to_exact_string(a.release)}});
+    const std::string agents =
+        nlohmann::json{{"agents", as}, {"source", g.node_ids[g.source]}, {"target", g.node_ids[g.target]}}.dump();
+    std::istringstream in(xml);
+    const Graph_instance d = parse_graphml(in, "t.graphml", agents);
+    ASSERT_EQ(d.node_ids, g.node_ids);
+    ASSERT_EQ(d.edges.size(), g.edges.size()) << xml;
+    for (std::size_t i = 0; i < g.edges.size(); ++i) {
+      EXPECT_EQ(d.edges[i].u, g.edges[i].u);
+      EXPECT_EQ(d.edges[i].v, g.edges[i].v);
+      EXPECT_EQ(d.edges[i].length, g.edges[i].length);
+    }
+    ASSERT_EQ(d.coordinates.size(), g.node_ids.size());
+    const Graph_delivery a = solve(g), b = solve(d);
+    ASSERT_EQ(a.reachable, b.reachable) << trial;
+    if (a.reachable) {
+      EXPECT_EQ(a.time, b.time) << trial;
+    }
+  }
+  const auto message = [](const std::string& xml, const std::string& agents) {
+    std::istringstream in(xml);
+    try {
+      parse_graphml(in, "x.graphml", agents);
+    } catch (const Input_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string ab = R"({"source": "a", "target": "b", "agents": [{"start": "a", "speed": 1}]})";
+  const std::string key = R"(<key id="w" for="edge" attr.name="weight"/>)";
+  auto doc = [&](const std::string& body) { return "<graphml>" + key + "<graph>" + body + "</graph></graphml>"; };
+  EXPECT_EQ(message(doc(R"(<node id="a"/><node id="b"/><edge source="a" target="b"><data key="w">3/2</data></edge>)"), ab),
+            "no error");
+  EXPECT_EQ(message(doc(R"(<node id="a"/><node id="b"/><edge source="a" target="b"/>)"), ab),
+            "x.graphml edge 0 (a - b): no length (an attribute 'length' or 'weight')");
+  EXPECT_EQ(message(doc(R"(<node id="a"/><node id="b"/><edge source="a" target="b"><data key="w">-1</data></edge>)"), ab),
+            "x.graphml edge 0 (a - b): length must be positive, got -1");
+  EXPECT_EQ(message(doc(R"(<node id="a"/><node id="a"/>)"), ab), "x.graphml node 1: duplicate id 'a'");
+  EXPECT_EQ(message(doc(R"(<node id="a"/><edge source="a" target="c"/>)"), ab), "x.graphml edge 0 (a - c): unknown node 'c'");
+  EXPECT_EQ(message(doc(R"(<node/>)"), ab), "x.graphml node 0: no id");
+  EXPECT_EQ(message("<graphml><graph><node id=", ab).rfind("x.graphml: line ", 0), 0u);
+  EXPECT_EQ(message("<gexf/>", ab), "x.graphml: not GraphML (no <graphml> element)");
+  EXPECT_EQ(message("<graphml/>", ab), "x.graphml: no <graph> element");
+  EXPECT_EQ(message(doc(""), ab), "x.graphml: no nodes");
+}
+
 TEST(GraphIo, InsideEdgeHandoverIsNamedWithItsOffset) {
   // s -1- m -1- y; slow at s (speed 1), fast at y (speed 3): they meet
   // inside edge s-m at 1/2 from s at time 1/2; the fast one is at y at 1.

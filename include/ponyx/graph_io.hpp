@@ -71,6 +71,17 @@ Graph_instance parse_dimacs(std::istream& gr, const std::string& name, std::stri
 Graph_instance parse_dot(std::istream& dot, const std::string& name, std::string_view agents_json,
                          const Graph_limits& limits = {});
 
+/// A GraphML graph (read with Boost.PropertyTree's XML parser, as
+/// Boost.Graph's read_graphml does, keeping the node ids): the first
+/// <graph>, its <node id> elements and <edge source target> elements (each
+/// an undirected edge, whatever edgedefault says); edge lengths from the
+/// <data> of the <key> whose attr.name is `length` (else `weight`), exact;
+/// drawing coordinates from keys named `x` and `y`. The agents, source and
+/// target come from `agents_json` as for parse_dot, with the node ids.
+/// Errors name the file and the element (`name` edge K (a - b): ...).
+Graph_instance parse_graphml(std::istream& graphml, const std::string& name, std::string_view agents_json,
+                             const Graph_limits& limits = {});
+
 /// The instance in the JSON graph format (exact strings): parse_graph_json
 /// reads it back to the same instance.
 std::string to_json(const Graph_instance& instance, int indent = 2);

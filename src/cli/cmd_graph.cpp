@@ -20,13 +20,13 @@ Command add_graph(CLI::App& app) {
     Limits limits;
   };
   auto f = std::make_shared<Flags>();
-  CLI::App* sub = app.add_subcommand("graph", "Fast delivery on a graph file (JSON, or DIMACS with an agents file)");
-  sub->add_option("FILE", f->file, "Graph file (JSON graph, or DIMACS .gr), or - for standard input")->required();
-  sub->add_option("--format", f->format, "json | dimacs | dot | auto (dimacs for .gr, dot for .dot and .gv files)")
-      ->check(CLI::IsMember({"auto", "json", "dimacs", "dot"}))
+  CLI::App* sub = app.add_subcommand("graph", "Fast delivery on a graph file (JSON, or DIMACS, DOT, GraphML with an agents file)");
+  sub->add_option("FILE", f->file, "Graph file (JSON graph, DIMACS .gr, DOT, GraphML), or - for standard input")->required();
+  sub->add_option("--format", f->format, "json | dimacs | dot | graphml | auto (dimacs for .gr, dot for .dot and .gv, graphml for .graphml files)")
+      ->check(CLI::IsMember({"auto", "json", "dimacs", "dot", "graphml"}))
       ->capture_default_str();
   sub->add_option("--agents", f->agents,
-                  "DIMACS, DOT: the agents, source and target (a JSON file); FILE.jsonl (any format): one agent "
+                  "DIMACS, DOT, GraphML: the agents, source and target (a JSON file); FILE.jsonl (any format): one agent "
                   "set a line, one result line each");
   sub->add_option("--coordinates", f->coordinates, "DIMACS: node coordinates (.co file), for --svg");
   sub->add_flag("--nodes-only", f->nodes_only, "Hand over at nodes only (default: inside edges too)");
@@ -43,22 +43,27 @@ Command add_graph(CLI::App& app) {
                 const std::size_t k = std::char_traits<char>::length(e);
                 return p.size() > k && p.compare(p.size() - k, k, e) == 0;
               };
-              format = ends(".gr") ? "dimacs" : ends(".dot") || ends(".gv") ? "dot" : "json";
+              format = ends(".gr")                    ? "dimacs"
+                       : ends(".dot") || ends(".gv")  ? "dot"
+                       : ends(".graphml")             ? "graphml"
+                                                      : "json";
             }
             const bool lines = f->agents.size() > 6 && f->agents.compare(f->agents.size() - 6, 6, ".jsonl") == 0;
             Graph_instance g;
             if (format == "json") {
               if ((!f->agents.empty() && !lines) || !f->coordinates.empty())
-                throw Input_error("--agents, --coordinates: for --format dimacs only (a JSON graph holds its agents; "
+                throw Input_error("--agents, --coordinates: for a DIMACS, DOT or GraphML graph only (a JSON graph holds its agents; "
                                   "--agents FILE.jsonl gives it many agent sets)");
               g = parse_graph_json(read_input(f->file), !lines);
             } else if (lines) {
               std::ifstream file(f->file, std::ios::binary);
               if (!file) throw Input_error("FILE: cannot open '" + f->file + "'");
               // the graph alone (empty agents text): its agents come from the lines
-              g = format == "dot" ? parse_dot(file, f->file, "") : parse_dimacs(file, f->file, "");
+              g = format == "dot"       ? parse_dot(file, f->file, "")
+                  : format == "graphml" ? parse_graphml(file, f->file, "")
+                                        : parse_dimacs(file, f->file, "");
             } else {
-              if (f->agents.empty()) throw Input_error("--agents: required with a DIMACS or DOT graph");
+              if (f->agents.empty()) throw Input_error("--agents: required with a DIMACS, DOT or GraphML graph");
               if (f->file == "-") require_readable_stdin();
               std::ifstream file;
               if (f->file != "-") {
@@ -71,9 +76,11 @@ Command add_graph(CLI::App& app) {
                 co.open(f->coordinates, std::ios::binary);
                 if (!co) throw Input_error("--coordinates: cannot open '" + f->coordinates + "'");
               }
-              if (format == "dot") {
-                if (!f->coordinates.empty()) throw Input_error("--coordinates: DIMACS only (DOT nodes have pos)");
-                g = parse_dot(f->file == "-" ? std::cin : file, f->file, agents);
+              if (format == "dot" || format == "graphml") {
+                if (!f->coordinates.empty())
+                  throw Input_error("--coordinates: DIMACS only (DOT nodes have pos, GraphML nodes x and y)");
+                std::istream& in = f->file == "-" ? std::cin : file;
+                g = format == "dot" ? parse_dot(in, f->file, agents) : parse_graphml(in, f->file, agents);
               } else {
                 g = parse_dimacs(f->file == "-" ? std::cin : file, f->file, agents,
                                  f->coordinates.empty() ? nullptr : &co);

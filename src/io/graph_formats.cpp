@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// Graphviz DOT graphs through Boost.Graph's reader
-// (include/ponyx/graph_io.hpp). Every attribute is read as text, so edge
-// lengths stay exact (parse_rational); the agents come from a JSON file.
+// Graphviz DOT graphs through Boost.Graph's reader, GraphML through
+// Boost.PropertyTree's XML parser (include/ponyx/graph_io.hpp). Every
+// attribute is read as text, so edge lengths stay exact (parse_rational);
+// the agents come from a JSON file.
 #include <ponyx/error.hpp>
 #include <ponyx/graph_io.hpp>
 
@@ -11,8 +12,11 @@
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/graphviz.hpp>
 #include <boost/property_map/dynamic_property_map.hpp>
+#include <boost/property_tree/ptree.hpp>
+#include <boost/property_tree/xml_parser.hpp>
 
 #include <istream>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -34,9 +38,9 @@ using File_graph_undirected = boost::adjacency_list<boost::vecS, boost::vecS, bo
                                                     Vertex_attributes, Edge_attributes>;
 
 template <class G>
-boost::dynamic_properties properties(G& g, bool graphml) {
+boost::dynamic_properties properties(G& g) {
   boost::dynamic_properties dp(boost::ignore_other_properties);
-  if (!graphml) dp.property("node_id", boost::get(&Vertex_attributes::id, g));
+  dp.property("node_id", boost::get(&Vertex_attributes::id, g));
   dp.property("x", boost::get(&Vertex_attributes::x, g));
   dp.property("y", boost::get(&Vertex_attributes::y, g));
   dp.property("pos", boost::get(&Vertex_attributes::pos, g));
@@ -45,8 +49,8 @@ boost::dynamic_properties properties(G& g, bool graphml) {
   return dp;
 }
 
-// The instance from a graph read: node names (GraphML: the node ids, kept
-// by the reader as the vertex order; DOT: node_id), lengths, coordinates.
+// The instance from a graph read: node names (GraphML: the node ids; DOT:
+// node_id), lengths, coordinates.
 template <class G>
 Graph_instance to_instance(const G& g, const std::vector<std::string>& names, const std::string& name,
                            std::string_view agents_json, const Graph_limits& limits) {
@@ -94,14 +98,104 @@ template <class G>
 Graph_instance read_dot(const std::string& text, const std::string& name, std::string_view agents_json,
                         const Graph_limits& limits) {
   G g;
-  boost::dynamic_properties dp = properties(g, false);
+  boost::dynamic_properties dp = properties(g);
   if (!boost::read_graphviz(text, g, dp, "node_id")) throw Input_error(name + ": not a DOT graph");
   std::vector<std::string> names;
   for (std::size_t v = 0; v < boost::num_vertices(g); ++v) names.push_back(g[v].id);
   return to_instance(g, names, name, agents_json, limits);
 }
 
+// GraphML: <key id for attr.name> declarations, then the first <graph>.
+Graph_instance read_graphml(const std::string& text, const std::string& name, std::string_view agents_json,
+                            const Graph_limits& limits) {
+  namespace pt = boost::property_tree;
+  pt::ptree doc;
+  std::istringstream in(text);
+  try {
+    pt::read_xml(in, doc);
+  } catch (const pt::xml_parser_error& e) {
+    throw Input_error(name + ": line " + std::to_string(e.line()) + ": " +
+                      internal::escape_invalid_utf8(e.message()));
+  }
+  const auto root = doc.get_child_optional("graphml");
+  if (!root) throw Input_error(name + ": not GraphML (no <graphml> element)");
+  auto attribute = [](const pt::ptree& element, const char* key) {  // '/' paths: "attr.name" has a dot
+    return element.get<std::string>(pt::ptree::path_type(std::string("<xmlattr>/") + key, '/'), "");
+  };
+  auto text_of = [](const pt::ptree& data) {  // the element's text without surrounding blanks
+    const std::string& t = data.data();
+    const std::size_t b = t.find_first_not_of(" \t\r\n"), e = t.find_last_not_of(" \t\r\n");
+    return b == std::string::npos ? std::string() : t.substr(b, e - b + 1);
+  };
+  std::map<std::string, std::string> node_keys, edge_keys;  // key id -> attr.name
+  const pt::ptree* graph = nullptr;
+  for (const auto& [tag, child] : *root) {
+    if (tag == "key") {
+      const std::string domain = attribute(child, "for"), id = attribute(child, "id");
+      if (domain == "node" || domain == "all") node_keys[id] = attribute(child, "attr.name");
+      if (domain == "edge" || domain == "all") edge_keys[id] = attribute(child, "attr.name");
+    } else if (tag == "graph" && !graph) {
+      graph = &child;
+    }
+  }
+  if (!graph) throw Input_error(name + ": no <graph> element");
+  File_graph_undirected g;
+  std::vector<std::string> names;
+  std::map<std::string, std::size_t> index;
+  for (const auto& [tag, child] : *graph) {
+    if (tag != "node") continue;
+    const std::string id = attribute(child, "id");
+    const std::string field = name + " node " + std::to_string(names.size());
+    if (id.empty()) throw Input_error(field + ": no id");
+    if (!index.emplace(id, names.size()).second) throw Input_error(field + ": duplicate id '" + id + "'");
+    if (names.size() >= limits.max_nodes)
+      throw Input_error(name + ": more than " + std::to_string(limits.max_nodes) + " nodes");
+    names.push_back(id);
+    Vertex_attributes a;
+    a.id = id;
+    for (const auto& [dtag, data] : child) {
+      if (dtag != "data") continue;
+      const auto key = node_keys.find(attribute(data, "key"));
+      if (key == node_keys.end()) continue;
+      if (key->second == "x") a.x = text_of(data);
+      if (key->second == "y") a.y = text_of(data);
+    }
+    boost::add_vertex(a, g);
+  }
+  std::size_t i = 0;
+  for (const auto& [tag, child] : *graph) {
+    if (tag != "edge") continue;
+    const std::string source = attribute(child, "source"), target = attribute(child, "target");
+    const std::string field = name + " edge " + std::to_string(i) + " (" + source + " - " + target + ")";
+    const auto u = index.find(source), v = index.find(target);
+    if (u == index.end()) throw Input_error(field + ": unknown node '" + source + "'");
+    if (v == index.end()) throw Input_error(field + ": unknown node '" + target + "'");
+    if (i >= limits.max_edges) throw Input_error(name + ": more than " + std::to_string(limits.max_edges) + " edges");
+    Edge_attributes a;
+    for (const auto& [dtag, data] : child) {
+      if (dtag != "data") continue;
+      const auto key = edge_keys.find(attribute(data, "key"));
+      if (key == edge_keys.end()) continue;
+      if (key->second == "length") a.length = text_of(data);
+      if (key->second == "weight") a.weight = text_of(data);
+    }
+    boost::add_edge(u->second, v->second, a, g);
+    ++i;
+  }
+  return to_instance(g, names, name, agents_json, limits);
+}
+
 }  // namespace
+
+Graph_instance parse_graphml(std::istream& graphml, const std::string& name, std::string_view agents_json,
+                             const Graph_limits& limits) {
+  std::ostringstream ss;
+  ss << graphml.rdbuf();
+  if (graphml.bad()) throw Input_error("cannot read " + name);
+  const std::string text = ss.str();
+  if (text.size() > limits.max_bytes) throw Input_error(name + ": more than " + std::to_string(limits.max_bytes) + " bytes");
+  return read_graphml(text, name, agents_json, limits);
+}
 
 Graph_instance parse_dot(std::istream& dot, const std::string& name, std::string_view agents_json,
                          const Graph_limits& limits) {

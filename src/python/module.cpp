@@ -397,7 +397,9 @@ PYBIND11_MODULE(_ponyx, m) {
       } else {
         std::ifstream file(path, std::ios::binary);
         if (!file) throw Input_error("FILE: cannot open '" + path + "'");
-        g = format == "dot" ? parse_dot(file, path, agents) : parse_dimacs(file, path, agents);
+        g = format == "dot"       ? parse_dot(file, path, agents)
+            : format == "graphml" ? parse_graphml(file, path, agents)
+                                  : parse_dimacs(file, path, agents);
       }
       Graph_delivery_options o;
       o.inside_edges = !nodes_only;

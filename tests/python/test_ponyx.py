@@ -377,6 +377,12 @@ def test_graph_files_equal_the_cli(tmp_path):
                           ' {"id": "fast", "start": "y", "speed": 3}]}')
     g = ponyx.graph(dot, agents=dot_agents)
     assert g.delivery_time.lower == 1 and g.to_json() + "\n" == cli("graph", str(dot), "--agents", str(dot_agents)).stdout
+    gml = tmp_path / "p.graphml"
+    gml.write_text('<graphml><key id="d" for="edge" attr.name="length"/><graph><node id="s"/><node id="m"/>'
+                   '<node id="y"/><edge source="s" target="m"><data key="d">1</data></edge>'
+                   '<edge source="m" target="y"><data key="d">1</data></edge></graph></graphml>')
+    g = ponyx.graph(gml, agents=dot_agents)
+    assert g.delivery_time.lower == 1 and g.to_json() + "\n" == cli("graph", str(gml), "--agents", str(dot_agents)).stdout
     bad = tmp_path / "bad.gr"
     bad.write_text("p sp 3 2\na 1 2 1\na 2 9 1\n")
     with pytest.raises(ponyx.InputError, match="line 3: node 9 out of range"):

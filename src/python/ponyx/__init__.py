@@ -759,20 +759,21 @@ class GraphResult:
 def graph(path: Union[str, "os.PathLike[str]"], *, agents: Union[None, str, "os.PathLike[str]"] = None,
           format: str = "auto", nodes_only: bool = False) -> GraphResult:
     """Fast delivery on a graph file, like ``ponyx graph``: the JSON graph
-    format, or DIMACS ``.gr`` or Graphviz DOT (``.dot``, ``.gv``; or
-    ``format=``) with the ``agents`` file."""
+    format, or DIMACS ``.gr``, Graphviz DOT (``.dot``, ``.gv``) or GraphML
+    (``.graphml``; or ``format=``) with the ``agents`` file."""
     path = os.fspath(path)
-    if format not in ("auto", "json", "dimacs", "dot"):
-        raise InputError(f"--format: expected auto, json, dimacs or dot, got {format!r}")
+    if format not in ("auto", "json", "dimacs", "dot", "graphml"):
+        raise InputError(f"--format: expected auto, json, dimacs, dot or graphml, got {format!r}")
     if format == "auto":
-        format = "dimacs" if path.endswith(".gr") else "dot" if path.endswith((".dot", ".gv")) else "json"
+        format = ("dimacs" if path.endswith(".gr") else "dot" if path.endswith((".dot", ".gv"))
+                  else "graphml" if path.endswith(".graphml") else "json")
     if format == "json":
         if agents is not None:
-            raise InputError("--agents, --coordinates: for --format dimacs only (a JSON graph holds its agents)")
+            raise InputError("--agents, --coordinates: for a DIMACS, DOT or GraphML graph only (a JSON graph holds its agents)")
         compact, indented = _ponyx.graph(_instance_text(path, True), "", "", bool(nodes_only), "json")
     else:
         if agents is None:
-            raise InputError("--agents: required with a DIMACS or DOT graph")
+            raise InputError("--agents: required with a DIMACS, DOT or GraphML graph")
         text = _instance_text(os.fspath(agents), True)
         compact, indented = _ponyx.graph("", path, text, bool(nodes_only), format)
     d = json.loads(compact)
