@@ -249,6 +249,54 @@ TEST(Algebraic, RepeatedFactorWithHugeCoefficientsIsIsolated) {
   EXPECT_EQ(roots[1].compare(internal::Algebraic_real_1(CGAL::Gmpq(a))), CGAL::EQUAL);
 }
 
+// Enclosures of algebraic reals by interval Newton (bisection while P'
+// holds 0): each must contain the root, decided exactly by CGAL's
+// comparison, and be 2^-prec tight (relative below 1, absolute above, plus
+// the outward rounding of the ends to prec + 16 bits), also for roots
+// 10^-40 apart, near 10^-300 and near 10^300.
+TEST(Algebraic, EnclosuresHoldTheRootAndAreTight) {
+  using internal::Polynomial_1;
+  std::mt19937_64 g(1712);
+  std::uniform_int_distribution<int> coeff(-30, 30);
+  std::vector<Polynomial_1> polys;
+  for (int t = 0; t < 20; ++t) {
+    std::vector<CGAL::Gmpz> c;
+    for (int i = 0; i <= 3 + t % 6; ++i) c.emplace_back(coeff(g));
+    if (c.back() == 0) c.back() = 1;
+    polys.emplace_back(c.begin(), c.end());
+  }
+  CGAL::Gmpz big;
+  mpz_ui_pow_ui(big.mpz(), 10, 40);
+  const Polynomial_1 x2m2(CGAL::Gmpz(-2), CGAL::Gmpz(0), CGAL::Gmpz(1));  // x² − 2
+  // (x² − 2)(10^40 (x² − 2) − 1): roots √2 and √(2 + 10^-40), 3.5e-41 apart
+  polys.push_back(x2m2 * (x2m2 * Polynomial_1(big) - Polynomial_1(CGAL::Gmpz(1))));
+  CGAL::Gmpz tiny;
+  mpz_ui_pow_ui(tiny.mpz(), 10, 600);
+  polys.push_back(Polynomial_1(CGAL::Gmpz(-2), CGAL::Gmpz(0), tiny));  // ±√2 · 10^-300
+  polys.push_back(Polynomial_1(-2 * tiny, CGAL::Gmpz(0), CGAL::Gmpz(1)));  // ±√2 · 10^300
+  std::size_t checked = 0;
+  for (const Polynomial_1& P : polys) {
+    const Polynomial_1 sf = CGAL::Polynomial_traits_d<Polynomial_1>::Make_square_free()(P);
+    for (const auto& root : internal::real_roots(sf)) {
+      for (mpfr_prec_t prec : {64, 300, 2000}) {
+        const internal::Interval I = internal::enclosure(root, prec);
+        const Rational lo = I.lower(), hi = I.upper();
+        EXPECT_NE(root.compare(internal::to_bound(lo)), CGAL::SMALLER);
+        EXPECT_NE(root.compare(internal::to_bound(hi)), CGAL::LARGER);
+        const Rational magnitude = lo * hi > 0 ? (abs(lo) < abs(hi) ? abs(lo) : abs(hi)) : Rational(0);
+        Rational bound = magnitude > 1 ? Rational(1) : magnitude;
+        mpq_div_2exp(bound.get_mpq_t(), bound.get_mpq_t(), static_cast<mp_bitcnt_t>(prec));
+        // and the ends rounded outward to prec + 16 bits: 2^-(prec+15) |x| more at most
+        Rational rounding = magnitude * 2;
+        mpq_div_2exp(rounding.get_mpq_t(), rounding.get_mpq_t(), static_cast<mp_bitcnt_t>(prec + 15));
+        EXPECT_LE(hi - lo, bound + rounding) << prec;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GE(checked, 100u);
+}
+
 // FLINT's square-free parts, resultants and Descartes counts against
 // CGAL's generic polynomials (an independent implementation) on random
 // integer polynomials, products with repeated factors included.

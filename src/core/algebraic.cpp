@@ -171,15 +171,144 @@ std::vector<Algebraic_real_1> real_roots(const Polynomial_1& P) {
   return out;
 }
 
-Interval enclosure(const Algebraic_real_1& x, mpfr_prec_t prec) {
-  // Width at most 2^-prec |x| and at most 2^-prec: relative for |x| < 1 (an
-  // absolute width alone says nothing of a root near 1e-1000, whatever the
-  // precision), absolute beyond. x = 0 is returned exactly.
+namespace {
+// CGAL's refinement: one bisection a bit, in rationals.
+Interval enclosure_by_bisection(const Algebraic_real_1& x, mpfr_prec_t prec) {
   AK ak;
   auto bounds = ak.approximate_relative_1_object()(x, static_cast<int>(prec));
   const auto magnitude = (CGAL::min)(CGAL::abs(bounds.first), CGAL::abs(bounds.second));
   if (magnitude >= 1) bounds = ak.approximate_absolute_1_object()(x, static_cast<int>(prec));
   return Interval(to_rational(bounds.first), to_rational(bounds.second), prec + 16);
+}
+
+// P (with c = P's coefficients, d = 1) or P' (d = 0: coefficients i c_i)
+// over X by Horner in MPFI: an enclosure of the range.
+void horner(mpfi_ptr out, const Polynomial_1& P, bool derivative, mpfi_srcptr X) {
+  const int n = P.degree();
+  mpz_t c;
+  mpz_init(c);
+  mpfi_set_ui(out, 0);
+  for (int i = n; i >= (derivative ? 1 : 0); --i) {
+    mpfi_mul(out, out, X);
+    if (derivative)
+      mpz_mul_si(c, P[i].mpz(), i);
+    else
+      mpz_set(c, P[i].mpz());
+    mpfi_add_z(out, out, c);
+  }
+  mpz_clear(c);
+}
+
+// The exact sign of P at the rational m (FLINT's evaluation).
+int sign_at(const Zpoly& P, const Rational& m) {
+  fmpq_t a, v;
+  fmpq_init(a);
+  fmpq_init(v);
+  fmpq_set_mpq(a, m.get_mpq_t());
+  fmpz_poly_evaluate_fmpq(v, P.get(), a);
+  const int s = fmpq_sgn(v);
+  fmpq_clear(a);
+  fmpq_clear(v);
+  return s;
+}
+}  // namespace
+
+Interval enclosure(const Algebraic_real_1& x, mpfr_prec_t prec) {
+  // Width at most 2^-prec |x| and at most 2^-prec: relative for |x| < 1 (an
+  // absolute width alone says nothing of a root near 1e-1000, whatever the
+  // precision), absolute beyond; then the ends are rounded outward to
+  // prec + 16 bits (2^-(prec+15) |x| more at most). Rationals are exact.
+  if (x.is_rational()) {
+    const Rational q = to_rational(x.rational());
+    return Interval(q, q, prec + 16);
+  }
+  // Interval Newton from the isolating interval X = (lo, hi) of a simple root
+  // of the square-free P: X ∩ (m − P(m)/P'(X)) keeps the root (mean value
+  // theorem) and shrinks quadratically once P' stays away from 0 on X;
+  // while P'(X) holds 0, X is bisected by the exact sign of P at its midpoint.
+  const Polynomial_1& P = x.polynomial();
+  const int sign_low = x.sign_at_low();
+  if (sign_low == 0) return enclosure_by_bisection(x, prec);
+  const Zpoly Pz = to_zpoly(P);
+  mpfr_prec_t wp = prec + 64;
+  Interval X(to_rational(x.low()), to_rational(x.high()), wp);
+  mpfr_t m, w, mag;
+  mpfr_inits2(wp, m, w, mag, static_cast<mpfr_ptr>(nullptr));
+  mpfi_t D, Pm, N;
+  mpfi_init2(D, wp);
+  mpfi_init2(Pm, wp);
+  mpfi_init2(N, wp);
+  bool done = false;
+  for (int step = 0; step < 100000 && !done; ++step) {
+    // target: width <= 2^-prec · min(1, |x|), 0 outside X
+    mpfi_diam_abs(w, X.get());
+    if (!mpfi_has_zero(X.get())) {
+      mpfi_mig(mag, X.get());  // the least |x| over X
+      if (mpfr_cmp_ui(mag, 1) > 0) mpfr_set_ui(mag, 1, MPFR_RNDN);
+      mpfr_mul_2si(mag, mag, -static_cast<long>(prec), MPFR_RNDZ);
+      if (mpfr_cmp(w, mag) <= 0) {
+        done = true;
+        break;
+      }
+    }
+    horner(D, P, true, X.get());
+    mpfi_mid(m, X.get());
+    const bool inside = mpfr_cmp(m, &X.get()->left) > 0 && mpfr_cmp(m, &X.get()->right) < 0;
+    if (mpfi_has_zero(D) && inside) {  // bisect: X ∩ [lo, m] or [m, hi] by the sign of P(m)
+      Interval point(wp);
+      mpfi_set_fr(point.get(), m);  // exact: the same precision
+      const Rational mq = point.lower();
+      const int s = sign_at(Pz, mq);
+      if (s == 0) {  // x = m, a rational root found exactly
+        mpfi_interv_fr(X.get(), m, m);
+        done = true;
+        break;
+      }
+      if (s == sign_low)
+        mpfi_interv_fr(X.get(), m, &X.get()->right);
+      else
+        mpfi_interv_fr(X.get(), &X.get()->left, m);
+      continue;
+    }
+    mpfi_set_fr(N, m);
+    horner(Pm, P, false, N);
+    mpfi_div(Pm, Pm, D);  // D holding 0 (ends neighbours): N unbounded, X kept
+    mpfi_fr_sub(N, m, Pm);
+    mpfr_t before;
+    mpfr_init2(before, wp);
+    mpfr_set(before, w, MPFR_RNDN);
+    mpfi_intersect(X.get(), X.get(), N);
+    if (mpfi_is_empty(X.get())) {  // cannot happen: the root lies in both
+      mpfr_clear(before);
+      break;
+    }
+    mpfi_diam_abs(w, X.get());
+    mpfr_mul_2si(before, before, -1, MPFR_RNDN);
+    // less than halved (rounding dominates), or the ends are neighbours
+    const bool stalled = mpfr_cmp(w, before) > 0 || !inside;
+    mpfr_clear(before);
+    if (stalled) {
+      if (wp > 64 * (prec + 64) + 100000) break;
+      wp *= 2;  // more working precision, the same (exact) ends
+      Interval wider(wp);
+      mpfi_set(wider.get(), X.get());
+      X = wider;
+      mpfr_set_prec(m, wp);
+      mpfr_set_prec(w, wp);
+      mpfr_set_prec(mag, wp);
+      mpfi_set_prec(D, wp);
+      mpfi_set_prec(Pm, wp);
+      mpfi_set_prec(N, wp);
+    }
+  }
+  mpfr_clears(m, w, mag, static_cast<mpfr_ptr>(nullptr));
+  mpfi_clear(D);
+  mpfi_clear(Pm);
+  mpfi_clear(N);
+  if (!done) return enclosure_by_bisection(x, prec);
+  Interval out(prec + 16);
+  mpfi_set(out.get(), X.get());  // outward to prec + 16 bits
+  return out;
 }
 
 namespace {

@@ -102,7 +102,10 @@ std::optional<Polynomial_1> factor_isolating(const Polynomial_1& P, const Ration
 /// The root of P that `enclose` encloses (refined until unique).
 Algebraic_real_1 identify_root(const Polynomial_1& P, const Enclosure_fn& enclose);
 
-/// Interval hull of an algebraic real, refined to about `prec` bits (relative).
+/// Interval hull of an algebraic real, of width at most 2^-prec min(1, |x|)
+/// before its ends are rounded outward to prec + 16 bits; by interval Newton
+/// from x's isolating interval (bisection while P' holds 0 there), CGAL's
+/// bisection where that stalls.
 Interval enclosure(const Algebraic_real_1& x, mpfr_prec_t prec);
 
 }  // namespace ponyx::internal
