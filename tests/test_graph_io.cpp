@@ -228,6 +228,14 @@ TEST(GraphIo, DotGraphsGiveTheSameTimes) {
   EXPECT_EQ(message("graph { a -- ", ab).rfind("x.dot: ", 0), 0u);
   EXPECT_EQ(message("graph { a -- b [length=1] }", R"({"source": "a", "target": "c", "agents": [{"start": "a", "speed": 1}]})"),
             "target: unknown node 'c'");
+  // Subgraphs or HTML strings nested 10^5 deep overflowed the reader's stack.
+  EXPECT_EQ(message("graph { " + std::string(100000, '{') + " a -- b }", ab),
+            "x.dot: subgraphs and attribute lists nested deeper than 64 levels");
+  EXPECT_EQ(message("graph { a -- b [length=1, label=" + std::string(100000, '<') + "] }", ab),
+            "x.dot: HTML strings nested deeper than 64 levels");
+  // braces inside strings and comments do not count
+  EXPECT_EQ(message("graph { /* {{{{ */ a -- b [length=1, label=\"" + std::string(100, '{') + "\"] // {{\n }", ab),
+            "no error");
 }
 
 // The same random graphs written as GraphML here (lengths and coordinates
@@ -303,6 +311,14 @@ TEST(GraphIo, GraphmlGraphsGiveTheSameTimes) {
   EXPECT_EQ(message("<gexf/>", ab), "x.graphml: not GraphML (no <graphml> element)");
   EXPECT_EQ(message("<graphml/>", ab), "x.graphml: no <graph> element");
   EXPECT_EQ(message(doc(""), ab), "x.graphml: no nodes");
+  // Nesting 10^5 deep overflowed the XML parser's stack: refused first.
+  std::string deep;
+  for (int i = 0; i < 100000; ++i) deep += "<g>";
+  EXPECT_EQ(message("<graphml>" + deep, ab), "x.graphml: XML elements nested deeper than 64 levels");
+  // self-closing elements, comments, CDATA and quoted '>' do not nest
+  std::string flat = "<graphml><!-- <a><b> --><graph>";
+  for (int i = 0; i < 200; ++i) flat += R"(<node id="n)" + std::to_string(i) + R"(" note="a>b"/><![CDATA[<x>]]>)";
+  EXPECT_EQ(message(flat + "</graph></graphml>", ab), "agents[0].start: unknown node 'a'");  // parsed to the end
 }
 
 TEST(GraphIo, InsideEdgeHandoverIsNamedWithItsOffset) {

@@ -105,6 +105,77 @@ Graph_instance read_dot(const std::string& text, const std::string& name, std::s
   return to_instance(g, names, name, agents_json, limits);
 }
 
+// The parsers recurse once per nesting level (elements; subgraphs and
+// HTML strings): a file nested 10^5 deep would overflow the stack. These
+// scans refuse more than max_nesting levels first, in one pass.
+constexpr int max_nesting = 64;
+std::string too_deep(const std::string& name, const char* what) {
+  return name + ": " + what + " nested deeper than " + std::to_string(max_nesting) + " levels";
+}
+
+void check_xml_nesting(const std::string& t, const std::string& name) {
+  int depth = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] != '<') continue;
+    auto skip_to = [&](const char* end) {  // past the next `end`, or to the end
+      const std::size_t k = t.find(end, i);
+      i = k == std::string::npos ? t.size() : k + std::char_traits<char>::length(end) - 1;
+    };
+    if (t.compare(i, 4, "<!--") == 0) { skip_to("-->"); continue; }
+    if (t.compare(i, 9, "<![CDATA[") == 0) { skip_to("]]>"); continue; }
+    if (t.compare(i, 2, "<?") == 0) { skip_to("?>"); continue; }
+    if (t.compare(i, 2, "<!") == 0) { skip_to(">"); continue; }
+    const bool closing = i + 1 < t.size() && t[i + 1] == '/';
+    // to the tag's '>' outside quoted attribute values
+    char quote = 0, last = 0;
+    std::size_t k = i + 1;
+    for (; k < t.size(); ++k) {
+      const char c = t[k];
+      if (quote) {
+        if (c == quote) quote = 0;
+      } else if (c == '"' || c == '\'') {
+        quote = c;
+      } else if (c == '>') {
+        break;
+      } else if (c != ' ' && c != '\t' && c != '\r' && c != '\n') {
+        last = c;
+      }
+    }
+    i = k;
+    if (closing)
+      --depth;
+    else if (last != '/' && ++depth > max_nesting)
+      throw Input_error(too_deep(name, "XML elements"));
+  }
+}
+
+void check_dot_nesting(const std::string& t, const std::string& name) {
+  int braces = 0, angles = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const char c = t[i];
+    if (angles > 0) {  // an HTML string <...>, which nests its brackets
+      if (c == '<' && ++angles > max_nesting) throw Input_error(too_deep(name, "HTML strings"));
+      if (c == '>') --angles;
+      continue;
+    }
+    if (c == '"') {  // a quoted string, with \" escapes
+      for (++i; i < t.size() && t[i] != '"'; ++i)
+        if (t[i] == '\\') ++i;
+    } else if (c == '/' && i + 1 < t.size() && t[i + 1] == '/') {
+      while (i < t.size() && t[i] != '\n') ++i;
+    } else if (c == '/' && i + 1 < t.size() && t[i + 1] == '*') {
+      const std::size_t k = t.find("*/", i + 2);
+      i = k == std::string::npos ? t.size() : k + 1;
+    } else if (c == '{' || c == '[') {
+      if (++braces > max_nesting) throw Input_error(too_deep(name, "subgraphs and attribute lists"));
+    } else if (c == '}' || c == ']') {
+      --braces;
+    } else if (c == '<') {
+      angles = 1;
+    }
+  }
+}
+
 // GraphML: <key id for attr.name> declarations, then the first <graph>.
 Graph_instance read_graphml(const std::string& text, const std::string& name, std::string_view agents_json,
                             const Graph_limits& limits) {
@@ -194,6 +265,7 @@ Graph_instance parse_graphml(std::istream& graphml, const std::string& name, std
   if (graphml.bad()) throw Input_error("cannot read " + name);
   const std::string text = ss.str();
   if (text.size() > limits.max_bytes) throw Input_error(name + ": more than " + std::to_string(limits.max_bytes) + " bytes");
+  check_xml_nesting(text, name);
   return read_graphml(text, name, agents_json, limits);
 }
 
@@ -204,6 +276,7 @@ Graph_instance parse_dot(std::istream& dot, const std::string& name, std::string
   if (dot.bad()) throw Input_error("cannot read " + name);
   const std::string text = ss.str();
   if (text.size() > limits.max_bytes) throw Input_error(name + ": more than " + std::to_string(limits.max_bytes) + " bytes");
+  check_dot_nesting(text, name);
   try {
     try {
       return read_dot<File_graph_undirected>(text, name, agents_json, limits);
