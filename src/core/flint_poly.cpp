@@ -67,6 +67,17 @@ ulong resultant_mod(const nmod_poly_t a, const nmod_poly_t b, const nmod_t& mod)
 
 }  // namespace
 
+namespace {
+struct Release_flint_caches {
+  ~Release_flint_caches() { flint_cleanup(); }
+};
+}  // namespace
+
+void flint_release_at_thread_exit() {
+  static thread_local Release_flint_caches release;
+  (void)release;
+}
+
 bool flint_proved_square_free(const Zpoly& P) {
   static const ulong primes[2] = {n_nextprime(UWORD(1) << 62, 1), n_nextprime(UWORD(3) << 61, 1)};
   const slong n = P.degree();

@@ -16,15 +16,25 @@
 
 namespace ponyx::internal {
 
+/// Makes FLINT's per-thread caches (of GMP integers) freed when the calling
+/// thread ends: worker threads would leak them otherwise. Every Zpoly and
+/// Qpoly calls it; it costs a thread-local check after the first call.
+void flint_release_at_thread_exit();
+
 /// An owned fmpz_poly_t (integer polynomial, ascending powers).
 class Zpoly {
  public:
-  Zpoly() { fmpz_poly_init(p_); }
+  Zpoly() {
+    flint_release_at_thread_exit();
+    fmpz_poly_init(p_);
+  }
   Zpoly(const Zpoly& o) {
+    flint_release_at_thread_exit();
     fmpz_poly_init(p_);
     fmpz_poly_set(p_, o.p_);
   }
   Zpoly(Zpoly&& o) noexcept {
+    flint_release_at_thread_exit();
     fmpz_poly_init(p_);
     fmpz_poly_swap(p_, o.p_);
   }
@@ -46,12 +56,17 @@ class Zpoly {
 /// common denominator).
 class Qpoly {
  public:
-  Qpoly() { fmpq_poly_init(p_); }
+  Qpoly() {
+    flint_release_at_thread_exit();
+    fmpq_poly_init(p_);
+  }
   Qpoly(const Qpoly& o) {
+    flint_release_at_thread_exit();
     fmpq_poly_init(p_);
     fmpq_poly_set(p_, o.p_);
   }
   Qpoly(Qpoly&& o) noexcept {
+    flint_release_at_thread_exit();
     fmpq_poly_init(p_);
     fmpq_poly_swap(p_, o.p_);
   }
