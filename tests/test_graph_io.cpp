@@ -307,7 +307,8 @@ TEST(GraphIo, GraphmlGraphsGiveTheSameTimes) {
   EXPECT_EQ(message(doc(R"(<node id="a"/><node id="a"/>)"), ab), "x.graphml node 1: duplicate id 'a'");
   EXPECT_EQ(message(doc(R"(<node id="a"/><edge source="a" target="c"/>)"), ab), "x.graphml edge 0 (a - c): unknown node 'c'");
   EXPECT_EQ(message(doc(R"(<node/>)"), ab), "x.graphml node 0: no id");
-  EXPECT_EQ(message("<graphml><graph><node id=", ab).rfind("x.graphml: line ", 0), 0u);
+  EXPECT_EQ(message("<graphml><graph><node id=", ab), "x.graphml: <node> is not closed");
+  EXPECT_EQ(message("<graphml><graph><node id=\"a\" <//></graph></graphml>", ab).rfind("x.graphml: line ", 0), 0u);
   EXPECT_EQ(message("<gexf/>", ab), "x.graphml: not GraphML (no <graphml> element)");
   EXPECT_EQ(message("<graphml/>", ab), "x.graphml: no <graph> element");
   EXPECT_EQ(message(doc(""), ab), "x.graphml: no nodes");
@@ -319,6 +320,19 @@ TEST(GraphIo, GraphmlGraphsGiveTheSameTimes) {
   std::string flat = "<graphml><!-- <a><b> --><graph>";
   for (int i = 0; i < 200; ++i) flat += R"(<node id="n)" + std::to_string(i) + R"(" note="a>b"/><![CDATA[<x>]]>)";
   EXPECT_EQ(message(flat + "</graph></graphml>", ab), "agents[0].start: unknown node 'a'");  // parsed to the end
+  // what the adversarial review found: a DTD hid tags from the nesting scan
+  // (a crash), keys and values given twice, names that are not UTF-8
+  EXPECT_EQ(message("<!DOCTYPE g [ <!ENTITY e \"</a></a>\"> ]><graphml>" + deep, ab),
+            "x.graphml: DTD declarations (<!DOCTYPE>, <!ENTITY>) are not supported");
+  EXPECT_EQ(message("<graphml></a></a>" + deep, ab), "x.graphml: </a> closes <graphml>");
+  EXPECT_EQ(message("</graphml>", ab), "x.graphml: a closing tag without its opening tag");
+  EXPECT_EQ(message("<graphml/><graphml/>", ab), "x.graphml: more than one root element");
+  EXPECT_EQ(message("<graphml>" + key + key + "<graph><node id=\"a\"/></graph></graphml>", ab),
+            "x.graphml: duplicate <key> id 'w'");
+  EXPECT_EQ(message(doc(R"(<node id="a"/><node id="b"/><edge source="a" target="b"><data key="w">1</data><data key="w">7</data></edge>)"), ab),
+            "x.graphml edge 0 (a - b): two values for 'weight'");
+  EXPECT_EQ(message(doc("<node id=\"a\xff\"/><node id=\"b\"/>"), ab),
+            "x.graphml node 0 ('a\\xff'): the name is not valid UTF-8");
 }
 
 TEST(GraphIo, InsideEdgeHandoverIsNamedWithItsOffset) {

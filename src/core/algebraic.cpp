@@ -347,6 +347,8 @@ Rational simplest_between(Rational lo, Rational hi) {
   return x;
 }
 
+Rational to_rational_coefficient(const CGAL::Gmpz& c) { return Rational(Integer(c.mpz())); }
+
 bool vanishes_at(const Polynomial_1& P, const Rational& x) {
   // A root p/q in lowest terms of an integer polynomial has q | lc(P).
   if (P.degree() >= 1 && !mpz_divisible_p(P[P.degree()].mpz(), x.get_den().get_mpz_t())) return false;
@@ -412,6 +414,9 @@ Certified_number certify(const Enclosure_fn& enclose, int bits, const Polynomial
         if (n == Isolation::none)
           throw Internal_error("enclosure holds no root of the defining polynomial");
         if (n == Isolation::one) {
+          if (P->degree() == 1)  // c1 x + c0: the value is −c0/c1
+            return Certified_number::from_rational(-to_rational_coefficient((*P)[0]) /
+                                                   to_rational_coefficient((*P)[1]));
           // A rational root is reported exactly when the simplest rational of
           // the isolating interval is a root (a proof: P(r) = 0, r isolated).
           // This also settles values that are exactly 0.
@@ -434,6 +439,10 @@ Certified_number certify(const Enclosure_fn& enclose, int bits, const Polynomial
 
 void describe_isolated(Certified_number& c, const Polynomial_1& P, int bits) {
   if (c.lower == c.upper) return;  // exact already: no description
+  if (P.degree() == 1) {  // c1 x + c0: the value is −c0/c1
+    c = Certified_number::from_rational(-to_rational_coefficient(P[0]) / to_rational_coefficient(P[1]));
+    return;
+  }
   if (bits <= 4096) {  // as certify(): a rational root is reported exactly
     Rational r = simplest_between(c.lower, c.upper);
     if (vanishes_at(P, r)) {

@@ -58,6 +58,10 @@ Graph_instance to_instance(const G& g, const std::vector<std::string>& names, co
   const std::size_t n = boost::num_vertices(g);
   if (n == 0) throw Input_error(name + ": no nodes");
   if (n > limits.max_nodes) throw Input_error(name + ": more than " + std::to_string(limits.max_nodes) + " nodes");
+  for (std::size_t v = 0; v < n; ++v)
+    if (internal::escape_invalid_utf8(names[v]) != names[v])
+      throw Input_error(name + " node " + std::to_string(v) + " ('" + internal::escape_invalid_utf8(names[v]) +
+                        "'): the name is not valid UTF-8");
   out.node_ids = names;
   bool any = false;
   out.coordinates.assign(n, std::nullopt);
@@ -113,8 +117,11 @@ std::string too_deep(const std::string& name, const char* what) {
   return name + ": " + what + " nested deeper than " + std::to_string(max_nesting) + " levels";
 }
 
+// Also the well-formedness the XML parser leaves unchecked: closing tags
+// match their opening tags, one root element, none left open.
 void check_xml_nesting(const std::string& t, const std::string& name) {
-  int depth = 0;
+  std::vector<std::string> open;  // at most max_nesting names
+  bool had_root = false;
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (t[i] != '<') continue;
     auto skip_to = [&](const char* end) {  // past the next `end`, or to the end
@@ -124,11 +131,17 @@ void check_xml_nesting(const std::string& t, const std::string& name) {
     if (t.compare(i, 4, "<!--") == 0) { skip_to("-->"); continue; }
     if (t.compare(i, 9, "<![CDATA[") == 0) { skip_to("]]>"); continue; }
     if (t.compare(i, 2, "<?") == 0) { skip_to("?>"); continue; }
-    if (t.compare(i, 2, "<!") == 0) { skip_to(">"); continue; }
+    if (t.compare(i, 2, "<!") == 0)  // a DTD could hide tags from this scan
+      throw Input_error(name + ": DTD declarations (<!DOCTYPE>, <!ENTITY>) are not supported");
     const bool closing = i + 1 < t.size() && t[i + 1] == '/';
+    std::size_t k = i + (closing ? 2 : 1);
+    const std::size_t name_start = k;
+    while (k < t.size() && t[k] != '>' && t[k] != '/' && t[k] != ' ' && t[k] != '\t' && t[k] != '\r' &&
+           t[k] != '\n')
+      ++k;
+    const std::string tag = t.substr(name_start, k - name_start);
     // to the tag's '>' outside quoted attribute values
     char quote = 0, last = 0;
-    std::size_t k = i + 1;
     for (; k < t.size(); ++k) {
       const char c = t[k];
       if (quote) {
@@ -142,11 +155,23 @@ void check_xml_nesting(const std::string& t, const std::string& name) {
       }
     }
     i = k;
-    if (closing)
-      --depth;
-    else if (last != '/' && ++depth > max_nesting)
-      throw Input_error(too_deep(name, "XML elements"));
+    if (closing) {
+      if (open.empty()) throw Input_error(name + ": a closing tag without its opening tag");
+      if (open.back() != tag)
+        throw Input_error(name + ": </" + internal::escape_invalid_utf8(tag) + "> closes <" +
+                          internal::escape_invalid_utf8(open.back()) + ">");
+      open.pop_back();
+      continue;
+    }
+    if (open.empty()) {
+      if (had_root) throw Input_error(name + ": more than one root element");
+      had_root = true;
+    }
+    if (last == '/') continue;  // self-closing
+    if (open.size() >= static_cast<std::size_t>(max_nesting)) throw Input_error(too_deep(name, "XML elements"));
+    open.push_back(tag);
   }
+  if (!open.empty()) throw Input_error(name + ": <" + internal::escape_invalid_utf8(open.back()) + "> is not closed");
 }
 
 void check_dot_nesting(const std::string& t, const std::string& name) {
@@ -203,6 +228,7 @@ Graph_instance read_graphml(const std::string& text, const std::string& name, st
   for (const auto& [tag, child] : *root) {
     if (tag == "key") {
       const std::string domain = attribute(child, "for"), id = attribute(child, "id");
+      if (node_keys.count(id) || edge_keys.count(id)) throw Input_error(name + ": duplicate <key> id '" + id + "'");
       if (domain == "node" || domain == "all") node_keys[id] = attribute(child, "attr.name");
       if (domain == "edge" || domain == "all") edge_keys[id] = attribute(child, "attr.name");
     } else if (tag == "graph" && !graph) {
@@ -228,8 +254,10 @@ Graph_instance read_graphml(const std::string& text, const std::string& name, st
       if (dtag != "data") continue;
       const auto key = node_keys.find(attribute(data, "key"));
       if (key == node_keys.end()) continue;
-      if (key->second == "x") a.x = text_of(data);
-      if (key->second == "y") a.y = text_of(data);
+      std::string* slot = key->second == "x" ? &a.x : key->second == "y" ? &a.y : nullptr;
+      if (!slot) continue;
+      if (!slot->empty()) throw Input_error(field + ": two values for '" + key->second + "'");
+      *slot = text_of(data);
     }
     boost::add_vertex(a, g);
   }
@@ -247,8 +275,10 @@ Graph_instance read_graphml(const std::string& text, const std::string& name, st
       if (dtag != "data") continue;
       const auto key = edge_keys.find(attribute(data, "key"));
       if (key == edge_keys.end()) continue;
-      if (key->second == "length") a.length = text_of(data);
-      if (key->second == "weight") a.weight = text_of(data);
+      std::string* slot = key->second == "length" ? &a.length : key->second == "weight" ? &a.weight : nullptr;
+      if (!slot) continue;
+      if (!slot->empty()) throw Input_error(field + ": two values for '" + key->second + "'");
+      *slot = text_of(data);
     }
     boost::add_edge(u->second, v->second, a, g);
     ++i;
