@@ -152,6 +152,28 @@ std::string agents_file(const Graph_instance& g) {
   return nlohmann::json{{"agents", as}, {"source", g.source + 1}, {"target", g.target + 1}}.dump();
 }
 
+// The agents file of a DOT or GraphML instance (the nodes' names).
+std::string agents_file_by_name(const Graph_instance& g) {
+  nlohmann::json as = nlohmann::json::array();
+  for (const Graph_agent& a : g.agents)
+    as.push_back({{"id", a.id}, {"start", g.node_ids[a.start]}, {"speed", to_exact_string(a.speed)},
+                  {"release", to_exact_string(a.release)}});
+  return nlohmann::json{{"agents", as}, {"source", g.node_ids[g.source]}, {"target", g.node_ids[g.target]}}.dump();
+}
+
+// What `parse` (parse_dot, parse_graphml) says of `text`: its Input_error
+// message, or "no error".
+template <class Parse>
+std::string message_of(Parse parse, const std::string& file, const std::string& text, const std::string& agents) {
+  std::istringstream in(text);
+  try {
+    parse(in, file, agents, Graph_limits{});
+  } catch (const Input_error& e) {
+    return std::string(e.what());
+  }
+  return std::string("no error");
+}
+
 TEST(GraphIo, RoundTripsAndReplaysOnRandomGraphs) {
   std::mt19937_64 rng(2027);
   for (int trial = 0; trial < 400; ++trial) {
@@ -195,12 +217,7 @@ TEST(GraphIo, DotGraphsGiveTheSameTimes) {
       dot += "  \"" + g.node_ids[e.u] + "\" " + (directed ? "->" : "--") + " \"" + g.node_ids[e.v] +
              "\" [length=\"" + to_exact_string(e.length) + "\"];\n";
     dot += "}\n";
-    nlohmann::json as = nlohmann::json::array();
-    for (const Graph_agent& a : g.agents)
-      as.push_back({{"id", a.id}, {"start", g.node_ids[a.start]}, {"speed", to_exact_string(a.speed)},
-                    {"release", to_exact_string(a.release)}});
-    const std::string agents =
-        nlohmann::json{{"agents", as}, {"source", g.node_ids[g.source]}, {"target", g.node_ids[g.target]}}.dump();
+    const std::string agents = agents_file_by_name(g);
     std::istringstream in(dot);
     const Graph_instance d = parse_dot(in, "t.dot", agents);
     ASSERT_EQ(d.edges.size(), g.edges.size()) << dot;
@@ -212,13 +229,7 @@ TEST(GraphIo, DotGraphsGiveTheSameTimes) {
     }
   }
   const auto message = [](const std::string& dot, const std::string& agents) {
-    std::istringstream in(dot);
-    try {
-      parse_dot(in, "x.dot", agents);
-    } catch (const Input_error& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return message_of(parse_dot, "x.dot", dot, agents);
   };
   const std::string ab = R"({"source": "a", "target": "b", "agents": [{"start": "a", "speed": 1}]})";
   EXPECT_EQ(message("graph { a -- b [length=\"3/2\"] }", ab), "no error");
@@ -264,12 +275,7 @@ TEST(GraphIo, GraphmlGraphsGiveTheSameTimes) {
       xml += "    <edge source=\"" + xml_escape(g.node_ids[e.u]) + "\" target=\"" + xml_escape(g.node_ids[e.v]) +
              "\"><data key=\"len\">" + to_exact_string(e.length) + "</data></edge>\n";
     xml += "  </graph>\n</graphml>\n";
-    nlohmann::json as = nlohmann::json::array();
-    for (const Graph_agent& a : g.agents)
-      as.push_back({{"id", a.id}, {"start", g.node_ids[a.start]}, {"speed", to_exact_string(a.speed)},
-                    {"release", to_exact_string(a.release)}});
-    const std::string agents =
-        nlohmann::json{{"agents", as}, {"source", g.node_ids[g.source]}, {"target", g.node_ids[g.target]}}.dump();
+    const std::string agents = agents_file_by_name(g);
     std::istringstream in(xml);
     const Graph_instance d = parse_graphml(in, "t.graphml", agents);
     ASSERT_EQ(d.node_ids, g.node_ids);
@@ -287,13 +293,7 @@ TEST(GraphIo, GraphmlGraphsGiveTheSameTimes) {
     }
   }
   const auto message = [](const std::string& xml, const std::string& agents) {
-    std::istringstream in(xml);
-    try {
-      parse_graphml(in, "x.graphml", agents);
-    } catch (const Input_error& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return message_of(parse_graphml, "x.graphml", xml, agents);
   };
   const std::string ab = R"({"source": "a", "target": "b", "agents": [{"start": "a", "speed": 1}]})";
   const std::string key = R"(<key id="w" for="edge" attr.name="weight"/>)";

@@ -39,11 +39,9 @@ Polynomial_1 to_cgal(const Zpoly& z);
 Polynomial_1 to_integer_polynomial(const Zpoly& P) {
   Zpoly z = P;
   if (!z.is_zero()) {  // the content is positive: the signs stay
-    fmpz_t g;
-    fmpz_init(g);
-    fmpz_poly_content(g, z.get());
-    fmpz_poly_scalar_divexact_fmpz(z.get(), z.get(), g);
-    fmpz_clear(g);
+    Fmpz g;
+    fmpz_poly_content(g.get(), z.get());
+    fmpz_poly_scalar_divexact_fmpz(z.get(), z.get(), g.get());
   }
   return to_cgal(z);
 }
@@ -55,9 +53,10 @@ Polynomial_1 to_integer_polynomial(const Qpoly& P) {
 }
 
 Polynomial_2 to_integer_bivariate(const std::vector<Qpoly>& by_x) {
-  fmpz_t l, c;
-  fmpz_init_set_ui(l, 1);
-  fmpz_init(c);
+  Fmpz lf, cf;
+  fmpz* l = lf.get();
+  fmpz* c = cf.get();
+  fmpz_one(l);
   slong ns = 0;
   for (const Qpoly& p : by_x) {
     fmpz_lcm(l, l, fmpq_poly_denref(p.get()));
@@ -84,8 +83,6 @@ Polynomial_2 to_integer_bivariate(const std::vector<Qpoly>& by_x) {
     outer.emplace_back(inner.begin(), inner.end());
   }
   mpz_clear(t);
-  fmpz_clear(l);
-  fmpz_clear(c);
   if (outer.empty()) outer.emplace_back(0);
   return Polynomial_2(outer.begin(), outer.end());
 }
@@ -181,8 +178,8 @@ Interval enclosure_by_bisection(const Algebraic_real_1& x, mpfr_prec_t prec) {
   return Interval(to_rational(bounds.first), to_rational(bounds.second), prec + 16);
 }
 
-// P (with c = P's coefficients, d = 1) or P' (d = 0: coefficients i c_i)
-// over X by Horner in MPFI: an enclosure of the range.
+// P, or P' (coefficients i c_i) when `derivative`, over X by Horner in
+// MPFI: an enclosure of the range.
 void horner(mpfi_ptr out, const Polynomial_1& P, bool derivative, mpfi_srcptr X) {
   const int n = P.degree();
   mpz_t c;
@@ -229,11 +226,11 @@ Interval enclosure(const Algebraic_real_1& x, mpfr_prec_t prec) {
   const Polynomial_1& P = x.polynomial();
   const int sign_low = x.sign_at_low();
   if (sign_low == 0) return enclosure_by_bisection(x, prec);
-  const Zpoly Pz = to_zpoly(P);
+  std::optional<Zpoly> Pz;  // for exact signs, made on the first bisection
   mpfr_prec_t wp = prec + 64;
   Interval X(to_rational(x.low()), to_rational(x.high()), wp);
-  mpfr_t m, w, mag;
-  mpfr_inits2(wp, m, w, mag, static_cast<mpfr_ptr>(nullptr));
+  mpfr_t m, w, mag, before;
+  mpfr_inits2(wp, m, w, mag, before, static_cast<mpfr_ptr>(nullptr));
   mpfi_t D, Pm, N;
   mpfi_init2(D, wp);
   mpfi_init2(Pm, wp);
@@ -258,7 +255,8 @@ Interval enclosure(const Algebraic_real_1& x, mpfr_prec_t prec) {
       Interval point(wp);
       mpfi_set_fr(point.get(), m);  // exact: the same precision
       const Rational mq = point.lower();
-      const int s = sign_at(Pz, mq);
+      if (!Pz) Pz = to_zpoly(P);
+      const int s = sign_at(*Pz, mq);
       if (s == 0) {  // x = m, a rational root found exactly
         mpfi_interv_fr(X.get(), m, m);
         done = true;
@@ -274,20 +272,12 @@ Interval enclosure(const Algebraic_real_1& x, mpfr_prec_t prec) {
     horner(Pm, P, false, N);
     mpfi_div(Pm, Pm, D);  // D holding 0 (ends neighbours): N unbounded, X kept
     mpfi_fr_sub(N, m, Pm);
-    mpfr_t before;
-    mpfr_init2(before, wp);
-    mpfr_set(before, w, MPFR_RNDN);
+    mpfr_mul_2si(before, w, -1, MPFR_RNDN);  // half the width before the step
     mpfi_intersect(X.get(), X.get(), N);
-    if (mpfi_is_empty(X.get())) {  // cannot happen: the root lies in both
-      mpfr_clear(before);
-      break;
-    }
+    if (mpfi_is_empty(X.get())) break;  // cannot happen: the root lies in both
     mpfi_diam_abs(w, X.get());
-    mpfr_mul_2si(before, before, -1, MPFR_RNDN);
     // less than halved (rounding dominates), or the ends are neighbours
-    const bool stalled = mpfr_cmp(w, before) > 0 || !inside;
-    mpfr_clear(before);
-    if (stalled) {
+    if (mpfr_cmp(w, before) > 0 || !inside) {
       if (wp > 64 * (prec + 64) + 100000) break;
       wp *= 2;  // more working precision, the same (exact) ends
       Interval wider(wp);
@@ -296,12 +286,13 @@ Interval enclosure(const Algebraic_real_1& x, mpfr_prec_t prec) {
       mpfr_set_prec(m, wp);
       mpfr_set_prec(w, wp);
       mpfr_set_prec(mag, wp);
+      mpfr_set_prec(before, wp);
       mpfi_set_prec(D, wp);
       mpfi_set_prec(Pm, wp);
       mpfi_set_prec(N, wp);
     }
   }
-  mpfr_clears(m, w, mag, static_cast<mpfr_ptr>(nullptr));
+  mpfr_clears(m, w, mag, before, static_cast<mpfr_ptr>(nullptr));
   mpfi_clear(D);
   mpfi_clear(Pm);
   mpfi_clear(N);
@@ -364,6 +355,19 @@ Rational evaluate(const Polynomial_1& P, const Rational& x) {
   return acc;
 }
 
+// The root of P (square-free) isolated in [lo, hi] when it is shown
+// rational: −c0/c1 for a linear P, else the simplest rational of the
+// interval when P vanishes there (a proof: P(r) = 0, r isolated; this also
+// settles values that are exactly 0). Not tried beyond 4096 bits.
+std::optional<Rational> rational_root(const Polynomial_1& P, const Rational& lo, const Rational& hi,
+                                      int bits) {
+  if (P.degree() == 1) return -to_rational_coefficient(P[0]) / to_rational_coefficient(P[1]);
+  if (bits > 4096) return std::nullopt;
+  Rational r = simplest_between(lo, hi);
+  if (vanishes_at(P, r)) return r;
+  return std::nullopt;
+}
+
 }  // namespace
 
 int descartes_variations(const Polynomial_1& P, const Rational& lo, const Rational& hi) {
@@ -414,16 +418,8 @@ Certified_number certify(const Enclosure_fn& enclose, int bits, const Polynomial
         if (n == Isolation::none)
           throw Internal_error("enclosure holds no root of the defining polynomial");
         if (n == Isolation::one) {
-          if (P->degree() == 1)  // c1 x + c0: the value is −c0/c1
-            return Certified_number::from_rational(-to_rational_coefficient((*P)[0]) /
-                                                   to_rational_coefficient((*P)[1]));
-          // A rational root is reported exactly when the simplest rational of
-          // the isolating interval is a root (a proof: P(r) = 0, r isolated).
-          // This also settles values that are exactly 0.
-          if (bits <= 4096) {
-            Rational r = simplest_between(best.lower, best.upper);
-            if (vanishes_at(*P, r)) return Certified_number::from_rational(r);
-          }
+          if (const auto r = rational_root(*P, best.lower, best.upper, bits))
+            return Certified_number::from_rational(*r);
           if (tight) {
             best.algebraic = Algebraic_description{coefficients(*P), best.lower, best.upper};
             return best;
@@ -439,16 +435,9 @@ Certified_number certify(const Enclosure_fn& enclose, int bits, const Polynomial
 
 void describe_isolated(Certified_number& c, const Polynomial_1& P, int bits) {
   if (c.lower == c.upper) return;  // exact already: no description
-  if (P.degree() == 1) {  // c1 x + c0: the value is −c0/c1
-    c = Certified_number::from_rational(-to_rational_coefficient(P[0]) / to_rational_coefficient(P[1]));
+  if (const auto r = rational_root(P, c.lower, c.upper, bits)) {
+    c = Certified_number::from_rational(*r);
     return;
-  }
-  if (bits <= 4096) {  // as certify(): a rational root is reported exactly
-    Rational r = simplest_between(c.lower, c.upper);
-    if (vanishes_at(P, r)) {
-      c = Certified_number::from_rational(r);
-      return;
-    }
   }
   c.algebraic = Algebraic_description{coefficients(P), c.lower, c.upper};
 }

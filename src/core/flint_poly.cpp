@@ -65,9 +65,7 @@ ulong resultant_mod(const nmod_poly_t a, const nmod_poly_t b, const nmod_t& mod)
   }
 }
 
-}  // namespace
 
-namespace {
 struct Release_flint_caches {
   ~Release_flint_caches() { flint_cleanup(); }
 };
@@ -137,9 +135,9 @@ Zpoly flint_resultant_in_s(const Zpoly& P, const std::vector<Zpoly>& Q_by_s) {
   for (fmpz& z : xs) fmpz_init(&z);
   for (fmpz& z : ys) fmpz_init(&z);
   Zpoly q;
-  fmpz_t x, c;
-  fmpz_init(x);
-  fmpz_init(c);
+  Fmpz xf, cf;
+  fmpz* x = xf.get();
+  fmpz* c = cf.get();
   slong got = 0;
   for (slong k = 0; got < npts; ++k) {
     fmpz_set_si(x, (k % 2 == 0) ? k / 2 : -(k + 1) / 2);  // 0, −1, 1, −2, 2, ...
@@ -155,8 +153,6 @@ Zpoly flint_resultant_in_s(const Zpoly& P, const std::vector<Zpoly>& Q_by_s) {
     ++got;
   }
   fmpz_poly_interpolate_fmpz_vec(out.get(), xs.data(), ys.data(), npts);
-  fmpz_clear(x);
-  fmpz_clear(c);
   for (fmpz& z : xs) fmpz_clear(&z);
   for (fmpz& z : ys) fmpz_clear(&z);
   return out;
@@ -168,17 +164,15 @@ slong s_degree(const Zt_poly& p) {
 }
 // Σ |u_k| + t_up Σ |w_k| over the coefficients of p.
 void add_norm1(fmpz* acc, const Zt_poly& p, const fmpz* t_up) {
-  fmpz_t a;
-  fmpz_init(a);
+  Fmpz a;
   for (slong k = 0; k < fmpz_poly_length(p.u.get()); ++k) {
-    fmpz_abs(a, p.u.get()->coeffs + k);
-    fmpz_add(acc, acc, a);
+    fmpz_abs(a.get(), p.u.get()->coeffs + k);
+    fmpz_add(acc, acc, a.get());
   }
   for (slong k = 0; k < fmpz_poly_length(p.w.get()); ++k) {
-    fmpz_abs(a, p.w.get()->coeffs + k);
-    fmpz_addmul(acc, a, t_up);
+    fmpz_abs(a.get(), p.w.get()->coeffs + k);
+    fmpz_addmul(acc, a.get(), t_up);
   }
-  fmpz_clear(a);
 }
 // u + rho·w mod p.
 void image(nmod_poly_t out, const Zt_poly& q, ulong rho) {
@@ -204,8 +198,9 @@ Zpoly flint_norm_resultant(const Zt_poly& P, const std::vector<Zt_poly>& Q_by_x,
   const slong npts = 2 * n * dx + 1;
 
   // The coefficient bound: (||P||₁^m ||Q||₁^n)², with √t2 < t_up.
-  fmpz_t t_up, LP, LQ, bound, modulus, pm;
-  for (fmpz* z : {t_up, LP, LQ, bound, modulus, pm}) fmpz_init(z);
+  Fmpz t_up_f, LP_f, LQ_f, bound_f, modulus_f, pm_f;
+  fmpz *t_up = t_up_f.get(), *LP = LP_f.get(), *LQ = LQ_f.get(), *bound = bound_f.get(),
+       *modulus = modulus_f.get(), *pm = pm_f.get();
   fmpz_sqrt(t_up, t2);
   fmpz_add_ui(t_up, t_up, 1);
   add_norm1(LP, P, t_up);
@@ -278,7 +273,6 @@ Zpoly flint_norm_resultant(const Zt_poly& P, const std::vector<Zt_poly>& Q_by_x,
     }
     for (nmod_poly_struct* z : {Pp, Pm, acc_p, acc_m, Np}) nmod_poly_clear(z);
   }
-  for (fmpz* z : {t_up, LP, LQ, bound, modulus, pm}) fmpz_clear(z);
   return out;
 }
 
@@ -291,17 +285,9 @@ Descartes_test flint_descartes(const Zpoly& P, const mpq_class& lo, const mpq_cl
   if (len == 0) throw Internal_error("Descartes test of the zero polynomial");
   if (len == 1) return out;
   const slong n = len - 1;
-  fmpz_t d, a, b, ba, pw;
-  fmpz_init(d);
-  fmpz_init(a);
-  fmpz_init(b);
-  fmpz_init(ba);
-  fmpz_init(pw);
-  fmpz_t p1, q1, p2, q2;
-  fmpz_init(p1);
-  fmpz_init(q1);
-  fmpz_init(p2);
-  fmpz_init(q2);
+  Fmpz d_f, a_f, b_f, ba_f, pw_f, p1_f, q1_f, p2_f, q2_f, one_f;
+  fmpz *d = d_f.get(), *a = a_f.get(), *b = b_f.get(), *ba = ba_f.get(), *pw = pw_f.get(), *p1 = p1_f.get(),
+       *q1 = q1_f.get(), *p2 = p2_f.get(), *q2 = q2_f.get(), *one = one_f.get();
   fmpz_set_mpz(p1, lo.get_num_mpz_t());
   fmpz_set_mpz(q1, lo.get_den_mpz_t());
   fmpz_set_mpz(p2, hi.get_num_mpz_t());
@@ -330,8 +316,7 @@ Descartes_test flint_descartes(const Zpoly& P, const mpq_class& lo, const mpq_cl
   }
   Zpoly T;
   fmpz_poly_reverse(T.get(), S.get(), len);
-  fmpz_t one;
-  fmpz_init_set_ui(one, 1);
+  fmpz_one(one);
   fmpz_poly_taylor_shift(T.get(), T.get(), one);
   int last = 0;
   for (slong i = 0; i < fmpz_poly_length(T.get()); ++i) {
@@ -343,7 +328,6 @@ Descartes_test flint_descartes(const Zpoly& P, const mpq_class& lo, const mpq_cl
   // T(w) = w^n H(1/w): T(0) is P(hi)'s multiple, T's w^n coefficient P(lo)'s.
   out.zero_at_hi = fmpz_poly_length(T.get()) == 0 || fmpz_is_zero(T.get()->coeffs);
   out.zero_at_lo = fmpz_poly_length(T.get()) <= n;
-  for (fmpz* z : {d, a, b, ba, pw, p1, q1, p2, q2, one}) fmpz_clear(z);
   return out;
 }
 

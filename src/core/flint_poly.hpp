@@ -21,6 +21,29 @@ namespace ponyx::internal {
 /// Qpoly calls it; it costs a thread-local check after the first call.
 void flint_release_at_thread_exit();
 
+/// An owned fmpz_t (integer).
+class Fmpz {
+ public:
+  Fmpz() {
+    flint_release_at_thread_exit();
+    fmpz_init(v_);
+  }
+  Fmpz(const Fmpz& o) {
+    flint_release_at_thread_exit();
+    fmpz_init_set(v_, o.v_);
+  }
+  Fmpz& operator=(const Fmpz& o) {
+    fmpz_set(v_, o.v_);
+    return *this;
+  }
+  ~Fmpz() { fmpz_clear(v_); }
+  fmpz* get() { return v_; }
+  const fmpz* get() const { return v_; }
+
+ private:
+  fmpz_t v_;
+};
+
 /// An owned fmpz_poly_t (integer polynomial, ascending powers).
 class Zpoly {
  public:

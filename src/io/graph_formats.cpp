@@ -236,6 +236,20 @@ Graph_instance read_graphml(const std::string& text, const std::string& name, st
     }
   }
   if (!graph) throw Input_error(name + ": no <graph> element");
+  // The element's <data> of the keys `keys` names as the slots `slot_of`
+  // gives (null: not read); each slot at most once.
+  auto read_data = [&](const pt::ptree& element, const std::map<std::string, std::string>& keys,
+                       const std::string& field, auto slot_of) {
+    for (const auto& [dtag, data] : element) {
+      if (dtag != "data") continue;
+      const auto key = keys.find(attribute(data, "key"));
+      if (key == keys.end()) continue;
+      std::string* slot = slot_of(key->second);
+      if (!slot) continue;
+      if (!slot->empty()) throw Input_error(field + ": two values for '" + key->second + "'");
+      *slot = text_of(data);
+    }
+  };
   File_graph_undirected g;
   std::vector<std::string> names;
   std::map<std::string, std::size_t> index;
@@ -250,15 +264,9 @@ Graph_instance read_graphml(const std::string& text, const std::string& name, st
     names.push_back(id);
     Vertex_attributes a;
     a.id = id;
-    for (const auto& [dtag, data] : child) {
-      if (dtag != "data") continue;
-      const auto key = node_keys.find(attribute(data, "key"));
-      if (key == node_keys.end()) continue;
-      std::string* slot = key->second == "x" ? &a.x : key->second == "y" ? &a.y : nullptr;
-      if (!slot) continue;
-      if (!slot->empty()) throw Input_error(field + ": two values for '" + key->second + "'");
-      *slot = text_of(data);
-    }
+    read_data(child, node_keys, field, [&a](const std::string& k) {
+      return k == "x" ? &a.x : k == "y" ? &a.y : nullptr;
+    });
     boost::add_vertex(a, g);
   }
   std::size_t i = 0;
@@ -271,41 +279,37 @@ Graph_instance read_graphml(const std::string& text, const std::string& name, st
     if (v == index.end()) throw Input_error(field + ": unknown node '" + target + "'");
     if (i >= limits.max_edges) throw Input_error(name + ": more than " + std::to_string(limits.max_edges) + " edges");
     Edge_attributes a;
-    for (const auto& [dtag, data] : child) {
-      if (dtag != "data") continue;
-      const auto key = edge_keys.find(attribute(data, "key"));
-      if (key == edge_keys.end()) continue;
-      std::string* slot = key->second == "length" ? &a.length : key->second == "weight" ? &a.weight : nullptr;
-      if (!slot) continue;
-      if (!slot->empty()) throw Input_error(field + ": two values for '" + key->second + "'");
-      *slot = text_of(data);
-    }
+    read_data(child, edge_keys, field, [&a](const std::string& k) {
+      return k == "length" ? &a.length : k == "weight" ? &a.weight : nullptr;
+    });
     boost::add_edge(u->second, v->second, a, g);
     ++i;
   }
   return to_instance(g, names, name, agents_json, limits);
 }
 
+// The whole file, within the byte limit.
+std::string read_whole(std::istream& in, const std::string& name, const Graph_limits& limits) {
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw Input_error("cannot read " + name);
+  std::string text = ss.str();
+  if (text.size() > limits.max_bytes) throw Input_error(name + ": more than " + std::to_string(limits.max_bytes) + " bytes");
+  return text;
+}
+
 }  // namespace
 
 Graph_instance parse_graphml(std::istream& graphml, const std::string& name, std::string_view agents_json,
                              const Graph_limits& limits) {
-  std::ostringstream ss;
-  ss << graphml.rdbuf();
-  if (graphml.bad()) throw Input_error("cannot read " + name);
-  const std::string text = ss.str();
-  if (text.size() > limits.max_bytes) throw Input_error(name + ": more than " + std::to_string(limits.max_bytes) + " bytes");
+  const std::string text = read_whole(graphml, name, limits);
   check_xml_nesting(text, name);
   return read_graphml(text, name, agents_json, limits);
 }
 
 Graph_instance parse_dot(std::istream& dot, const std::string& name, std::string_view agents_json,
                          const Graph_limits& limits) {
-  std::ostringstream ss;
-  ss << dot.rdbuf();
-  if (dot.bad()) throw Input_error("cannot read " + name);
-  const std::string text = ss.str();
-  if (text.size() > limits.max_bytes) throw Input_error(name + ": more than " + std::to_string(limits.max_bytes) + " bytes");
+  const std::string text = read_whole(dot, name, limits);
   check_dot_nesting(text, name);
   try {
     try {

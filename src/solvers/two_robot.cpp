@@ -136,21 +136,7 @@ std::optional<Rational> exact_sqrt(const Rational& x) {
 struct Qa {
   Rational r, i;
 };
-class Fmpz {
- public:
-  Fmpz() { fmpz_init(v_); }
-  Fmpz(const Fmpz& o) { fmpz_init_set(v_, o.v_); }
-  Fmpz& operator=(const Fmpz& o) {
-    fmpz_set(v_, o.v_);
-    return *this;
-  }
-  ~Fmpz() { fmpz_clear(v_); }
-  fmpz* get() { return v_; }
-  const fmpz* get() const { return v_; }
-
- private:
-  fmpz_t v_;
-};
+using internal::Fmpz;
 struct Poly_qa {
   internal::Zpoly r, i;
   Fmpz d;  // positive
@@ -188,7 +174,7 @@ struct Qa_algebra {
   /// Σ_k (r_k + a i_k) s^k = Σ_k (r_k + ã i_k/A_den) s^k, over one denominator.
   Poly_qa make(std::initializer_list<Qa> coefficients) const {
     Poly_qa z;
-    mpz_class l = 1, den_i;
+    mpz_class l = 1;
     for (const Qa& c : coefficients) {
       mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), c.r.get_den_mpz_t());
       const Rational ci = c.i / Rational(A.get_den());
@@ -219,15 +205,7 @@ struct Qa_algebra {
       else
         fmpz_poly_sub(out, out, t.get());
     };
-    if (fmpz_equal(x.d.get(), y.d.get())) {
-      Fmpz one;
-      fmpz_one(one.get());
-      combine(z.r.get(), x.r.get(), y.r.get(), one.get(), one.get());
-      combine(z.i.get(), x.i.get(), y.i.get(), one.get(), one.get());
-      z.d = x.d;
-      return z;
-    }
-    Fmpz cx, cy;  // the lcm over each denominator
+    Fmpz cx, cy;  // the lcm over each denominator (1 and 1 for equal ones)
     fmpz_lcm(z.d.get(), x.d.get(), y.d.get());
     fmpz_divexact(cx.get(), z.d.get(), x.d.get());
     fmpz_divexact(cy.get(), z.d.get(), y.d.get());
@@ -266,15 +244,20 @@ struct Qa_algebra {
   }
   /// d·x = r + ã i in Z[ã][s] (a positive multiple of x).
   internal::Zt_poly integral(const Poly_qa& x) const { return {x.r, x.i}; }
-  /// The norm from Q(a) to Q, x · conj(x) = (r² − ã² i²)/d², or x itself
-  /// with a rational a folded in.
+  /// The numerator of the norm from Q(a) to Q (a irrational):
+  /// x · conj(x) = (r² − ã² i²)/d².
+  internal::Zpoly norm_numerator(const Poly_qa& x) const {
+    internal::Zpoly n, t;
+    fmpz_poly_mul(n.get(), x.r.get(), x.r.get());
+    fmpz_poly_mul(t.get(), x.i.get(), x.i.get());
+    fmpz_poly_scalar_submul_fmpz(n.get(), t.get(), A_tilde.get());
+    return n;
+  }
+  /// The norm from Q(a) to Q, or x itself with a rational a folded in.
   internal::Qpoly norm(const Poly_qa& x) const {
     if (a_tilde) return x.rational(&*a_tilde);
     Poly_qa n;
-    internal::Zpoly t;
-    fmpz_poly_mul(n.r.get(), x.r.get(), x.r.get());
-    fmpz_poly_mul(t.get(), x.i.get(), x.i.get());
-    fmpz_poly_scalar_submul_fmpz(n.r.get(), t.get(), A_tilde.get());
+    n.r = norm_numerator(x);
     fmpz_mul(n.d.get(), x.d.get(), x.d.get());
     return n.rational(nullptr);
   }
@@ -379,11 +362,7 @@ internal::Polynomial_1 critical_polynomial(const Frame& f) {
   const Qa_algebra Q{f.A};
   const Poly_qa C = critical_polynomial_qa(Q, f);
   if (Q.a_tilde) return internal::to_integer_polynomial(Q.norm(C));
-  internal::Zpoly n, t;
-  fmpz_poly_mul(n.get(), C.r.get(), C.r.get());
-  fmpz_poly_mul(t.get(), C.i.get(), C.i.get());
-  fmpz_poly_scalar_submul_fmpz(n.get(), t.get(), Q.A_tilde.get());
-  return internal::to_integer_polynomial(n);
+  return internal::to_integer_polynomial(Q.norm_numerator(C));
 }
 
 // The oval's points on line SK: s± = (k − v a)/(v ± 1) (s+ towards K, s−
@@ -437,10 +416,8 @@ Result base_result(const Roles& c, Two_robot_case k) {
 
 namespace internal {
 
-Tangent_filter_off::Tangent_filter_off() : previous_(tangent_filter_off) { tangent_filter_off = true; }
-Tangent_filter_off::~Tangent_filter_off() { tangent_filter_off = previous_; }
-Norm_resultants_off::Norm_resultants_off() : previous_(norm_resultants_off) { norm_resultants_off = true; }
-Norm_resultants_off::~Norm_resultants_off() { norm_resultants_off = previous_; }
+Tangent_filter_off::Tangent_filter_off() : Scoped_thread_flag(tangent_filter_off) {}
+Norm_resultants_off::Norm_resultants_off() : Scoped_thread_flag(norm_resultants_off) {}
 
 // (√p + √q)/c, with its defining polynomial (c²x² − p − q)² − 4pq.
 

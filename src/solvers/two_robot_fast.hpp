@@ -111,33 +111,32 @@ struct Tangent_outputs {
 bool tangent_outputs_dd(const Frame& f, int side, const Tangent_isolation& iso, int bits,
                         const Tangent_outputs& out);
 
+/// Sets a thread's flag while alive, and restores it after.
+class Scoped_thread_flag {
+ public:
+  explicit Scoped_thread_flag(bool& flag) : flag_(flag), previous_(flag) { flag_ = true; }
+  ~Scoped_thread_flag() { flag_ = previous_; }
+  Scoped_thread_flag(const Scoped_thread_flag&) = delete;
+  Scoped_thread_flag& operator=(const Scoped_thread_flag&) = delete;
+
+ private:
+  bool& flag_;
+  bool previous_;
+};
+
 /// While one is alive, this thread's two-robot solves leave the tangent
 /// case's filtered path out (the exact kernel answers, with its own
 /// polynomials): the tests compare both paths with it.
-class Tangent_filter_off {
- public:
+struct Tangent_filter_off : Scoped_thread_flag {
   Tangent_filter_off();
-  ~Tangent_filter_off();
-  Tangent_filter_off(const Tangent_filter_off&) = delete;
-  Tangent_filter_off& operator=(const Tangent_filter_off&) = delete;
-
- private:
-  bool previous_;
 };
 
 /// While one is alive, this thread's tangent-case descriptions come from
 /// resultants over Q against s's polynomial (twice the degree where a is
 /// irrational) instead of norms of resultants over Q(a): the tests check
 /// that the latter divide the former.
-class Norm_resultants_off {
- public:
+struct Norm_resultants_off : Scoped_thread_flag {
   Norm_resultants_off();
-  ~Norm_resultants_off();
-  Norm_resultants_off(const Norm_resultants_off&) = delete;
-  Norm_resultants_off& operator=(const Norm_resultants_off&) = delete;
-
- private:
-  bool previous_;
 };
 
 }  // namespace ponyx::internal
