@@ -87,6 +87,7 @@ add_library(ponyx
   src/core/algebraic.cpp
   src/core/flint_poly.cpp
   src/core/instance.cpp
+  src/core/polygon.cpp
   src/core/version.cpp
   src/solvers/frame.cpp
   src/solvers/two_robot.cpp

@@ -98,10 +98,8 @@ TEST(PointSets, ParseRoundTripAndErrors) {
   EXPECT_EQ(message(R"({"points": [[0, 0], [1]]})"), "source.points[1]: expected [x, y] (2 coordinates), got 1");
   EXPECT_EQ(message(R"({"points": 3})"), "source.points: expected an array of [x, y], got a number");
   EXPECT_EQ(message(R"({"pts": [[0, 0]]})"), "source.pts: unknown field");
-  EXPECT_EQ(message(R"({})"), "source.points: missing");
-  EXPECT_NE(message(R"({"polygon": [[0, 0], [1, 0], [0, 1]]})").find("source.polygon: polygon regions are not supported yet"),
-            std::string::npos);
-  EXPECT_EQ(message("\"x\""), "source: expected [x, y] or {\"points\": [...]}, got a string");
+  EXPECT_EQ(message(R"({})"), "source: expected {\"points\": [...]} or {\"polygon\": [...]}");
+  EXPECT_EQ(message("\"x\""), "source: expected [x, y], {\"points\": [...]} or {\"polygon\": [...]}, got a string");
   std::string many = R"({"points": [)";
   for (int i = 0; i <= 10000; ++i) many += (i ? "," : "") + std::string("[") + std::to_string(i) + ", 0]";
   EXPECT_EQ(message(many + "]}"), "source.points: more than 10000 points");

@@ -51,10 +51,20 @@ struct Instance {
   /// only and throw Unsupported_error otherwise.
   std::vector<Point_2> source_points{}, destination_points{};
   bool has_point_sets() const { return !source_points.empty() || !destination_points.empty(); }
+  /// Regions (docs/cli.md "The instance", docs/math.md §4.4): the message may
+  /// be picked up anywhere in the closed simple polygon `source_region` and
+  /// delivered anywhere in `destination_region` (vertices in order, either
+  /// orientation; 3 to 1000 of them). Empty: the point (or point set) of
+  /// that side; otherwise `source` is `source_region[0]`. A side is a point,
+  /// a point set or a region, never two of them. solve() and solve_exact()
+  /// take regions; the other single solvers throw Unsupported_error.
+  std::vector<Point_2> source_region{}, destination_region{};
+  bool has_regions() const { return !source_region.empty() || !destination_region.empty(); }
   /// The same data (ids, exact values, robots in the same order).
   friend bool operator==(const Instance& a, const Instance& b) {
     return a.source == b.source && a.destination == b.destination && a.robots == b.robots &&
-           a.source_points == b.source_points && a.destination_points == b.destination_points;
+           a.source_points == b.source_points && a.destination_points == b.destination_points &&
+           a.source_region == b.source_region && a.destination_region == b.destination_region;
   }
   friend bool operator!=(const Instance& a, const Instance& b) { return !(a == b); }
 };
@@ -65,11 +75,12 @@ struct Instance {
 void validate_instance(const Instance& instance);
 
 /// Unsupported_error naming `method` unless the instance has a single source
-/// and a single destination.
+/// point and a single destination point (no point set, no region).
 void require_single_endpoints(const Instance& instance, const char* method);
 
-/// The plain instance of one choice: source_points[i] and
-/// destination_points[j] (each index 0 when that side is a single point).
+/// The instance of one choice: source_points[i] and destination_points[j]
+/// (each index 0 when that side is a single point or a region; regions are
+/// kept).
 Instance with_endpoints(const Instance& instance, std::size_t i, std::size_t j);
 
 }  // namespace ponyx

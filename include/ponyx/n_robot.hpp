@@ -34,6 +34,9 @@ namespace ponyx {
 struct Chain_bound {
   std::vector<std::size_t> chain;  ///< robot indices, speeds strictly increasing
   std::vector<Point_2> points;     ///< chain.size() - 1 handover points
+  /// Where chain[0] picks the message up and the last robot delivers it:
+  /// the instance's source and destination, or points of its regions.
+  Point_2 source, destination;
   Rational lower, upper;           ///< in the instance's time unit
   double value = 0;                ///< the floating-point optimum found
 };
@@ -47,7 +50,9 @@ struct Chain_options {
 };
 
 /// Solves and certifies one chain (indices into instance.robots, speeds
-/// strictly increasing; throws Input_error otherwise).
+/// strictly increasing; throws Input_error otherwise). Regions must be
+/// convex (Unsupported_error otherwise): the source and destination points
+/// are then variables of the convex program (docs/math.md §4.4).
 Chain_bound solve_chain(const Instance& instance, const std::vector<std::size_t>& chain,
                         const Chain_options& options = {});
 

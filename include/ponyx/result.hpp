@@ -80,6 +80,9 @@ struct Result {
   /// destination point the schedule uses (into Instance::source_points and
   /// destination_points); unset for a single point.
   std::optional<std::size_t> source_choice{}, destination_choice{};
+  /// For an instance with a source (destination) region: the exact point of
+  /// the region where the message is picked up (delivered).
+  std::optional<Point_2> source_point{}, destination_point{};
   /// For point sets: the number of (source, destination) choices, and of
   /// those solved (the others were pruned by a proved lower bound).
   std::size_t point_set_choices = 0, point_set_choices_solved = 0;

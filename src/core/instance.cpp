@@ -3,6 +3,7 @@
 #include <ponyx/instance.hpp>
 
 #include "core/instance_checks.hpp"
+#include "core/polygon.hpp"
 
 #include <algorithm>
 #include <functional>
@@ -68,12 +69,25 @@ void validate_instance(const Instance& in) {
     if (points->front() != *single)
       throw Input_error(std::string(name) + ": the single point must be the first of the point set");
   }
+  for (const auto& [region, points, single, name] :
+       {std::tuple{&in.source_region, &in.source_points, &in.source, "source"},
+        std::tuple{&in.destination_region, &in.destination_points, &in.destination, "destination"}}) {
+    if (region->empty()) continue;
+    if (!points->empty())
+      throw Input_error(std::string(name) + ": a point set and a region at once (one of them)");
+    internal::check_region(*region, std::string(name) + ".polygon");
+    if (region->front() != *single)
+      throw Input_error(std::string(name) + ": the single point must be the first vertex of the region");
+  }
 }
 
 void require_single_endpoints(const Instance& in, const char* method) {
   if (in.has_point_sets())
     throw Unsupported_error(std::string(method) +
                             ": takes a single source and destination (solve() takes point sets)");
+  if (in.has_regions())
+    throw Unsupported_error(std::string(method) +
+                            ": takes a single source and destination point (solve() and solve_exact() take regions)");
 }
 
 Instance with_endpoints(const Instance& in, std::size_t i, std::size_t j) {
@@ -81,6 +95,8 @@ Instance with_endpoints(const Instance& in, std::size_t i, std::size_t j) {
   one.source = in.source_points.empty() ? in.source : in.source_points.at(i);
   one.destination = in.destination_points.empty() ? in.destination : in.destination_points.at(j);
   one.robots = in.robots;
+  one.source_region = in.source_region;
+  one.destination_region = in.destination_region;
   return one;
 }
 

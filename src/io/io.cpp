@@ -3,6 +3,7 @@
 #include <ponyx/io.hpp>
 #include <ponyx/version.hpp>
 
+#include "core/polygon.hpp"
 #include "io/json_dom.hpp"
 #include "io/parse.hpp"
 #include "io/text.hpp"
@@ -95,32 +96,39 @@ Point_2 point(const Node* n, const std::string& field, const char* suffix,
           number(n->items[1].get(), Name{field, suffix, "[1]"}, limits)};
 }
 
-// "source" and "destination": a point [x, y], or {"points": [[x, y], ...]}
-// (any one of them; at most max_endpoint_points, no point twice).
+// "source" and "destination": a point [x, y], {"points": [[x, y], ...]} (any
+// one of them; at most max_endpoint_points, no point twice) or {"polygon":
+// [[x, y], ...]} (anywhere in the closed simple polygon: docs/math.md §4.4).
 constexpr std::size_t max_endpoint_points = 10000;
 void endpoint(const Node* n, const std::string& field, const Number_limits& limits, Point_2& single,
-              std::vector<Point_2>& points) {
+              std::vector<Point_2>& points, std::vector<Point_2>& region) {
   if (n && n->kind == Node::object) {
     check_keys(*n, field, {"points", "polygon"});
-    if (member(*n, "polygon"))
-      bad(field + ".polygon", "polygon regions are not supported yet (a point set is: {\"points\": [[x, y], ...]})");
     const Node* ps = member(*n, "points");
-    if (!ps) bad(field + ".points", "missing");
-    if (ps->kind != Node::array) bad(field + ".points", "expected an array of [x, y], got " + std::string(kind_name(ps->kind)));
-    if (ps->items.empty()) bad(field + ".points", "at least one point is required");
-    if (ps->items.size() > max_endpoint_points)
-      bad(field + ".points", "more than " + std::to_string(max_endpoint_points) + " points");
-    for (std::size_t i = 0; i < ps->items.size(); ++i) {
+    const Node* pg = member(*n, "polygon");
+    if (ps && pg) bad(field, "both \"points\" and \"polygon\" (one of them)");
+    if (!ps && !pg) bad(field, "expected {\"points\": [...]} or {\"polygon\": [...]}");
+    const std::string name = field + (pg ? ".polygon" : ".points");
+    const Node* list = pg ? pg : ps;
+    const std::size_t most = pg ? internal::max_region_vertices : max_endpoint_points;
+    if (list->kind != Node::array) bad(name, "expected an array of [x, y], got " + std::string(kind_name(list->kind)));
+    if (list->items.empty()) bad(name, pg ? "a polygon needs at least 3 vertices, got 0" : "at least one point is required");
+    if (list->items.size() > most) bad(name, "more than " + std::to_string(most) + (pg ? " vertices" : " points"));
+    std::vector<Point_2>& out = pg ? region : points;
+    for (std::size_t i = 0; i < list->items.size(); ++i) {
       const std::string suffix = "[" + std::to_string(i) + "]";
-      points.push_back(point(ps->items[i].get(), field + ".points", suffix.c_str(), limits));
-      for (std::size_t j = 0; j < i; ++j)
-        if (points[j] == points[i]) bad(field + ".points" + suffix, "the same point as " + field + ".points[" + std::to_string(j) + "]");
+      out.push_back(point(list->items[i].get(), name, suffix.c_str(), limits));
+      if (!pg)
+        for (std::size_t j = 0; j < i; ++j)
+          if (points[j] == points[i]) bad(name + suffix, "the same point as " + name + "[" + std::to_string(j) + "]");
     }
-    single = points.front();
-    if (points.size() == 1) points.clear();  // one point: the plain form
+    single = out.front();
+    if (pg) internal::check_region(region, name);  // Input_error naming the field
+    else if (points.size() == 1) points.clear();  // one point: the plain form
     return;
   }
-  if (n && n->kind != Node::array) bad(field, "expected [x, y] or {\"points\": [...]}, got " + std::string(kind_name(n->kind)));
+  if (n && n->kind != Node::array)
+    bad(field, "expected [x, y], {\"points\": [...]} or {\"polygon\": [...]}, got " + std::string(kind_name(n->kind)));
   single = point(n, field, "", limits);
 }
 
@@ -423,8 +431,9 @@ Instance internal::parse_instance_tree(std::string_view text, const Parse_limits
   check_keys(root, "", {"source", "destination", "robots", "name", "comment", "meta"});
 
   Instance in;
-  endpoint(member(root, "source"), "source", limits.numbers, in.source, in.source_points);
-  endpoint(member(root, "destination"), "destination", limits.numbers, in.destination, in.destination_points);
+  endpoint(member(root, "source"), "source", limits.numbers, in.source, in.source_points, in.source_region);
+  endpoint(member(root, "destination"), "destination", limits.numbers, in.destination, in.destination_points,
+           in.destination_region);
   const Node* robots = member(root, "robots");
   if (!robots) bad("robots", "missing");
   if (robots->kind != Node::array)
@@ -543,8 +552,9 @@ class Compact_writer {
     close('}');
   }
   // Result keys in sorted order: case, certified, chain, delivery_time,
-  // destination_choice, guarantee, handovers, method, notes, parameter,
-  // point_sets, relative_gap, schema_version, source_choice, statistics
+  // destination_choice, destination_point, guarantee, handovers, method,
+  // notes, parameter, point_sets, relative_gap, schema_version,
+  // source_choice, source_point, statistics
   // (trajectories: the DOM path).
   void result(const Result& r) {
     open('{');
@@ -560,6 +570,7 @@ class Compact_writer {
       key("destination_choice");
       out_ += std::to_string(*r.destination_choice);
     }
+    if (r.destination_point) point_of("destination_point", *r.destination_point);
     if (!r.guarantee_bound.empty()) {
       key("guarantee");
       string(r.guarantee_bound);
@@ -572,12 +583,7 @@ class Compact_writer {
       key("from");
       string(h.from);
       key("point");
-      open('{');
-      key("x");
-      certified(h.x);
-      key("y");
-      certified(h.y);
-      close('}');
+      xy(h.x, h.y);
       key("time");
       certified(h.time);
       key("to");
@@ -619,6 +625,7 @@ class Compact_writer {
       key("source_choice");
       out_ += std::to_string(*r.source_choice);
     }
+    if (r.source_point) point_of("source_point", *r.source_point);
     if (!r.statistics.empty()) {  // a map: sorted, a repeated name keeps its last count
       std::map<std::string, std::size_t> st;
       for (const auto& [name, count] : r.statistics) st[name] = count;
@@ -636,6 +643,18 @@ class Compact_writer {
   }
 
  private:
+  void xy(const Certified_number& x, const Certified_number& y) {  // keys: x, y
+    open('{');
+    key("x");
+    certified(x);
+    key("y");
+    certified(y);
+    close('}');
+  }
+  void point_of(const char* name, const Point_2& p) {
+    key(name);
+    xy(Certified_number::from_rational(p.x), Certified_number::from_rational(p.y));
+  }
   std::string& out_;
   bool first_[8] = {};  // per open container (the result nests 5 deep)
   int depth_ = 0;
@@ -655,14 +674,14 @@ json internal::instance_json(const Instance& in) {
   json robots = json::array();
   for (const Robot& r : in.robots)
     robots.push_back({{"id", r.id}, {"position", pt(r.position)}, {"speed", to_exact_string(r.speed)}});
-  auto end = [&](const Point_2& single, const std::vector<Point_2>& points) {
-    if (points.empty()) return pt(single);
+  auto end = [&](const Point_2& single, const std::vector<Point_2>& points, const std::vector<Point_2>& region) {
+    if (points.empty() && region.empty()) return pt(single);
     json ps = json::array();
-    for (const Point_2& p : points) ps.push_back(pt(p));
-    return json{{"points", ps}};
+    for (const Point_2& p : region.empty() ? points : region) ps.push_back(pt(p));
+    return json{{region.empty() ? "points" : "polygon", ps}};
   };
-  return {{"source", end(in.source, in.source_points)},
-          {"destination", end(in.destination, in.destination_points)},
+  return {{"source", end(in.source, in.source_points, in.source_region)},
+          {"destination", end(in.destination, in.destination_points, in.destination_region)},
           {"robots", robots}};
 }
 
@@ -686,6 +705,12 @@ json internal::result_json(const Result& r) {
   if (r.point_set_choices)
     j["point_sets"] = {{"choices", r.point_set_choices}, {"solved", r.point_set_choices_solved}};
   if (r.destination_choice) j["destination_choice"] = *r.destination_choice;
+  auto xy = [](const Point_2& p) {
+    return json{{"x", certified_json(Certified_number::from_rational(p.x))},
+                {"y", certified_json(Certified_number::from_rational(p.y))}};
+  };
+  if (r.source_point) j["source_point"] = xy(*r.source_point);
+  if (r.destination_point) j["destination_point"] = xy(*r.destination_point);
   j["schema_version"] = result_schema_version;
   if (!r.guarantee_bound.empty()) j["guarantee"] = r.guarantee_bound;
   if (!r.trajectories.empty()) {

@@ -6,7 +6,9 @@
 #include <ponyx/solve.hpp>
 #include <ponyx/two_robot.hpp>
 
+#include "core/choices.hpp"
 #include "core/interval.hpp"
+#include "core/polygon.hpp"
 
 #include <algorithm>
 #include <numeric>
@@ -39,6 +41,14 @@ Result solve_single(const Instance& in, const Solve_options& options) {
 }
 
 Result solve_one(const Instance& in, Method method, const Solve_options& options) {
+  if (in.has_regions()) {  // the chain program takes regions (docs/math.md §4.4)
+    if (method == Method::grid || method == Method::online)
+      throw Unsupported_error(std::string(method == Method::grid ? "grid" : "online") +
+                              ": takes a single source and destination point (regions: --method exact or auto)");
+    Result r = solve_exact(in, options);
+    if (method == Method::two_robot) r.notes.push_back("regions_solved_by_exact");
+    return r;
+  }
   switch (method) {
     case Method::automatic:
       if (in.robots.size() == 1) return solve_single(in, options);
@@ -56,20 +66,6 @@ Result solve_one(const Instance& in, Method method, const Solve_options& options
   throw Internal_error("unknown method");
 }
 
-// A proved lower bound of every delivery from s to d: some robot must reach
-// s, and the message travels from s to d no faster than the fastest robot.
-Rational delivery_lower_bound(const Instance& in, const Point_2& s, const Point_2& d) {
-  constexpr mpfr_prec_t prec = 64;
-  Rational fastest = 0, reach = -1;
-  for (const Robot& r : in.robots) {
-    fastest = std::max(fastest, r.speed);
-    const Rational t = sqrt_nonneg(internal::Interval(squared_distance(r.position, s), prec)).lower() / r.speed;
-    if (reach < 0 || t < reach) reach = t;
-  }
-  const Rational carry = sqrt_nonneg(internal::Interval(squared_distance(s, d), prec)).lower() / fastest;
-  return std::max(reach, carry);
-}
-
 // Point sets: the minimum over the (source, destination) choices, in the
 // order of their lower bounds; a choice whose bound reaches the best
 // schedule's time cannot beat it and is not solved. The enclosure is
@@ -82,36 +78,17 @@ Result solve_point_sets(const Instance& in, Method method, const Solve_options& 
   if (ns * nd > 1000000)
     throw Unsupported_error("point sets: " + std::to_string(ns) + " x " + std::to_string(nd) +
                             " choices, more than the limit of 10^6");
-  std::vector<std::pair<Rational, std::pair<std::size_t, std::size_t>>> order;
-  order.reserve(ns * nd);
-  for (std::size_t i = 0; i < ns; ++i)
-    for (std::size_t j = 0; j < nd; ++j) {
-      const Instance one = with_endpoints(in, i, j);
-      order.push_back({delivery_lower_bound(in, one.source, one.destination), {i, j}});
-    }
-  std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::optional<Result> best;
-  Rational least_lower;
   std::size_t solved = 0;
-  for (const auto& [bound, choice] : order) {
-    if (best && bound >= best->delivery_time.upper) break;  // neither this nor any later choice beats it
-    Result r = solve_one(with_endpoints(in, choice.first, choice.second), method, options);
-    ++solved;
-    if (!in.source_points.empty()) r.source_choice = choice.first;
-    if (!in.destination_points.empty()) r.destination_choice = choice.second;
-    if (!best || r.delivery_time.lower < least_lower) least_lower = r.delivery_time.lower;
-    if (!best || r.delivery_time.upper < best->delivery_time.upper) best = std::move(r);
-  }
-  Result out = std::move(*best);
-  // An optimum's enclosure: widened when another choice may be as fast. (A
-  // grid or online schedule's enclosure is its own time: kept.)
-  if (out.guarantee == Guarantee::optimal && least_lower < out.delivery_time.lower) {
-    out.delivery_time = Certified_number::from_bounds(least_lower, out.delivery_time.upper, options.bits);
-    if (out.relative_gap && out.delivery_time.upper > 0) {
-      const Rational gap = (out.delivery_time.upper - out.delivery_time.lower) / out.delivery_time.upper;
-      out.relative_gap = gap.get_d();
-    }
-  }
+  auto one = [&](std::size_t c) { return with_endpoints(in, c / nd, c % nd); };
+  Result out = internal::minimum_over_choices(
+      ns * nd, [&](std::size_t c) { return internal::delivery_lower_bound(one(c)); },
+      [&](std::size_t c) {
+        Result r = solve_one(one(c), method, options);
+        if (!in.source_points.empty()) r.source_choice = c / nd;
+        if (!in.destination_points.empty()) r.destination_choice = c % nd;
+        return r;
+      },
+      options.bits, solved);
   out.point_set_choices = ns * nd;
   out.point_set_choices_solved = solved;
   return out;

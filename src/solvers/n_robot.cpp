@@ -23,18 +23,22 @@
 #include <ponyx/error.hpp>
 #include <ponyx/n_robot.hpp>
 
+#include "core/choices.hpp"
 #include "core/interval.hpp"
+#include "core/polygon.hpp"
 #include "core/stop.hpp"
 
 #include <Eigen/Dense>
 #include <mpfr.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <optional>
 #include <queue>
+#include <tuple>
 
 namespace ponyx {
 namespace {
@@ -78,6 +82,7 @@ Interval norm(const Point_2& a, const Point_2& b, mpfr_prec_t prec) {
 // e (e[j-1] for leg j = 1..k), source S and destination D.
 struct Chain_data {
   Point_2 S, D;
+  internal::Region Sreg, Dreg;  ///< convex, counterclockwise; empty: the point S (D)
   std::vector<Point_2> q;
   std::vector<Rational> w, e;
   std::size_t k() const { return q.size(); }
@@ -150,12 +155,16 @@ struct Barrier_solution {
   std::vector<LD> lambda;      ///< k weights (sum ~ 1)
   std::vector<LD> yx, yy;      ///< k chain-leg duals
   std::vector<Anchor> anchor;  ///< per point: free, or pinned by the polish
+  LD sx = 0, sy = 0;           ///< S' (frame), with a source region
+  LD dx = 0, dy = 0;           ///< D' (frame), with a destination region
+  LD u0x = 0, u0y = 0;         ///< the pendant leg p_1 -> S' dual, with a source region
   LD value = 0;                ///< t at the end
 };
 
 class Chain_barrier {
  public:
-  explicit Chain_barrier(const Chain_data& c) : k_(static_cast<int>(c.k())) {
+  explicit Chain_barrier(const Chain_data& c)
+      : k_(static_cast<int>(c.k())), s_free_(!c.Sreg.empty()), d_free_(!c.Dreg.empty()) {
     for (std::size_t j = 0; j < c.k(); ++j) {
       qx_.push_back(to_ld(c.q[j].x - c.S.x));
       qy_.push_back(to_ld(c.q[j].y - c.S.y));
@@ -165,26 +174,71 @@ class Chain_barrier {
     Dx_ = to_ld(c.D.x - c.S.x);
     Dy_ = to_ld(c.D.y - c.S.y);
     c0_ = std::sqrt(qx_[0] * qx_[0] + qy_[0] * qy_[0]) / w_[0];
-    N_ = 4 * k_ - 2;
-    // slacks g = B x - g0
-    B_ = Mat::Zero(k_, N_);
+    // Variables: the points M_j (j = 0 and k only when their region makes
+    // them free), the pendant lengths dp_i (i = 0 only with a source
+    // region), the chain leg lengths dc_j, and t.
+    int idx = 0;
+    pos_.assign(k_ + 1, -1);
+    for (int j = 0; j <= k_; ++j)
+      if ((j > 0 && j < k_) || (j == 0 && s_free_) || (j == k_ && d_free_)) pos_[j] = idx, idx += 2;
+    dp_.assign(k_, -1);
+    for (int i = 0; i < k_; ++i)
+      if (i > 0 || s_free_) dp_[i] = idx++;
+    dc_.assign(k_ + 1, -1);
+    for (int j = 1; j <= k_; ++j) dc_[j] = idx++;
+    N_ = idx + 1;
+    // Slacks g = B x - g0: the k pieces t - f_i, then one row per region edge.
+    std::vector<std::array<LD, 4>> edges;  // (row's point, nx, ny, n.a)
+    auto add_region = [&](const internal::Region& r, int j) {
+      for (std::size_t a = 0; a < r.size(); ++a) {
+        const Point_2& p = r[a];
+        const Point_2& q = r[(a + 1) % r.size()];
+        LD ax = to_ld(p.x - c.S.x), ay = to_ld(p.y - c.S.y);
+        LD nx = -to_ld(q.y - p.y), ny = to_ld(q.x - p.x), len = std::hypot(nx, ny);
+        nx /= len, ny /= len;  // inward unit normal of a counterclockwise edge
+        edges.push_back({LD(j), nx, ny, nx * ax + ny * ay});
+      }
+    };
+    if (s_free_) add_region(c.Sreg, 0);
+    if (d_free_) add_region(c.Dreg, k_);
+    rows_ = k_ + static_cast<int>(edges.size());
+    B_ = Mat::Zero(rows_, N_);
+    g0_ = Vec::Zero(rows_);
     for (int i = 0; i < k_; ++i) {
       B_(i, N_ - 1) = 1;
-      if (i >= 1) B_(i, dp(i)) = -1 / w_[i];
-      for (int j = i + 1; j <= k_; ++j) B_(i, dc(j)) = -1 / e_[j - 1];
+      if (dp_[i] >= 0) B_(i, dp_[i]) = -1 / w_[i];
+      else g0_(i) = c0_;
+      for (int j = i + 1; j <= k_; ++j) B_(i, dc_[j]) = -1 / e_[j - 1];
     }
-    for (int i = 1; i < k_; ++i) cones_.push_back({dp(i), m(i), -1, -qx_[i], -qy_[i]});
-    for (int j = 1; j <= k_; ++j)
-      cones_.push_back({dc(j), j <= k_ - 1 ? m(j) : -1, j - 1 >= 1 ? m(j - 1) : -1,
-                        j == k_ ? Dx_ : 0, j == k_ ? Dy_ : 0});
+    for (std::size_t r = 0; r < edges.size(); ++r) {
+      const int p = pos_[static_cast<int>(edges[r][0])], row = k_ + static_cast<int>(r);
+      B_(row, p) = edges[r][1];
+      B_(row, p + 1) = edges[r][2];
+      g0_(row) = edges[r][3];
+    }
+    for (int i = 0; i < k_; ++i)
+      if (dp_[i] >= 0) cones_.push_back({dp_[i], pos_[i], -1, -qx_[i], -qy_[i]});
+    for (int j = 1; j <= k_; ++j) {
+      LD cx = 0, cy = 0;
+      if (pos_[j] < 0) cx += fixed_x(j), cy += fixed_y(j);
+      if (pos_[j - 1] < 0) cx -= fixed_x(j - 1), cy -= fixed_y(j - 1);
+      cones_.push_back({dc_[j], pos_[j], pos_[j - 1], cx, cy});
+    }
+    first_leg_cone_ = static_cast<int>(cones_.size()) - k_;
+    // Strictly feasible start: a region's point at its vertex mean.
+    if (s_free_) start_S_ = mean_ld(c.Sreg, c.S);
+    if (d_free_) start_D_ = mean_ld(c.Dreg, c.S);
+    else start_D_ = {Dx_, Dy_};
   }
 
   Barrier_solution solve() {
     Vec x = Vec::Zero(N_);
-    for (int i = 1; i < k_; ++i) {
-      x(m(i)) = Dx_ * i / k_;
-      x(m(i) + 1) = Dy_ * i / k_;
-    }
+    for (int j = 0; j <= k_; ++j)
+      if (pos_[j] >= 0) {
+        const LD f = static_cast<LD>(j) / k_;
+        x(pos_[j]) = (1 - f) * start_S_[0] + f * start_D_[0];
+        x(pos_[j] + 1) = (1 - f) * start_S_[1] + f * start_D_[1];
+      }
     for (const Cone& c : cones_) {
       LD zx, zy;
       z(c, x, zx, zy);
@@ -193,7 +247,7 @@ class Chain_barrier {
     LD fmax = -std::numeric_limits<LD>::infinity();
     for (int i = 0; i < k_; ++i) fmax = std::max(fmax, -(slack_row(i, x) - x(N_ - 1)));
     x(N_ - 1) = fmax + 1;
-    const LD nu = k_ + 2 * static_cast<LD>(cones_.size());
+    const LD nu = rows_ + 2 * static_cast<LD>(cones_.size());
     LD s = 1;
     for (int outer = 0; outer < 60; ++outer) {
       center(x, s);
@@ -203,19 +257,62 @@ class Chain_barrier {
     Barrier_solution r;
     r.anchor.assign(k_ - 1, Anchor{});
     for (int i = 1; i < k_; ++i) {
-      r.mx.push_back(x(m(i)));
-      r.my.push_back(x(m(i) + 1));
+      r.mx.push_back(x(pos_[i]));
+      r.my.push_back(x(pos_[i] + 1));
     }
+    if (s_free_) r.sx = x(pos_[0]), r.sy = x(pos_[0] + 1);
+    if (d_free_) r.dx = x(pos_[k_]), r.dy = x(pos_[k_] + 1);
     for (int i = 0; i < k_; ++i) r.lambda.push_back(1 / (s * slack_row(i, x)));
-    for (std::size_t c = k_ - 1; c < cones_.size(); ++c) {
+    for (std::size_t c = 0; c < cones_.size(); ++c) {
       LD zx, zy;
       z(cones_[c], x, zx, zy);
       LD psi = x(cones_[c].d) * x(cones_[c].d) - zx * zx - zy * zy;
-      r.yx.push_back(2 * zx / (s * psi));
-      r.yy.push_back(2 * zy / (s * psi));
+      if (static_cast<int>(c) >= first_leg_cone_) {
+        r.yx.push_back(2 * zx / (s * psi));
+        r.yy.push_back(2 * zy / (s * psi));
+      } else if (s_free_ && c == 0) {  // the pendant leg p_1 -> S'
+        r.u0x = 2 * zx / (s * psi);
+        r.u0y = 2 * zy / (s * psi);
+      }
     }
     r.value = x(N_ - 1);
     return r;
+  }
+
+  /// Whether a point is free because of a region: the KKT polish below
+  /// handles fixed endpoints only.
+  bool has_regions() const { return s_free_ || d_free_; }
+
+  /// The duals of `r` aligned with its legs: weights scaled to sum 1, y_j =
+  /// Lambda_j/e_j n_j and u_0 = lambda_0/w_1 n'_0 (unit vectors of the legs;
+  /// where a leg has length ~0, the barrier's own y_j, and u_0 = y_1). Where a region's
+  /// corner is optimal the barrier's Hessian is too ill-conditioned in long
+  /// double for its duals to be centred, while its points are accurate: the
+  /// aligned duals are then the better certificate (both are checked).
+  Barrier_solution aligned(const Barrier_solution& r) const {
+    Barrier_solution a = r;
+    LD sum = 0;
+    for (LD l : a.lambda) sum += l;
+    if (!(sum > 0)) return a;
+    for (LD& l : a.lambda) l /= sum;
+    auto px = [&](int j) { return j == 0 ? a.sx : j == k_ ? (d_free_ ? a.dx : Dx_) : a.mx[j - 1]; };
+    auto py = [&](int j) { return j == 0 ? a.sy : j == k_ ? (d_free_ ? a.dy : Dy_) : a.my[j - 1]; };
+    refit_weights(a, px, py);
+    LD Lambda = 0;
+    for (int j = 1; j <= k_; ++j) {
+      Lambda += a.lambda[j - 1];
+      const LD zx = px(j) - px(j - 1), zy = py(j) - py(j - 1), len = std::hypot(zx, zy);
+      if (len > Barrier_tolerances::collapsed_leg)
+        a.yx[j - 1] = Lambda / e_[j - 1] * zx / len, a.yy[j - 1] = Lambda / e_[j - 1] * zy / len;
+    }
+    if (s_free_) {
+      const LD zx = a.sx - qx_[0], zy = a.sy - qy_[0], len = std::hypot(zx, zy);
+      if (len > Barrier_tolerances::collapsed_leg)
+        a.u0x = a.lambda[0] / w_[0] * zx / len, a.u0y = a.lambda[0] / w_[0] * zy / len;
+      else  // robot 1 starts at S': u_0 = y_1 (|y_1| = lambda_0/e_1 <= lambda_0/w_1)
+        a.u0x = a.yx[0], a.u0y = a.yy[0];
+    }
+    return a;
   }
 
   /// Newton's method on the KKT system of (*), on the structure the barrier
@@ -233,6 +330,7 @@ class Chain_barrier {
   /// repairs whatever it is given). Returns false, leaving `r` alone, when
   /// Newton does not converge or a weight turns negative.
   bool polish(Barrier_solution& r) const {
+    if (has_regions()) return false;
     const int k = k_;
     const LD tau = Barrier_tolerances::collapsed_leg;
     auto bx = [&](int j) { return j == 0 ? LD(0) : j == k ? Dx_ : r.mx[j - 1]; };
@@ -413,13 +511,67 @@ class Chain_barrier {
     int d, plus, minus;  // z = x[plus..] - x[minus..] + (cx, cy)
     LD cx, cy;
   };
-  int m(int i) const { return 2 * (i - 1); }
-  int dp(int i) const { return 2 * (k_ - 1) + (i - 1); }
-  int dc(int j) const { return 3 * (k_ - 1) + (j - 1); }
-
-  LD slack_row(int i, const Vec& x) const {
-    return B_.row(i).dot(x) - (i == 0 ? c0_ : 0);
+  // The weights that make the points of `a` stationary: least squares over
+  // the pieces active there (f_i within collapsed_leg of the largest) of
+  //   lambda_j/w_j n'_j + Lambda_j/e_j n_j - Lambda_{j+1}/e_{j+1} n_{j+1} = 0
+  // at every handover point whose legs have positive length, and sum = 1.
+  // Kept only when every weight comes out positive.
+  template <class Px, class Py>
+  void refit_weights(Barrier_solution& a, const Px& px, const Py& py) const {
+    const LD tau = Barrier_tolerances::collapsed_leg;
+    struct Leg { LD nx, ny, len; };
+    auto leg = [](LD zx, LD zy) {
+      const LD l = std::hypot(zx, zy);
+      return Leg{l > 0 ? zx / l : 0, l > 0 ? zy / l : 0, l};
+    };
+    std::vector<Leg> ch(k_ + 1), pe(k_);
+    for (int j = 1; j <= k_; ++j) ch[j] = leg(px(j) - px(j - 1), py(j) - py(j - 1));
+    for (int i = 0; i < k_; ++i) pe[i] = leg(px(i) - qx_[i], py(i) - qy_[i]);
+    std::vector<LD> f(k_);
+    LD fmax = -std::numeric_limits<LD>::infinity();
+    for (int i = 0; i < k_; ++i) {
+      f[i] = (i == 0 && !s_free_ ? c0_ : pe[i].len / w_[i]);
+      for (int j = i + 1; j <= k_; ++j) f[i] += ch[j].len / e_[j - 1];
+      fmax = std::max(fmax, f[i]);
+    }
+    std::vector<int> col(k_, -1);
+    int nA = 0;
+    for (int i = 0; i < k_; ++i)
+      if (f[i] >= fmax - tau * std::max<LD>(1, fmax)) col[i] = nA++;
+    Mat A = Mat::Zero(2 * (k_ - 1) + 1, nA);
+    int row = 0;
+    for (int j = 1; j < k_; ++j) {
+      if (ch[j].len < tau || ch[j + 1].len < tau || pe[j].len < tau) continue;
+      for (int i = 0; i < k_; ++i) {
+        if (col[i] < 0) continue;
+        LD cx = 0, cy = 0;
+        if (i == j) cx += pe[j].nx / w_[j], cy += pe[j].ny / w_[j];
+        if (i < j) cx += ch[j].nx / e_[j - 1], cy += ch[j].ny / e_[j - 1];
+        if (i <= j) cx -= ch[j + 1].nx / e_[j], cy -= ch[j + 1].ny / e_[j];
+        A(row, col[i]) = cx;
+        A(row + 1, col[i]) = cy;
+      }
+      row += 2;
+    }
+    for (int i = 0; i < k_; ++i)
+      if (col[i] >= 0) A(row, col[i]) = 1;
+    Vec b = Vec::Zero(row + 1);
+    b(row) = 1;
+    const Vec lam = Eigen::CompleteOrthogonalDecomposition<Mat>(A.topRows(row + 1)).solve(b);
+    for (int c = 0; c < nA; ++c)
+      if (!(lam(c) > 0)) return;
+    for (int i = 0; i < k_; ++i) a.lambda[i] = col[i] < 0 ? LD(0) : lam(col[i]);
   }
+
+  // A fixed endpoint in the frame: S is the origin, D is (Dx, Dy).
+  LD fixed_x(int j) const { return j == 0 ? LD(0) : Dx_; }
+  LD fixed_y(int j) const { return j == 0 ? LD(0) : Dy_; }
+  static std::array<LD, 2> mean_ld(const internal::Region& r, const Point_2& origin) {
+    const Point_2 m = internal::vertex_mean(r);
+    return {to_ld(m.x - origin.x), to_ld(m.y - origin.y)};
+  }
+
+  LD slack_row(int i, const Vec& x) const { return B_.row(i).dot(x) - g0_(i); }
   void z(const Cone& c, const Vec& x, LD& zx, LD& zy) const {
     zx = c.cx;
     zy = c.cy;
@@ -429,7 +581,7 @@ class Chain_barrier {
   // The barrier value, +inf outside the domain.
   LD phi(const Vec& x, LD s) const {
     LD v = s * x(N_ - 1);
-    for (int i = 0; i < k_; ++i) {
+    for (int i = 0; i < rows_; ++i) {
       LD g = slack_row(i, x);
       if (!(g > 0)) return std::numeric_limits<LD>::infinity();
       v -= std::log(g);
@@ -449,8 +601,8 @@ class Chain_barrier {
       Vec g = Vec::Zero(N_);
       Mat H = Mat::Zero(N_, N_);
       g(N_ - 1) = s;
-      Vec inv(k_);
-      for (int i = 0; i < k_; ++i) inv(i) = 1 / slack_row(i, x);
+      Vec inv(rows_);
+      for (int i = 0; i < rows_; ++i) inv(i) = 1 / slack_row(i, x);
       g -= B_.transpose() * inv;
       H += B_.transpose() * inv.array().square().matrix().asDiagonal() * B_;
       for (const Cone& c : cones_) {
@@ -496,34 +648,61 @@ class Chain_barrier {
     return a.kind == Anchor::source ? LD(0) : a.kind == Anchor::destination ? Dy_ : qy_[a.robot];
   }
 
-  int k_, N_;
+  int k_, N_ = 0, rows_ = 0;
+  bool s_free_, d_free_;
+  std::vector<int> pos_, dp_, dc_;  // variable indices (-1: fixed or absent)
+  int first_leg_cone_ = 0;           // cones_: pendants first, then legs 1..k
   std::vector<LD> qx_, qy_, w_, e_;
   LD Dx_, Dy_, c0_;
+  std::array<LD, 2> start_S_{0, 0}, start_D_{0, 0};
   Mat B_;
+  Vec g0_;
   std::vector<Cone> cones_;
 };
 
 // ---- the certificate ---------------------------------------------------------
 
-// The exact lower bound of the header comment from the barrier's dual.
+// The least value of <g, V> over the vertices V of a region: the least over
+// the closed polygon, since a linear function is least at a vertex.
+Rational least_over(const internal::Region& r, const Rational& gx, const Rational& gy) {
+  Rational best = gx * r[0].x + gy * r[0].y;
+  for (const Point_2& p : r) best = std::min(best, Rational(gx * p.x + gy * p.y));
+  return best;
+}
+
+// The exact lower bound of the header comment from the barrier's dual. With
+// a source region the pendant leg p_1 -> S' is bounded by Cauchy–Schwarz too
+// (|u_0| <= lambda_0/w_1) and the terms in S' and D', linear, by their least
+// over the region (docs/math.md §4.4).
 Rational certified_lower_bound(const Chain_data& c, const Barrier_solution& b) {
   const std::size_t k = c.k();
   auto finite = [](LD v) { return std::isfinite(static_cast<double>(v)); };
+  auto rational = [&](LD v, bool ok) { return ok ? exact_of(v) : Rational(0); };
   std::vector<Rational> lambda(k), yx(k), yy(k);
   for (std::size_t i = 0; i < k; ++i) {
     lambda[i] = finite(b.lambda[i]) && b.lambda[i] > 0 ? exact_of(b.lambda[i]) : Rational(0);
     bool ok = finite(b.yx[i]) && finite(b.yy[i]);
-    yx[i] = ok ? exact_of(b.yx[i]) : Rational(0);
-    yy[i] = ok ? exact_of(b.yy[i]) : Rational(0);
+    yx[i] = rational(b.yx[i], ok);
+    yy[i] = rational(b.yy[i], ok);
   }
   if (std::all_of(lambda.begin(), lambda.end(), [](const Rational& l) { return l == 0; }))
     lambda[0] = 1;  // keeps sum lambda > 0
-  Rational L = yx[k - 1] * (c.D.x - c.S.x) + yy[k - 1] * (c.D.y - c.S.y);
+  // L: every term but lambda_0 |p_1 S| / w_1 (fixed S), in the frame of S.
+  Rational L = c.Dreg.empty() ? Rational(yx[k - 1] * (c.D.x - c.S.x) + yy[k - 1] * (c.D.y - c.S.y))
+                              : least_over(c.Dreg, yx[k - 1], yy[k - 1]) - (yx[k - 1] * c.S.x + yy[k - 1] * c.S.y);
   for (std::size_t i = 1; i < k; ++i) {
     Rational ux = yx[i] - yx[i - 1], uy = yy[i] - yy[i - 1];  // u_i = y_{i+1} - y_i
     L -= ux * (c.q[i].x - c.S.x) + uy * (c.q[i].y - c.S.y);
     Rational need = c.w[i] * sqrt_bound(ux * ux + uy * uy, true);
     if (lambda[i] < need) lambda[i] = need;
+  }
+  if (!c.Sreg.empty()) {  // <u_0 - y_1, S'> - <u_0, p_1>, least over the region
+    const bool ok = finite(b.u0x) && finite(b.u0y);
+    const Rational ux = rational(b.u0x, ok), uy = rational(b.u0y, ok);
+    const Rational gx = ux - yx[0], gy = uy - yy[0];
+    L += least_over(c.Sreg, gx, gy) - (gx * c.S.x + gy * c.S.y) - (ux * (c.q[0].x - c.S.x) + uy * (c.q[0].y - c.S.y));
+    Rational need = c.w[0] * sqrt_bound(ux * ux + uy * uy, true);
+    if (lambda[0] < need) lambda[0] = need;
   }
   Rational Lambda = 0;
   for (std::size_t j = 1; j <= k; ++j) {  // leg j: Lambda_j = lambda_0 + ... + lambda_{j-1}
@@ -534,6 +713,7 @@ Rational certified_lower_bound(const Chain_data& c, const Barrier_solution& b) {
       Lambda = need;
     }
   }
+  if (!c.Sreg.empty()) return L / Lambda;
   Rational c0 = sqrt_bound(squared_distance(c.q[0], c.S), false) / c.w[0];
   return (lambda[0] * c0 + L) / Lambda;
 }
@@ -544,6 +724,14 @@ Chain_data make_chain_data(const Instance& in, const std::vector<std::size_t>& c
   Chain_data c;
   c.S = in.source;
   c.D = in.destination;
+  for (const auto& [from, to, name] : {std::tuple{&in.source_region, &c.Sreg, "source"},
+                                       std::tuple{&in.destination_region, &c.Dreg, "destination"}}) {
+    if (from->empty()) continue;
+    *to = internal::counterclockwise(*from);
+    if (!internal::is_convex(*to))
+      throw Unsupported_error(std::string("chain: the ") + name +
+                              " region is not convex (solve_exact and solve take it in convex pieces)");
+  }
   for (std::size_t j = 0; j < chain.size(); ++j) {
     if (chain[j] >= in.robots.size())
       throw Input_error("chain[" + std::to_string(j) + "]: no robot " + std::to_string(chain[j]));
@@ -572,11 +760,51 @@ struct Frame {
   Point_2 to_global(const Point_2& p) const { return {S.x + l * p.x, S.y + l * p.y}; }
 };
 
+// The floating-point point (x, y) as an exact point of the closed convex
+// region: itself when it is inside (the barrier keeps it strictly inside, up
+// to rounding), else pulled towards the vertex mean (strictly inside) until
+// it is.
+Point_2 inside(const internal::Region& r, LD x, LD y) {
+  const Point_2 c = internal::vertex_mean(r);
+  if (!std::isfinite(static_cast<double>(x)) || !std::isfinite(static_cast<double>(y))) return c;
+  const Point_2 p{exact_of(x), exact_of(y)};
+  for (int e = 60; e >= 1; e -= 10) {
+    const Rational t = 1 - Rational(1) / (Rational(mpz_class(1) << e));
+    const Point_2 q{c.x + t * (p.x - c.x), c.y + t * (p.y - c.y)};
+    if (e == 60 && internal::contains(r, p)) return p;
+    if (internal::contains(r, q)) return q;
+  }
+  return c;
+}
+
+// The boundary point of a convex region that a barrier point near it stands
+// for: a vertex within `tol`, else the foot on an edge within `tol` (exact:
+// on the closed region), else the point itself. The barrier keeps its points
+// strictly inside, while optima of a region often lie on its boundary; the
+// snapped schedule is kept only when its certified time is smaller.
+Point_2 snapped(const internal::Region& r, const Point_2& p, const Rational& tol) {
+  const Rational tol2 = tol * tol;
+  for (const Point_2& v : r)
+    if (squared_distance(p, v) <= tol2) return v;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    const Point_2 &a = r[i], &b = r[(i + 1) % r.size()];
+    const Rational dx = b.x - a.x, dy = b.y - a.y;
+    const Rational t = ((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy);
+    if (t <= 0 || t >= 1) continue;
+    const Point_2 foot{a.x + t * dx, a.y + t * dy};
+    if (squared_distance(p, foot) <= tol2) return foot;
+  }
+  return p;
+}
+
 Chain_bound solve_chain_data(const Chain_data& g, const std::vector<std::size_t>& chain) {
   const std::size_t k = g.k();
+  const bool regions = !g.Sreg.empty() || !g.Dreg.empty();
   Chain_bound r;
   r.chain = chain;
-  if (k == 1) {  // no variable: T = (|p S| + |S D|) / e_1
+  r.source = g.S;
+  r.destination = g.D;
+  if (k == 1 && !regions) {  // no variable: T = (|p S| + |S D|) / e_1
     r.lower = (sqrt_bound(squared_distance(g.q[0], g.S), false) +
                sqrt_bound(squared_distance(g.S, g.D), false)) / g.e[0];
     r.upper = (sqrt_bound(squared_distance(g.q[0], g.S), true) +
@@ -592,6 +820,8 @@ Chain_bound solve_chain_data(const Chain_data& g, const std::vector<std::size_t>
   };
   widen(g.D);
   for (const Point_2& p : g.q) widen(p);
+  for (const internal::Region* reg : {&g.Sreg, &g.Dreg})
+    for (const Point_2& p : *reg) widen(p);
   if (l == 0) {  // everyone at S = D
     r.points.assign(k - 1, g.S);
     return r;
@@ -604,17 +834,25 @@ Chain_bound solve_chain_data(const Chain_data& g, const std::vector<std::size_t>
   for (const Point_2& p : g.q) local.q.push_back(f.to_local(p));
   for (const Rational& v : g.w) local.w.push_back(v / f.vs);
   for (const Rational& v : g.e) local.e.push_back(v / f.vs);
+  for (const Point_2& p : g.Sreg) local.Sreg.push_back(f.to_local(p));
+  for (const Point_2& p : g.Dreg) local.Dreg.push_back(f.to_local(p));
 
   Chain_barrier barrier(local);
   Barrier_solution b = barrier.solve();
   // Both the central point and its KKT polish are certified; the better
   // bound of each side is kept (each one is proved on its own).
   std::vector<Barrier_solution> candidates{b};
+  if (barrier.has_regions()) candidates.push_back(barrier.aligned(b));
   if (barrier.polish(b)) candidates.push_back(b);
   bool first = true;
   std::vector<Point_2> best_points;
+  Point_2 best_S = local.S, best_D = local.D;
   Rational lower, upper;
   for (const Barrier_solution& c : candidates) {
+    // The schedule's own endpoints: in their regions, exactly.
+    Chain_data at = local;
+    if (!local.Sreg.empty()) at.S = inside(local.Sreg, c.sx, c.sy);
+    if (!local.Dreg.empty()) at.D = inside(local.Dreg, c.dx, c.dy);
     std::vector<Point_2> M;
     for (std::size_t j = 0; j + 1 < k; ++j) {
       const Anchor& at = c.anchor[j];
@@ -626,16 +864,28 @@ Chain_bound solve_chain_data(const Chain_data& g, const std::vector<std::size_t>
                        : Point_2{0, 0});
     }
     Rational lo = certified_lower_bound(local, c);
-    Rational hi = schedule_intervals(local, M, kPrec).back().upper();
+    Rational hi = schedule_intervals(at, M, kPrec).back().upper();
     if (first || lo > lower) lower = lo;
-    if (first || hi < upper) upper = hi, best_points = M;
+    if (first || hi < upper) upper = hi, best_points = M, best_S = at.S, best_D = at.D;
     first = false;
+    if (regions) {  // the endpoints on the regions' boundaries, when near them
+      const Rational tol(1, 1 << 20);  // frame lengths: |SD| ~ 1
+      Chain_data on = at;
+      if (!local.Sreg.empty()) on.S = snapped(local.Sreg, at.S, tol);
+      if (!local.Dreg.empty()) on.D = snapped(local.Dreg, at.D, tol);
+      if (on.S != at.S || on.D != at.D) {
+        const Rational hs = schedule_intervals(on, M, kPrec).back().upper();
+        if (hs < upper) upper = hs, best_points = M, best_S = on.S, best_D = on.D;
+      }
+    }
   }
   const Rational time_scale = f.l / f.vs;
   r.lower = lower * time_scale;
   r.upper = upper * time_scale;
   if (r.lower > r.upper) throw Internal_error("chain: certified lower bound above a schedule");
   for (const Point_2& p : best_points) r.points.push_back(f.to_global(p));
+  r.source = f.to_global(best_S);
+  r.destination = f.to_global(best_D);
   r.value = to_nearest_double(r.upper);
   return r;
 }
@@ -656,27 +906,36 @@ Certified_number schedule_time(const Instance& in, const std::vector<std::size_t
   return Certified_number::from_bounds(T.lower(), T.upper(), bits);
 }
 
-Result solve_exact(const Instance& in, const Solve_options& so, Exact_stats* stats_out) {
-  require_single_endpoints(in, "exact");
+namespace {
+
+// solve_exact on an instance whose regions (if any) are convex and
+// counterclockwise, after the checks of solve_exact.
+Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_stats* stats_out) {
   const Exact_options& o = so.exact;
-  if (in.robots.empty()) throw Input_error("robots: at least one robot is required");
-  for (std::size_t i = 0; i < in.robots.size(); ++i)
-    if (in.robots[i].speed <= 0)
-      throw Input_error("robots[" + std::to_string(i) + "].speed: must be positive");
-  if (!(o.gap > 0 && o.gap < 1)) throw Input_error("--gap: must be in (0, 1)");
-  if (o.max_nodes == 0) throw Input_error("--max-nodes: must be positive");
   const std::size_t n = in.robots.size();
-  if (n > o.max_robots)
-    throw Unsupported_error("exact: " + std::to_string(n) + " robots, more than the limit of " +
-                            std::to_string(o.max_robots) + " (method exact; use --method online or grid)");
-  if (in.source == in.destination) {  // the message is at D at time 0: no robot moves
+  // The source and destination as regions (one vertex: a point); every
+  // closed-form bound below holds for every choice of S' and D' in them,
+  // through the least distances (docs/math.md §4.4).
+  const internal::Region Sr = in.source_region.empty() ? internal::Region{in.source} : in.source_region;
+  const internal::Region Dr = in.destination_region.empty() ? internal::Region{in.destination} : in.destination_region;
+  auto to_S = [&](const Point_2& p, mpfr_prec_t prec) {
+    return sqrt_nonneg(Interval(internal::squared_distance(p, Sr), prec));
+  };
+  auto to_D = [&](const Point_2& p, mpfr_prec_t prec) {
+    return sqrt_nonneg(Interval(internal::squared_distance(p, Dr), prec));
+  };
+  if (const std::optional<Point_2> m = internal::common_point(Sr, Dr)) {
+    // the message is at D' at time 0: no robot moves
     Result r;
     r.method = "exact";
     r.case_label = "source-is-destination";
     r.delivery_time = Certified_number::from_rational(0);
     r.relative_gap = 0.0;
+    if (!in.source_region.empty()) r.source_point = *m;
+    if (!in.destination_region.empty()) r.destination_point = *m;
     return r;
   }
+  const Rational SD2 = internal::squared_distance(Sr, Dr);
   // A prefix ending at robot i is extended only by faster robots, so the
   // message then moves at most at v_max (the fastest speed of all, which is
   // v_i itself when i is a fastest robot).
@@ -707,10 +966,10 @@ Result solve_exact(const Instance& in, const Solve_options& so, Exact_stats* sta
   // (legs of length 0, robots at S).
   const Rational floor_bound = [&] {
     const mpfr_prec_t p = 64;
-    Interval first = norm(in.robots[0].position, in.source, p) / Interval(in.robots[0].speed, p);
+    Interval first = to_S(in.robots[0].position, p) / Interval(in.robots[0].speed, p);
     Rational t_S = first.lower();
-    for (const Robot& r : in.robots) t_S = std::min(t_S, (norm(r.position, in.source, p) / Interval(r.speed, p)).lower());
-    return std::max(Rational(0), Rational(t_S + (norm(in.source, in.destination, p) / Interval(v_max, p)).lower()));
+    for (const Robot& r : in.robots) t_S = std::min(t_S, (to_S(r.position, p) / Interval(r.speed, p)).lower());
+    return std::max(Rational(0), Rational(t_S + (sqrt_nonneg(Interval(SD2, p)) / Interval(v_max, p)).lower()));
   }();
   auto close = [&](const Rational& b) {
     const Rational& c = b < floor_bound ? floor_bound : b;
@@ -725,12 +984,12 @@ Result solve_exact(const Instance& in, const Solve_options& so, Exact_stats* sta
   // so the robots that cannot start an optimal chain cost O(1) each.
   {
     const mpfr_prec_t p = 64;
-    const Interval sd_vmax = norm(in.source, in.destination, p) / Interval(v_max, p);
+    const Interval sd_vmax = sqrt_nonneg(Interval(SD2, p)) / Interval(v_max, p);
     for (std::size_t i = 0; i < n; ++i) {
       Node root{Chain_bound{}, false, true};
       root.bound.chain = {i};
       root.bound.lower =
-          (norm(in.robots[i].position, in.source, p) / Interval(in.robots[i].speed, p) + sd_vmax).lower();
+          (to_S(in.robots[i].position, p) / Interval(in.robots[i].speed, p) + sd_vmax).lower();
       root.bound.value = to_nearest_double(root.bound.lower);
       open.push(std::move(root));
     }
@@ -772,11 +1031,13 @@ Result solve_exact(const Instance& in, const Solve_options& so, Exact_stats* sta
       const mpfr_prec_t p = 64;
       const Robot& first = in.robots[prefix.front()];
       Interval vj(in.robots[j].speed, p), vP(in.robots[prefix.back()].speed, p), vm(v_max, p);
-      Interval tS = norm(first.position, in.source, p) / Interval(first.speed, p);
-      Interval a = norm(in.robots[j].position, in.source, p) / vj;
-      Interval SD = norm(in.source, in.destination, p);
+      // Each of tS, a and |S'D'| by a lower bound: the bound is
+      // nondecreasing in each (docs/math.md §4.4).
+      Interval tS = to_S(first.position, p) / Interval(first.speed, p);
+      Interval a = to_S(in.robots[j].position, p) / vj;
+      Interval SD = sqrt_nonneg(Interval(SD2, p));
       Interval one(Rational(1), p);
-      Rational b2 = (norm(in.robots[j].position, in.destination, p) / vm).lower();
+      Rational b2 = (to_D(in.robots[j].position, p) / vm).lower();
       Interval gap_ab = a - tS;
       if (!certainly_less(Interval(Rational(0), p), gap_ab)) return b2;
       Interval sigma = gap_ab / (one / vj + one / vP);
@@ -827,13 +1088,14 @@ Result solve_exact(const Instance& in, const Solve_options& so, Exact_stats* sta
     again = false;
     const std::size_t k = b.chain.size();
     for (std::size_t j = 1; j <= k && !again; ++j) {
-      const Point_2& from = j == 1 ? in.source : b.points[j - 2];
-      const Point_2& to = j == k ? in.destination : b.points[j - 1];
+      const Point_2& from = j == 1 ? b.source : b.points[j - 2];
+      const Point_2& to = j == k ? b.destination : b.points[j - 1];
       if (from != to) continue;
       Chain_bound shorter = b;
       shorter.chain.erase(shorter.chain.begin() + static_cast<long>(j - 1));
       shorter.points.erase(shorter.points.begin() + static_cast<long>(j == 1 ? 0 : j - 2));
       Chain_data d = make_chain_data(in, shorter.chain, 0);
+      d.S = b.source, d.D = b.destination;
       shorter.upper = schedule_intervals(d, shorter.points, kPrec).back().upper();
       if (shorter.upper <= b.upper) b = shorter, again = true;
     }
@@ -845,7 +1107,10 @@ Result solve_exact(const Instance& in, const Solve_options& so, Exact_stats* sta
   Rational lo = std::min(*lower, b.upper);
   r.delivery_time = Certified_number::from_bounds(lo, b.upper, so.bits);
   Chain_data d = make_chain_data(in, b.chain, 0);
+  d.S = b.source, d.D = b.destination;
   std::vector<Interval> h = schedule_intervals(d, b.points, so.bits + 64);
+  if (!in.source_region.empty()) r.source_point = b.source;
+  if (!in.destination_region.empty()) r.destination_point = b.destination;
   for (std::size_t j = 0; j < b.chain.size(); ++j) r.chain.push_back(in.robots[b.chain[j]].id);
   for (std::size_t j = 0; j + 1 < b.chain.size(); ++j) {
     Handover ho;
@@ -862,6 +1127,59 @@ Result solve_exact(const Instance& in, const Solve_options& so, Exact_stats* sta
                   {"pruned", stats.pruned},
                   {"pruned_cheaply", stats.pruned_cheaply},
                   {"longest_prefix", stats.max_chain}};
+  return r;
+}
+
+}  // namespace
+
+Result solve_exact(const Instance& in, const Solve_options& so, Exact_stats* stats_out) {
+  if (in.has_point_sets())
+    throw Unsupported_error("exact: takes a single source and destination (solve() takes point sets)");
+  validate_instance(in);
+  const Exact_options& o = so.exact;
+  if (!(o.gap > 0 && o.gap < 1)) throw Input_error("--gap: must be in (0, 1)");
+  if (o.max_nodes == 0) throw Input_error("--max-nodes: must be positive");
+  const std::size_t n = in.robots.size();
+  if (n > o.max_robots)
+    throw Unsupported_error("exact: " + std::to_string(n) + " robots, more than the limit of " +
+                            std::to_string(o.max_robots) + " (method exact; use --method online or grid)");
+  if (!in.has_regions()) return solve_exact_convex(in, so, stats_out);
+  // Regions: the minimum over pairs of convex pieces (docs/math.md §4.4).
+  auto pieces = [](const std::vector<Point_2>& region) {
+    return region.empty() ? std::vector<internal::Region>{{}} : internal::convex_pieces(region);
+  };
+  const std::vector<internal::Region> ps = pieces(in.source_region), pd = pieces(in.destination_region);
+  auto piece = [&](std::size_t c) {
+    Instance one = in;
+    one.source_region = ps[c / pd.size()];
+    one.destination_region = pd[c % pd.size()];
+    if (!one.source_region.empty()) one.source = one.source_region.front();
+    if (!one.destination_region.empty()) one.destination = one.destination_region.front();
+    return one;
+  };
+  Exact_stats total;
+  std::size_t solved = 0;
+  Result r = internal::minimum_over_choices(
+      ps.size() * pd.size(), [&](std::size_t c) { return internal::delivery_lower_bound(piece(c)); },
+      [&](std::size_t c) {
+        Exact_stats st;
+        Result one = solve_exact_convex(piece(c), so, &st);
+        total.nodes += st.nodes;
+        total.chains_solved += st.chains_solved;
+        total.pruned += st.pruned;
+        total.pruned_cheaply += st.pruned_cheaply;
+        total.max_chain = std::max(total.max_chain, st.max_chain);
+        return one;
+      },
+      so.bits, solved);
+  if (stats_out) *stats_out = total;
+  r.statistics = {{"nodes", total.nodes},
+                  {"chains_solved", total.chains_solved},
+                  {"pruned", total.pruned},
+                  {"pruned_cheaply", total.pruned_cheaply},
+                  {"longest_prefix", total.max_chain},
+                  {"region_pieces", ps.size() * pd.size()},
+                  {"region_pieces_solved", solved}};
   return r;
 }
 
