@@ -280,6 +280,7 @@ class Checker:
         files = sorted(glob.glob(os.path.join(self.data, "instances", "*.json")))
         files += sorted(glob.glob(os.path.join(self.data, "paper", "*.json")))
         files += sorted(glob.glob(os.path.join(self.data, "point-sets", "*.json")))
+        files += sorted(glob.glob(os.path.join(self.data, "regions", "*.json")))
         return files
 
     def load(self, name, path):
@@ -329,12 +330,15 @@ class Checker:
             n = len(instance["robots"])
             # point sets: online (Algorithm 4) and the float baselines take single points
             single = not any(isinstance(instance.get(k), dict) for k in ("source", "destination"))
+            # regions: the exact chain method only (grid and online refuse them)
+            region = any(isinstance(instance.get(k), dict) and "polygon" in instance[k]
+                         for k in ("source", "destination"))
             runs = [["--method", "auto"], ["--method", "auto", "--stats", "--algebraic", "none"]]
             if single:
                 runs.append(["--method", "online"])
             if n <= 8:
                 runs.append(["--method", "exact"])
-            if n <= 3:
+            if n <= 3 and not region:
                 runs.append(["--method", "grid"])
             if n == 2 and single:
                 runs += [["--method", m] for m in

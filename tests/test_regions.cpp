@@ -218,7 +218,6 @@ TEST(Regions, MethodsRouteOrRefuse) {
   EXPECT_THROW(solve(in, Method::online, Solve_options{}), Unsupported_error);
   const Result r = solve(in, Method::two_robot, Solve_options{});
   EXPECT_EQ(r.method, "exact");
-  EXPECT_NE(std::find(r.notes.begin(), r.notes.end(), "regions_solved_by_exact"), r.notes.end());
   // solve_exact takes non-convex regions (convex pieces); solve_chain only convex ones.
   const Instance l = region("l-shaped-source");
   const Result e = solve_exact(l);

@@ -45,9 +45,7 @@ Result solve_one(const Instance& in, Method method, const Solve_options& options
     if (method == Method::grid || method == Method::online)
       throw Unsupported_error(std::string(method == Method::grid ? "grid" : "online") +
                               ": takes a single source and destination point (regions: --method exact or auto)");
-    Result r = solve_exact(in, options);
-    if (method == Method::two_robot) r.notes.push_back("regions_solved_by_exact");
-    return r;
+    return solve_exact(in, options);  // its method field says so
   }
   switch (method) {
     case Method::automatic:
