@@ -19,6 +19,7 @@
 #include <functional>
 #include <map>
 #include <set>
+#include <sstream>
 
 namespace ponyx {
 namespace {
@@ -407,6 +408,62 @@ TEST(Tikz, SameLayoutAndLatexCompilesIt) {
                                      "\\usetikzlibrary{arrows.meta}\\begin{document}\\input{figure.tikz}\\end{document}\n";
   EXPECT_EQ(std::system(("cd " + dir + " && pdflatex -interaction=nonstopmode -halt-on-error doc.tex >log.txt 2>&1").c_str()), 0)
       << "see " << dir << "/log.txt";
+}
+
+}  // namespace
+}  // namespace ponyx
+
+namespace ponyx {
+namespace {
+
+// Regions: each drawn once as a filled polygon under the routes, the pick-up
+// and delivery marks inside them, no two-robot construction (it needs fixed
+// S and D).
+TEST(Svg, RegionsAreFilledPolygonsHoldingTheirPoints) {
+  const Instance in = parse_instance(test::data_file("regions/two-regions.json"));
+  const Result r = solve(in, Method::automatic, Solve_options{});
+  tinyxml2::XMLDocument doc;
+  ASSERT_EQ(doc.Parse(render_svg(in, r).c_str()), tinyxml2::XML_SUCCESS);
+  auto cls = by_class(doc);
+  ASSERT_EQ(cls["source-region"].size(), 1u);
+  ASSERT_EQ(cls["destination-region"].size(), 1u);
+  EXPECT_TRUE(cls["boundary-F"].empty());
+  EXPECT_TRUE(cls["notation"].empty());
+  EXPECT_EQ(cls["trajectory"].size(), r.chain.size());
+  auto polygon = [](const tinyxml2::XMLElement* e) {
+    std::vector<std::pair<double, double>> pts;
+    std::istringstream s(e->Attribute("points"));
+    double x, y;
+    char comma;
+    while (s >> x >> comma >> y) pts.push_back({x, y});
+    return pts;
+  };
+  // Inside a closed polyline (even-odd; the marks sit strictly inside or on
+  // an edge, so a small tolerance decides the boundary).
+  auto inside = [](const std::vector<std::pair<double, double>>& p, std::pair<double, double> q) {
+    bool in = false;
+    for (std::size_t i = 0, j = p.size() - 1; i < p.size(); j = i++) {
+      const auto [xi, yi] = p[i];
+      const auto [xj, yj] = p[j];
+      const double cross = (xj - xi) * (q.second - yi) - (yj - yi) * (q.first - xi);
+      const double len = std::hypot(xj - xi, yj - yi);
+      if (std::abs(cross) <= 1e-3 * len && std::min(xi, xj) - 1e-3 <= q.first && q.first <= std::max(xi, xj) + 1e-3)
+        return true;
+      if ((yi > q.second) != (yj > q.second) && q.first < xi + (q.second - yi) * (xj - xi) / (yj - yi)) in = !in;
+    }
+    return in;
+  };
+  const auto S = polygon(cls["source-region"][0]), D = polygon(cls["destination-region"][0]);
+  EXPECT_EQ(S.size(), in.source_region.size() + 1);  // closed
+  EXPECT_EQ(D.size(), in.destination_region.size() + 1);
+  EXPECT_STRNE(cls["source-region"][0]->Attribute("fill"), "none");
+  ASSERT_FALSE(cls["source"].empty());
+  ASSERT_FALSE(cls["destination"].empty());
+  EXPECT_TRUE(inside(S, centre(cls["source"][0])));
+  EXPECT_TRUE(inside(D, centre(cls["destination"][0])));
+  // TikZ fills them too.
+  const std::string tikz = render_tikz(in, r);
+  EXPECT_NE(tikz.find(", fill=ponyx"), std::string::npos);
 }
 
 }  // namespace

@@ -201,6 +201,7 @@ struct Line {
   Stroke stroke;
   std::string cls{}, robot{};
   bool arrow = false;
+  std::string fill{};  // a closed, filled polygon (regions) when set
 };
 enum class Shape { disc, ring, square, diamond, cross };
 struct Mark {
@@ -226,6 +227,7 @@ struct Legend_item {
   Stroke stroke;
   Mark mark;
   Text text;
+  std::string fill{};  // a filled swatch (regions)
 };
 struct Placed_text {
   Text text;
@@ -377,10 +379,15 @@ void add_notation(Scene& sc, const Instance& in, const Result& r, const Sizes& z
   }
 }
 
-// The plain instance of the choice a result made (point sets).
+// The plain instance of the choice a result made: the chosen points of
+// point sets, the pick-up and delivery points of regions.
 Instance plain_for(const Instance& in, const Result& r) {
-  if (!in.has_point_sets()) return in;
-  return with_endpoints(in, r.source_choice.value_or(0), r.destination_choice.value_or(0));
+  Instance one = in.has_point_sets() ? with_endpoints(in, r.source_choice.value_or(0), r.destination_choice.value_or(0)) : in;
+  if (r.source_point) one.source = *r.source_point;
+  if (r.destination_point) one.destination = *r.destination_point;
+  one.source_region.clear();
+  one.destination_region.clear();
+  return one;
 }
 
 Scene build(const Instance& given, const Result& r, const Svg_options& o, const Sizes& z,
@@ -390,7 +397,8 @@ Scene build(const Instance& given, const Result& r, const Svg_options& o, const 
   const P S = pt(in.source), D = pt(in.destination);
   sc.extent = {S, D};
   for (const Robot& rb : in.robots) sc.extent.push_back(pt(rb.position));
-  const bool two = in.robots.size() == 2;
+  // The two-robot construction (F, its oval) belongs to fixed S and D.
+  const bool two = in.robots.size() == 2 && !given.has_regions();
   bool have_c = false;
   Two_robot_configuration c;
   if (two) {
@@ -420,6 +428,21 @@ Scene build(const Instance& given, const Result& r, const Svg_options& o, const 
     for (double A = a0; A <= a1; ++A) sc.lines.push_back({{S + A * u + b0 * w, S + A * u + b1 * w}, g, "grid"});
     for (double B = b0; B <= b1; ++B) sc.lines.push_back({{S + a0 * u + B * w, S + a1 * u + B * w}, g, "grid"});
     sc.legend.push_back({true, g, {}, plain("grid, spacing |SD|/" + std::to_string(value))});
+  }
+
+  // Regions: filled polygons under everything else.
+  for (const auto& [region, fill, cls, what] :
+       {std::tuple{&given.source_region, "#E4E4E4", "source-region", "source region"},
+        std::tuple{&given.destination_region, "#CFE3F2", "destination-region", "destination region"}}) {
+    if (region->empty()) continue;
+    Line l{{}, Stroke{"#777777", z.thin, ""}, cls};
+    for (const Point_2& q : *region) l.pts.push_back(pt(q)), sc.extent.push_back(pt(q));
+    l.pts.push_back(l.pts.front());
+    l.fill = fill;
+    sc.lines.push_back(l);
+    Legend_item li{true, l.stroke, {}, plain(what)};
+    li.fill = fill;
+    sc.legend.push_back(li);
   }
 
   // Boundary of F for two robots (docs/math.md §2.2, its polar form).
@@ -646,6 +669,8 @@ Normalised normalise(const Instance& in, const Result& r, const std::optional<Re
   for (const Robot& rb : in.robots) grow_p(rb.position);
   for (const Point_2& p : in.source_points) grow_p(p);
   for (const Point_2& p : in.destination_points) grow_p(p);
+  for (const Point_2& p : in.source_region) grow_p(p);
+  for (const Point_2& p : in.destination_region) grow_p(p);
   for (const Result* res : {&r, compare ? &*compare : nullptr}) {
     if (!res) continue;
     for (const Handover& h : res->handovers) grow((h.x.lower + h.x.upper) / 2, (h.y.lower + h.y.upper) / 2);
@@ -674,8 +699,12 @@ Normalised normalise(const Instance& in, const Result& r, const std::optional<Re
   for (Robot& rb : n.in.robots) rb.position = map(rb.position);
   for (Point_2& p : n.in.source_points) p = map(p);
   for (Point_2& p : n.in.destination_points) p = map(p);
+  for (Point_2& p : n.in.source_region) p = map(p);
+  for (Point_2& p : n.in.destination_region) p = map(p);
   for (Result* res : {&n.r, n.compare ? &*n.compare : nullptr}) {
     if (!res) continue;
+    for (std::optional<Point_2>* p : {&res->source_point, &res->destination_point})
+      if (*p) **p = map(**p);
     for (Handover& h : res->handovers) h.x = map_c(h.x, O.x), h.y = map_c(h.y, O.y);
     for (Trajectory& t : res->trajectories)
       for (Waypoint& w : t.waypoints) w.point = map(w.point);
@@ -891,7 +920,12 @@ Canvas lay_out(const Instance& given, const Result& given_r, const Svg_options& 
     const double mid = y + line_h / 2;
     for (std::size_t i : row) {
       const Legend_item& li = sc.legend[i];
-      if (li.is_line) {
+      if (li.is_line && !li.fill.empty()) {  // a filled swatch
+        const double h = 0.35 * fs;
+        Line l{{{x, mid - h}, {x + sample, mid - h}, {x + sample, mid + h}, {x, mid + h}, {x, mid - h}}, li.stroke, "legend"};
+        l.fill = li.fill;
+        cv.lines.push_back(l);
+      } else if (li.is_line) {
         Line l{{{x, mid}, {x + sample, mid}}, li.stroke, "legend"};
         cv.lines.push_back(l);
       } else {
@@ -1004,7 +1038,8 @@ std::string render_svg(const Instance& in, const Result& r, const Svg_options& o
   for (const Line& l : cv.lines) {
     s << "<polyline class=\"" << l.cls << "\"";
     if (!l.robot.empty()) s << " data-robot=\"" << esc(l.robot) << "\"";
-    s << " fill=\"none\" stroke=\"" << l.stroke.colour << "\" stroke-width=\"" << num(l.stroke.width) << "\"";
+    s << " fill=\"" << (l.fill.empty() ? std::string("none") : l.fill) << "\" stroke=\"" << l.stroke.colour
+      << "\" stroke-width=\"" << num(l.stroke.width) << "\"";
     if (const std::string d = dash_of(l.stroke); !d.empty()) s << " stroke-dasharray=\"" << d << "\"";
     s << " stroke-linejoin=\"round\" stroke-linecap=\"round\"";
     if (l.arrow) s << " marker-end=\"url(#arrow-" << l.stroke.colour.substr(1) << ")\"";
@@ -1077,6 +1112,7 @@ std::string render_tikz(const Instance& in, const Result& r, const Svg_options& 
   for (const Line& l : cv.lines) {
     const std::string c = colour(l.stroke.colour);
     s << "\\draw[" << c << ", line width=" << num(l.stroke.width) << "pt";
+    if (!l.fill.empty()) s << ", fill=" << colour(l.fill);
     if (!l.stroke.dash.empty()) {
       std::istringstream d(dash_of(l.stroke));
       s << ", dash pattern=";

@@ -522,3 +522,26 @@ def test_type_stub_enums_have_values():
         assert f'{m.name} = "{m.value}"' in stub
     for c in ponyx.Case:
         assert f'{c.name} = "{c.value}"' in stub
+
+
+def test_regions_and_point_sets_equal_the_cli():
+    for name in ("regions/destination-square.json", "regions/two-regions.json", "point-sets/two-sources.json"):
+        path = os.path.join(DATA, name)
+        p = cli("solve", path)
+        assert p.returncode == 0, p.stderr
+        r = ponyx.solve(path)
+        assert r.to_json() + "\n" == p.stdout, name
+        d = json.loads(p.stdout)
+        assert r.source_choice == d.get("source_choice")
+        for side in ("source_point", "destination_point"):
+            if side in d:
+                assert getattr(r, side) == (Fraction(d[side]["x"]["lower"]), Fraction(d[side]["y"]["lower"]))
+            else:
+                assert getattr(r, side) is None
+    r = ponyx.solve({"source": [0, 0], "destination": {"polygon": [[9, -1], [11, -1], [11, 1], [9, 1]]},
+                     "robots": [{"id": "r", "position": [0, 0], "speed": 1}]})
+    assert r.destination_point == (9, 0)  # the nearest point of the square, by hand
+    assert r.delivery_time.lower <= 9 <= r.delivery_time.upper
+    with pytest.raises(ponyx.InputError, match="source.polygon: the polygon is not simple"):
+        ponyx.solve({"source": {"polygon": [[0, 0], [2, 2], [2, 0], [0, 2]]}, "destination": [5, 5],
+                     "robots": [{"id": "r", "position": [0, 0], "speed": 1}]})

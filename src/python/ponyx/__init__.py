@@ -374,6 +374,10 @@ class Trajectory:
     waypoints: Tuple[Waypoint, ...]
 
 
+def _exact_point(p: Optional[Dict[str, Any]]) -> Optional[Tuple[Fraction, Fraction]]:
+    return None if p is None else (_exact(p["x"]["lower"]), _exact(p["y"]["lower"]))
+
+
 class Result:
     """A result of docs/cli.md "The result", as Python objects.
 
@@ -407,6 +411,11 @@ class Result:
         self.statistics: Dict[str, int] = dict(data.get("statistics", {}))
         self.notes: List[str] = list(data.get("notes", []))
         self.schema_version: int = data["schema_version"]
+        # point sets: the index of the point used; regions: the exact point
+        self.source_choice: Optional[int] = data.get("source_choice")
+        self.destination_choice: Optional[int] = data.get("destination_choice")
+        self.source_point: Optional[Tuple[Fraction, Fraction]] = _exact_point(data.get("source_point"))
+        self.destination_point: Optional[Tuple[Fraction, Fraction]] = _exact_point(data.get("destination_point"))
 
     @classmethod
     def _of(cls, native: Any) -> "Result":

@@ -117,6 +117,10 @@ class Result:
     statistics: Dict[str, int]
     notes: List[str]
     schema_version: int
+    source_choice: Optional[int]
+    destination_choice: Optional[int]
+    source_point: Optional[Tuple[Fraction, Fraction]]
+    destination_point: Optional[Tuple[Fraction, Fraction]]
     @property
     def instance(self) -> Optional[Instance]: ...
     def to_dict(self) -> Dict[str, Any]: ...
