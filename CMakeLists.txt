@@ -94,6 +94,8 @@ add_library(ponyx
   src/solvers/two_robot_fast.cpp
   src/solvers/online.cpp
   src/solvers/n_robot.cpp
+  src/solvers/geodesic.cpp
+  src/solvers/obstacles.cpp
   src/solvers/graph_delivery.cpp
   src/solvers/grid.cpp
   src/solve/solve.cpp

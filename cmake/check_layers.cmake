@@ -16,7 +16,7 @@ cmake_minimum_required(VERSION 3.21)
 get_filename_component(ROOT "${ROOT}" ABSOLUTE)
 set(layers core solvers solve io lab python cli)
 set(public_core number certified error instance result options version export)
-set(public_solvers two_robot online n_robot grid graph_delivery)
+set(public_solvers two_robot online n_robot obstacles grid graph_delivery)
 set(public_solve solve)
 set(public_io io batch svg graph_io ponyx)
 

@@ -281,6 +281,7 @@ class Checker:
         files += sorted(glob.glob(os.path.join(self.data, "paper", "*.json")))
         files += sorted(glob.glob(os.path.join(self.data, "point-sets", "*.json")))
         files += sorted(glob.glob(os.path.join(self.data, "regions", "*.json")))
+        files += sorted(glob.glob(os.path.join(self.data, "obstacles", "*.json")))
         return files
 
     def load(self, name, path):
@@ -333,12 +334,15 @@ class Checker:
             # regions: the exact chain method only (grid and online refuse them)
             region = any(isinstance(instance.get(k), dict) and "polygon" in instance[k]
                          for k in ("source", "destination"))
+            # obstacles: methods auto and exact only
+            obstacles = "obstacles" in instance
+            single = single and not obstacles
             runs = [["--method", "auto"], ["--method", "auto", "--stats", "--algebraic", "none"]]
             if single:
                 runs.append(["--method", "online"])
             if n <= 8:
                 runs.append(["--method", "exact"])
-            if n <= 3 and not region:
+            if n <= 3 and not region and not obstacles:
                 runs.append(["--method", "grid"])
             if n == 2 and single:
                 runs += [["--method", m] for m in

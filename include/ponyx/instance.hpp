@@ -28,15 +28,29 @@ inline Rational squared_distance(const Point_2& a, const Point_2& b) {
   return dx * dx + dy * dy;
 }
 
-/// A robot: start position and maximum speed (> 0).
+/// A robot: start position and maximum speed (> 0); `passes` names the
+/// kinds of obstacles it may cross (none by default).
 struct Robot {
   std::string id;
   Point_2 position;
   Rational speed;
+  std::vector<std::string> passes{};
   friend bool operator==(const Robot& a, const Robot& b) {
-    return a.id == b.id && a.position == b.position && a.speed == b.speed;
+    return a.id == b.id && a.position == b.position && a.speed == b.speed && a.passes == b.passes;
   }
   friend bool operator!=(const Robot& a, const Robot& b) { return !(a == b); }
+};
+
+/// An obstacle (docs/cli.md "The instance", docs/math.md §4.5): a closed
+/// simple polygon whose interior no robot may enter unless it passes the
+/// obstacle's kind; its boundary may be travelled.
+struct Obstacle {
+  std::string id, kind;
+  std::vector<Point_2> polygon;  ///< vertices in order, either orientation
+  friend bool operator==(const Obstacle& a, const Obstacle& b) {
+    return a.id == b.id && a.kind == b.kind && a.polygon == b.polygon;
+  }
+  friend bool operator!=(const Obstacle& a, const Obstacle& b) { return !(a == b); }
 };
 
 struct Instance {
@@ -60,11 +74,15 @@ struct Instance {
   /// take regions; the other single solvers throw Unsupported_error.
   std::vector<Point_2> source_region{}, destination_region{};
   bool has_regions() const { return !source_region.empty() || !destination_region.empty(); }
+  /// Obstacles; solve() takes them with single source and destination points
+  /// (method auto or exact), the single solvers refuse them.
+  std::vector<Obstacle> obstacles{};
   /// The same data (ids, exact values, robots in the same order).
   friend bool operator==(const Instance& a, const Instance& b) {
     return a.source == b.source && a.destination == b.destination && a.robots == b.robots &&
            a.source_points == b.source_points && a.destination_points == b.destination_points &&
-           a.source_region == b.source_region && a.destination_region == b.destination_region;
+           a.source_region == b.source_region && a.destination_region == b.destination_region &&
+           a.obstacles == b.obstacles;
   }
   friend bool operator!=(const Instance& a, const Instance& b) { return !(a == b); }
 };

@@ -18,6 +18,7 @@
 #include <ponyx/graph_delivery.hpp>
 #include <ponyx/grid.hpp>
 #include <ponyx/n_robot.hpp>
+#include <ponyx/obstacles.hpp>
 #include <ponyx/online.hpp>
 #include <ponyx/two_robot.hpp>
 

@@ -86,7 +86,10 @@ struct Result {
   /// For point sets: the number of (source, destination) choices, and of
   /// those solved (the others were pruned by a proved lower bound).
   std::size_t point_set_choices = 0, point_set_choices_solved = 0;
-  /// Robots' routes (grid method).
+  /// With obstacles: "optimal" when the certified interval is within the
+  /// target gap, "budget" when it is not; empty (absent) otherwise.
+  std::string status{};
+  /// Robots' routes (grid method; with obstacles, every bend).
   std::vector<Trajectory> trajectories;
   /// Counters of the search (e.g. branch-and-bound nodes), for --stats.
   std::vector<std::pair<std::string, std::size_t>> statistics;

@@ -79,6 +79,17 @@ void validate_instance(const Instance& in) {
     if (region->front() != *single)
       throw Input_error(std::string(name) + ": the single point must be the first vertex of the region");
   }
+  for (std::size_t i = 0; i < in.obstacles.size(); ++i) {
+    const Obstacle& o = in.obstacles[i];
+    const std::string field = "obstacles[" + std::to_string(i) + "]";
+    if (o.id.empty()) throw Input_error(field + ".id: must not be empty");
+    for (std::size_t j = 0; j < i; ++j)
+      if (in.obstacles[j].id == o.id) throw Input_error(field + ".id: duplicate id '" + o.id + "'");
+    internal::check_region(o.polygon, field + ".polygon");
+  }
+  for (std::size_t i = 0; i < in.robots.size(); ++i)
+    for (const std::string& k : in.robots[i].passes)
+      if (k.empty()) throw Input_error("robots[" + std::to_string(i) + "].passes: a kind must not be empty");
 }
 
 void require_single_endpoints(const Instance& in, const char* method) {
@@ -88,6 +99,8 @@ void require_single_endpoints(const Instance& in, const char* method) {
   if (in.has_regions())
     throw Unsupported_error(std::string(method) +
                             ": takes a single source and destination point (solve() and solve_exact() take regions)");
+  if (!in.obstacles.empty())
+    throw Unsupported_error(std::string(method) + ": takes no obstacles (solve() and solve_with_obstacles() do)");
 }
 
 Instance with_endpoints(const Instance& in, std::size_t i, std::size_t j) {
@@ -97,6 +110,7 @@ Instance with_endpoints(const Instance& in, std::size_t i, std::size_t j) {
   one.robots = in.robots;
   one.source_region = in.source_region;
   one.destination_region = in.destination_region;
+  one.obstacles = in.obstacles;
   return one;
 }
 

@@ -398,7 +398,7 @@ Scene build(const Instance& given, const Result& r, const Svg_options& o, const 
   sc.extent = {S, D};
   for (const Robot& rb : in.robots) sc.extent.push_back(pt(rb.position));
   // The two-robot construction (F, its oval) belongs to fixed S and D.
-  const bool two = in.robots.size() == 2 && !given.has_regions();
+  const bool two = in.robots.size() == 2 && !given.has_regions() && given.obstacles.empty();
   bool have_c = false;
   Two_robot_configuration c;
   if (two) {
@@ -428,6 +428,28 @@ Scene build(const Instance& given, const Result& r, const Svg_options& o, const 
     for (double A = a0; A <= a1; ++A) sc.lines.push_back({{S + A * u + b0 * w, S + A * u + b1 * w}, g, "grid"});
     for (double B = b0; B <= b1; ++B) sc.lines.push_back({{S + a0 * u + B * w, S + a1 * u + B * w}, g, "grid"});
     sc.legend.push_back({true, g, {}, plain("grid, spacing |SD|/" + std::to_string(value))});
+  }
+
+  // Obstacles: filled polygons, one shade per kind, under everything else.
+  {
+    const char* const shades[] = {"#B8B8B8", "#D8C8A0", "#A8C8DE", "#C8B4D8", "#B8D4B0"};
+    std::vector<std::string> kinds;
+    for (const Obstacle& ob : given.obstacles) {
+      const auto at = std::find(kinds.begin(), kinds.end(), ob.kind);
+      const std::size_t shade = static_cast<std::size_t>(at - kinds.begin());
+      const bool new_kind = at == kinds.end();
+      if (new_kind) kinds.push_back(ob.kind);
+      Line l{{}, Stroke{"#555555", z.thin, ""}, "obstacle"};
+      for (const Point_2& q : ob.polygon) l.pts.push_back(pt(q)), sc.extent.push_back(pt(q));
+      l.pts.push_back(l.pts.front());
+      l.fill = shades[shade % 5];
+      sc.lines.push_back(l);
+      if (new_kind) {
+        Legend_item li{true, l.stroke, {}, plain(ob.kind.empty() ? "obstacle" : "obstacle: " + ob.kind)};
+        li.fill = l.fill;
+        sc.legend.push_back(li);
+      }
+    }
   }
 
   // Regions: filled polygons under everything else.
@@ -578,8 +600,12 @@ Scene build(const Instance& given, const Result& r, const Svg_options& o, const 
   }
   // Caption: the certified time, rounded for display.
   std::ostringstream cap;
-  cap << "T " << shown(r.delivery_time, 7) << " (" << r.case_label << ", " << r.method
-      << (r.certified ? ", certified" : "") << ")";
+  if (r.status == "budget")  // an interval that has not closed: both ends
+    cap << "T in [" << rounded(r.delivery_time.lower, 7) << ", " << rounded(r.delivery_time.upper, 7) << "] ("
+        << r.case_label << ", " << r.method << ", certified interval)";
+  else
+    cap << "T " << shown(r.delivery_time, 7) << " (" << r.case_label << ", " << r.method
+        << (r.certified ? ", certified" : "") << ")";
   sc.caption.push_back(cap.str());
   if (o.compare) {
     const Result& c = *o.compare;
@@ -671,6 +697,8 @@ Normalised normalise(const Instance& in, const Result& r, const std::optional<Re
   for (const Point_2& p : in.destination_points) grow_p(p);
   for (const Point_2& p : in.source_region) grow_p(p);
   for (const Point_2& p : in.destination_region) grow_p(p);
+  for (const Obstacle& ob : in.obstacles)
+    for (const Point_2& p : ob.polygon) grow_p(p);
   for (const Result* res : {&r, compare ? &*compare : nullptr}) {
     if (!res) continue;
     for (const Handover& h : res->handovers) grow((h.x.lower + h.x.upper) / 2, (h.y.lower + h.y.upper) / 2);
@@ -701,6 +729,8 @@ Normalised normalise(const Instance& in, const Result& r, const std::optional<Re
   for (Point_2& p : n.in.destination_points) p = map(p);
   for (Point_2& p : n.in.source_region) p = map(p);
   for (Point_2& p : n.in.destination_region) p = map(p);
+  for (Obstacle& ob : n.in.obstacles)
+    for (Point_2& p : ob.polygon) p = map(p);
   for (Result* res : {&n.r, n.compare ? &*n.compare : nullptr}) {
     if (!res) continue;
     for (std::optional<Point_2>* p : {&res->source_point, &res->destination_point})

@@ -132,6 +132,60 @@ void endpoint(const Node* n, const std::string& field, const Number_limits& limi
   single = point(n, field, "", limits);
 }
 
+// A robot's "passes": distinct non-empty strings, the kinds of obstacles it
+// may cross.
+constexpr std::size_t max_obstacles = 1000;
+std::vector<std::string> kinds(const Node* n, const std::string& field) {
+  if (n->kind != Node::array) bad(field, "expected an array of strings, got " + std::string(kind_name(n->kind)));
+  if (n->items.size() > max_obstacles) bad(field, "more than " + std::to_string(max_obstacles) + " kinds");
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < n->items.size(); ++i) {
+    const std::string f = field + "[" + std::to_string(i) + "]";
+    const Node& k = *n->items[i];
+    if (k.kind != Node::string) bad(f, "expected a string, got " + std::string(kind_name(k.kind)));
+    if (k.text.empty()) bad(f, "must not be empty");
+    if (std::find(out.begin(), out.end(), k.text) != out.end()) bad(f, "'" + k.text + "' named twice");
+    out.push_back(k.text);
+  }
+  return out;
+}
+
+// "obstacles": [{"id", "kind", "polygon"}, ...] (docs/cli.md "The instance").
+std::vector<Obstacle> obstacles(const Node* n, const Number_limits& limits) {
+  if (n->kind != Node::array) bad("obstacles", "expected an array, got " + std::string(kind_name(n->kind)));
+  if (n->items.size() > max_obstacles) bad("obstacles", "more than " + std::to_string(max_obstacles) + " obstacles");
+  std::vector<Obstacle> out;
+  for (std::size_t i = 0; i < n->items.size(); ++i) {
+    const std::string field = "obstacles[" + std::to_string(i) + "]";
+    const Node& o = *n->items[i];
+    if (o.kind != Node::object) bad(field, "expected an object, got " + std::string(kind_name(o.kind)));
+    check_keys(o, field, {"id", "kind", "polygon", "name", "comment"});
+    Obstacle ob;
+    ob.id = "o" + std::to_string(i);
+    for (const auto& [key, dst] : {std::pair{"id", &ob.id}, std::pair{"kind", &ob.kind}})
+      if (const Node* v = member(o, key)) {
+        if (v->kind != Node::string) bad(field + "." + key, "expected a string, got " + std::string(kind_name(v->kind)));
+        if (v->text.empty()) bad(field + "." + key, "must not be empty");
+        *dst = v->text;
+      }
+    for (std::size_t j = 0; j < out.size(); ++j)
+      if (out[j].id == ob.id) bad(field + ".id", "duplicate id '" + ob.id + "'");
+    const Node* pg = member(o, "polygon");
+    if (!pg) bad(field + ".polygon", "missing");
+    const std::string name = field + ".polygon";
+    if (pg->kind != Node::array) bad(name, "expected an array of [x, y], got " + std::string(kind_name(pg->kind)));
+    if (pg->items.size() > internal::max_region_vertices)
+      bad(name, "more than " + std::to_string(internal::max_region_vertices) + " vertices");
+    for (std::size_t j = 0; j < pg->items.size(); ++j) {
+      const std::string suffix = "[" + std::to_string(j) + "]";
+      ob.polygon.push_back(point(pg->items[j].get(), name, suffix.c_str(), limits));
+    }
+    internal::check_region(ob.polygon, name);
+    out.push_back(std::move(ob));
+  }
+  return out;
+}
+
 // nlohmann's SAX parser is iterative; we build the tree with an explicit
 // stack and a depth limit, so deep nesting is an error, never a stack overflow.
 // The elements of the root's "robots" array are read into Robots as each one
@@ -242,7 +296,7 @@ void Tree_builder::take_robot() {
   bool id_read = false;
   try {
     if (r.kind != Node::object) bad(field, "expected an object, got " + std::string(kind_name(r.kind)));
-    check_keys(r, field, {"id", "position", "speed", "name", "comment"});
+    check_keys(r, field, {"id", "position", "speed", "passes", "name", "comment"});
     Robot& robot = internal::append_robot(robots);
     if (const Node* id = member(r, "id")) {
       if (id->kind != Node::string) bad(field + ".id", "expected a string");
@@ -256,6 +310,7 @@ void Tree_builder::take_robot() {
     robot.speed = number(member(r, "speed"), Name{field, ".speed"}, limits_.numbers);
     if (robot.speed <= 0)
       bad(field + ".speed", "must be positive, got " + to_exact_string(robot.speed));
+    if (const Node* ps = member(r, "passes")) robot.passes = kinds(ps, field + ".passes");
   } catch (const Input_error& e) {
     // A robot whose id was read stays, for the check of repeated ids (named
     // before its position's and speed's errors).
@@ -428,7 +483,7 @@ Instance internal::parse_instance_tree(std::string_view text, const Parse_limits
   const Node& root = *tb.root;
   if (root.kind != Node::object)
     throw Input_error("input: expected a JSON object, got " + std::string(kind_name(root.kind)));
-  check_keys(root, "", {"source", "destination", "robots", "name", "comment", "meta"});
+  check_keys(root, "", {"source", "destination", "robots", "obstacles", "name", "comment", "meta"});
 
   Instance in;
   endpoint(member(root, "source"), "source", limits.numbers, in.source, in.source_points, in.source_region);
@@ -448,6 +503,7 @@ Instance internal::parse_instance_tree(std::string_view text, const Parse_limits
   if (!tb.robot_error.empty()) throw Input_error(tb.robot_error);
   if (tb.robots.empty()) bad("robots", "at least one robot is required");
   in.robots = std::move(tb.robots);
+  if (const Node* obs = member(root, "obstacles")) in.obstacles = obstacles(obs, limits.numbers);
   return in;
 }
 
@@ -554,7 +610,7 @@ class Compact_writer {
   // Result keys in sorted order: case, certified, chain, delivery_time,
   // destination_choice, destination_point, guarantee, handovers, method,
   // notes, parameter, point_sets, relative_gap, schema_version,
-  // source_choice, source_point, statistics
+  // source_choice, source_point, statistics, status
   // (trajectories: the DOM path).
   void result(const Result& r) {
     open('{');
@@ -639,6 +695,10 @@ class Compact_writer {
       }
       close('}');
     }
+    if (!r.status.empty()) {
+      key("status");
+      string(r.status);
+    }
     close('}');
   }
 
@@ -672,17 +732,31 @@ std::string to_json(const Result& r, int indent) {
 json internal::instance_json(const Instance& in) {
   auto pt = [](const Point_2& p) { return json::array({to_exact_string(p.x), to_exact_string(p.y)}); };
   json robots = json::array();
-  for (const Robot& r : in.robots)
+  for (const Robot& r : in.robots) {
     robots.push_back({{"id", r.id}, {"position", pt(r.position)}, {"speed", to_exact_string(r.speed)}});
+    if (!r.passes.empty()) robots.back()["passes"] = r.passes;
+  }
   auto end = [&](const Point_2& single, const std::vector<Point_2>& points, const std::vector<Point_2>& region) {
     if (points.empty() && region.empty()) return pt(single);
     json ps = json::array();
     for (const Point_2& p : region.empty() ? points : region) ps.push_back(pt(p));
     return json{{region.empty() ? "points" : "polygon", ps}};
   };
-  return {{"source", end(in.source, in.source_points, in.source_region)},
-          {"destination", end(in.destination, in.destination_points, in.destination_region)},
-          {"robots", robots}};
+  json out = {{"source", end(in.source, in.source_points, in.source_region)},
+              {"destination", end(in.destination, in.destination_points, in.destination_region)},
+              {"robots", robots}};
+  if (!in.obstacles.empty()) {
+    json obs = json::array();
+    for (const Obstacle& o : in.obstacles) {
+      json poly = json::array();
+      for (const Point_2& p : o.polygon) poly.push_back(pt(p));
+      json one = {{"id", o.id}, {"polygon", poly}};
+      if (!o.kind.empty()) one["kind"] = o.kind;
+      obs.push_back(one);
+    }
+    out["obstacles"] = obs;
+  }
+  return out;
 }
 
 std::string to_json(const Instance& in, int indent) { return internal::instance_json(in).dump(indent); }
@@ -730,6 +804,7 @@ json internal::result_json(const Result& r) {
     j["statistics"] = st;
   }
   if (!r.notes.empty()) j["notes"] = r.notes;
+  if (!r.status.empty()) j["status"] = r.status;
   return j;
 }
 

@@ -2,6 +2,7 @@
 #include <ponyx/error.hpp>
 #include <ponyx/grid.hpp>
 #include <ponyx/n_robot.hpp>
+#include <ponyx/obstacles.hpp>
 #include <ponyx/online.hpp>
 #include <ponyx/solve.hpp>
 #include <ponyx/two_robot.hpp>
@@ -97,6 +98,11 @@ Result solve(const Instance& in, Method method, const Solve_options& options) {
   validate(in);
   if (options.bits < 1 || options.bits > 10000)
     throw Input_error("--bits: must be between 1 and 10000");
+  if (!in.obstacles.empty()) {  // docs/math.md §4.5
+    if (method != Method::automatic && method != Method::exact)
+      throw Unsupported_error("obstacles: only --method auto or exact take them");
+    return solve_with_obstacles(in, options);
+  }
   if (in.has_point_sets()) return solve_point_sets(in, method, options);
   return solve_one(in, method, options);
 }

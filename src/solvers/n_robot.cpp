@@ -721,6 +721,7 @@ Rational certified_lower_bound(const Chain_data& c, const Barrier_solution& b) {
 Chain_data make_chain_data(const Instance& in, const std::vector<std::size_t>& chain,
                            const Rational& last_leg_speed) {
   if (chain.empty()) throw Input_error("chain: at least one robot");
+  if (!in.obstacles.empty()) throw Unsupported_error("chain: takes no obstacles (solve_with_obstacles() does)");
   Chain_data c;
   c.S = in.source;
   c.D = in.destination;
@@ -1135,6 +1136,8 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
 Result solve_exact(const Instance& in, const Solve_options& so, Exact_stats* stats_out) {
   if (in.has_point_sets())
     throw Unsupported_error("exact: takes a single source and destination (solve() takes point sets)");
+  if (!in.obstacles.empty())
+    throw Unsupported_error("exact: takes no obstacles (solve() and solve_with_obstacles() do)");
   validate_instance(in);
   const Exact_options& o = so.exact;
   if (!(o.gap > 0 && o.gap < 1)) throw Input_error("--gap: must be in (0, 1)");

@@ -525,7 +525,8 @@ def test_type_stub_enums_have_values():
 
 
 def test_regions_and_point_sets_equal_the_cli():
-    for name in ("regions/destination-square.json", "regions/two-regions.json", "point-sets/two-sources.json"):
+    for name in ("regions/destination-square.json", "regions/two-regions.json", "point-sets/two-sources.json",
+                 "obstacles/around-a-square.json", "obstacles/city-block.json"):
         path = os.path.join(DATA, name)
         p = cli("solve", path)
         assert p.returncode == 0, p.stderr
@@ -533,6 +534,7 @@ def test_regions_and_point_sets_equal_the_cli():
         assert r.to_json() + "\n" == p.stdout, name
         d = json.loads(p.stdout)
         assert r.source_choice == d.get("source_choice")
+        assert r.status == d.get("status")
         for side in ("source_point", "destination_point"):
             if side in d:
                 assert getattr(r, side) == (Fraction(d[side]["x"]["lower"]), Fraction(d[side]["y"]["lower"]))

@@ -416,6 +416,8 @@ class Result:
         self.destination_choice: Optional[int] = data.get("destination_choice")
         self.source_point: Optional[Tuple[Fraction, Fraction]] = _exact_point(data.get("source_point"))
         self.destination_point: Optional[Tuple[Fraction, Fraction]] = _exact_point(data.get("destination_point"))
+        # obstacles: "optimal" or "budget" (docs/cli.md "The result")
+        self.status: Optional[str] = data.get("status")
 
     @classmethod
     def _of(cls, native: Any) -> "Result":

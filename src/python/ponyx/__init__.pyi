@@ -121,6 +121,7 @@ class Result:
     destination_choice: Optional[int]
     source_point: Optional[Tuple[Fraction, Fraction]]
     destination_point: Optional[Tuple[Fraction, Fraction]]
+    status: Optional[str]
     @property
     def instance(self) -> Optional[Instance]: ...
     def to_dict(self) -> Dict[str, Any]: ...

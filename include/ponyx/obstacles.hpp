@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Deliveries among polygonal obstacles (docs/math.md §4.5): robots travel
+// along geodesics that avoid the interiors of the obstacles whose kinds they
+// do not pass. The optimum is enclosed in a certified interval: its lower
+// end is proved (the obstacle-free optimum, and the bound "someone reaches S,
+// then the message moves at most at the top speed around the obstacles no
+// robot passes"), its upper end is the time of a real schedule whose every
+// path is checked against the obstacles with exact predicates.
+#ifndef PONYX_OBSTACLES_HPP
+#define PONYX_OBSTACLES_HPP
+
+#include <ponyx/export.hpp>
+
+#include <ponyx/instance.hpp>
+#include <ponyx/options.hpp>
+#include <ponyx/result.hpp>
+
+PONYX_BEGIN_EXPORTS
+namespace ponyx {
+
+/// The certified interval for an instance with obstacles (single source and
+/// destination points; Unsupported_error otherwise). One robot: the exact
+/// geodesic time, enclosed to ~2^-120. Several: [proved lower bound, the
+/// best of the schedules tried] — every robot alone along its geodesics, and
+/// the obstacle-free optimal chain re-timed along geodesics through the same
+/// handover points. `status` is "optimal" when the relative gap is at most
+/// options.exact.gap, else "budget" (no search over handover points among
+/// obstacles yet). Throws Input_error when a robot starts strictly inside an
+/// obstacle it cannot pass, or when no robot can deliver.
+Result solve_with_obstacles(const Instance& instance, const Solve_options& options = {});
+
+}  // namespace ponyx
+
+PONYX_END_EXPORTS
+#endif

@@ -1,0 +1,230 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#include "solvers/geodesic.hpp"
+
+#include "core/interval.hpp"
+#include "core/polygon.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <functional>
+#include <queue>
+#include <utility>
+
+namespace ponyx::internal {
+namespace {
+
+constexpr mpfr_prec_t kPrec = 128;
+
+// |ab| enclosed: rational lower and upper bounds.
+std::pair<Rational, Rational> length(const Point_2& a, const Point_2& b) {
+  const Interval d = sqrt_nonneg(Interval(squared_distance(a, b), kPrec));
+  return {d.lower(), d.upper()};
+}
+
+bool on_segment(const Point_2& p, const Point_2& a, const Point_2& b) {
+  return orientation(a, b, p) == 0 && std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) &&
+         std::min(a.y, b.y) <= p.y && p.y <= std::max(a.y, b.y);
+}
+
+bool on_boundary(const std::vector<Point_2>& poly, const Point_2& p) {
+  for (std::size_t i = 0, n = poly.size(); i < n; ++i)
+    if (on_segment(p, poly[i], poly[(i + 1) % n])) return true;
+  return false;
+}
+
+// Inside the closed polygon, by the crossing number (exact).
+bool inside_closed(const std::vector<Point_2>& poly, const Point_2& p) {
+  if (on_boundary(poly, p)) return true;
+  bool in = false;
+  for (std::size_t i = 0, n = poly.size(); i < n; ++i) {
+    const Point_2 &a = poly[i], &b = poly[(i + 1) % n];
+    if ((a.y > p.y) != (b.y > p.y)) {
+      // the edge crosses the horizontal line through p: left of p's x?
+      const int o = orientation(a, b, p);
+      if ((b.y > a.y) == (o > 0)) in = !in;
+    }
+  }
+  return in;
+}
+
+}  // namespace
+
+bool strictly_inside(const std::vector<Point_2>& poly, const Point_2& p) {
+  return !on_boundary(poly, p) && inside_closed(poly, p);
+}
+
+bool segment_avoids_interior(const Point_2& a, const Point_2& b, const std::vector<Point_2>& poly) {
+  const std::size_t n = poly.size();
+  if (a == b) return !strictly_inside(poly, a);
+  // A proper crossing of an edge enters the interior.
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point_2 &c = poly[i], &d = poly[(i + 1) % n];
+    const int o1 = orientation(a, b, c), o2 = orientation(a, b, d);
+    const int o3 = orientation(c, d, a), o4 = orientation(c, d, b);
+    if (o1 * o2 < 0 && o3 * o4 < 0) return false;
+  }
+  // Otherwise the boundary meets ab only at vertices of the polygon on ab
+  // (and along edges collinear with it): between consecutive such points the
+  // segment is wholly inside or wholly outside; its midpoint decides.
+  const Rational dx = b.x - a.x, dy = b.y - a.y, dd = dx * dx + dy * dy;
+  std::vector<Rational> t{0, 1};
+  for (const Point_2& v : poly)
+    if (on_segment(v, a, b)) t.push_back(((v.x - a.x) * dx + (v.y - a.y) * dy) / dd);
+  std::sort(t.begin(), t.end());
+  for (std::size_t i = 0; i + 1 < t.size(); ++i) {
+    if (t[i] == t[i + 1]) continue;
+    const Rational m = (t[i] + t[i + 1]) / 2;
+    if (strictly_inside(poly, {a.x + m * dx, a.y + m * dy})) return false;
+  }
+  return true;
+}
+
+Geodesic_map::Geodesic_map(std::vector<std::vector<Point_2>> obstacles) : obstacles_(std::move(obstacles)) {
+  for (const auto& poly : obstacles_)
+    for (const Point_2& v : poly)
+      if (std::find(vertices_.begin(), vertices_.end(), v) == vertices_.end()) vertices_.push_back(v);
+  // A vertex strictly inside another obstacle is no bend point of any path.
+  std::vector<char> usable(vertices_.size(), 1);
+  for (std::size_t i = 0; i < vertices_.size(); ++i)
+    for (const auto& poly : obstacles_)
+      if (strictly_inside(poly, vertices_[i])) usable[i] = 0;
+  adjacent_.assign(vertices_.size(), {});
+  for (std::size_t i = 0; i < vertices_.size(); ++i)
+    for (std::size_t j = i + 1; j < vertices_.size(); ++j) {
+      if (!usable[i] || !usable[j] || !visible(vertices_[i], vertices_[j])) continue;
+      const auto [lo, hi] = length(vertices_[i], vertices_[j]);
+      adjacent_[i].push_back({j, lo, hi});
+      adjacent_[j].push_back({i, lo, hi});
+    }
+  // All pairs in double, for approximate().
+  const std::size_t V = vertices_.size();
+  vertex_distance_.assign(V, std::vector<double>(V, std::numeric_limits<double>::infinity()));
+  for (std::size_t s = 0; s < V; ++s) {
+    std::vector<double>& d = vertex_distance_[s];
+    d[s] = 0;
+    using Item = std::pair<double, std::size_t>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
+    q.push({0, s});
+    while (!q.empty()) {
+      const auto [du, u] = q.top();
+      q.pop();
+      if (du > d[u]) continue;
+      for (const Edge& e : adjacent_[u]) {
+        const double nd = du + e.upper.get_d();
+        if (nd < d[e.to]) d[e.to] = nd, q.push({nd, e.to});
+      }
+    }
+  }
+}
+
+bool Geodesic_map::visible(const Point_2& a, const Point_2& b) const {
+  for (const auto& poly : obstacles_)
+    if (!segment_avoids_interior(a, b, poly)) return false;
+  return true;
+}
+
+std::optional<Geodesic> Geodesic_map::between(const Point_2& a, const Point_2& b) const {
+  for (const auto& poly : obstacles_)
+    if (strictly_inside(poly, a) || strictly_inside(poly, b)) return std::nullopt;
+  if (visible(a, b)) {
+    const auto [lo, hi] = length(a, b);
+    return Geodesic{lo, hi, {a, b}};
+  }
+  // Dijkstra from a over the vertices to b, once on lower bounds of the
+  // lengths and once on upper bounds (each exact in rationals): the true
+  // least length lies between the two least sums.
+  const std::size_t V = vertices_.size(), A = V, B = V + 1;
+  std::vector<std::vector<Edge>> extra(V + 2);
+  for (std::size_t i = 0; i < V; ++i)
+    for (const auto& [end, id] : {std::pair{&a, A}, std::pair{&b, B}})
+      if (visible(*end, vertices_[i])) {
+        const auto [lo, hi] = length(*end, vertices_[i]);
+        extra[id].push_back({i, lo, hi});
+        extra[i].push_back({id, lo, hi});
+      }
+  auto run = [&](bool upper, std::vector<std::size_t>* parent) -> std::optional<Rational> {
+    std::vector<std::optional<Rational>> dist(V + 2);
+    std::vector<char> done(V + 2, 0);
+    using Item = std::pair<Rational, std::size_t>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
+    dist[A] = Rational(0);
+    q.push({0, A});
+    if (parent) parent->assign(V + 2, V + 2);
+    while (!q.empty()) {
+      const auto [d, u] = q.top();
+      q.pop();
+      if (done[u]) continue;
+      done[u] = 1;
+      if (u == B) return d;
+      auto relax = [&](const Edge& e) {
+        const Rational nd = d + (upper ? e.upper : e.lower);
+        if (!dist[e.to] || nd < *dist[e.to]) {
+          dist[e.to] = nd;
+          if (parent) (*parent)[e.to] = u;
+          q.push({nd, e.to});
+        }
+      };
+      if (u < V)
+        for (const Edge& e : adjacent_[u]) relax(e);
+      for (const Edge& e : extra[u]) relax(e);
+    }
+    return std::nullopt;
+  };
+  std::vector<std::size_t> parent;
+  const std::optional<Rational> hi = run(true, &parent);
+  if (!hi) return std::nullopt;
+  Geodesic g{*run(false, nullptr), *hi, {}};
+  for (std::size_t u = B; u != A; u = parent[u]) g.path.push_back(u == B ? b : vertices_[u]);
+  g.path.push_back(a);
+  std::reverse(g.path.begin(), g.path.end());
+  return g;
+}
+
+bool Geodesic_map::visible_double(double ax, double ay, double bx, double by) const {
+  auto orient = [](double px, double py, double qx, double qy, double rx, double ry) {
+    const double v = (qx - px) * (ry - py) - (qy - py) * (rx - px);
+    return v > 0 ? 1 : v < 0 ? -1 : 0;
+  };
+  for (const auto& poly : obstacles_) {
+    const std::size_t n = poly.size();
+    bool crossing = false;
+    for (std::size_t i = 0; i < n && !crossing; ++i) {
+      const double cx = poly[i].x.get_d(), cy = poly[i].y.get_d();
+      const double dx = poly[(i + 1) % n].x.get_d(), dy = poly[(i + 1) % n].y.get_d();
+      crossing = orient(ax, ay, bx, by, cx, cy) * orient(ax, ay, bx, by, dx, dy) < 0 &&
+                 orient(cx, cy, dx, dy, ax, ay) * orient(cx, cy, dx, dy, bx, by) < 0;
+    }
+    if (crossing) return false;
+    // No proper crossing: the midpoint decides for the common case (a
+    // segment through vertices may be misjudged; the caller re-checks exactly).
+    const double mx = (ax + bx) / 2, my = (ay + by) / 2;
+    bool in = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double px = poly[i].x.get_d(), py = poly[i].y.get_d();
+      const double qx = poly[(i + 1) % n].x.get_d(), qy = poly[(i + 1) % n].y.get_d();
+      if ((py > my) != (qy > my) && mx < px + (my - py) * (qx - px) / (qy - py)) in = !in;
+    }
+    if (in) return false;
+  }
+  return true;
+}
+
+double Geodesic_map::approximate(double ax, double ay, double bx, double by) const {
+  if (visible_double(ax, ay, bx, by)) return std::hypot(bx - ax, by - ay);
+  const std::size_t V = vertices_.size();
+  std::vector<double> from_a(V), to_b(V);
+  for (std::size_t i = 0; i < V; ++i) {
+    const double vx = vertices_[i].x.get_d(), vy = vertices_[i].y.get_d();
+    from_a[i] = visible_double(ax, ay, vx, vy) ? std::hypot(vx - ax, vy - ay) : std::numeric_limits<double>::infinity();
+    to_b[i] = visible_double(vx, vy, bx, by) ? std::hypot(bx - vx, by - vy) : std::numeric_limits<double>::infinity();
+  }
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < V; ++i) {
+    if (!(from_a[i] < best)) continue;
+    for (std::size_t j = 0; j < V; ++j) best = std::min(best, from_a[i] + vertex_distance_[i][j] + to_b[j]);
+  }
+  return best;
+}
+
+}  // namespace ponyx::internal

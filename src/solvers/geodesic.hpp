@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Shortest paths among polygonal obstacles (docs/math.md §4.5): the
+// visibility graph of the obstacles' vertices, decided by exact predicates,
+// and Dijkstra's algorithm twice, on proved lower and upper bounds of its
+// edge lengths, so that every geodesic distance is enclosed.
+#ifndef PONYX_SOLVERS_GEODESIC_HPP
+#define PONYX_SOLVERS_GEODESIC_HPP
+
+#include <ponyx/export.hpp>
+#include <ponyx/instance.hpp>
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+PONYX_BEGIN_EXPORTS
+namespace ponyx::internal {
+
+/// The most obstacle vertices in all (the visibility graph takes O(V^2 E)
+/// exact segment tests).
+constexpr std::size_t max_obstacle_vertices = 100;
+
+/// Whether the closed segment ab avoids the interior of the simple polygon
+/// (its boundary may be touched or followed). Exact.
+bool segment_avoids_interior(const Point_2& a, const Point_2& b, const std::vector<Point_2>& polygon);
+
+/// Whether p lies in the open interior of the simple polygon. Exact.
+bool strictly_inside(const std::vector<Point_2>& polygon, const Point_2& p);
+
+/// A geodesic: its length enclosed in [lower, upper] (the least length over
+/// all obstacle-avoiding paths lies in it) and a path of length <= upper.
+struct Geodesic {
+  Rational lower, upper;
+  std::vector<Point_2> path;  ///< from the first point to the second, bends included
+};
+
+/// The shortest paths among a fixed set of obstacles (polygons, vertices in
+/// order). Construction builds the visibility graph of their vertices
+/// (O(V^2 E) exact segment tests for V vertices, E edges).
+class Geodesic_map {
+ public:
+  explicit Geodesic_map(std::vector<std::vector<Point_2>> obstacles);
+
+  /// The geodesic from a to b; nullopt when no path exists (a or b strictly
+  /// inside an obstacle, or enclosed).
+  std::optional<Geodesic> between(const Point_2& a, const Point_2& b) const;
+
+  /// Whether the obstacles are empty.
+  bool empty() const { return obstacles_.empty(); }
+
+  /// The geodesic distance in double precision (infinity when there is no
+  /// path): a heuristic's objective, never a certified value.
+  double approximate(double ax, double ay, double bx, double by) const;
+
+ private:
+  bool visible_double(double ax, double ay, double bx, double by) const;
+  std::vector<std::vector<double>> vertex_distance_;  // all pairs over the graph, double
+  bool visible(const Point_2& a, const Point_2& b) const;
+  std::vector<std::vector<Point_2>> obstacles_;
+  std::vector<Point_2> vertices_;
+  // Adjacency of the visibility graph: (neighbour, lower, upper length).
+  struct Edge {
+    std::size_t to;
+    Rational lower, upper;
+  };
+  std::vector<std::vector<Edge>> adjacent_;
+};
+
+}  // namespace ponyx::internal
+PONYX_END_EXPORTS
+
+#endif

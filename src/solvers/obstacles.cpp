@@ -1,0 +1,286 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#include <ponyx/error.hpp>
+#include <ponyx/n_robot.hpp>
+#include <ponyx/obstacles.hpp>
+
+#include "core/interval.hpp"
+#include "core/polygon.hpp"
+#include "solvers/geodesic.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <optional>
+#include <string>
+
+namespace ponyx {
+namespace {
+
+using internal::Geodesic;
+using internal::Geodesic_map;
+using internal::Interval;
+constexpr mpfr_prec_t kPrec = 128;
+
+// The length of a polygonal path, enclosed.
+Interval path_length(const std::vector<Point_2>& path, mpfr_prec_t prec) {
+  Interval sum(Rational(0), prec);
+  for (std::size_t i = 0; i + 1 < path.size(); ++i)
+    sum = sum + sqrt_nonneg(Interval(squared_distance(path[i], path[i + 1]), prec));
+  return sum;
+}
+
+// One geodesic map per set of obstacles a robot cannot pass.
+class Worlds {
+ public:
+  explicit Worlds(const Instance& in) : in_(in) {}
+  // The map of what robot i cannot pass.
+  const Geodesic_map& of(std::size_t i) {
+    std::vector<std::size_t> blocking;
+    const Robot& r = in_.robots[i];
+    for (std::size_t o = 0; o < in_.obstacles.size(); ++o)
+      if (std::find(r.passes.begin(), r.passes.end(), in_.obstacles[o].kind) == r.passes.end()) blocking.push_back(o);
+    return map_of(blocking);
+  }
+  // The map of the obstacles no robot passes.
+  const Geodesic_map& common() {
+    std::vector<std::size_t> blocking;
+    for (std::size_t o = 0; o < in_.obstacles.size(); ++o) {
+      bool all = true;
+      for (const Robot& r : in_.robots)
+        all = all && std::find(r.passes.begin(), r.passes.end(), in_.obstacles[o].kind) == r.passes.end();
+      if (all) blocking.push_back(o);
+    }
+    return map_of(blocking);
+  }
+
+ private:
+  const Geodesic_map& map_of(const std::vector<std::size_t>& blocking) {
+    auto it = maps_.find(blocking);
+    if (it != maps_.end()) return it->second;
+    std::vector<std::vector<Point_2>> polys;
+    for (std::size_t o : blocking) polys.push_back(in_.obstacles[o].polygon);
+    return maps_.emplace(blocking, Geodesic_map(std::move(polys))).first->second;
+  }
+  const Instance& in_;
+  std::map<std::vector<std::size_t>, Geodesic_map> maps_;
+};
+
+// A schedule along geodesics: the chain, its handover points and every
+// carrier's path (start -> where it takes the message -> where it hands on).
+struct Schedule {
+  std::vector<std::size_t> chain;
+  std::vector<Point_2> points;                      // k - 1 handover points
+  std::vector<std::vector<Point_2>> to_take, carry;  // per carrier
+  std::vector<Interval> h;                          // departures h_0..h_{k-1} of the carriers, then T
+};
+
+// The schedule of `chain` through `points` along each carrier's geodesics,
+// or nullopt when a carrier cannot reach a point.
+std::optional<Schedule> along_geodesics(const Instance& in, Worlds& worlds, const std::vector<std::size_t>& chain,
+                                        const std::vector<Point_2>& points) {
+  Schedule s{chain, points, {}, {}, {}};
+  const std::size_t k = chain.size();
+  auto at = [&](std::size_t j) { return j == 0 ? in.source : j == k ? in.destination : points[j - 1]; };
+  Interval delivered(Rational(0), kPrec);  // when the message reaches at(j)
+  for (std::size_t j = 0; j < k; ++j) {
+    const Robot& r = in.robots[chain[j]];
+    const Geodesic_map& w = worlds.of(chain[j]);
+    const std::optional<Geodesic> take = w.between(r.position, at(j));
+    const std::optional<Geodesic> carry = w.between(at(j), at(j + 1));
+    if (!take || !carry) return std::nullopt;
+    s.to_take.push_back(take->path);
+    s.carry.push_back(carry->path);
+    const Interval v(r.speed, kPrec);
+    const Interval arrives = path_length(take->path, kPrec) / v;
+    s.h.push_back(j == 0 ? arrives : max(delivered, arrives));  // carrier j leaves at(j)
+    delivered = s.h.back() + path_length(carry->path, kPrec) / v;
+  }
+  s.h.push_back(delivered);
+  return s;
+}
+
+// A compass search on the handover points of `chain` in double precision
+// (geodesics by Geodesic_map::approximate): a heuristic that only proposes
+// points; along_geodesics then times them exactly.
+std::vector<Point_2> improved(const Instance& in, Worlds& worlds, const std::vector<std::size_t>& chain,
+                              const std::vector<Point_2>& start) {
+  const std::size_t k = chain.size();
+  if (k < 2) return start;
+  const double Sx = in.source.x.get_d(), Sy = in.source.y.get_d();
+  const double Dx = in.destination.x.get_d(), Dy = in.destination.y.get_d();
+  std::vector<const Geodesic_map*> maps;
+  for (std::size_t c : chain) maps.push_back(&worlds.of(c));
+  auto time_of = [&](const std::vector<double>& x) {
+    double h = 0;
+    for (std::size_t j = 0; j < k; ++j) {
+      const Robot& r = in.robots[chain[j]];
+      const double v = r.speed.get_d();
+      const double fx = j == 0 ? Sx : x[2 * j - 2], fy = j == 0 ? Sy : x[2 * j - 1];
+      const double tx = j + 1 == k ? Dx : x[2 * j], ty = j + 1 == k ? Dy : x[2 * j + 1];
+      const double arrive = maps[j]->approximate(r.position.x.get_d(), r.position.y.get_d(), fx, fy) / v;
+      h = std::max(j == 0 ? 0.0 : h, arrive) + maps[j]->approximate(fx, fy, tx, ty) / v;
+    }
+    return std::isfinite(h) ? h : std::numeric_limits<double>::infinity();
+  };
+  std::vector<double> x;
+  for (const Point_2& p : start) x.push_back(p.x.get_d()), x.push_back(p.y.get_d());
+  double scale = std::hypot(Dx - Sx, Dy - Sy);
+  for (std::size_t c : chain)
+    scale = std::max(scale, std::hypot(in.robots[c].position.x.get_d() - Sx, in.robots[c].position.y.get_d() - Sy));
+  double best = time_of(x), step = 0.1 * scale;
+  for (int evaluations = 0; step > 1e-10 * scale && evaluations < 20000;) {
+    bool better = false;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      for (double sign : {1.0, -1.0}) {
+        std::vector<double> y = x;
+        y[i] += sign * step;
+        const double t = time_of(y);
+        ++evaluations;
+        if (t < best) best = t, x = y, better = true;
+      }
+    if (!better) step /= 2;
+  }
+  std::vector<Point_2> out;
+  for (std::size_t j = 0; j + 1 < k; ++j) out.push_back({exact_rational(x[2 * j]), exact_rational(x[2 * j + 1])});
+  return out;
+}
+
+}  // namespace
+
+Result solve_with_obstacles(const Instance& in, const Solve_options& so) {
+  if (in.has_point_sets() || in.has_regions())
+    throw Unsupported_error("obstacles: take a single source and destination point (no point sets or regions yet)");
+  validate_instance(in);
+  if (!(so.exact.gap > 0 && so.exact.gap < 1)) throw Input_error("--gap: must be in (0, 1)");
+  std::size_t vertices = 0;
+  for (const Obstacle& o : in.obstacles) vertices += o.polygon.size();
+  if (vertices > internal::max_obstacle_vertices)
+    throw Unsupported_error("obstacles: " + std::to_string(vertices) + " vertices in all, more than the limit of " +
+                            std::to_string(internal::max_obstacle_vertices) + " (the visibility graph is built exactly)");
+  Worlds worlds(in);
+  for (std::size_t i = 0; i < in.robots.size(); ++i)
+    for (const Obstacle& o : in.obstacles)
+      if (std::find(in.robots[i].passes.begin(), in.robots[i].passes.end(), o.kind) == in.robots[i].passes.end() &&
+          internal::strictly_inside(o.polygon, in.robots[i].position))
+        throw Input_error("robots[" + std::to_string(i) + "].position: inside obstacle '" + o.id +
+                          "', which it cannot pass");
+  Result r;
+  r.method = "exact";
+  r.certified = true;
+  r.status = "optimal";
+  if (in.source == in.destination) {
+    r.case_label = "source-is-destination";
+    r.delivery_time = Certified_number::from_rational(0);
+    r.relative_gap = 0.0;
+    return r;
+  }
+  Rational v_max = 0;
+  for (const Robot& rb : in.robots) v_max = std::max(v_max, rb.speed);
+
+  // Lower bounds. Obstacles only lengthen paths: the obstacle-free optimum.
+  Instance free = in;  // (the chain solver refuses obstacles)
+  free.obstacles.clear();
+  for (Robot& rb : free.robots) rb.passes.clear();
+  const Result unobstructed = solve_exact(free, so);
+  Rational lower = unobstructed.delivery_time.lower;
+  // Some robot reaches S, then the message goes around the obstacles no
+  // robot passes at most at v_max.
+  {
+    std::optional<Rational> reach;
+    for (std::size_t i = 0; i < in.robots.size(); ++i)
+      if (const auto g = worlds.of(i).between(in.robots[i].position, in.source)) {
+        const Rational t = g->lower / in.robots[i].speed;
+        if (!reach || t < *reach) reach = t;
+      }
+    const auto sd = worlds.common().between(in.source, in.destination);
+    if (!reach || !sd) throw Input_error("obstacles: no robot can bring the message from the source to the destination");
+    lower = std::max(lower, Rational(*reach + sd->lower / v_max));
+  }
+
+  // Schedules: every robot alone, and the obstacle-free chain along geodesics.
+  std::optional<Schedule> best;
+  auto consider = [&](std::optional<Schedule> s) {
+    if (s && (!best || s->h.back().upper() < best->h.back().upper())) best = std::move(s);
+  };
+  for (std::size_t i = 0; i < in.robots.size(); ++i) consider(along_geodesics(in, worlds, {i}, {}));
+  // Chains: the obstacle-free optimum's, and (small fleets) every pair of
+  // robots with increasing speeds, each from its obstacle-free handover
+  // points, then improved by the compass search.
+  std::size_t tried = in.robots.size();
+  auto try_chain = [&](const std::vector<std::size_t>& chain, const std::vector<Point_2>& points) {
+    consider(along_geodesics(in, worlds, chain, points));
+    consider(along_geodesics(in, worlds, chain, improved(in, worlds, chain, points)));
+    tried += 2;
+  };
+  {
+    std::vector<std::size_t> chain;
+    for (const std::string& id : unobstructed.chain)
+      for (std::size_t i = 0; i < in.robots.size(); ++i)
+        if (in.robots[i].id == id) chain.push_back(i);
+    std::vector<Point_2> points;
+    for (const Handover& h : unobstructed.handovers) points.push_back({h.x.lower, h.y.lower});  // exact points
+    if (chain.size() > 1) try_chain(chain, points);
+  }
+  if (in.robots.size() <= 8)
+    for (std::size_t a = 0; a < in.robots.size(); ++a)
+      for (std::size_t b = 0; b < in.robots.size(); ++b)
+        if (in.robots[a].speed < in.robots[b].speed) try_chain({a, b}, solve_chain(free, {a, b}).points);
+  if (!best) throw Input_error("obstacles: no robot can bring the message from the source to the destination");
+  // One robot: its lone geodesic delivery is the optimum, so its own lower
+  // bound (the geodesics' lower ends) applies.
+  if (in.robots.size() == 1) {
+    const Geodesic_map& w = worlds.of(0);
+    const auto a = w.between(in.robots[0].position, in.source), b = w.between(in.source, in.destination);
+    lower = std::max(lower, Rational((a->lower + b->lower) / in.robots[0].speed));
+  }
+  const Rational upper = best->h.back().upper();
+  if (lower > upper) throw Internal_error("obstacles: a lower bound above a schedule");
+  r.delivery_time = Certified_number::from_bounds(lower, upper, so.bits);
+  r.relative_gap = upper == 0 ? 0.0 : Rational((upper - lower) / upper).get_d();
+  if (!(upper == 0 || (upper - lower) <= upper * exact_rational(so.exact.gap))) r.status = "budget";
+  const Schedule& s = *best;
+  const std::size_t k = s.chain.size();
+  r.case_label = k == 1 ? "solo" : "relay-chain";
+  for (std::size_t j = 0; j < k; ++j) r.chain.push_back(in.robots[s.chain[j]].id);
+  for (std::size_t j = 0; j + 1 < k; ++j) {
+    Handover ho;
+    ho.from = in.robots[s.chain[j]].id;
+    ho.to = in.robots[s.chain[j + 1]].id;
+    ho.time = Certified_number::from_bounds(s.h[j + 1].lower(), s.h[j + 1].upper(), so.bits);
+    ho.x = Certified_number::from_rational(s.points[j].x);
+    ho.y = Certified_number::from_rational(s.points[j].y);
+    r.handovers.push_back(ho);
+  }
+  // Every carrier's route with its bends: to where it takes the message
+  // (waiting there until h_j), then carrying it to the next point.
+  for (std::size_t j = 0; j < k; ++j) {
+    const Robot& rb = in.robots[s.chain[j]];
+    const Interval v(rb.speed, kPrec);
+    Trajectory t;
+    t.robot = rb.id;
+    // A waypoint equal to the one before (same point, same time) is left out.
+    auto add = [&](const Point_2& p, const Interval& at) {
+      const Certified_number c = Certified_number::from_bounds(at.lower(), at.upper(), so.bits);
+      if (!t.waypoints.empty() && t.waypoints.back().point == p && t.waypoints.back().time.lower == c.lower &&
+          t.waypoints.back().time.upper == c.upper)
+        return;
+      t.waypoints.push_back({p, c});
+    };
+    Interval clock(Rational(0), kPrec);
+    for (std::size_t i = 0; i < s.to_take[j].size(); ++i) {
+      if (i > 0) clock = clock + sqrt_nonneg(Interval(squared_distance(s.to_take[j][i - 1], s.to_take[j][i]), kPrec)) / v;
+      add(s.to_take[j][i], clock);
+    }
+    clock = s.h[j];
+    for (std::size_t i = 0; i < s.carry[j].size(); ++i) {
+      if (i > 0) clock = clock + sqrt_nonneg(Interval(squared_distance(s.carry[j][i - 1], s.carry[j][i]), kPrec)) / v;
+      add(s.carry[j][i], clock);
+    }
+    r.trajectories.push_back(t);
+  }
+  r.statistics = {{"obstacles", in.obstacles.size()}, {"schedules_tried", tried}};
+  return r;
+}
+
+}  // namespace ponyx

@@ -1,0 +1,299 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Obstacles (docs/math.md §4.5): exact segment predicates, geodesics against
+// a brute force over bend sequences, by-hand optima (around a square, over
+// it), the obstacle-free value where no obstacle matters, certified
+// intervals that enclose a sampling reference, schedules replayed against
+// the obstacles, and the JSON contract.
+#include <ponyx/error.hpp>
+#include <ponyx/io.hpp>
+#include <ponyx/n_robot.hpp>
+#include <ponyx/obstacles.hpp>
+#include <ponyx/solve.hpp>
+
+#include "fixtures.hpp"
+#include "solvers/geodesic.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <random>
+#include <string>
+
+namespace ponyx {
+namespace {
+
+using internal::Geodesic_map;
+
+Instance obstacle_file(const std::string& name) { return parse_instance(test::data_file("obstacles/" + name + ".json")); }
+
+std::vector<Point_2> box(Rational x0, Rational y0, Rational x1, Rational y1) {
+  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+}
+
+// Strictly inside an axis-parallel box: the tests' own predicate.
+bool in_open_box(const std::vector<Point_2>& b, const Point_2& p) {
+  return b[0].x < p.x && p.x < b[1].x && b[0].y < p.y && p.y < b[2].y;
+}
+
+// A segment enters a box's interior iff some point of it does; for boxes the
+// segment's intersection with the open box is an open interval of t, so
+// sampling t = i/N for large N finds it unless the overlap is shorter than
+// 1/N (the random instances keep clear of that with integer data).
+bool segment_enters_box(const Point_2& a, const Point_2& b, const std::vector<Point_2>& bx) {
+  for (int i = 1; i < 512; ++i) {
+    const Rational t(i, 512);
+    if (in_open_box(bx, {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)})) return true;
+  }
+  return false;
+}
+
+TEST(Obstacles, SegmentPredicates) {
+  const std::vector<Point_2> sq = box(4, -1, 6, 1);
+  EXPECT_FALSE(internal::segment_avoids_interior({0, 0}, {10, 0}, sq));   // straight through
+  EXPECT_TRUE(internal::segment_avoids_interior({0, -1}, {10, -1}, sq));  // along the bottom edge
+  EXPECT_TRUE(internal::segment_avoids_interior({3, -2}, {5, 0}, box(4, -1, 6, 1)) == false);
+  EXPECT_TRUE(internal::segment_avoids_interior({3, -2}, {7, 2}, box(5, -5, 9, -1)));  // misses
+  EXPECT_TRUE(internal::segment_avoids_interior({3, 0}, {5, 2}, sq));     // touches the corner (4, 1)
+  EXPECT_FALSE(internal::segment_avoids_interior({4, -1}, {6, 1}, sq));   // the diagonal, corner to corner
+  EXPECT_TRUE(internal::segment_avoids_interior({4, -1}, {4, 1}, sq));    // an edge itself
+  // A U (non-convex): the segment across the notch stays outside, one
+  // through the bottom does not.
+  const std::vector<Point_2> u{{0, 0}, {6, 0}, {6, 4}, {4, 4}, {4, 2}, {2, 2}, {2, 4}, {0, 4}};
+  EXPECT_TRUE(internal::segment_avoids_interior({2, 3}, {4, 3}, u));
+  EXPECT_TRUE(internal::segment_avoids_interior({2, 4}, {4, 4}, u));    // the notch's mouth, vertex to vertex
+  EXPECT_FALSE(internal::segment_avoids_interior({2, 4}, {4, 0}, u));
+  EXPECT_FALSE(internal::segment_avoids_interior({1, 5}, {1, -1}, u));
+  EXPECT_TRUE(internal::strictly_inside(u, {1, 1}));
+  EXPECT_FALSE(internal::strictly_inside(u, {3, 3}));
+  EXPECT_FALSE(internal::strictly_inside(u, {0, 1}));  // on the boundary
+}
+
+// Geodesics among boxes against a brute force: every sequence of up to three
+// distinct box corners as bends, each leg checked by sampling, the shortest
+// length in double.
+TEST(Obstacles, GeodesicsMatchABruteForceOverBends) {
+  std::mt19937 gen(7);
+  std::uniform_int_distribution<int> c(-6, 6), s(1, 3);
+  for (int trial = 0; trial < 30; ++trial) {
+    std::vector<std::vector<Point_2>> boxes;
+    for (int i = 0; i < 2; ++i) {
+      const int x = c(gen), y = c(gen);
+      boxes.push_back(box(x, y, x + s(gen), y + s(gen)));
+    }
+    const Point_2 a{c(gen) - 8, c(gen)}, b{c(gen) + 8, c(gen)};
+    bool endpoints_free = true;
+    for (const auto& bx : boxes) endpoints_free = endpoints_free && !in_open_box(bx, a) && !in_open_box(bx, b);
+    if (!endpoints_free) continue;
+    const Geodesic_map map(boxes);
+    const auto g = map.between(a, b);
+    std::vector<Point_2> corners;
+    for (const auto& bx : boxes) corners.insert(corners.end(), bx.begin(), bx.end());
+    auto free_leg = [&](const Point_2& p, const Point_2& q) {
+      for (const auto& bx : boxes)
+        if (segment_enters_box(p, q, bx)) return false;
+      return true;
+    };
+    double best = std::numeric_limits<double>::infinity();
+    std::vector<Point_2> path{a};
+    std::function<void(double)> extend = [&](double len) {
+      if (free_leg(path.back(), b))
+        best = std::min(best, len + std::sqrt(squared_distance(path.back(), b).get_d()));
+      if (path.size() > 3) return;
+      for (const Point_2& v : corners) {
+        if (std::find(path.begin(), path.end(), v) != path.end() || !free_leg(path.back(), v)) continue;
+        const double step = std::sqrt(squared_distance(path.back(), v).get_d());
+        path.push_back(v);
+        extend(len + step);
+        path.pop_back();
+      }
+    };
+    extend(0);
+    ASSERT_TRUE(g.has_value()) << trial;
+    EXPECT_LE(g->lower, g->upper);
+    EXPECT_LE(g->upper - g->lower, Rational(1, 1000000000));
+    EXPECT_NEAR(g->upper.get_d(), best, 1e-9 * (1 + best)) << trial;
+    // the returned path is a free path of length <= upper
+    double len = 0;
+    for (std::size_t i = 0; i + 1 < g->path.size(); ++i) {
+      EXPECT_TRUE(free_leg(g->path[i], g->path[i + 1])) << trial;
+      len += std::sqrt(squared_distance(g->path[i], g->path[i + 1]).get_d());
+    }
+    EXPECT_NEAR(len, g->upper.get_d(), 1e-9 * (1 + len));
+  }
+}
+
+// By hand: around the square [4, 6] x [-1, 1] from (0, 0) to (10, 0) a
+// robot of speed 1 needs 2 sqrt 17 + 2; one that passes buildings needs 10.
+TEST(Obstacles, AroundAndOverASquare) {
+  const Result r = solve(obstacle_file("around-a-square"), Method::automatic, Solve_options{});
+  EXPECT_EQ(r.status, "optimal");
+  EXPECT_GE(r.delivery_time.lower, 2);
+  // lower <= 2 sqrt 17 + 2 <= upper, decided exactly: (T - 2)^2 against 68
+  const Rational lo = r.delivery_time.lower - 2, hi = r.delivery_time.upper - 2;
+  EXPECT_LE(lo * lo, 68);
+  EXPECT_GE(hi * hi, 68);
+  EXPECT_LT(r.delivery_time.upper - r.delivery_time.lower, Rational(1, 1000000000));
+  ASSERT_EQ(r.trajectories.size(), 1u);
+  const auto& w = r.trajectories[0].waypoints;
+  ASSERT_EQ(w.size(), 4u);  // S (the robot's start), two bends, D
+  EXPECT_EQ(abs(w[1].point.y), 1);
+  EXPECT_EQ(w[1].point.x, 4);
+  EXPECT_EQ(w[2].point.x, 6);
+  EXPECT_EQ(w[2].point.y, w[1].point.y);
+  const Result over = solve(obstacle_file("drone-over-a-square"), Method::automatic, Solve_options{});
+  EXPECT_EQ(over.delivery_time.lower, 10);
+  EXPECT_EQ(over.delivery_time.upper, 10);
+  EXPECT_EQ(over.status, "optimal");
+}
+
+// An obstacle that touches no path leaves the obstacle-free optimum (docs/math.md §6).
+TEST(Obstacles, AnObstacleThatTouchesNothing) {
+  const Instance in = obstacle_file("far-obstacle");
+  Instance free = in;
+  free.obstacles.clear();
+  const Result r = solve(in, Method::automatic, Solve_options{});
+  const Result f = solve(free, Method::two_robot, Solve_options{});
+  EXPECT_EQ(r.status, "optimal");
+  EXPECT_LE(*r.relative_gap, 1e-9);
+  EXPECT_LE(r.delivery_time.lower, f.delivery_time.upper);
+  EXPECT_GE(r.delivery_time.upper, f.delivery_time.lower);
+  EXPECT_NEAR(r.delivery_time.value, 6.720201407408502, 1e-12);
+}
+
+// Random fleets among boxes: the interval encloses the least time over a
+// lattice of handover points (two robots: an upper bound of the optimum,
+// so the lower end must be below it), and the returned schedule replays:
+// every leg of every route avoids the boxes its robot cannot pass, and its
+// times allow the moves.
+TEST(Obstacles, RandomIntervalsHoldAndSchedulesReplay) {
+  std::mt19937 gen(20261218);
+  std::uniform_int_distribution<int> c(-5, 5), s(1, 3), v(1, 4);
+  int checked = 0;
+  for (int trial = 0; trial < 10; ++trial) {
+    Instance in;
+    in.source = {-8, c(gen)};
+    in.destination = {8, c(gen)};
+    for (int i = 0; i < 2; ++i) {
+      const int x = c(gen), y = c(gen);
+      in.obstacles.push_back({"b" + std::to_string(i), i ? "water" : "building", box(x, y, x + s(gen), y + s(gen))});
+    }
+    in.robots = {{"a", {c(gen) - 4, c(gen)}, v(gen)}, {"b", {c(gen) + 4, c(gen)}, v(gen) + 4, {"water"}}};
+    bool clear = true;
+    for (const Obstacle& o : in.obstacles)
+      for (const Point_2& p : {in.source, in.destination, in.robots[0].position, in.robots[1].position})
+        clear = clear && !in_open_box(o.polygon, p);
+    if (!clear) continue;
+    ++checked;
+    SCOPED_TRACE(to_json(in));
+    const Result r = solve(in, Method::automatic, Solve_options{});
+    ASSERT_TRUE(r.certified);
+    EXPECT_LE(r.delivery_time.lower, r.delivery_time.upper);
+    // the lattice reference, along the library's geodesics (tested above)
+    std::vector<Geodesic_map> maps;
+    for (const Robot& rb : in.robots) {
+      std::vector<std::vector<Point_2>> blocking;
+      for (const Obstacle& o : in.obstacles)
+        if (std::find(rb.passes.begin(), rb.passes.end(), o.kind) == rb.passes.end()) blocking.push_back(o.polygon);
+      maps.emplace_back(blocking);
+    }
+    auto geo = [&](std::size_t i, const Point_2& p, const Point_2& q) {
+      const auto g = maps[i].between(p, q);
+      return g ? g->upper.get_d() : std::numeric_limits<double>::infinity();
+    };
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < 2; ++i)
+      best = std::min(best, (geo(i, in.robots[i].position, in.source) + geo(i, in.source, in.destination)) / in.robots[i].speed.get_d());
+    const std::size_t slow = in.robots[0].speed < in.robots[1].speed ? 0 : 1, fast = 1 - slow;
+    if (in.robots[0].speed != in.robots[1].speed)
+      for (int x = -10; x <= 10; ++x)
+        for (int y = -8; y <= 8; ++y) {
+          const Point_2 M{x, y};
+          const double ws = in.robots[slow].speed.get_d(), wf = in.robots[fast].speed.get_d();
+          const double t = std::max((geo(slow, in.robots[slow].position, in.source) + geo(slow, in.source, M)) / ws,
+                                    geo(fast, in.robots[fast].position, M) / wf) + geo(fast, M, in.destination) / wf;
+          best = std::min(best, t);
+        }
+    EXPECT_LE(r.delivery_time.lower.get_d(), best * (1 + 1e-12));
+    // replay
+    for (const Trajectory& t : r.trajectories) {
+      const Robot& rb = *std::find_if(in.robots.begin(), in.robots.end(), [&](const Robot& x) { return x.id == t.robot; });
+      for (std::size_t i = 0; i + 1 < t.waypoints.size(); ++i) {
+        const Point_2 &p = t.waypoints[i].point, &q = t.waypoints[i + 1].point;
+        for (const Obstacle& o : in.obstacles) {
+          if (std::find(rb.passes.begin(), rb.passes.end(), o.kind) == rb.passes.end()) {
+            EXPECT_FALSE(segment_enters_box(p, q, o.polygon)) << t.robot << " leg " << i;
+          }
+        }
+        const double move = std::sqrt(squared_distance(p, q).get_d()) / rb.speed.get_d();
+        EXPECT_GE(t.waypoints[i + 1].time.upper.get_d() - t.waypoints[i].time.lower.get_d(), move * (1 - 1e-12));
+      }
+    }
+    EXPECT_EQ(r.trajectories.back().waypoints.back().point, in.destination);
+  }
+  EXPECT_GE(checked, 5);
+}
+
+TEST(Obstacles, ParseRoundTripAndErrors) {
+  const Instance in = obstacle_file("city-block");
+  ASSERT_EQ(in.obstacles.size(), 2u);
+  EXPECT_EQ(in.obstacles[1].kind, "water");
+  EXPECT_EQ(in.robots[2].passes, (std::vector<std::string>{"building", "water"}));
+  EXPECT_EQ(parse_instance(to_json(in)), in);
+  auto message = [](const std::string& obstacles, const std::string& passes = "") {
+    try {
+      parse_instance(R"({"source": [0, 0], "destination": [10, 0], "obstacles": )" + obstacles +
+                     R"(, "robots": [{"id": "a", "position": [0, 0], "speed": 1)" + passes + "}]}");
+    } catch (const Input_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message(R"([{"polygon": [[4, -1], [6, -1], [6, 1]]}])"), "accepted");
+  EXPECT_EQ(message(R"({})"), "obstacles: expected an array, got an object");
+  EXPECT_EQ(message(R"([{"polygon": [[4, -1], [6, -1]]}])"), "obstacles[0].polygon: a polygon needs at least 3 vertices, got 2");
+  EXPECT_EQ(message(R"([{"polygon": [[0, 0], [2, 2], [2, 0], [0, 2]]}])"),
+            "obstacles[0].polygon: the polygon is not simple (two of its edges meet away from a shared vertex)");
+  EXPECT_EQ(message(R"([{"kind": "x"}])"), "obstacles[0].polygon: missing");
+  EXPECT_EQ(message(R"([{"polygon": [[0, 0], [1, 0], [0, 1]], "kind": 3}])"), "obstacles[0].kind: expected a string, got a number");
+  EXPECT_EQ(message(R"([{"id": "w", "polygon": [[0, 0], [1, 0], [0, 1]]}, {"id": "w", "polygon": [[5, 0], [6, 0], [5, 1]]}])"),
+            "obstacles[1].id: duplicate id 'w'");
+  EXPECT_EQ(message(R"([{"polygon": [[0, 0], [1, 0], [0, 1]], "height": 3}])"), "obstacles[0].height: unknown field");
+  EXPECT_EQ(message("[]", R"(, "passes": "building")"), "robots[0].passes: expected an array of strings, got a string");
+  EXPECT_EQ(message("[]", R"(, "passes": ["a", "a"])"), "robots[0].passes[1]: 'a' named twice");
+  EXPECT_EQ(message("[]", R"(, "passes": [""])"), "robots[0].passes[0]: must not be empty");
+}
+
+TEST(Obstacles, InfeasibleAndUnsupported) {
+  Instance in = obstacle_file("around-a-square");
+  Instance inside = in;
+  inside.robots[0].position = {5, 0};
+  EXPECT_THROW(
+      {
+        try {
+          solve(inside, Method::automatic, Solve_options{});
+        } catch (const Input_error& e) {
+          EXPECT_EQ(std::string(e.what()), "robots[0].position: inside obstacle 'b1', which it cannot pass");
+          throw;
+        }
+      },
+      Input_error);
+  Instance walled = in;
+  walled.destination = {5, 0};  // inside the building nobody passes
+  EXPECT_THROW(solve(walled, Method::automatic, Solve_options{}), Input_error);
+  for (Method m : {Method::grid, Method::online, Method::two_robot})
+    EXPECT_THROW(solve(in, m, Solve_options{}), Unsupported_error);
+  EXPECT_THROW(solve_exact(in), Unsupported_error);
+  Instance sets = in;
+  sets.source_points = {in.source, {0, 5}};
+  EXPECT_THROW(solve(sets, Method::automatic, Solve_options{}), Unsupported_error);
+  Instance big = in;
+  std::vector<Point_2> many;
+  for (int i = 0; i < 101; ++i) many.push_back({100 + i, i * i});  // a convex chain
+  big.obstacles[0].polygon = many;
+  EXPECT_THROW(solve(big, Method::automatic, Solve_options{}), Unsupported_error);
+}
+
+}  // namespace
+}  // namespace ponyx
