@@ -323,6 +323,37 @@ TEST(Cli, PointSetsInSolveBatchAndPlot) {
   EXPECT_NE(online.err.find("online: Algorithm 4 takes a single source and destination"), std::string::npos) << online.err;
 }
 
+// Regions and obstacles: solve, batch and plot take them; every method and
+// tool that cannot take them refuses (exit 2) instead of ignoring them.
+TEST(Cli, RegionsAndObstaclesInSolveBatchPlotAndRefusals) {
+  for (const char* name : {"regions/two-regions.json", "obstacles/city-block.json"}) {
+    const Cli_run s = run(std::string("solve ") + data(name));
+    ASSERT_EQ(s.status, 0) << s.err;
+    const auto doc = nlohmann::json::parse(s.out);
+    const Cli_run b = run("batch", nlohmann::json::parse(slurp(data(name))).dump() + "\n");
+    ASSERT_EQ(b.status, 0) << b.err;
+    auto line = nlohmann::json::parse(b.out);
+    line.erase("line");
+    EXPECT_EQ(line, doc) << name;
+    const Cli_run p = run(std::string("plot ") + data(name) + " -o -");
+    ASSERT_EQ(p.status, 0) << p.err;
+    EXPECT_NE(p.out.find(std::string(name).find("regions") == 0 ? "source-region" : "class=\"obstacle\""), std::string::npos);
+  }
+  const Cli_run two = run("solve " + data("regions/two-regions.json") + " --method two-robot");
+  EXPECT_EQ(two.status, 0) << two.err;
+  for (const std::string& c : {std::string("solve ") + data("regions/two-regions.json") + " --method grid",
+                               std::string("solve ") + data("regions/two-regions.json") + " --method online",
+                               std::string("solve ") + data("regions/two-regions.json") + " --method float-newton",
+                               std::string("solve ") + data("obstacles/far-obstacle.json") + " --method float-closed-form",
+                               std::string("solve ") + data("obstacles/far-obstacle.json") + " --method two-robot",
+                               std::string("ratio ") + data("obstacles/far-obstacle.json"),
+                               std::string("ratio ") + data("regions/two-regions.json")}) {
+    const Cli_run r = run(c);
+    EXPECT_EQ(r.status, 2) << c;
+    EXPECT_FALSE(r.err.empty()) << c;
+  }
+}
+
 // Integer options read decimal digits only (CLI11 alone read 010 as eight,
 // 0x10 as sixteen, and --random -3 as 2^64 - 3, which ran out of memory);
 // range messages in ponyx's words; a closed pipe, a full disk and a lost

@@ -27,6 +27,7 @@ struct Float_two {
   double us, uf;
   explicit Float_two(const Instance& in) {
     if (in.robots.size() != 2) throw Unsupported_error("float solvers need exactly 2 robots");
+    require_single_endpoints(in, "float solvers");  // no point sets, regions or obstacles
     const Robot* a = &in.robots[0];
     const Robot* b = &in.robots[1];
     auto d = [](const Rational& q) { return q.get_d(); };
