@@ -535,6 +535,7 @@ def test_regions_and_point_sets_equal_the_cli():
         d = json.loads(p.stdout)
         assert r.source_choice == d.get("source_choice")
         assert r.status == d.get("status")
+        assert r.instance is None  # Instance models plain points only
         for side in ("source_point", "destination_point"):
             if side in d:
                 assert getattr(r, side) == (Fraction(d[side]["x"]["lower"]), Fraction(d[side]["y"]["lower"]))

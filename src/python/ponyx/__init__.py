@@ -425,9 +425,14 @@ class Result:
 
     @property
     def instance(self) -> Optional[Instance]:
-        """The instance solved (exact Fractions), when the result came from a solve."""
+        """The instance solved (exact Fractions), when the result came from a solve
+        of a plain instance (None for point sets, regions and obstacles, which
+        Instance does not model)."""
         if self._instance is None and self._native is not None:
-            self._instance = Instance.from_dict(json.loads(self._native.instance_json()))
+            d = json.loads(self._native.instance_json())
+            if isinstance(d["source"], dict) or isinstance(d["destination"], dict) or "obstacles" in d:
+                return None
+            self._instance = Instance.from_dict(d)
         return self._instance
 
     def to_dict(self) -> Dict[str, Any]:
