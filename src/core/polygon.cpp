@@ -186,9 +186,12 @@ Region bounding_box(const Region& r) {
 // the source to the destination no faster than the fastest robot.
 Rational delivery_lower_bound(const Instance& in) {
   constexpr mpfr_prec_t prec = 64;
-  // A region is bounded through its bounding box, a convex superset.
+  // A convex region is itself; a non-convex one is bounded through its
+  // bounding box, a convex superset.
   auto box = [](const std::vector<Point_2>& r, const Point_2& point) {
-    return r.empty() ? Region{point} : bounding_box(r);
+    if (r.empty()) return Region{point};
+    Region c = counterclockwise(r);
+    return is_convex(c) ? c : bounding_box(r);
   };
   const Region s = box(in.source_region, in.source), d = box(in.destination_region, in.destination);
   Rational fastest = 0, reach = -1;

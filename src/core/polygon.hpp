@@ -20,6 +20,9 @@ using Region = std::vector<Point_2>;
 /// The most vertices a region may have.
 constexpr std::size_t max_region_vertices = 1000;
 
+/// The most pairs of convex pieces (source × destination) solve_exact takes.
+constexpr std::size_t max_region_piece_pairs = 10000;
+
 /// Throws Input_error naming `field` unless `polygon` has 3 to
 /// max_region_vertices vertices and is simple (CGAL's is_simple_2: no
 /// repeated vertex, no edge meeting a non-adjacent one) with nonzero area.
@@ -62,7 +65,7 @@ Region bounding_box(const Region& region);
 /// A proved lower bound of every delivery of the instance (points or
 /// regions): some robot must reach the source, and the message travels from
 /// the source to the destination no faster than the fastest robot. A
-/// region is bounded through its bounding box.
+/// non-convex region is bounded through its bounding box.
 Rational delivery_lower_bound(const Instance& instance);
 
 /// The mean of the vertices: a point strictly inside a convex polygon of

@@ -1152,6 +1152,10 @@ Result solve_exact(const Instance& in, const Solve_options& so, Exact_stats* sta
     return region.empty() ? std::vector<internal::Region>{{}} : internal::convex_pieces(region);
   };
   const std::vector<internal::Region> ps = pieces(in.source_region), pd = pieces(in.destination_region);
+  if (ps.size() * pd.size() > internal::max_region_piece_pairs)
+    throw Unsupported_error("regions: " + std::to_string(ps.size()) + " x " + std::to_string(pd.size()) +
+                            " convex pieces, more than the limit of " + std::to_string(internal::max_region_piece_pairs) +
+                            " pairs (fewer reflex vertices, or one side convex)");
   auto piece = [&](std::size_t c) {
     Instance one = in;
     one.source_region = ps[c / pd.size()];
