@@ -104,7 +104,8 @@ void expect_between_lattice_bounds(const Instance& in, const Rational& h, double
 // By hand: the robot walks from (0, 0) to the nearest point (9, 0) of the square.
 TEST(Regions, DestinationSquareByHand) {
   const Instance in = region("destination-square");
-  for (Method m : {Method::automatic, Method::exact, Method::two_robot}) {
+  EXPECT_THROW(solve(in, Method::two_robot, Solve_options{}), Unsupported_error);  // one robot
+  for (Method m : {Method::automatic, Method::exact}) {
     const Result r = solve(in, m, Solve_options{});
     EXPECT_TRUE(r.delivery_time.contains(9)) << r.method;
     EXPECT_LE(r.delivery_time.upper - r.delivery_time.lower, Rational(1, 1000000000));

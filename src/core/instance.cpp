@@ -98,9 +98,9 @@ void require_single_endpoints(const Instance& in, const char* method) {
                             ": takes a single source and destination (solve() takes point sets)");
   if (in.has_regions())
     throw Unsupported_error(std::string(method) +
-                            ": takes a single source and destination point (solve() and solve_exact() take regions)");
+                            ": takes no regions (the exact method does: --method auto or exact)");
   if (!in.obstacles.empty())
-    throw Unsupported_error(std::string(method) + ": takes no obstacles (solve() and solve_with_obstacles() do)");
+    throw Unsupported_error(std::string(method) + ": takes no obstacles (--method auto or exact does)");
 }
 
 Instance with_endpoints(const Instance& in, std::size_t i, std::size_t j) {

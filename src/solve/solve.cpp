@@ -45,7 +45,10 @@ Result solve_one(const Instance& in, Method method, const Solve_options& options
   if (in.has_regions()) {  // the chain program takes regions (docs/math.md §4.4)
     if (method == Method::grid || method == Method::online)
       throw Unsupported_error(std::string(method == Method::grid ? "grid" : "online") +
-                              ": takes a single source and destination point (regions: --method exact or auto)");
+                              ": takes no regions (the exact method does: --method auto or exact)");
+    if (method == Method::two_robot && in.robots.size() != 2)
+      throw Unsupported_error("method two-robot needs exactly 2 robots, the instance has " +
+                              std::to_string(in.robots.size()));
     return solve_exact(in, options);  // its method field says so
   }
   switch (method) {

@@ -1137,7 +1137,7 @@ Result solve_exact(const Instance& in, const Solve_options& so, Exact_stats* sta
   if (in.has_point_sets())
     throw Unsupported_error("exact: takes a single source and destination (solve() takes point sets)");
   if (!in.obstacles.empty())
-    throw Unsupported_error("exact: takes no obstacles (solve() and solve_with_obstacles() do)");
+    throw Unsupported_error("exact: solve_exact takes no obstacles (solve() and solve_with_obstacles() do)");
   validate_instance(in);
   const Exact_options& o = so.exact;
   if (!(o.gap > 0 && o.gap < 1)) throw Input_error("--gap: must be in (0, 1)");
