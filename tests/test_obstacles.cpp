@@ -235,6 +235,33 @@ TEST(Obstacles, RandomIntervalsHoldAndSchedulesReplay) {
   EXPECT_GE(checked, 5);
 }
 
+// Among obstacles the relay-chain lemma fails: two walls, each passed by one
+// of two equally slow robots, and a fast robot that passes neither. By hand:
+// a walks 10 to b (at t = 10), b walks the other 10: T = 20; the fast one
+// alone must go around walls 200 long. The schedule found must be that relay.
+TEST(Obstacles, AnEquallyFastRobotTakesOver) {
+  const Instance in = parse_instance(R"({"source": [0, 0], "destination": [20, 0],
+    "obstacles": [{"id": "b", "kind": "b", "polygon": [[4, -100], [6, -100], [6, 100], [4, 100]]},
+                  {"id": "w", "kind": "w", "polygon": [[14, -100], [16, -100], [16, 100], [14, 100]]}],
+    "robots": [{"id": "a", "position": [0, 0], "speed": 1, "passes": ["b"]},
+               {"id": "bb", "position": [10, 0], "speed": 1, "passes": ["w"]},
+               {"id": "c", "position": [0, 0], "speed": 3}]})");
+  const Result r = solve(in, Method::automatic, Solve_options{});
+  EXPECT_EQ(r.chain, (std::vector<std::string>{"a", "bb"}));
+  EXPECT_EQ(r.delivery_time.upper, 20);
+  EXPECT_LE(r.delivery_time.lower, 20);
+  Instance walled = in;
+  walled.destination = {5, 0};  // inside b, which only a passes: fine
+  EXPECT_NO_THROW(solve(walled, Method::automatic, Solve_options{}));
+  walled.obstacles[0].kind = "nobody";
+  try {
+    solve(walled, Method::automatic, Solve_options{});
+    ADD_FAILURE() << "accepted";
+  } catch (const Input_error& e) {
+    EXPECT_EQ(std::string(e.what()), "destination: inside obstacle 'b', which no robot passes");
+  }
+}
+
 TEST(Obstacles, ParseRoundTripAndErrors) {
   const Instance in = obstacle_file("city-block");
   ASSERT_EQ(in.obstacles.size(), 2u);

@@ -21,9 +21,10 @@ namespace ponyx {
 /// The certified interval for an instance with obstacles (single source and
 /// destination points; Unsupported_error otherwise). One robot: the exact
 /// geodesic time, enclosed to ~2^-120. Several: [proved lower bound, the
-/// best of the schedules tried] — every robot alone along its geodesics, and
-/// the obstacle-free optimal chain re-timed along geodesics through the same
-/// handover points. `status` is "optimal" when the relative gap is at most
+/// best of the schedules tried] — every robot alone along its geodesics, the
+/// obstacle-free optimal chain and every pair of robots (both orders: among
+/// obstacles a slower robot may usefully take over) timed along geodesics,
+/// each also after a compass search of the handover points. `status` is "optimal" when the relative gap is at most
 /// options.exact.gap, else "budget" (no search over handover points among
 /// obstacles yet). Throws Input_error when a robot starts strictly inside an
 /// obstacle it cannot pass, or when no robot can deliver.

@@ -14,7 +14,10 @@
 #include <CGAL/partition_2.h>
 
 #include <algorithm>
+#include <cmath>
 #include <iterator>
+#include <limits>
+#include <tuple>
 #include <list>
 
 namespace ponyx::internal {
@@ -156,16 +159,36 @@ std::optional<Point_2> common_point(const Region& a, const Region& b) {
 }
 
 Rational squared_distance(const Region& a, const Region& b) {
-  if (common_point(a, b)) return 0;
-  // Disjoint convex sets: the least distance joins a vertex of one to the
-  // boundary of the other.
-  Rational best = -1;
-  for (const auto& [from, to] : {std::pair{&a, &b}, std::pair{&b, &a}})
+  if (a.size() < 3 || b.size() < 3) {  // a point: exact
+    if (a.size() == 1) return squared_distance(a[0], b);
+    if (b.size() == 1) return squared_distance(b[0], a);
+  }
+  // The closest pair in double (a vertex of one, a point of an edge of the
+  // other) gives a direction u; the gap between the two regions' extents
+  // along u, computed exactly, bounds their distance below: |gap| / |u|.
+  auto d = [](const Rational& q) { return q.get_d(); };
+  double best = std::numeric_limits<double>::infinity(), ux = 0, uy = 0;
+  for (const auto& [from, to, sign] : {std::tuple{&a, &b, 1.0}, std::tuple{&b, &a, -1.0}})
     for (const Point_2& p : *from) {
-      const Rational d = squared_distance(p, *to);
-      if (best < 0 || d < best) best = d;
+      const double px = d(p.x), py = d(p.y);
+      for (std::size_t i = 0, n = to->size(); i < n; ++i) {
+        const double ax = d((*to)[i].x), ay = d((*to)[i].y);
+        const double bx = d((*to)[(i + 1) % n].x), by = d((*to)[(i + 1) % n].y);
+        const double ex = bx - ax, ey = by - ay, ee = ex * ex + ey * ey;
+        const double t = ee > 0 ? std::clamp(((px - ax) * ex + (py - ay) * ey) / ee, 0.0, 1.0) : 0.0;
+        const double qx = ax + t * ex - px, qy = ay + t * ey - py, dd = qx * qx + qy * qy;
+        if (dd < best) best = dd, ux = sign * qx, uy = sign * qy;  // from a towards b
+      }
     }
-  return best;
+  if (std::isfinite(ux) && std::isfinite(uy) && (ux != 0 || uy != 0)) {
+    const Rational gx = exact_rational(ux), gy = exact_rational(uy);
+    Rational hi_a = gx * a[0].x + gy * a[0].y, lo_b = gx * b[0].x + gy * b[0].y;
+    for (const Point_2& p : a) hi_a = std::max(hi_a, Rational(gx * p.x + gy * p.y));
+    for (const Point_2& p : b) lo_b = std::min(lo_b, Rational(gx * p.x + gy * p.y));
+    const Rational gap = lo_b - hi_a;
+    if (gap > 0) return gap * gap / (gx * gx + gy * gy);
+  }
+  return 0;  // they meet, or nearly: 0 is a lower bound
 }
 
 Region bounding_box(const Region& r) {

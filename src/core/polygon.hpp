@@ -54,8 +54,11 @@ Rational squared_distance(const Point_2& p, const Region& convex);
 /// vertex of one in the other, or two edges' crossing).
 std::optional<Point_2> common_point(const Region& a, const Region& b);
 
-/// The least squared distance between two closed convex regions: 0 when
-/// they meet.
+/// A lower bound of the least squared distance between two closed convex
+/// regions: exact when one is a point; otherwise the squared gap between
+/// their extents along the direction of their closest pair found in double
+/// (separating axis: tight up to that direction's rounding), 0 when they
+/// meet. O(n m) in double, O(n + m) exact.
 Rational squared_distance(const Region& a, const Region& b);
 
 /// The axis-parallel bounding box, counterclockwise: a convex superset of

@@ -163,7 +163,10 @@ struct Barrier_solution {
 
 class Chain_barrier {
  public:
-  explicit Chain_barrier(const Chain_data& c)
+  /// `s_use`, `d_use`: which edges of the regions become constraints (all
+  /// when null): a subset relaxes the region to a convex superset.
+  explicit Chain_barrier(const Chain_data& c, const std::vector<char>* s_use = nullptr,
+                         const std::vector<char>* d_use = nullptr)
       : k_(static_cast<int>(c.k())), s_free_(!c.Sreg.empty()), d_free_(!c.Dreg.empty()) {
     for (std::size_t j = 0; j < c.k(); ++j) {
       qx_.push_back(to_ld(c.q[j].x - c.S.x));
@@ -189,8 +192,9 @@ class Chain_barrier {
     N_ = idx + 1;
     // Slacks g = B x - g0: the k pieces t - f_i, then one row per region edge.
     std::vector<std::array<LD, 4>> edges;  // (row's point, nx, ny, n.a)
-    auto add_region = [&](const internal::Region& r, int j) {
+    auto add_region = [&](const internal::Region& r, int j, const std::vector<char>* use) {
       for (std::size_t a = 0; a < r.size(); ++a) {
+        if (use && !(*use)[a]) continue;
         const Point_2& p = r[a];
         const Point_2& q = r[(a + 1) % r.size()];
         LD ax = to_ld(p.x - c.S.x), ay = to_ld(p.y - c.S.y);
@@ -199,8 +203,8 @@ class Chain_barrier {
         edges.push_back({LD(j), nx, ny, nx * ax + ny * ay});
       }
     };
-    if (s_free_) add_region(c.Sreg, 0);
-    if (d_free_) add_region(c.Dreg, k_);
+    if (s_free_) add_region(c.Sreg, 0, s_use);
+    if (d_free_) add_region(c.Dreg, k_, d_use);
     rows_ = k_ + static_cast<int>(edges.size());
     B_ = Mat::Zero(rows_, N_);
     g0_ = Vec::Zero(rows_);
@@ -778,6 +782,37 @@ Point_2 inside(const internal::Region& r, LD x, LD y) {
   return c;
 }
 
+// The edges a region's barrier starts with: all of a region of at most 16
+// vertices, else those at its extreme vertices in eight directions.
+std::vector<char> initial_edges(const internal::Region& r) {
+  const std::size_t n = r.size();
+  std::vector<char> use(n, n <= 16);
+  if (n <= 16) return use;
+  for (const auto& [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}}) {
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < n; ++i)
+      if (dx * r[i].x + dy * r[i].y > dx * r[best].x + dy * r[best].y) best = i;
+    use[best] = use[(best + n - 1) % n] = 1;
+  }
+  return use;
+}
+
+// Adds to `use` the (up to four) edges of the region that the point (x, y)
+// violates most, in long double; whether it added any.
+bool add_violated(const internal::Region& r, std::vector<char>& use, LD x, LD y) {
+  std::vector<std::pair<LD, std::size_t>> bad;
+  for (std::size_t a = 0; a < r.size(); ++a) {
+    if (use[a]) continue;
+    const Point_2 &p = r[a], &q = r[(a + 1) % r.size()];
+    LD nx = -to_ld(q.y - p.y), ny = to_ld(q.x - p.x), len = std::hypot(nx, ny);
+    const LD slack = (nx * (x - to_ld(p.x)) + ny * (y - to_ld(p.y))) / len;
+    if (!(slack > 0)) bad.push_back({slack, a});
+  }
+  std::sort(bad.begin(), bad.end());
+  for (std::size_t i = 0; i < bad.size() && i < 4; ++i) use[bad[i].second] = 1;
+  return !bad.empty();
+}
+
 // The boundary point of a convex region that a barrier point near it stands
 // for: a vertex within `tol`, else the foot on an edge within `tol` (exact:
 // on the closed region), else the point itself. The barrier keeps its points
@@ -838,8 +873,20 @@ Chain_bound solve_chain_data(const Chain_data& g, const std::vector<std::size_t>
   for (const Point_2& p : g.Sreg) local.Sreg.push_back(f.to_local(p));
   for (const Point_2& p : g.Dreg) local.Dreg.push_back(f.to_local(p));
 
-  Chain_barrier barrier(local);
-  Barrier_solution b = barrier.solve();
+  // Regions of many vertices: cutting planes. The barrier starts with the
+  // edges at the extreme vertices in eight directions (a convex superset of
+  // the region) and adds the edges its point violates until it violates
+  // none; the certificate and the schedule use the whole region either way.
+  std::vector<char> s_use = initial_edges(local.Sreg), d_use = initial_edges(local.Dreg);
+  std::optional<Chain_barrier> relaxed;
+  Barrier_solution b;
+  for (int round = 0;; ++round) {
+    relaxed.emplace(local, &s_use, &d_use);
+    b = relaxed->solve();
+    const bool more = add_violated(local.Sreg, s_use, b.sx, b.sy) | add_violated(local.Dreg, d_use, b.dx, b.dy);
+    if (!more || round == 40) break;
+  }
+  const Chain_barrier& barrier = *relaxed;
   // Both the central point and its KKT polish are certified; the better
   // bound of each side is kept (each one is proved on its own).
   std::vector<Barrier_solution> candidates{b};
@@ -925,7 +972,8 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
   auto to_D = [&](const Point_2& p, mpfr_prec_t prec) {
     return sqrt_nonneg(Interval(internal::squared_distance(p, Dr), prec));
   };
-  if (const std::optional<Point_2> m = internal::common_point(Sr, Dr)) {
+  const Rational SD2 = internal::squared_distance(Sr, Dr);  // a lower bound; > 0: disjoint
+  if (const std::optional<Point_2> m = SD2 > 0 ? std::nullopt : internal::common_point(Sr, Dr)) {
     // the message is at D' at time 0: no robot moves
     Result r;
     r.method = "exact";
@@ -936,7 +984,6 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
     if (!in.destination_region.empty()) r.destination_point = *m;
     return r;
   }
-  const Rational SD2 = internal::squared_distance(Sr, Dr);
   // A prefix ending at robot i is extended only by faster robots, so the
   // message then moves at most at v_max (the fastest speed of all, which is
   // v_i itself when i is a fastest robot).

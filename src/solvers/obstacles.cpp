@@ -177,6 +177,14 @@ Result solve_with_obstacles(const Instance& in, const Solve_options& so) {
   }
   Rational v_max = 0;
   for (const Robot& rb : in.robots) v_max = std::max(v_max, rb.speed);
+  for (const Obstacle& o : in.obstacles) {  // S or D walled in for everyone
+    bool nobody = true;
+    for (const Robot& rb : in.robots)
+      nobody = nobody && std::find(rb.passes.begin(), rb.passes.end(), o.kind) == rb.passes.end();
+    for (const auto& [p, name] : {std::pair{&in.source, "source"}, std::pair{&in.destination, "destination"}})
+      if (nobody && internal::strictly_inside(o.polygon, *p))
+        throw Input_error(std::string(name) + ": inside obstacle '" + o.id + "', which no robot passes");
+  }
 
   // Lower bounds. Obstacles only lengthen paths: the obstacle-free optimum.
   Instance free = in;  // (the chain solver refuses obstacles)
@@ -222,10 +230,19 @@ Result solve_with_obstacles(const Instance& in, const Solve_options& so) {
     for (const Handover& h : unobstructed.handovers) points.push_back({h.x.lower, h.y.lower});  // exact points
     if (chain.size() > 1) try_chain(chain, points);
   }
+  // Among obstacles a robot that is not faster may still take over (it may
+  // pass what the other cannot): pairs in both orders, those without an
+  // obstacle-free chain from the midpoint of S and D.
   if (in.robots.size() <= 8)
     for (std::size_t a = 0; a < in.robots.size(); ++a)
-      for (std::size_t b = 0; b < in.robots.size(); ++b)
-        if (in.robots[a].speed < in.robots[b].speed) try_chain({a, b}, solve_chain(free, {a, b}).points);
+      for (std::size_t b = 0; b < in.robots.size(); ++b) {
+        if (a == b) continue;
+        if (in.robots[a].speed < in.robots[b].speed) {
+          try_chain({a, b}, solve_chain(free, {a, b}).points);
+        } else {
+          try_chain({a, b}, {Point_2{(in.source.x + in.destination.x) / 2, (in.source.y + in.destination.y) / 2}});
+        }
+      }
   if (!best) throw Input_error("obstacles: no robot can bring the message from the source to the destination");
   // One robot: its lone geodesic delivery is the optimum, so its own lower
   // bound (the geodesics' lower ends) applies.
