@@ -5,6 +5,7 @@
 
 #include "core/interval.hpp"
 #include "core/polygon.hpp"
+#include "core/stop.hpp"
 #include "solvers/geodesic.hpp"
 
 #include <algorithm>
@@ -211,12 +212,30 @@ Result solve_with_obstacles(const Instance& in, const Solve_options& so) {
   auto consider = [&](std::optional<Schedule> s) {
     if (s && (!best || s->h.back().upper() < best->h.back().upper())) best = std::move(s);
   };
-  for (std::size_t i = 0; i < in.robots.size(); ++i) consider(along_geodesics(in, worlds, {i}, {}));
+  std::size_t tried = 0;
+  // Solos in the order of their obstacle-free time (a lower bound of their
+  // time among obstacles): once that reaches the best, no later one is faster.
+  {
+    std::vector<std::pair<Rational, std::size_t>> order;
+    for (std::size_t i = 0; i < in.robots.size(); ++i) {
+      const Interval t = (sqrt_nonneg(Interval(squared_distance(in.robots[i].position, in.source), kPrec)) +
+                          sqrt_nonneg(Interval(squared_distance(in.source, in.destination), kPrec))) /
+                         Interval(in.robots[i].speed, kPrec);
+      order.push_back({t.lower(), i});
+    }
+    std::sort(order.begin(), order.end());
+    for (const auto& [bound, i] : order) {
+      if (best && bound >= best->h.back().upper()) break;
+      internal::check_stop(so);
+      consider(along_geodesics(in, worlds, {i}, {}));
+      ++tried;
+    }
+  }
   // Chains: the obstacle-free optimum's, and (small fleets) every pair of
   // robots with increasing speeds, each from its obstacle-free handover
   // points, then improved by the compass search.
-  std::size_t tried = in.robots.size();
   auto try_chain = [&](const std::vector<std::size_t>& chain, const std::vector<Point_2>& points) {
+    internal::check_stop(so);
     consider(along_geodesics(in, worlds, chain, points));
     consider(along_geodesics(in, worlds, chain, improved(in, worlds, chain, points)));
     tried += 2;
