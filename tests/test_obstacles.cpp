@@ -70,9 +70,27 @@ TEST(Obstacles, SegmentPredicates) {
   EXPECT_FALSE(internal::strictly_inside(u, {0, 1}));  // on the boundary
 }
 
+// The union's interior is forbidden: an edge two obstacles share is no
+// passage, an edge of one obstacle is; four walls that only abut enclose.
+TEST(Obstacles, SharedEdgesAreNoPassage) {
+  const Geodesic_map two({box(0, 0, 1, 1), box(1, 0, 2, 1)});  // share x = 1, 0 <= y <= 1
+  const auto along = two.between({1, -1}, {1, 2});
+  ASSERT_TRUE(along.has_value());
+  EXPECT_GT(along->lower, 3);  // around, not through the seam (length 3)
+  const Geodesic_map one({box(0, 0, 1, 1)});
+  const auto edge = one.between({1, -1}, {1, 2});
+  ASSERT_TRUE(edge.has_value());
+  EXPECT_EQ(edge->upper, 3);  // along its edge
+  const Instance walled = parse_instance(R"({"source": [20, 0], "destination": [30, 0],
+    "obstacles": [{"polygon": [[-1, -1], [11, -1], [11, 0], [-1, 0]]}, {"polygon": [[-1, 10], [11, 10], [11, 11], [-1, 11]]},
+                  {"polygon": [[-1, 0], [0, 0], [0, 10], [-1, 10]]}, {"polygon": [[10, 0], [11, 0], [11, 10], [10, 10]]}],
+    "robots": [{"position": [5, 5], "speed": 1}]})");
+  EXPECT_THROW(solve(walled, Method::automatic, Solve_options{}), Input_error);
+}
+
 // Geodesics among boxes against a brute force: every sequence of up to three
-// distinct box corners as bends, each leg checked by sampling, the shortest
-// length in double.
+// distinct box corners as bends, each leg checked by sampling against the
+// interior of the boxes' union, the shortest length in double.
 TEST(Obstacles, GeodesicsMatchABruteForceOverBends) {
   std::mt19937 gen(7);
   std::uniform_int_distribution<int> c(-6, 6), s(1, 3);
@@ -90,9 +108,27 @@ TEST(Obstacles, GeodesicsMatchABruteForceOverBends) {
     const auto g = map.between(a, b);
     std::vector<Point_2> corners;
     for (const auto& bx : boxes) corners.insert(corners.end(), bx.begin(), bx.end());
+    // Free of the union's interior: no sample strictly inside a box, nor one
+    // whose every neighbour at distance 1e-6 lies in a closed box (an edge
+    // two boxes share). Integer boxes and samples at multiples of 1/512 keep
+    // that neighbourhood test exact.
+    auto in_closed = [&](const Point_2& p) {
+      for (const auto& bx : boxes)
+        if (bx[0].x <= p.x && p.x <= bx[1].x && bx[0].y <= p.y && p.y <= bx[2].y) return true;
+      return false;
+    };
     auto free_leg = [&](const Point_2& p, const Point_2& q) {
       for (const auto& bx : boxes)
         if (segment_enters_box(p, q, bx)) return false;
+      const Rational e(1, 1000000);
+      for (int i = 1; i < 512; ++i) {
+        const Rational t(i, 512);
+        const Point_2 m{p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)};
+        bool all = true;
+        for (const auto& [ox, oy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}})
+          all = all && in_closed({m.x + ox * e, m.y + oy * e});
+        if (all) return false;
+      }
       return true;
     };
     double best = std::numeric_limits<double>::infinity();

@@ -48,6 +48,14 @@ bool inside_closed(const std::vector<Point_2>& poly, const Point_2& p) {
   return in;
 }
 
+// +1 for a counterclockwise polygon, -1 for a clockwise one.
+int orientation_sign(const std::vector<Point_2>& poly) {
+  Rational a = 0;
+  for (std::size_t i = 0, n = poly.size(); i < n; ++i)
+    a += poly[i].x * poly[(i + 1) % n].y - poly[i].y * poly[(i + 1) % n].x;
+  return sgn(a);
+}
+
 }  // namespace
 
 bool strictly_inside(const std::vector<Point_2>& poly, const Point_2& p) {
@@ -121,6 +129,35 @@ Geodesic_map::Geodesic_map(std::vector<std::vector<Point_2>> obstacles) : obstac
 bool Geodesic_map::visible(const Point_2& a, const Point_2& b) const {
   for (const auto& poly : obstacles_)
     if (!segment_avoids_interior(a, b, poly)) return false;
+  if (obstacles_.size() < 2 || a == b) return true;
+  // The interior of the union: a piece of ab that runs along edges of two
+  // obstacles lying on its two sides (a shared edge) is inside it. Cut ab at
+  // every obstacle vertex on it; at each piece's midpoint see which sides
+  // the obstacles with an edge through it (collinear with ab) cover: a
+  // counterclockwise polygon lies left of its edges.
+  const Rational dx = b.x - a.x, dy = b.y - a.y, dd = dx * dx + dy * dy;
+  std::vector<Rational> t{0, 1};
+  for (const auto& poly : obstacles_)
+    for (const Point_2& v : poly)
+      if (on_segment(v, a, b)) t.push_back(((v.x - a.x) * dx + (v.y - a.y) * dy) / dd);
+  std::sort(t.begin(), t.end());
+  for (std::size_t i = 0; i + 1 < t.size(); ++i) {
+    if (t[i] == t[i + 1]) continue;
+    const Rational m = (t[i] + t[i + 1]) / 2;
+    const Point_2 mid{a.x + m * dx, a.y + m * dy};
+    bool left = false, right = false;
+    for (const auto& poly : obstacles_) {
+      const int turn = orientation_sign(poly);
+      for (std::size_t e = 0, n = poly.size(); e < n; ++e) {
+        const Point_2 &p = poly[e], &q = poly[(e + 1) % n];
+        if (orientation(p, q, a) != 0 || orientation(p, q, b) != 0 || !on_segment(mid, p, q)) continue;
+        // the edge p -> q runs along ab, in its direction or against it
+        const bool along = (q.x - p.x) * dx + (q.y - p.y) * dy > 0;
+        ((along == (turn > 0)) ? left : right) = true;
+      }
+    }
+    if (left && right) return false;
+  }
   return true;
 }
 

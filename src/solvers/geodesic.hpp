@@ -35,8 +35,10 @@ struct Geodesic {
 };
 
 /// The shortest paths among a fixed set of obstacles (polygons, vertices in
-/// order). Construction builds the visibility graph of their vertices
-/// (O(V^2 E) exact segment tests for V vertices, E edges).
+/// order) that avoid the interior of their union: a path may follow an
+/// obstacle's boundary, not an edge two obstacles share. Construction builds
+/// the visibility graph of their vertices (O(V^2 E) exact segment tests for
+/// V vertices, E edges).
 class Geodesic_map {
  public:
   explicit Geodesic_map(std::vector<std::vector<Point_2>> obstacles);
