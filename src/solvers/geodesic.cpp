@@ -5,6 +5,7 @@
 #include "core/polygon.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <functional>
@@ -48,6 +49,19 @@ bool inside_closed(const std::vector<Point_2>& poly, const Point_2& p) {
   return in;
 }
 
+// The parameters t in [0, 1] (0 and 1 included, sorted, repeats kept) of
+// the vertices of `polys` that lie on the segment ab (a != b).
+template <class Polygons>
+std::vector<Rational> cut_parameters(const Point_2& a, const Point_2& b, const Polygons& polys) {
+  const Rational dx = b.x - a.x, dy = b.y - a.y, dd = dx * dx + dy * dy;
+  std::vector<Rational> t{0, 1};
+  for (const std::vector<Point_2>& poly : polys)
+    for (const Point_2& v : poly)
+      if (on_segment(v, a, b)) t.push_back(((v.x - a.x) * dx + (v.y - a.y) * dy) / dd);
+  std::sort(t.begin(), t.end());
+  return t;
+}
+
 // +1 for a counterclockwise polygon, -1 for a clockwise one.
 int orientation_sign(const std::vector<Point_2>& poly) {
   Rational a = 0;
@@ -75,11 +89,8 @@ bool segment_avoids_interior(const Point_2& a, const Point_2& b, const std::vect
   // Otherwise the boundary meets ab only at vertices of the polygon on ab
   // (and along edges collinear with it): between consecutive such points the
   // segment is wholly inside or wholly outside; its midpoint decides.
-  const Rational dx = b.x - a.x, dy = b.y - a.y, dd = dx * dx + dy * dy;
-  std::vector<Rational> t{0, 1};
-  for (const Point_2& v : poly)
-    if (on_segment(v, a, b)) t.push_back(((v.x - a.x) * dx + (v.y - a.y) * dy) / dd);
-  std::sort(t.begin(), t.end());
+  const Rational dx = b.x - a.x, dy = b.y - a.y;
+  const std::vector<Rational> t = cut_parameters(a, b, std::array{std::cref(poly)});
   for (std::size_t i = 0; i + 1 < t.size(); ++i) {
     if (t[i] == t[i + 1]) continue;
     const Rational m = (t[i] + t[i + 1]) / 2;
@@ -135,12 +146,8 @@ bool Geodesic_map::visible(const Point_2& a, const Point_2& b) const {
   // every obstacle vertex on it; at each piece's midpoint see which sides
   // the obstacles with an edge through it (collinear with ab) cover: a
   // counterclockwise polygon lies left of its edges.
-  const Rational dx = b.x - a.x, dy = b.y - a.y, dd = dx * dx + dy * dy;
-  std::vector<Rational> t{0, 1};
-  for (const auto& poly : obstacles_)
-    for (const Point_2& v : poly)
-      if (on_segment(v, a, b)) t.push_back(((v.x - a.x) * dx + (v.y - a.y) * dy) / dd);
-  std::sort(t.begin(), t.end());
+  const Rational dx = b.x - a.x, dy = b.y - a.y;
+  const std::vector<Rational> t = cut_parameters(a, b, obstacles_);
   for (std::size_t i = 0; i + 1 < t.size(); ++i) {
     if (t[i] == t[i + 1]) continue;
     const Rational m = (t[i] + t[i + 1]) / 2;

@@ -956,6 +956,15 @@ Certified_number schedule_time(const Instance& in, const std::vector<std::size_t
 
 namespace {
 
+// The counters of docs/cli.md "statistics" for method exact.
+std::vector<std::pair<std::string, std::size_t>> statistics_of(const Exact_stats& s) {
+  return {{"nodes", s.nodes},
+          {"chains_solved", s.chains_solved},
+          {"pruned", s.pruned},
+          {"pruned_cheaply", s.pruned_cheaply},
+          {"longest_prefix", s.max_chain}};
+}
+
 // solve_exact on an instance whose regions (if any) are convex and
 // counterclockwise, after the checks of solve_exact.
 Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_stats* stats_out) {
@@ -1170,11 +1179,7 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
     r.handovers.push_back(ho);
   }
   r.relative_gap = b.upper == 0 ? 0.0 : to_nearest_double((b.upper - lo) / b.upper);
-  r.statistics = {{"nodes", stats.nodes},
-                  {"chains_solved", stats.chains_solved},
-                  {"pruned", stats.pruned},
-                  {"pruned_cheaply", stats.pruned_cheaply},
-                  {"longest_prefix", stats.max_chain}};
+  r.statistics = statistics_of(stats);
   return r;
 }
 
@@ -1227,13 +1232,9 @@ Result solve_exact(const Instance& in, const Solve_options& so, Exact_stats* sta
       },
       so.bits, solved);
   if (stats_out) *stats_out = total;
-  r.statistics = {{"nodes", total.nodes},
-                  {"chains_solved", total.chains_solved},
-                  {"pruned", total.pruned},
-                  {"pruned_cheaply", total.pruned_cheaply},
-                  {"longest_prefix", total.max_chain},
-                  {"region_pieces", ps.size() * pd.size()},
-                  {"region_pieces_solved", solved}};
+  r.statistics = statistics_of(total);
+  r.statistics.push_back({"region_pieces", ps.size() * pd.size()});
+  r.statistics.push_back({"region_pieces_solved", solved});
   return r;
 }
 

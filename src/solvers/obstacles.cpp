@@ -31,6 +31,11 @@ Interval path_length(const std::vector<Point_2>& path, mpfr_prec_t prec) {
   return sum;
 }
 
+// Whether the robot may cross obstacles of this kind.
+bool passes(const Robot& r, const std::string& kind) {
+  return std::find(r.passes.begin(), r.passes.end(), kind) != r.passes.end();
+}
+
 // One geodesic map per set of obstacles a robot cannot pass.
 class Worlds {
  public:
@@ -40,7 +45,7 @@ class Worlds {
     std::vector<std::size_t> blocking;
     const Robot& r = in_.robots[i];
     for (std::size_t o = 0; o < in_.obstacles.size(); ++o)
-      if (std::find(r.passes.begin(), r.passes.end(), in_.obstacles[o].kind) == r.passes.end()) blocking.push_back(o);
+      if (!passes(r, in_.obstacles[o].kind)) blocking.push_back(o);
     return map_of(blocking);
   }
   // The map of the obstacles no robot passes.
@@ -49,7 +54,7 @@ class Worlds {
     for (std::size_t o = 0; o < in_.obstacles.size(); ++o) {
       bool all = true;
       for (const Robot& r : in_.robots)
-        all = all && std::find(r.passes.begin(), r.passes.end(), in_.obstacles[o].kind) == r.passes.end();
+        all = all && !passes(r, in_.obstacles[o].kind);
       if (all) blocking.push_back(o);
     }
     return map_of(blocking);
@@ -162,7 +167,7 @@ Result solve_with_obstacles(const Instance& in, const Solve_options& so) {
   Worlds worlds(in);
   for (std::size_t i = 0; i < in.robots.size(); ++i)
     for (const Obstacle& o : in.obstacles)
-      if (std::find(in.robots[i].passes.begin(), in.robots[i].passes.end(), o.kind) == in.robots[i].passes.end() &&
+      if (!passes(in.robots[i], o.kind) &&
           internal::strictly_inside(o.polygon, in.robots[i].position))
         throw Input_error("robots[" + std::to_string(i) + "].position: inside obstacle '" + o.id +
                           "', which it cannot pass");
@@ -181,7 +186,7 @@ Result solve_with_obstacles(const Instance& in, const Solve_options& so) {
   for (const Obstacle& o : in.obstacles) {  // S or D walled in for everyone
     bool nobody = true;
     for (const Robot& rb : in.robots)
-      nobody = nobody && std::find(rb.passes.begin(), rb.passes.end(), o.kind) == rb.passes.end();
+      nobody = nobody && !passes(rb, o.kind);
     for (const auto& [p, name] : {std::pair{&in.source, "source"}, std::pair{&in.destination, "destination"}})
       if (nobody && internal::strictly_inside(o.polygon, *p))
         throw Input_error(std::string(name) + ": inside obstacle '" + o.id + "', which no robot passes");
