@@ -4,6 +4,7 @@
 #ifndef PONYX_TESTS_FIXTURES_HPP
 #define PONYX_TESTS_FIXTURES_HPP
 
+#include <ponyx/error.hpp>
 #include <ponyx/io.hpp>
 
 #include <fstream>
@@ -27,6 +28,16 @@ inline std::string data_file(const std::string& relative) {
 /// digits) or "math-6-oval" (docs/math.md §6).
 inline Instance bundled_instance(const std::string& name) {
   return parse_instance(data_file("instances/" + name + ".json"));
+}
+
+/// The parser's message for the instance `text`, or "accepted".
+inline std::string parse_message(const std::string& text) {
+  try {
+    parse_instance(text);
+  } catch (const Input_error& e) {
+    return e.what();
+  }
+  return "accepted";
 }
 
 }  // namespace ponyx::test

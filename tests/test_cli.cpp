@@ -302,21 +302,31 @@ TEST(Cli, BatchFileArgumentAndOutputFile) {
 // file named "-" or into x.jpg; and the argument parser's own wording.
 // Point sets through the command line: solve and batch print the same
 // result (the DOM and the compact writer), plot draws the other points.
-TEST(Cli, PointSetsInSolveBatchAndPlot) {
-  for (const char* name : {"point-sets/two-sources.json", "point-sets/three-destinations.json"}) {
-    const Cli_run s = run(std::string("solve ") + data(name) + " --algebraic none");
-    ASSERT_EQ(s.status, 0) << s.err;
-    const auto doc = nlohmann::json::parse(s.out);
-    EXPECT_TRUE(doc.contains("source_choice") || doc.contains("destination_choice")) << name;
-    EXPECT_TRUE(doc.contains("point_sets")) << name;
-    const Cli_run b = run("batch", nlohmann::json::parse(slurp(data(name))).dump() + "\n");
-    ASSERT_EQ(b.status, 0) << b.err;
+// `solve` of a bundled file (with `options`), the same instance as a `batch`
+// line giving the same result, and `plot` drawing `marker`; the solve's result.
+nlohmann::json solve_batch_and_plot(const std::string& name, const std::string& options, const std::string& marker) {
+  const Cli_run s = run("solve " + data(name) + options);
+  EXPECT_EQ(s.status, 0) << s.err;
+  if (s.status != 0) return {};
+  const auto doc = nlohmann::json::parse(s.out);
+  const Cli_run b = run("batch", nlohmann::json::parse(slurp(data(name))).dump() + "\n");
+  EXPECT_EQ(b.status, 0) << b.err;
+  if (b.status == 0) {
     auto line = nlohmann::json::parse(b.out);
     line.erase("line");
     EXPECT_EQ(line, doc) << name;
-    const Cli_run p = run(std::string("plot ") + data(name) + " -o -");
-    ASSERT_EQ(p.status, 0) << p.err;
-    EXPECT_NE(p.out.find("-choice\""), std::string::npos) << name;
+  }
+  const Cli_run p = run("plot " + data(name) + " -o -");
+  EXPECT_EQ(p.status, 0) << p.err;
+  EXPECT_NE(p.out.find(marker), std::string::npos) << name;
+  return doc;
+}
+
+TEST(Cli, PointSetsInSolveBatchAndPlot) {
+  for (const char* name : {"point-sets/two-sources.json", "point-sets/three-destinations.json"}) {
+    const auto doc = solve_batch_and_plot(name, " --algebraic none", "-choice\"");
+    EXPECT_TRUE(doc.contains("source_choice") || doc.contains("destination_choice")) << name;
+    EXPECT_TRUE(doc.contains("point_sets")) << name;
   }
   const Cli_run online = run("solve " + data("point-sets/two-sources.json") + " --method online");
   EXPECT_EQ(online.status, 2);
@@ -326,19 +336,8 @@ TEST(Cli, PointSetsInSolveBatchAndPlot) {
 // Regions and obstacles: solve, batch and plot take them; every method and
 // tool that cannot take them refuses (exit 2) instead of ignoring them.
 TEST(Cli, RegionsAndObstaclesInSolveBatchPlotAndRefusals) {
-  for (const char* name : {"regions/two-regions.json", "obstacles/city-block.json"}) {
-    const Cli_run s = run(std::string("solve ") + data(name));
-    ASSERT_EQ(s.status, 0) << s.err;
-    const auto doc = nlohmann::json::parse(s.out);
-    const Cli_run b = run("batch", nlohmann::json::parse(slurp(data(name))).dump() + "\n");
-    ASSERT_EQ(b.status, 0) << b.err;
-    auto line = nlohmann::json::parse(b.out);
-    line.erase("line");
-    EXPECT_EQ(line, doc) << name;
-    const Cli_run p = run(std::string("plot ") + data(name) + " -o -");
-    ASSERT_EQ(p.status, 0) << p.err;
-    EXPECT_NE(p.out.find(std::string(name).find("regions") == 0 ? "source-region" : "class=\"obstacle\""), std::string::npos);
-  }
+  solve_batch_and_plot("regions/two-regions.json", "", "source-region");
+  solve_batch_and_plot("obstacles/city-block.json", "", "class=\"obstacle\"");
   const Cli_run two = run("solve " + data("regions/two-regions.json") + " --method two-robot");
   EXPECT_EQ(two.status, 0) << two.err;
   for (const std::string& c : {std::string("solve ") + data("regions/two-regions.json") + " --method grid",

@@ -305,13 +305,8 @@ TEST(Obstacles, ParseRoundTripAndErrors) {
   EXPECT_EQ(in.robots[2].passes, (std::vector<std::string>{"building", "water"}));
   EXPECT_EQ(parse_instance(to_json(in)), in);
   auto message = [](const std::string& obstacles, const std::string& passes = "") {
-    try {
-      parse_instance(R"({"source": [0, 0], "destination": [10, 0], "obstacles": )" + obstacles +
-                     R"(, "robots": [{"id": "a", "position": [0, 0], "speed": 1)" + passes + "}]}");
-    } catch (const Input_error& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
+    return test::parse_message(R"({"source": [0, 0], "destination": [10, 0], "obstacles": )" + obstacles +
+                               R"(, "robots": [{"id": "a", "position": [0, 0], "speed": 1)" + passes + "}]}");
   };
   EXPECT_EQ(message(R"([{"polygon": [[4, -1], [6, -1], [6, 1]]}])"), "accepted");
   EXPECT_EQ(message(R"({})"), "obstacles: expected an array, got an object");

@@ -86,12 +86,8 @@ TEST(PointSets, ParseRoundTripAndErrors) {
   EXPECT_FALSE(one.has_point_sets());
   EXPECT_EQ(one.source, (Point_2{1, 2}));
   auto message = [](const std::string& source) {
-    try {
-      parse_instance(R"({"source": )" + source + R"(, "destination": [3, 4], "robots": [{"id": "a", "position": [0, 0], "speed": 1}]})");
-    } catch (const Input_error& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
+    return test::parse_message(R"({"source": )" + source +
+                               R"(, "destination": [3, 4], "robots": [{"id": "a", "position": [0, 0], "speed": 1}]})");
   };
   EXPECT_EQ(message(R"({"points": []})"), "source.points: at least one point is required");
   EXPECT_EQ(message(R"({"points": [[0, 0], [1, 1], [0, 0]]})"), "source.points[2]: the same point as source.points[0]");

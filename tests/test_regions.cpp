@@ -181,12 +181,8 @@ TEST(Regions, ParseRoundTripAndErrors) {
   EXPECT_EQ(in.source, in.source_region[0]);
   EXPECT_EQ(parse_instance(to_json(in)), in);
   auto message = [](const std::string& source) {
-    try {
-      parse_instance(R"({"source": )" + source + R"(, "destination": [30, 40], "robots": [{"id": "a", "position": [0, 0], "speed": 1}]})");
-    } catch (const Input_error& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
+    return test::parse_message(R"({"source": )" + source +
+                               R"(, "destination": [30, 40], "robots": [{"id": "a", "position": [0, 0], "speed": 1}]})");
   };
   EXPECT_EQ(message(R"({"polygon": [[0, 0], [1, 0], [0, 1]]})"), "accepted");
   EXPECT_EQ(message(R"({"polygon": [[0, 0], [1, 0]]})"), "source.polygon: a polygon needs at least 3 vertices, got 2");
