@@ -122,6 +122,11 @@ Command add_serve(CLI::App& app) {
             const Serve_flags& s = *f;
             httplib::Server server;
             server.set_payload_max_length(s.max_body);
+            // A reply is written as headers, then body: without TCP_NODELAY the
+            // body waits for the client's delayed ACK of the headers (about
+            // 40 ms on Linux) on every request of a kept-alive connection.
+            server.set_tcp_nodelay(true);
+            server.set_keep_alive_max_count(1000);
             server.set_read_timeout(10, 0);
             server.set_write_timeout(10, 0);
             const auto options_for = [&s](const Solver_flags& flags) {

@@ -137,6 +137,31 @@ def drive(ws_url, base, ponyx, out_dir):
     with open(os.path.join(out_dir, "explorer.png"), "wb") as f:
         f.write(base64.b64decode(shot))
 
+    # The paper-style picture (the picture of ponyx plot) downloaded as SVG
+    # and PNG: the files must be what /plot draws for the instance shown.
+    downloads = os.path.join(out_dir, "downloads")
+    shutil.rmtree(downloads, ignore_errors=True)
+    os.makedirs(downloads)
+    call("Browser.setDownloadBehavior", behavior="allow", downloadPath=downloads)
+    js("$('papersvg').click(); $('paperpng').click()")
+    paper_svg, paper_png = os.path.join(downloads, "ponyx-paper.svg"), os.path.join(downloads, "ponyx-paper.png")
+    end = time.monotonic() + 10
+    while not (os.path.exists(paper_svg) and os.path.exists(paper_png)) or \
+            any(f.endswith(".crdownload") for f in os.listdir(downloads)):
+        if time.monotonic() > end:
+            raise RuntimeError(f"the paper-style downloads did not arrive: {os.listdir(downloads)}")
+        time.sleep(0.1)
+    time.sleep(0.2)
+    plot = subprocess.run([ponyx, "plot", "-", "-o", "-"], input=json.dumps(instance), capture_output=True,
+                          text=True, check=True).stdout
+    with open(paper_svg, encoding="utf-8") as f:
+        if f.read() != plot:
+            raise RuntimeError("the paper-style SVG download is not what ponyx plot draws")
+    with open(paper_png, "rb") as f:
+        png = f.read()
+    if not png.startswith(b"\x89PNG") or len(png) < 2000:
+        raise RuntimeError(f"the paper-style PNG download is no picture ({len(png)} bytes)")
+
     # Eight robots (the page's "add a robot" button), method exact: drag one
     # and check again; the latency is measured for this size too.
     for _ in range(6):
