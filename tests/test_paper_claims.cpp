@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -69,12 +71,157 @@ TEST(PaperClaims, Section5GamesAtThePapersParameters) {
   EXPECT_THROW(speed_game(0.5, 0.5), Input_error);
 }
 
+// The helper game's online side recomputed by a method of its own: the
+// message's place P(t) under a plan written out leg by leg, and the first
+// time r_v can be there found by bisection (|K - P(t)| <= v t is monotone
+// in t when the message moves slower than v); the plans minimised by a
+// grid and a compass search instead of Nelder–Mead.
+struct Helper_check {
+  double v, d, m, qx, qy, opt_a, opt_b, kx, ky;
+
+  // The worse ratio of the plan: r_1 along `walk` (from S), then (helper)
+  // the helper, from Q, takes it at the walk's end and carries it along
+  // `carry` to D; without the helper r_1 goes on to D.
+  double worse(const std::vector<std::array<double, 2>>& walk, bool helper,
+               const std::vector<std::array<double, 2>>& carry) const {
+    struct Leg {
+      double t0, t1, ax, ay, bx, by;
+    };
+    std::vector<Leg> legs;
+    double t = 0, x = 0, y = 0;
+    auto go = [&](double bx, double by, double speed) {
+      const double t1 = t + std::hypot(bx - x, by - y) / speed;
+      legs.push_back({t, t1, x, y, bx, by});
+      t = t1, x = bx, y = by;
+    };
+    for (const auto& p : walk) go(p[0], p[1], 1);
+    if (helper) {
+      const double h = std::max(t, std::hypot(x - qx, y - qy) / m);
+      legs.push_back({t, h, x, y, x, y});
+      t = h;
+      for (const auto& p : carry) go(p[0], p[1], m);
+      go(d, 0, m);
+    } else {
+      go(d, 0, 1);
+    }
+    const double arrive = t;
+    auto at = [&](double time, double& px, double& py) {
+      for (const Leg& l : legs)
+        if (time <= l.t1) {
+          const double f = l.t1 > l.t0 ? (time - l.t0) / (l.t1 - l.t0) : 1;
+          px = l.ax + f * (l.bx - l.ax), py = l.ay + f * (l.by - l.ay);
+          return;
+        }
+      px = d, py = 0;
+    };
+    auto ratio = [&](double k_y, double opt) {
+      auto reach = [&](double time) {
+        double px, py;
+        at(time, px, py);
+        return std::hypot(px - kx, py - k_y) <= v * time;
+      };
+      double lo = 0, hi = arrive;
+      if (!reach(hi)) return arrive / opt;
+      for (int i = 0; i < 200; ++i) (reach((lo + hi) / 2) ? hi : lo) = (lo + hi) / 2;
+      double px, py;
+      at(hi, px, py);
+      return std::min(arrive, hi + std::hypot(d - px, py) / v) / opt;
+    };
+    return std::max(ratio(ky, opt_a), ratio(-ky, opt_b));
+  }
+
+  // Compass search from x.
+  template <class F>
+  static double descend(F f, std::vector<double> x, double step) {
+    double value = f(x);
+    for (; step > 1e-9; step /= 2)
+      for (bool moved = true; moved;) {
+        moved = false;
+        for (std::size_t i = 0; i < x.size(); ++i)
+          for (const double dir : {1.0, -1.0}) {
+            std::vector<double> y = x;
+            y[i] += dir * step;
+            if (const double here = f(y); here < value) value = here, x = y, moved = true;
+          }
+      }
+    return value;
+  }
+
+  // min over plans with straight legs via the helper (H from a grid) and
+  // r_1's walks alone with two bends.
+  double best_plan() const {
+    auto via = [&](const std::vector<double>& h) { return worse({{h[0], h[1]}}, true, {}); };
+    std::vector<std::pair<double, std::vector<double>>> grid;
+    for (int i = 0; i <= 40; ++i)
+      for (int j = 0; j <= 40; ++j) {
+        std::vector<double> h{-0.5 * d + 2 * d * i / 40, -d + 2 * d * j / 40};
+        grid.push_back({via(h), h});
+      }
+    std::sort(grid.begin(), grid.end());
+    double best = INFINITY;
+    for (int k = 0; k < 5; ++k) best = std::min(best, descend(via, grid[k].second, 0.05 * d));
+    auto alone = [&](const std::vector<double>& p) { return worse({{p[0], p[1]}, {p[2], p[3]}}, false, {}); };
+    for (const double side : {0.2, -0.2})
+      for (const double turn : {0.4, -0.4})
+        best = std::min(best, descend(alone, {0.33 * d, side * d, 0.66 * d, (side + turn) * d}, 0.05 * d));
+    return best;
+  }
+};
+
+Helper_check check_of(const Game_value& g) {
+  const auto& rv = g.instance_a.robots[1].position;
+  return {g.v, to_nearest_double(g.instance_a.destination.x), g.helper_speed, g.helper_x, g.helper_y, g.opt_a, g.opt_b,
+          to_nearest_double(rv.x), to_nearest_double(rv.y)};
+}
+
+TEST(PaperClaims, ThirdRobotFarAwayLeavesTheorem52sGame) {
+  // A slow helper far away: the interception model of the online side must
+  // give Theorem 5.2's value (paper: 1.04059), as the meeting-point model does.
+  Game_value two = position_game(2.7169, 0.8953);
+  Game_value far = helper_position_game(2.7169, 0.8953, 0.05, 0, 1000);
+  EXPECT_FALSE(far.helper_used);
+  EXPECT_NEAR(far.value, two.value, 1e-7);
+  EXPECT_NEAR(far.value, 1.04059, 5e-6);
+  EXPECT_NEAR(far.opt_a, two.opt_a, 1e-12);  // the helper is no use to the optimum either
+  EXPECT_THROW(helper_position_game(2, 0.8, 2, 0, 0), Input_error);
+  EXPECT_THROW(helper_position_game(2, 0.8, 0, 0, 0), Input_error);
+  EXPECT_THROW(helper_position_game(2, 0.8, 1, NAN, 0), Input_error);
+}
+
+TEST(PaperClaims, ThirdRobotGivesTheAdversaryMore) {
+  // The instances data/paper/lowerbound-helper-K{1,2}.json. Reference: an
+  // independent Python implementation (its own optima over all 15 chains,
+  // its own tau, Nelder–Mead over plans with up to three bends on r_1's walk
+  // and two on the helper's carry) found 1.0480369 and no plan below it.
+  Game_value g = helper_position_game(2.8826, 0.8655, 1.5944, -0.1796, 0.3206);
+  EXPECT_NEAR(g.value, 1.0480369, 2e-7);
+  const Helper_check c = check_of(g);
+  const double mine = g.helper_used ? c.worse({{g.walk_bend_x, g.walk_bend_y}, {g.x, g.y}}, true, {{g.bend_x, g.bend_y}})
+                                    : c.worse({{g.walk_bend_x, g.walk_bend_y}, {g.x, g.y}}, false, {});
+  EXPECT_NEAR(mine, g.value, 1e-9);
+  EXPECT_NEAR(g.ratio_a, g.ratio_b, 1e-6);  // the plan balances both worlds
+  // No plan the other search finds beats the game's value (the value is
+  // not overstated by a missed plan of these shapes).
+  EXPECT_GE(c.best_plan(), g.value - 1e-7);
+  // Above the two-robot game's best (1.04059 at the paper's and at the
+  // optimised v, alpha), with the helper known to the online side.
+  EXPECT_GT(g.value, optimise_position_game(0).value + 0.007);
+}
+
+TEST(PaperClaims, HelperGameSearchIsDeterministic) {
+  Game_value a = optimise_helper_position_game(0, 10), b = optimise_helper_position_game(0, 10);
+  EXPECT_EQ(a.value, b.value);
+  EXPECT_EQ(a.helper_x, b.helper_x);
+  EXPECT_GE(a.value, helper_position_game(2.7169, 0.8953, 0.5 * 2.7169, -0.25 * 1.200648, 0.3 * 1.200648).value - 1e-3);
+}
+
 TEST(PaperClaims, ReportVerdicts) {
   Paper_claims_options o;
   o.random_two_robot = 40;
   o.random_n_robot = 10;
   o.worst_case_trials = 1;
   o.game_restarts = 0;
+  o.helper_game_evaluations = 20;
   o.algorithm1_per_family = 40;
   o.theorem44_max_n = 6;
   o.worst_case_evaluations = 60;
@@ -96,6 +243,8 @@ TEST(PaperClaims, ReportVerdicts) {
   EXPECT_EQ(verdict("Theorem 5.2: online lower bound"), "agrees");
   EXPECT_EQ(verdict("Theorem 5.1: the adversary's best").rfind("disagrees", 0), 0u);
   EXPECT_EQ(verdict("Theorem 5.2: the adversary's best"), "agrees");
+  EXPECT_EQ(verdict("Theorem 5.2 with a third robot far away"), "agrees");
+  EXPECT_NE(verdict("Section 5 with a third robot"), "missing");
   std::string md = paper_claims_markdown(claims, o);
   EXPECT_NE(md.find("| Theorem 4.4 construction, n = 6 |"), std::string::npos);
 }

@@ -185,6 +185,25 @@ std::vector<Claim> check_paper_claims(const Paper_claims_options& o) {
     claims.push_back({"Theorem 5.2: the adversary's best (v, alpha) in the same model", "v = 2.7169, alpha = 0.8953: 1.04059",
                       num(best.value, 7) + " at v = " + num(best.v, 4) + ", alpha = " + num(best.alpha, 4),
                       std::fabs(best.value - 1.04059) < 5e-5 ? "agrees" : "disagrees"});
+    // Section 5 with a third robot (docs/math.md §7): a known helper. Far
+    // and slow it changes nothing, so the game must give Theorem 5.2's
+    // value (another parameterisation of the online side: interception).
+    if (o.helper_game_evaluations > 0) {
+      Game_value far = helper_position_game(2.7169, 0.8953, 0.05, 0, 1000);
+      claims.push_back({"Theorem 5.2 with a third robot far away (helper of speed 0.05 at (0, 1000))", "1.04059 (two robots)",
+                        num(far.value, 7) + (far.helper_used ? " (the helper is used)" : " (the helper is not used)"),
+                        std::fabs(far.value - at.value) < 1e-6 ? "agrees" : "disagrees"});
+      Game_value h = optimise_helper_position_game(o.game_restarts, o.helper_game_evaluations);
+      const double d = to_nearest_double(h.instance_a.destination.x);
+      claims.push_back({"Section 5 with a third robot: the adversary's best (v, alpha, helper speed m and place Q) in the position game with a known helper",
+                        "not studied (two robots: 1.04059)",
+                        num(h.value, 7) + " at v = " + num(h.v, 4) + ", alpha = " + num(h.alpha, 4) + ", m = " + num(h.helper_speed, 4) +
+                            ", Q = (" + num(h.helper_x / d, 4) + ", " + num(h.helper_y / d, 4) + ") |SD|; " +
+                            (h.helper_used ? "the best plan hands the message to the helper at (" + num(h.x / d, 4) + ", " + num(h.y / d, 4) + ") |SD|"
+                                           : std::string("the best plan is r_1's walk alone, with bends")),
+                        h.value > best.value + 1e-4 ? "a third robot gives the adversary more (for the modelled online plans, docs/math.md §7)"
+                                                    : "no gain found for the adversary"});
+    }
   }
   return claims;
 }
@@ -269,8 +288,17 @@ std::string paper_claims_markdown(const std::vector<Claim>& claims, const Paper_
      << " random two-robot instances, " << o.random_n_robot << " random instances per n). "
      << "Every value is computed by the engine; none is copied from the paper.\n\n"
      << "| claim | paper | computed | verdict |\n|---|---|---|---|\n";
+  // A '|' inside a cell (|SD|) is escaped, as GitHub's tables read it.
+  const auto cell = [](const std::string& text) {
+    std::string out;
+    for (const char ch : text) {
+      if (ch == '|') out += '\\';
+      out += ch;
+    }
+    return out;
+  };
   for (const Claim& c : claims)
-    md << "| " << c.name << " | " << c.paper << " | " << c.computed << " | " << c.verdict << " |\n";
+    md << "| " << cell(c.name) << " | " << cell(c.paper) << " | " << cell(c.computed) << " | " << cell(c.verdict) << " |\n";
   return md.str();
 }
 

@@ -40,6 +40,7 @@ struct Paper_claims_options {
   std::size_t worst_case_trials = 5;
   std::size_t worst_case_evaluations = 300;  ///< per restart
   unsigned game_restarts = 4;            ///< Section 5 parameter searches
+  unsigned helper_game_evaluations = 1500;  ///< the three-robot game's search, per start (0: not run)
   std::size_t algorithm1_per_family = 200;  ///< Algorithm 1 check: instances per family (3 families)
   int theorem44_max_n = 10;                 ///< Theorem 4.4's construction for n = 3 .. this
   /// "Theorem 4.4 revisited": directory of the search's worst instances
