@@ -365,6 +365,7 @@ class Checker:
             ("instances/fast-solo.json", ["--method", "grid", "--epsilon", "0.05"]),
             ("instances/single-robot.json", ["--method", "exact"]),
             ("instances/source-is-destination.json", ["--method", "grid"]),
+            ("paper/online/relay-family-n12.json", ["--anytime", "--max-nodes", "3", "--algebraic", "none"]),
         ]
         for b, extra in variants:
             path = os.path.join(self.data, b)

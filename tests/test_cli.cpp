@@ -606,6 +606,20 @@ TEST(Cli, ExactAndGridMethods) {
   EXPECT_NE(budget.err.find("--max-nodes"), std::string::npos);
   EXPECT_EQ(run("solve - --method exact --max-nodes 1", kThree).status, 2);
   EXPECT_EQ(run("solve - --method exact --gap 0", kThree).status, 2);
+  // --anytime: a budget or --timeout stop prints the certified interval
+  // reached (status budget, exit 0); --progress shows it narrowing. The
+  // 12-robot relay family takes about a minute in full.
+  const std::string relay = data("paper/online/relay-family-n12.json");
+  for (const std::string stop : {"--max-nodes 5", "--timeout 1"}) {
+    Cli_run any = run("solve " + relay + " --algebraic none --anytime --progress " + stop);
+    ASSERT_EQ(any.status, 0) << stop << ": " << any.err;
+    const nlohmann::json a = nlohmann::json::parse(any.out);
+    EXPECT_EQ(a["status"], "budget") << stop;
+    EXPECT_LT(a["delivery_time"]["lower"].get<std::string>(), a["delivery_time"]["upper"].get<std::string>());
+    EXPECT_GT(a["relative_gap"].get<double>(), 1e-9);
+    EXPECT_NE(any.err.find("ponyx: exact: "), std::string::npos) << any.err;
+  }
+  EXPECT_EQ(run("solve " + relay + " --algebraic none --max-nodes 5").status, 2);
   // The report goes to standard output, or to --output only (it went to both,
   // and by default over the committed validation/method-comparison.md).
   Cli_run cmp = run("compare --robots 3 --random 2");

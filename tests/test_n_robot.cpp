@@ -13,10 +13,13 @@
 #include <ponyx/two_robot.hpp>
 #include <ponyx/lab/validate.hpp>
 
+#include "fixtures.hpp"
+
 #include <gtest/gtest.h>
 #include <nlopt.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numeric>
 #include <random>
@@ -440,6 +443,66 @@ TEST(NRobot, FarRobotsOfALargeFleetCostNoChainSolve) {
     EXPECT_GE(st.pruned_cheaply, 20000u);
     EXPECT_LT(st.chains_solved, 200u);
   }
+}
+
+}  // namespace
+}  // namespace ponyx
+
+namespace ponyx {
+namespace {
+
+// Anytime answers (Exact_options::anytime): a search stopped by its node
+// budget returns an interval that holds the optimum the full search
+// certifies, with status budget, and a schedule that achieves its upper end.
+TEST(NRobot, AnytimeIntervalHoldsTheOptimum) {
+  const Instance in = parse_instance(test::data_file("paper/online/relay-family-n6.json"));
+  const Result full = solve_exact(in, Solve_options{});
+  Solve_options o;
+  o.exact.anytime = true;
+  std::size_t calls = 0, last_nodes = 0;
+  Rational last_lower, last_upper;
+  o.exact.progress = [&](const Rational& lower, const Rational& upper, std::size_t nodes) {
+    EXPECT_LE(lower, upper);
+    EXPECT_GE(nodes, last_nodes);
+    ++calls, last_nodes = nodes, last_lower = lower, last_upper = upper;
+  };
+  bool some_budget = false;
+  for (const std::size_t budget : {1, 2, 4, 8, 1000}) {
+    o.exact.max_nodes = budget;
+    calls = last_nodes = 0;
+    Exact_stats st;
+    const Result r = solve_exact(in, o, &st);
+    EXPECT_LE(r.delivery_time.lower, full.delivery_time.lower) << budget;
+    EXPECT_GE(r.delivery_time.upper, full.delivery_time.lower) << budget;
+    EXPECT_LE(st.nodes, budget);
+    EXPECT_EQ(r.status, r.delivery_time.upper - r.delivery_time.lower <= r.delivery_time.upper * exact_rational(o.exact.gap)
+                            ? "optimal" : "budget");
+    some_budget |= r.status == "budget";
+    if (budget == 1000) {
+      EXPECT_EQ(r.status, "optimal");
+    }
+    // the schedule returned achieves the upper end
+    std::vector<std::size_t> chain;
+    std::vector<double> x;
+    for (const std::string& id : r.chain)
+      for (std::size_t i = 0; i < in.robots.size(); ++i)
+        if (in.robots[i].id == id) chain.push_back(i);
+    for (const Handover& h : r.handovers) x.push_back(d(h.x.lower)), x.push_back(d(h.y.lower));
+    EXPECT_NEAR(chain_time(in, chain, x.data()), d(r.delivery_time.upper), 1e-12);
+    // progress: called, its last interval the answer's (which is rounded outward)
+    EXPECT_GT(calls, 0u);
+    EXPECT_LE(r.delivery_time.lower, last_lower);
+    EXPECT_LE(last_upper, r.delivery_time.upper);
+  }
+  EXPECT_TRUE(some_budget);
+  // Without anytime the budget is an error, as before.
+  Solve_options strict;
+  strict.exact.max_nodes = 2;
+  EXPECT_THROW(solve_exact(in, strict), Budget_error);
+  // A deadline already past: no schedule yet, so no interval either.
+  o.exact.max_nodes = 1000;
+  o.deadline = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+  EXPECT_THROW(solve_exact(in, o), Deadline_error);
 }
 
 }  // namespace

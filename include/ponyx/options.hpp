@@ -13,6 +13,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstddef>
+#include <functional>
 
 PONYX_BEGIN_EXPORTS
 namespace ponyx {
@@ -34,6 +35,18 @@ struct Exact_options {
   /// Larger instances are refused. Each expanded node scans every robot:
   /// the scans are budgeted too, at most 100 max_nodes robot checks.
   std::size_t max_robots = 1000000;
+  /// Anytime answers: when max_nodes or the deadline stops the search after
+  /// a schedule was found, return the certified interval reached, [least
+  /// bound over the unexplored chains, best schedule's time], with
+  /// Result::status "budget" (or "optimal" if it has closed to `gap`)
+  /// instead of throwing Budget_error / Deadline_error. Cancellation still
+  /// throws. Point sets and regions of several convex pieces stop as without.
+  bool anytime = false;
+  /// Called on the searching thread whenever the incumbent improves (and
+  /// every 4096 nodes) with the interval then: the least bound of the open
+  /// chains read from the queue's top (indicative), the best time, the
+  /// nodes expanded. Empty: not called.
+  std::function<void(const Rational& lower, const Rational& upper, std::size_t nodes)> progress;
 };
 
 /// Method `grid` (paper Algorithm 3, Theorem 3.2).

@@ -86,8 +86,9 @@ struct Result {
   /// For point sets: the number of (source, destination) choices, and of
   /// those solved (the others were pruned by a proved lower bound).
   std::size_t point_set_choices = 0, point_set_choices_solved = 0;
-  /// With obstacles: "optimal" when the certified interval is within the
-  /// target gap, "budget" when it is not; empty (absent) otherwise.
+  /// With obstacles, or method exact with Exact_options::anytime: "optimal"
+  /// when the certified interval is within the target gap, "budget" when it
+  /// is not; empty (absent) otherwise.
   std::string status{};
   /// Robots' routes (grid method; with obstacles, every bend).
   std::vector<Trajectory> trajectories;

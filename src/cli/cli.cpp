@@ -179,6 +179,9 @@ void add_solver_options(CLI::App& sub, Solver_flags& f) {
   sub.add_option("--neighbours", f.neighbours, "Method grid: 4 (the paper's grid) or 8 (with diagonals)")
       ->check(CLI::IsMember({4, 8}))
       ->capture_default_str();
+  sub.add_flag("--anytime", f.anytime,
+               "Method exact: when --max-nodes or --timeout stops the search, the certified interval "
+               "reached with status budget (exit 0) instead of exit 2");
 }
 
 void check_bits(int bits) {
@@ -217,6 +220,7 @@ Solve_options solve_options_of(const Solver_flags& f) {
   o.deadline = deadline_of(f.limits);
   o.exact.gap = f.gap;
   if (f.max_nodes) o.exact.max_nodes = o.grid.max_nodes = f.max_nodes;
+  o.exact.anytime = f.anytime;
   std::string why;
   if (!parse_rational(f.epsilon, o.grid.epsilon_prime, why) || o.grid.epsilon_prime <= 0)
     throw Input_error("--epsilon: expected a positive number, got '" + f.epsilon + "'");

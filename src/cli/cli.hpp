@@ -68,6 +68,7 @@ struct Solver_flags {
   std::size_t max_nodes = 0;  // 0: each method's default
   std::string epsilon = "1/10";
   int neighbours = 4;
+  bool anytime = false;  // exact: a budget stop prints the interval reached (status budget)
   Limits limits;
 };
 void add_solver_options(CLI::App& sub, Solver_flags& flags);

@@ -18,7 +18,7 @@ Command add_solve(CLI::App& app) {
   struct Flags {
     Solver_flags solver;
     std::string file, svg_out, algebraic = "all";
-    bool stats = false;
+    bool stats = false, progress = false;
   };
   auto f = std::make_shared<Flags>();
   CLI::App* sub = app.add_subcommand("solve", "Solve one JSON instance; print the JSON result");
@@ -31,8 +31,10 @@ Command add_solve(CLI::App& app) {
   sub->add_flag("--stats", f->stats,
                 "Add each method's counters to the result (two-robot: exact_fallbacks, "
                 "filter_evaluations); batch: a summary line on stderr");
+  sub->add_flag("--progress", f->progress,
+                "Method exact: the interval [lower, upper] on standard error as the search narrows it");
   return {sub, [f] {
-            apply_limits(f->solver.limits);
+            apply_limits(f->solver.limits, f->solver.anytime ? 1 + f->solver.limits.timeout_seconds / 10 : 0);
             const Method m = method_of(f->solver, true);
             if (f->svg_out == "-")
               throw Input_error("--svg: '-' would mix the picture into the JSON on standard output (use plot -o -)");
@@ -45,6 +47,11 @@ Command add_solve(CLI::App& app) {
             Solve_options options = solve_options_of(f->solver);
             options.algebraic = algebraic_level(f->algebraic);
             options.statistics = f->stats;
+            if (f->progress)
+              options.exact.progress = [](const Rational& lower, const Rational& upper, std::size_t nodes) {
+                std::cerr << "ponyx: exact: " << nodes << " nodes, T in [" << to_directed_decimal(lower, 12, true) << ", "
+                          << to_directed_decimal(upper, 12, false) << "]\n";
+              };
             const Result r = solve(instance, m, options);
             if (!f->svg_out.empty()) write_svg(f->svg_out, render_svg(instance, r), "--svg");
             std::cout << to_json(r) << '\n';

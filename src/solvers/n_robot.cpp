@@ -1051,87 +1051,118 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
       open.push(std::move(root));
     }
   }
-  while (!open.empty()) {
-    Node node = open.top();
-    if (settled(node.bound.lower)) break;
-    open.pop();
-    if (node.cheap) {  // its turn: the real bound of the one-robot prefix
-      internal::check_stop(so);
-      Node full = bound_of(node.bound.chain);
-      if (settled(full.bound.lower)) {
-        ++stats.pruned;
-        close(full.bound.lower);
-      } else {
-        open.push(std::move(full));
-      }
-      continue;
-    }
-    if (++stats.nodes > o.max_nodes)
-      throw Budget_error("exact: more than " + std::to_string(o.max_nodes) +
-                              " branch-and-bound nodes (raise --max-nodes)");
-    if (stats.nodes * n / 100 > o.max_nodes)  // each node checks every robot
-      throw Budget_error("exact: more than " + std::to_string(100 * o.max_nodes) +
-                         " robot checks (" + std::to_string(stats.nodes) + " branch-and-bound nodes of " +
-                         std::to_string(n) + " robots; raise --max-nodes)");
-    internal::check_stop(so);
-    const std::vector<std::size_t>& prefix = node.bound.chain;
-    // A lower bound for every chain extending `prefix` by robot j, from two
-    // facts only: the message leaves S at t_S (the first carrier's arrival)
-    // and moves at most at v_P (the prefix's fastest) until j takes it at
-    // some M, at a time >= |p_j M|/v_j; then at most at v_max. With
-    // sigma = |SM|, |p_j M| >= |p_j S| - sigma and |MD| >= |SD| - sigma:
-    //   T >= min_sigma max(a - sigma/v_j, t_S + sigma/v_P) + (|SD| - sigma)/v_max,
-    // a = |p_j S|/v_j, attained where the two branches cross. Also
-    // T >= |p_j D|/v_max (j itself, or what it hands on, must reach D).
-    // Interval arithmetic keeps it a proof.
-    auto cheap_bound = [&](std::size_t j) {
-      const mpfr_prec_t p = 64;
-      const Robot& first = in.robots[prefix.front()];
-      Interval vj(in.robots[j].speed, p), vP(in.robots[prefix.back()].speed, p), vm(v_max, p);
-      // Each of tS, a and |S'D'| by a lower bound: the bound is
-      // nondecreasing in each (docs/math.md §4.4).
-      Interval tS = to_S(first.position, p) / Interval(first.speed, p);
-      Interval a = to_S(in.robots[j].position, p) / vj;
-      Interval SD = sqrt_nonneg(Interval(SD2, p));
-      Interval one(Rational(1), p);
-      Rational b2 = (to_D(in.robots[j].position, p) / vm).lower();
-      Interval gap_ab = a - tS;
-      if (!certainly_less(Interval(Rational(0), p), gap_ab)) return b2;
-      Interval sigma = gap_ab / (one / vj + one / vP);
-      Interval b1 = tS + sigma * (one / vP - one / vm) + SD / vm;
-      return std::max(b1.lower(), b2);
-    };
-    Chain_bound chain = node.is_chain ? node.bound : solve_chain(in, prefix);
-    if (!node.is_chain) ++stats.chains_solved;
-    if (!best || chain.upper < best->upper) best = chain;
-    close(chain.lower);
-    for (std::size_t j = 0; j < n; ++j) {
-      if (!(in.robots[prefix.back()].speed < in.robots[j].speed)) continue;
-      // a node may solve a chain per robot: the clock is read per child too
-      internal::check_stop(so);
-      if (best) {  // a cheap certified bound first: most children end here
-        Rational cheap = cheap_bound(j);
-        if (settled(cheap)) {
+  // Anytime (Exact_options::anytime): a budget or the deadline ends the
+  // search; the bound of the node being expanded then covers the chains it
+  // had not finished, the queue's bounds the rest.
+  std::optional<Rational> expanding;
+  bool stopped = false;
+  auto report = [&] {
+    if (!o.progress || !best) return;
+    Rational lo = lower ? *lower : best->upper;
+    if (!open.empty()) lo = std::min(lo, open.top().bound.lower);
+    if (expanding) lo = std::min(lo, *expanding);
+    o.progress(std::max(std::min(lo, best->upper), Rational(0)), best->upper, stats.nodes);
+  };
+  try {
+    while (!open.empty()) {
+      Node node = open.top();
+      if (settled(node.bound.lower)) break;
+      open.pop();
+      expanding = node.bound.lower;
+      if (node.cheap) {  // its turn: the real bound of the one-robot prefix
+        internal::check_stop(so);
+        Node full = bound_of(node.bound.chain);
+        if (settled(full.bound.lower)) {
           ++stats.pruned;
-          ++stats.pruned_cheaply;
-          close(std::max(cheap, node.bound.lower));
-          continue;
+          close(full.bound.lower);
+        } else {
+          open.push(std::move(full));
+        }
+        expanding.reset();
+        continue;
+      }
+      if (stats.nodes + 1 > o.max_nodes || (stats.nodes + 1) * n / 100 > o.max_nodes) {
+        if (o.anytime && best) {
+          stopped = true;
+          break;
+        }
+        if (stats.nodes + 1 > o.max_nodes)
+          throw Budget_error("exact: more than " + std::to_string(o.max_nodes) +
+                             " branch-and-bound nodes (raise --max-nodes)");
+        throw Budget_error("exact: more than " + std::to_string(100 * o.max_nodes) +  // each node checks every robot
+                           " robot checks (" + std::to_string(stats.nodes + 1) + " branch-and-bound nodes of " +
+                           std::to_string(n) + " robots; raise --max-nodes)");
+      }
+      ++stats.nodes;
+      internal::check_stop(so);
+      const std::vector<std::size_t>& prefix = node.bound.chain;
+      // A lower bound for every chain extending `prefix` by robot j, from two
+      // facts only: the message leaves S at t_S (the first carrier's arrival)
+      // and moves at most at v_P (the prefix's fastest) until j takes it at
+      // some M, at a time >= |p_j M|/v_j; then at most at v_max. With
+      // sigma = |SM|, |p_j M| >= |p_j S| - sigma and |MD| >= |SD| - sigma:
+      //   T >= min_sigma max(a - sigma/v_j, t_S + sigma/v_P) + (|SD| - sigma)/v_max,
+      // a = |p_j S|/v_j, attained where the two branches cross. Also
+      // T >= |p_j D|/v_max (j itself, or what it hands on, must reach D).
+      // Interval arithmetic keeps it a proof.
+      auto cheap_bound = [&](std::size_t j) {
+        const mpfr_prec_t p = 64;
+        const Robot& first = in.robots[prefix.front()];
+        Interval vj(in.robots[j].speed, p), vP(in.robots[prefix.back()].speed, p), vm(v_max, p);
+        // Each of tS, a and |S'D'| by a lower bound: the bound is
+        // nondecreasing in each (docs/math.md §4.4).
+        Interval tS = to_S(first.position, p) / Interval(first.speed, p);
+        Interval a = to_S(in.robots[j].position, p) / vj;
+        Interval SD = sqrt_nonneg(Interval(SD2, p));
+        Interval one(Rational(1), p);
+        Rational b2 = (to_D(in.robots[j].position, p) / vm).lower();
+        Interval gap_ab = a - tS;
+        if (!certainly_less(Interval(Rational(0), p), gap_ab)) return b2;
+        Interval sigma = gap_ab / (one / vj + one / vP);
+        Interval b1 = tS + sigma * (one / vP - one / vm) + SD / vm;
+        return std::max(b1.lower(), b2);
+      };
+      Chain_bound chain = node.is_chain ? node.bound : solve_chain(in, prefix);
+      if (!node.is_chain) ++stats.chains_solved;
+      const bool improved = !best || chain.upper < best->upper;
+      if (improved) best = chain;
+      close(chain.lower);
+      for (std::size_t j = 0; j < n; ++j) {
+        if (!(in.robots[prefix.back()].speed < in.robots[j].speed)) continue;
+        // a node may solve a chain per robot: the clock is read per child too
+        internal::check_stop(so);
+        if (best) {  // a cheap certified bound first: most children end here
+          Rational cheap = cheap_bound(j);
+          if (settled(cheap)) {
+            ++stats.pruned;
+            ++stats.pruned_cheaply;
+            close(std::max(cheap, node.bound.lower));
+            continue;
+          }
+        }
+        std::vector<std::size_t> child = prefix;
+        child.push_back(j);
+        Node c = bound_of(child);
+        if (settled(c.bound.lower)) {
+          ++stats.pruned;
+          close(c.bound.lower);
+        } else {
+          open.push(std::move(c));
         }
       }
-      std::vector<std::size_t> child = prefix;
-      child.push_back(j);
-      Node c = bound_of(child);
-      if (settled(c.bound.lower)) {
-        ++stats.pruned;
-        close(c.bound.lower);
-      } else {
-        open.push(std::move(c));
-      }
+      expanding.reset();
+      if (improved || stats.nodes % 4096 == 0) report();
     }
+  } catch (const Deadline_error& e) {
+    if (!o.anytime || !best || dynamic_cast<const Cancelled_error*>(&e)) throw;
+    stopped = true;
   }
+  if (stopped && expanding) close(*expanding);
   for (; !open.empty(); open.pop()) {
-    ++stats.pruned;
-    stats.pruned_cheaply += open.top().cheap;
+    if (!stopped) {
+      ++stats.pruned;
+      stats.pruned_cheaply += open.top().cheap;
+    }
     close(open.top().bound.lower);
   }
   if (!best || !lower) throw Internal_error("exact: no chain solved");
@@ -1179,7 +1210,9 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
     r.handovers.push_back(ho);
   }
   r.relative_gap = b.upper == 0 ? 0.0 : to_nearest_double((b.upper - lo) / b.upper);
+  if (o.anytime) r.status = b.upper - lo <= b.upper * gap ? "optimal" : "budget";
   r.statistics = statistics_of(stats);
+  if (o.progress) o.progress(lo, b.upper, stats.nodes);
   return r;
 }
 
@@ -1216,13 +1249,15 @@ Result solve_exact(const Instance& in, const Solve_options& so, Exact_stats* sta
     if (!one.destination_region.empty()) one.destination = one.destination_region.front();
     return one;
   };
+  Solve_options each = so;  // a piece stopped by the budget stops the whole (Exact_options::anytime)
+  if (ps.size() * pd.size() > 1) each.exact.anytime = false;
   Exact_stats total;
   std::size_t solved = 0;
   Result r = internal::minimum_over_choices(
       ps.size() * pd.size(), [&](std::size_t c) { return internal::delivery_lower_bound(piece(c)); },
       [&](std::size_t c) {
         Exact_stats st;
-        Result one = solve_exact_convex(piece(c), so, &st);
+        Result one = solve_exact_convex(piece(c), each, &st);
         total.nodes += st.nodes;
         total.chains_solved += st.chains_solved;
         total.pruned += st.pruned;
