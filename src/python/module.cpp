@@ -113,6 +113,7 @@ struct Options {
   std::string epsilon = "1/10";
   int neighbours = 4;
   double timeout = 0;  // seconds; 0: none
+  bool anytime = false;
 };
 
 Solve_options solve_options(const Options& o) {
@@ -131,6 +132,7 @@ Solve_options solve_options(const Options& o) {
   s.exact.gap = o.gap;
   if (o.max_nodes > 4000000000u) throw Input_error("--max-nodes: must be between 1 and 4000000000");
   if (o.max_nodes) s.exact.max_nodes = s.grid.max_nodes = o.max_nodes;
+  s.exact.anytime = o.anytime;
   if (o.neighbours != 4 && o.neighbours != 8) throw Input_error("--neighbours: must be 4 or 8");
   std::string why;
   if (!parse_rational(o.epsilon, s.grid.epsilon_prime, why) || s.grid.epsilon_prime <= 0)
@@ -165,6 +167,7 @@ Options options_from(const py::kwargs& kw) {
     else if (key == "epsilon") o.epsilon = v.cast<std::string>();
     else if (key == "neighbours") o.neighbours = v.cast<int>();
     else if (key == "timeout") o.timeout = v.is_none() ? 0 : v.cast<double>();
+    else if (key == "anytime") o.anytime = v.cast<bool>();
     else throw Input_error("unknown option '" + key + "'");
   }
   return o;

@@ -216,6 +216,20 @@ def test_timeout_stops_a_long_exact_solve():
     assert time.monotonic() - t < 1.5
 
 
+def test_anytime_returns_the_interval_reached():
+    # the 8-robot relay family: 36 nodes in full (ponyx solve --stats)
+    relay = os.path.join(DATA, "paper", "online", "relay-family-n8.json")
+    full = ponyx.solve(relay, "exact")
+    part = ponyx.solve(relay, "exact", max_nodes=5, anytime=True)
+    assert part.status == "budget"
+    assert part.delivery_time.lower <= full.delivery_time.lower <= part.delivery_time.upper
+    assert part.relative_gap > 1e-9
+    with pytest.raises(ponyx.BudgetError):
+        ponyx.solve(relay, "exact", max_nodes=5)
+    with pytest.raises(TypeError, match="anytime"):
+        ponyx.solve(relay, "exact", anytime=1)
+
+
 def test_ctrl_c_cancels_a_long_exact_solve_within_100_ms():
     sent = []
 

@@ -416,7 +416,7 @@ class Result:
         self.destination_choice: Optional[int] = data.get("destination_choice")
         self.source_point: Optional[Tuple[Fraction, Fraction]] = _exact_point(data.get("source_point"))
         self.destination_point: Optional[Tuple[Fraction, Fraction]] = _exact_point(data.get("destination_point"))
-        # obstacles: "optimal" or "budget" (docs/cli.md "The result")
+        # obstacles, exact with anytime: "optimal" or "budget" (docs/cli.md "The result")
         self.status: Optional[str] = data.get("status")
 
     @classmethod
@@ -537,7 +537,8 @@ def _real_option(name: str, v: Any) -> float:
 
 
 def _options(method: Union[str, Method], bits: int, algebraic: str, statistics: bool, gap: float,
-             max_nodes: Optional[int], epsilon: Exact, neighbours: int, timeout: Optional[float]) -> Dict[str, Any]:
+             max_nodes: Optional[int], epsilon: Exact, neighbours: int, timeout: Optional[float],
+             anytime: bool = False) -> Dict[str, Any]:
     m = method.value if isinstance(method, Method) else method
     if not isinstance(m, str):
         raise TypeError(f"method: expected a str or ponyx.Method, got {type(method).__name__}")
@@ -547,6 +548,8 @@ def _options(method: Union[str, Method], bits: int, algebraic: str, statistics: 
         raise TypeError(f"statistics: expected a bool, got {type(statistics).__name__}")
     if not isinstance(algebraic, str):
         raise TypeError(f"algebraic: expected a str, got {type(algebraic).__name__}")
+    if not isinstance(anytime, bool):
+        raise TypeError(f"anytime: expected a bool, got {type(anytime).__name__}")
     try:
         eps = _exact_string(_fraction(epsilon, "--epsilon"))
     except InputError:
@@ -567,13 +570,14 @@ def _options(method: Union[str, Method], bits: int, algebraic: str, statistics: 
         "epsilon": eps,
         "neighbours": _int_option("--neighbours", neighbours, 4, 8),
         "timeout": t,
+        "anytime": anytime,
     }
 
 
 def solve(instance: InstanceLike, method: Union[str, Method] = "auto", *, bits: int = 64,
           algebraic: str = "none", statistics: bool = False, gap: float = 1e-9,
           max_nodes: Optional[int] = None, epsilon: Exact = "1/10", neighbours: int = 4,
-          timeout: Optional[float] = None) -> Result:
+          timeout: Optional[float] = None, anytime: bool = False) -> Result:
     """Solves one instance (an :class:`Instance`, a dict in the JSON instance
     format, JSON text, or a path) like ``ponyx solve``.
 
@@ -586,9 +590,12 @@ def solve(instance: InstanceLike, method: Union[str, Method] = "auto", *, bits: 
     grid's vertex budget); epsilon, neighbours: method ``grid``.
     timeout: seconds, then :class:`DeadlineError`. Ctrl-C (KeyboardInterrupt)
     stops a long ``exact`` or ``grid`` solve within milliseconds.
+    anytime: method ``exact``: when ``max_nodes`` or ``timeout`` stops the
+    search after a first schedule, return the certified interval reached
+    (``status == "budget"``) instead of raising.
     Bad input raises :class:`InputError` (a ``ValueError``) naming the field.
     """
-    o = _options(method, bits, algebraic, statistics, gap, max_nodes, epsilon, neighbours, timeout)
+    o = _options(method, bits, algebraic, statistics, gap, max_nodes, epsilon, neighbours, timeout, anytime)
     return Result._of(_ponyx.solve(_instance_text(instance), **o))
 
 
