@@ -129,15 +129,12 @@ endif()
 if(TARGET ponyx_python)
   set(PONYX_PYTEST_ENV "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "PONYX_CLI=$<TARGET_FILE:ponyx_cli>"
       "PONYX_DATA=${PROJECT_SOURCE_DIR}/data" "MPLBACKEND=Agg" "PYTHONDONTWRITEBYTECODE=1")
+  # Speed-ups of threads are measured in bench/, not asserted here: the
+  # module's own test that the GIL is released needs no second core.
   add_test(NAME python_module
-    COMMAND ${PONYX_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python
-            -k "not parallel")
-  add_test(NAME python_threads_in_parallel
-    COMMAND ${PONYX_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python
-            -k "parallel")
-  set_tests_properties(python_module python_threads_in_parallel PROPERTIES
+    COMMAND ${PONYX_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_module PROPERTIES
     LABELS python ENVIRONMENT "${PONYX_PYTEST_ENV}" TIMEOUT 600)
-  set_tests_properties(python_threads_in_parallel PROPERTIES RUN_SERIAL TRUE)
   # The tour notebook, executed (Debian's jupyter-nbconvert, python3-ipykernel).
   find_program(PONYX_JUPYTER jupyter PATHS /usr/bin NO_DEFAULT_PATH)
   if(PONYX_JUPYTER)

@@ -274,34 +274,6 @@ def test_the_gil_is_released_while_solving():
     assert ticks[0] > 0.2 * elapsed / 0.001, (ticks[0], elapsed)
 
 
-def test_two_threads_solve_in_parallel():
-    # ctest runs this test alone (RUN_SERIAL); three tries against a
-    # passing load on the machine.
-    if len(os.sched_getaffinity(0)) < 2:
-        pytest.skip("needs two cores")
-    work = json.dumps(fleet(3000, 1))  # about 1 s on one core
-
-    def one():
-        ponyx.solve(work, "exact", gap=1e-30)
-
-    ponyx.solve(os.path.join(DATA, "instances", "example-4-2.json"))  # warm up
-    tries = []
-    for _ in range(3):
-        t = time.monotonic()
-        one(), one()
-        sequential = time.monotonic() - t
-        t = time.monotonic()
-        threads = [threading.Thread(target=one) for _ in range(2)]
-        [th.start() for th in threads]
-        [th.join() for th in threads]
-        parallel = time.monotonic() - t
-        tries.append((parallel, sequential))
-        # about half on two free cores; 0.8 leaves room for a busy machine
-        if parallel < 0.8 * sequential:
-            return
-    pytest.fail("two threads were not faster than one after the other: %r" % tries)
-
-
 # ------------------------------------------------ the other functions ----
 
 def test_ratio_and_online_equal_the_cli():
