@@ -4,7 +4,7 @@
 // in [1, 10]; fixed seed), n = 4 .. 64. Counters: chains solved and pruned
 // prefixes per instance, and the fraction of the 2^n - 1 chains (for
 // distinct speeds) that the branch and bound never had to solve; and fleets
-// of 10^3 to 10^5 robots (BM_ExactFleet).
+// of 10^3 to 10^5 robots (BM_ExactFleet); one or two threads (BM_ExactThreads).
 // Run: ./build/bench/bench_n_robot
 #include <ponyx/n_robot.hpp>
 #include <ponyx/lab/validate.hpp>
@@ -77,8 +77,25 @@ void BM_ExactFleet(benchmark::State& state) {
   state.counters["relative_gap"] = gap;
 }
 
+// The random instances of BM_ExactNRobot, the children of each node solved
+// on state.range(1) threads (Exact_options::threads; the result is the
+// same): the speed-up of the parallel branch and bound.
+void BM_ExactThreads(benchmark::State& state) {
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  std::vector<ponyx::Instance> all = make(n, 4);
+  ponyx::Solve_options o;
+  o.exact.threads = static_cast<unsigned>(state.range(1));
+  std::size_t i = 0;
+  for (auto _ : state) {
+    ponyx::Result r = ponyx::solve_exact(all[i++ % all.size()], o);
+    benchmark::DoNotOptimize(r.delivery_time.lower);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
 }  // namespace
 
+BENCHMARK(BM_ExactThreads)->Args({32, 1})->Args({32, 2})->Args({64, 1})->Args({64, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ExactNRobot)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ExactFleet)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -507,3 +507,27 @@ TEST(NRobot, AnytimeIntervalHoldsTheOptimum) {
 
 }  // namespace
 }  // namespace ponyx
+
+namespace ponyx {
+namespace {
+
+// Exact_options::threads: the children of a node solved on two threads
+// give the same result, byte for byte, as one thread (also when a budget
+// stops the search).
+TEST(NRobot, TwoThreadsGiveTheSameResult) {
+  std::vector<Instance> cases{parse_instance(test::data_file("paper/online/relay-family-n6.json")),
+                              parse_instance(test::data_file("paper/online/worst-case-n5.json"))};
+  std::mt19937_64 g(7);
+  for (int i = 0; i < 4; ++i) cases.push_back(random_instance(g, 7));
+  for (const Instance& in : cases)
+    for (const std::size_t budget : {std::size_t{3}, std::size_t{1000000}}) {
+      Solve_options one, two;
+      one.exact.anytime = two.exact.anytime = true;
+      one.exact.max_nodes = two.exact.max_nodes = budget;
+      two.exact.threads = 2;
+      EXPECT_EQ(to_json(solve_exact(in, one)), to_json(solve_exact(in, two))) << budget;
+    }
+}
+
+}  // namespace
+}  // namespace ponyx

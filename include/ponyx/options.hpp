@@ -42,6 +42,10 @@ struct Exact_options {
   /// instead of throwing Budget_error / Deadline_error. Cancellation still
   /// throws. Point sets and regions of several convex pieces stop as without.
   bool anytime = false;
+  /// Threads solving the children of a branch-and-bound node (their chain
+  /// programs are independent); 0: all cores. The search visits the same
+  /// nodes in the same order whatever the count: the result is identical.
+  unsigned threads = 1;
   /// Called on the searching thread whenever the incumbent improves (and
   /// every 4096 nodes) with the interval then: the least bound of the open
   /// chains read from the queue's top (indicative), the best time, the

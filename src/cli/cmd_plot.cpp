@@ -102,7 +102,12 @@ Command add_plot(CLI::App& app) {
                          : to_directed_decimal((t.lower + t.upper) / 2, 6, true);
             };
             std::cerr << "ponyx: wrote " << (f->out == "-" ? std::string("standard output") : f->out) << " ("
-                      << r.method << ", T = " << time(r.delivery_time);
+                      << r.method;
+            if (r.status == "budget")  // an interval that has not closed: both ends
+              std::cerr << ", T in [" << to_directed_decimal(r.delivery_time.lower, 6, true) << ", "
+                        << to_directed_decimal(r.delivery_time.upper, 6, false) << "], budget";
+            else
+              std::cerr << ", T = " << time(r.delivery_time);
             if (svg.compare) std::cerr << "; " << svg.compare->method << ", T = " << time(svg.compare->delivery_time);
             std::cerr << ")\n";
           }};

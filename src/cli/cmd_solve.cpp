@@ -12,6 +12,8 @@
 #include <iostream>
 #include <memory>
 
+#include <unistd.h>
+
 namespace ponyx::cli {
 
 Command add_solve(CLI::App& app) {
@@ -19,6 +21,7 @@ Command add_solve(CLI::App& app) {
     Solver_flags solver;
     std::string file, svg_out, algebraic = "all";
     bool stats = false, progress = false;
+    unsigned threads = 0;
   };
   auto f = std::make_shared<Flags>();
   CLI::App* sub = app.add_subcommand("solve", "Solve one JSON instance; print the JSON result");
@@ -31,6 +34,10 @@ Command add_solve(CLI::App& app) {
   sub->add_flag("--stats", f->stats,
                 "Add each method's counters to the result (two-robot: exact_fallbacks, "
                 "filter_evaluations); batch: a summary line on stderr");
+  sub->add_option("--threads", f->threads,
+                  "Method exact: threads solving a node's children (0: all cores); the result does not depend on it")
+      ->check(ranged(0u, 1024u))
+      ->capture_default_str();
   sub->add_flag("--progress", f->progress,
                 "Method exact: the interval [lower, upper] on standard error as the search narrows it");
   return {sub, [f] {
@@ -47,10 +54,15 @@ Command add_solve(CLI::App& app) {
             Solve_options options = solve_options_of(f->solver);
             options.algebraic = algebraic_level(f->algebraic);
             options.statistics = f->stats;
+            options.exact.threads = f->threads;
             if (f->progress)
               options.exact.progress = [](const Rational& lower, const Rational& upper, std::size_t nodes) {
-                std::cerr << "ponyx: exact: " << nodes << " nodes, T in [" << to_directed_decimal(lower, 12, true) << ", "
-                          << to_directed_decimal(upper, 12, false) << "]\n";
+                // for watching only: a lost standard error does not fail the run
+                const std::string line = "ponyx: exact: " + std::to_string(nodes) + " nodes, T in [" +
+                                         to_directed_decimal(lower, 12, true) + ", " +
+                                         to_directed_decimal(upper, 12, false) + "]\n";
+                ssize_t ignored = ::write(2, line.data(), line.size());
+                (void)ignored;
               };
             const Result r = solve(instance, m, options);
             if (!f->svg_out.empty()) write_svg(f->svg_out, render_svg(instance, r), "--svg");

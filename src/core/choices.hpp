@@ -5,11 +5,13 @@
 #define PONYX_CORE_CHOICES_HPP
 
 #include <ponyx/error.hpp>
+#include <ponyx/options.hpp>
 #include <ponyx/result.hpp>
 
 #include <algorithm>
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -48,6 +50,23 @@ Result minimum_over_choices(std::size_t count, Bound bound, Solve solve, int bit
     }
   }
   return out;
+}
+
+/// f(); when `options` asked for anytime answers, which `what` does not
+/// give, a budget stop says so in its message (the type is kept).
+template <class F>
+Result without_anytime(const Solve_options& options, F f, const char* what) {
+  if (!options.exact.anytime) return f();
+  const std::string note = std::string(" (--anytime does not apply to ") + what + ")";
+  try {
+    return f();
+  } catch (const Cancelled_error&) {
+    throw;
+  } catch (const Deadline_error& e) {
+    throw Deadline_error(e.what() + note);
+  } catch (const Budget_error& e) {
+    throw Budget_error(e.what() + note);
+  }
 }
 
 }  // namespace ponyx::internal

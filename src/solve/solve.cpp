@@ -82,12 +82,13 @@ Result solve_point_sets(const Instance& in, Method method, const Solve_options& 
                             " choices, more than the limit of 10^6");
   Solve_options each = options;  // a choice stopped by the budget stops the whole (Exact_options::anytime)
   each.exact.anytime = false;
+  each.exact.progress = nullptr;
   std::size_t solved = 0;
   auto one = [&](std::size_t c) { return with_endpoints(in, c / nd, c % nd); };
   Result out = internal::minimum_over_choices(
       ns * nd, [&](std::size_t c) { return internal::delivery_lower_bound(one(c)); },
       [&](std::size_t c) {
-        Result r = solve_one(one(c), method, each);
+        Result r = internal::without_anytime(options, [&] { return solve_one(one(c), method, each); }, "point sets");
         if (!in.source_points.empty()) r.source_choice = c / nd;
         if (!in.destination_points.empty()) r.destination_choice = c % nd;
         return r;

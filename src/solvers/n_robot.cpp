@@ -33,11 +33,14 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <optional>
 #include <queue>
+#include <thread>
 #include <tuple>
 
 namespace ponyx {
@@ -989,6 +992,7 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
     r.case_label = "source-is-destination";
     r.delivery_time = Certified_number::from_rational(0);
     r.relative_gap = 0.0;
+    if (o.anytime) r.status = "optimal";
     if (!in.source_region.empty()) r.source_point = *m;
     if (!in.destination_region.empty()) r.destination_point = *m;
     return r;
@@ -1006,14 +1010,45 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
   auto later = [](const Node& a, const Node& b) { return a.bound.value > b.bound.value; };
   std::priority_queue<Node, std::vector<Node>, decltype(later)> open(later);
   Exact_stats stats;
-  auto bound_of = [&](const std::vector<std::size_t>& prefix) {
+  // A prefix's node: its program with the last leg at v_max. Pure, so the
+  // children of a node may be solved on several threads.
+  auto node_of = [&](const std::vector<std::size_t>& prefix) {
     const std::size_t last = prefix.back();
     Chain_data d = make_chain_data(in, prefix, v_max);
     Node node{solve_chain_data(d, prefix), v_max == in.robots[last].speed};
     node.bound.value = to_nearest_double(node.bound.lower);
+    return node;
+  };
+  auto bound_of = [&](const std::vector<std::size_t>& prefix) {
     ++stats.chains_solved;
     stats.max_chain = std::max(stats.max_chain, prefix.size());
-    return node;
+    return node_of(prefix);
+  };
+  const unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  // The nodes of `prefixes`, in their order, on up to `threads` threads; the
+  // first failure (in that order) is rethrown after every thread has ended.
+  auto nodes_of = [&](const std::vector<std::vector<std::size_t>>& prefixes) {
+    std::vector<std::optional<Node>> out(prefixes.size());
+    std::vector<std::exception_ptr> failed(prefixes.size());
+    std::atomic<std::size_t> next{0};
+    auto work = [&] {
+      for (std::size_t i; (i = next.fetch_add(1)) < prefixes.size();) {
+        try {
+          out[i] = node_of(prefixes[i]);
+        } catch (...) {
+          failed[i] = std::current_exception();
+        }
+      }
+    };
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < std::min<std::size_t>(threads, prefixes.size()); ++t) pool.emplace_back(work);
+    work();
+    for (std::thread& t : pool) t.join();
+    for (const std::exception_ptr& e : failed)
+      if (e) std::rethrow_exception(e);
+    stats.chains_solved += prefixes.size();
+    for (const auto& p : prefixes) stats.max_chain = std::max(stats.max_chain, p.size());
+    return out;
   };
   std::optional<Chain_bound> best;
   std::optional<Rational> lower;  // min of the bounds of every set of chains closed so far
@@ -1056,19 +1091,28 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
   // had not finished, the queue's bounds the rest.
   std::optional<Rational> expanding;
   bool stopped = false;
+  std::optional<std::pair<Rational, Rational>> reported;
+  auto progress = [&](const Rational& lo, const Rational& hi) {
+    if (reported && reported->first == lo && reported->second == hi) return;
+    reported = {lo, hi};
+    o.progress(lo, hi, stats.nodes);
+  };
   auto report = [&] {
     if (!o.progress || !best) return;
     Rational lo = lower ? *lower : best->upper;
     if (!open.empty()) lo = std::min(lo, open.top().bound.lower);
     if (expanding) lo = std::min(lo, *expanding);
-    o.progress(std::max(std::min(lo, best->upper), Rational(0)), best->upper, stats.nodes);
+    progress(std::max(std::min(lo, best->upper), Rational(0)), best->upper);
   };
+  // One-robot prefixes still bounded only cheaply, in the queue.
+  std::size_t cheap_open = n;
   try {
     while (!open.empty()) {
       Node node = open.top();
       if (settled(node.bound.lower)) break;
       open.pop();
       expanding = node.bound.lower;
+      cheap_open -= node.cheap;
       if (node.cheap) {  // its turn: the real bound of the one-robot prefix
         internal::check_stop(so);
         Node full = bound_of(node.bound.chain);
@@ -1127,6 +1171,7 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
       const bool improved = !best || chain.upper < best->upper;
       if (improved) best = chain;
       close(chain.lower);
+      std::vector<std::vector<std::size_t>> children;
       for (std::size_t j = 0; j < n; ++j) {
         if (!(in.robots[prefix.back()].speed < in.robots[j].speed)) continue;
         // a node may solve a chain per robot: the clock is read per child too
@@ -1140,30 +1185,50 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
             continue;
           }
         }
-        std::vector<std::size_t> child = prefix;
-        child.push_back(j);
-        Node c = bound_of(child);
-        if (settled(c.bound.lower)) {
-          ++stats.pruned;
-          close(c.bound.lower);
-        } else {
-          open.push(std::move(c));
+        children.push_back(prefix);
+        children.back().push_back(j);
+        // the children's programs a few per thread at a time, the clock read
+        // between (one thread: each child as it comes)
+        if (children.size() < 4 * threads - 3 && j + 1 < n) continue;
+        for (std::optional<Node>& c : nodes_of(children)) {
+          if (settled(c->bound.lower)) {
+            ++stats.pruned;
+            close(c->bound.lower);
+          } else {
+            open.push(std::move(*c));
+          }
+        }
+        children.clear();
+      }
+      if (!children.empty()) {
+        for (std::optional<Node>& c : nodes_of(children)) {
+          if (settled(c->bound.lower)) {
+            ++stats.pruned;
+            close(c->bound.lower);
+          } else {
+            open.push(std::move(*c));
+          }
         }
       }
       expanding.reset();
       if (improved || stats.nodes % 4096 == 0) report();
     }
   } catch (const Deadline_error& e) {
-    if (!o.anytime || !best || dynamic_cast<const Cancelled_error*>(&e)) throw;
+    if (!o.anytime || dynamic_cast<const Cancelled_error*>(&e)) throw;
+    if (!best) throw Deadline_error(std::string(e.what()) + " before a first schedule was found (--anytime)");
     stopped = true;
   }
   if (stopped && expanding) close(*expanding);
-  for (; !open.empty(); open.pop()) {
+  // What is left in the queue is closed by its least bound. The queue is
+  // ordered by the bounds rounded to double, which is monotone: only the
+  // nodes that tie with the top's rounded bound can hold a smaller one.
+  if (!open.empty()) {
     if (!stopped) {
-      ++stats.pruned;
-      stats.pruned_cheaply += open.top().cheap;
+      stats.pruned += open.size();
+      stats.pruned_cheaply += cheap_open;
     }
-    close(open.top().bound.lower);
+    for (const double top = open.top().bound.value; !open.empty() && open.top().bound.value == top; open.pop())
+      close(open.top().bound.lower);
   }
   if (!best || !lower) throw Internal_error("exact: no chain solved");
   if (stats_out) *stats_out = stats;
@@ -1210,9 +1275,11 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
     r.handovers.push_back(ho);
   }
   r.relative_gap = b.upper == 0 ? 0.0 : to_nearest_double((b.upper - lo) / b.upper);
-  if (o.anytime) r.status = b.upper - lo <= b.upper * gap ? "optimal" : "budget";
+  // budget: stopped before the interval closed to the gap; a search that
+  // ran to its end is optimal however small the gap asked.
+  if (o.anytime) r.status = stopped && b.upper - lo > b.upper * gap ? "budget" : "optimal";
   r.statistics = statistics_of(stats);
-  if (o.progress) o.progress(lo, b.upper, stats.nodes);
+  if (o.progress) progress(lo, b.upper);
   return r;
 }
 
@@ -1250,14 +1317,17 @@ Result solve_exact(const Instance& in, const Solve_options& so, Exact_stats* sta
     return one;
   };
   Solve_options each = so;  // a piece stopped by the budget stops the whole (Exact_options::anytime)
-  if (ps.size() * pd.size() > 1) each.exact.anytime = false;
+  if (ps.size() * pd.size() > 1) each.exact.anytime = false, each.exact.progress = nullptr;
   Exact_stats total;
   std::size_t solved = 0;
   Result r = internal::minimum_over_choices(
       ps.size() * pd.size(), [&](std::size_t c) { return internal::delivery_lower_bound(piece(c)); },
       [&](std::size_t c) {
         Exact_stats st;
-        Result one = solve_exact_convex(piece(c), each, &st);
+        Result one = ps.size() * pd.size() > 1
+                         ? internal::without_anytime(so, [&] { return solve_exact_convex(piece(c), each, &st); },
+                                                     "non-convex regions")
+                         : solve_exact_convex(piece(c), each, &st);
         total.nodes += st.nodes;
         total.chains_solved += st.chains_solved;
         total.pruned += st.pruned;

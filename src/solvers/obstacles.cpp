@@ -196,7 +196,9 @@ Result solve_with_obstacles(const Instance& in, const Solve_options& so) {
   Instance free = in;  // (the chain solver refuses obstacles)
   free.obstacles.clear();
   for (Robot& rb : free.robots) rb.passes.clear();
-  const Result unobstructed = solve_exact(free, so);
+  Solve_options inner = so;  // its progress is not this search's
+  inner.exact.progress = nullptr;
+  const Result unobstructed = solve_exact(free, inner);
   Rational lower = unobstructed.delivery_time.lower;
   // Some robot reaches S, then the message goes around the obstacles no
   // robot passes at most at v_max.
