@@ -106,6 +106,22 @@ TEST(Serve, BundledInstancesAsTheCommandLinePrintsThem) {
   EXPECT_GE(compared, 30);
 }
 
+TEST(Serve, AnytimeAnswersAsTheCommandLine) {
+  // a search cut short by its node budget: the interval reached, status
+  // budget, byte for byte what `ponyx solve --anytime` prints (which solves
+  // on every core, the server on one: the same result)
+  Server server("");
+  httplib::Client client("127.0.0.1", server.port());
+  const std::string path = data("paper/online/relay-family-n12.json");
+  const auto r = client.Post("/solve?method=exact&max-nodes=5&anytime=true&algebraic=none", slurp(path), "application/json");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200) << r->body;
+  const auto [status, text] = cli("solve " + path + " --method exact --max-nodes 5 --anytime --algebraic none");
+  EXPECT_EQ(status, 0);
+  EXPECT_EQ(r->body, text);
+  EXPECT_EQ(nlohmann::json::parse(r->body)["status"], "budget");
+}
+
 TEST(Serve, BadRequestsGetTheExitTwoMessages) {
   Server server("--max-body 100000 --max-robots 5");
   httplib::Client client("127.0.0.1", server.port());
@@ -133,6 +149,7 @@ TEST(Serve, BadRequestsGetTheExitTwoMessages) {
   EXPECT_EQ(message("/solve?method=fast", example).rfind("--method: unknown method 'fast'", 0), 0u);
   EXPECT_EQ(message("/solve?colour=red", example).rfind("unknown option 'colour'", 0), 0u);
   EXPECT_EQ(message("/solve?bits=12x", example), "--bits: expected a whole number, got '12x'");
+  EXPECT_EQ(message("/solve?anytime=yes", example), "--anytime: expected true or false, got 'yes'");
   std::string six = R"({"source":[0,0],"destination":[1,0],"robots":[)";
   for (int i = 0; i < 6; ++i) six += std::string(i ? "," : "") + R"({"position":[)" + std::to_string(i) + R"(,1],"speed":1})";
   six += "]}";

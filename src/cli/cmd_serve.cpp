@@ -32,7 +32,7 @@ struct Serve_flags {
 
 // The options of a request from its query: the names of solve's options
 // without the dashes (method, bits, algebraic, gap, max-nodes, epsilon,
-// neighbours); checked as the command line checks them.
+// neighbours, anytime=true|false); checked as the command line checks them.
 Solver_flags flags_of(const httplib::Request& req, std::string& algebraic, const Serve_flags& s) {
   Solver_flags f;
   // The query string only: a form-encoded body (curl --data) is the
@@ -59,7 +59,11 @@ Solver_flags flags_of(const httplib::Request& req, std::string& algebraic, const
     } else if (key == "max-nodes") number(f.max_nodes);
     else if (key == "epsilon") f.epsilon = value;
     else if (key == "neighbours") number(f.neighbours);
-    else throw Input_error("unknown option '" + key + "' (method, bits, algebraic, gap, max-nodes, epsilon, neighbours)");
+    else if (key == "anytime") {
+      if (value != "true" && value != "false")
+        throw Input_error("--anytime: expected true or false, got '" + value + "'");
+      f.anytime = value == "true";
+    } else throw Input_error("unknown option '" + key + "' (method, bits, algebraic, gap, max-nodes, epsilon, neighbours, anytime)");
   }
   check_bits(f.bits);
   if (f.bits > s.max_bits)
