@@ -40,6 +40,7 @@
 #include <limits>
 #include <optional>
 #include <queue>
+#include <system_error>
 #include <thread>
 #include <tuple>
 
@@ -1041,7 +1042,13 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
       }
     };
     std::vector<std::thread> pool;
-    for (unsigned t = 1; t < std::min<std::size_t>(threads, prefixes.size()); ++t) pool.emplace_back(work);
+    for (unsigned t = 1; t < std::min<std::size_t>(threads, prefixes.size()); ++t) {
+      try {
+        pool.emplace_back(work);
+      } catch (const std::system_error&) {  // no thread to be had (--max-memory): fewer do the work
+        break;
+      }
+    }
     work();
     for (std::thread& t : pool) t.join();
     for (const std::exception_ptr& e : failed)
