@@ -1020,11 +1020,6 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
     node.bound.value = to_nearest_double(node.bound.lower);
     return node;
   };
-  auto bound_of = [&](const std::vector<std::size_t>& prefix) {
-    ++stats.chains_solved;
-    stats.max_chain = std::max(stats.max_chain, prefix.size());
-    return node_of(prefix);
-  };
   const unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
   // The nodes of `prefixes`, in their order, on up to `threads` threads; the
   // first failure (in that order) is rethrown after every thread has ended.
@@ -1113,6 +1108,18 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
   };
   // One-robot prefixes still bounded only cheaply, in the queue.
   std::size_t cheap_open = n;
+  // Solved nodes, in their order: closed when their bound settles them,
+  // queued otherwise.
+  auto file = [&](std::vector<std::optional<Node>> nodes) {
+    for (std::optional<Node>& c : nodes) {
+      if (settled(c->bound.lower)) {
+        ++stats.pruned;
+        close(c->bound.lower);
+      } else {
+        open.push(std::move(*c));
+      }
+    }
+  };
   try {
     while (!open.empty()) {
       Node node = open.top();
@@ -1122,13 +1129,7 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
       cheap_open -= node.cheap;
       if (node.cheap) {  // its turn: the real bound of the one-robot prefix
         internal::check_stop(so);
-        Node full = bound_of(node.bound.chain);
-        if (settled(full.bound.lower)) {
-          ++stats.pruned;
-          close(full.bound.lower);
-        } else {
-          open.push(std::move(full));
-        }
+        file(nodes_of({node.bound.chain}));
         expanding.reset();
         continue;
       }
@@ -1196,27 +1197,11 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
         children.back().push_back(j);
         // the children's programs a few per thread at a time, the clock read
         // between (one thread: each child as it comes)
-        if (children.size() < 4 * threads - 3 && j + 1 < n) continue;
-        for (std::optional<Node>& c : nodes_of(children)) {
-          if (settled(c->bound.lower)) {
-            ++stats.pruned;
-            close(c->bound.lower);
-          } else {
-            open.push(std::move(*c));
-          }
-        }
+        if (children.size() < 4 * threads - 3) continue;
+        file(nodes_of(children));
         children.clear();
       }
-      if (!children.empty()) {
-        for (std::optional<Node>& c : nodes_of(children)) {
-          if (settled(c->bound.lower)) {
-            ++stats.pruned;
-            close(c->bound.lower);
-          } else {
-            open.push(std::move(*c));
-          }
-        }
-      }
+      if (!children.empty()) file(nodes_of(children));
       expanding.reset();
       if (improved || stats.nodes % 4096 == 0) report();
     }
