@@ -55,34 +55,42 @@ std::pair<double, std::vector<double>> minimise(const std::function<double(doubl
   return minimise_n([&f](const double* p) { return f(p[0], p[1]); }, s, scale);
 }
 
-Game_value optimise(const std::function<Game_value(double, double)>& game, double v0, double a0, unsigned restarts) {
+// An adversary's parameter search: NLopt's `algorithm` within the bounds
+// from each start (a configuration without a game counts 0).
+struct Parameter_search {
+  nlopt::algorithm algorithm;
+  std::vector<double> lower, upper, step;
+  int evaluations;
+  double xtol_rel;
+};
+
+// The largest game value reached from the starts.
+Game_value maximise_game(const std::function<Game_value(const double*)>& game,
+                         const std::vector<std::vector<double>>& starts, const Parameter_search& s) {
   Game_value best;
   best.value = -1;
-  std::mt19937_64 g(2026);
-  std::uniform_real_distribution<double> uv(1.05, 4), ua(0.05, 1.52);
-  for (unsigned r = 0; r <= restarts; ++r) {
-    std::vector<double> x = r == 0 ? std::vector<double>{v0, a0} : std::vector<double>{uv(g), ua(g)};
-    nlopt::opt opt(nlopt::LN_BOBYQA, 2);
-    opt.set_lower_bounds({1.02, 0.02});
-    opt.set_upper_bounds({4.0, 1.55});
-    opt.set_initial_step(0.05);
-    opt.set_maxeval(60);
-    opt.set_xtol_rel(1e-6);
+  for (std::vector<double> x : starts) {
+    nlopt::opt opt(s.algorithm, static_cast<unsigned>(x.size()));
+    opt.set_lower_bounds(s.lower);
+    opt.set_upper_bounds(s.upper);
+    opt.set_initial_step(s.step);
+    opt.set_maxeval(s.evaluations);
+    opt.set_xtol_rel(s.xtol_rel);
     auto obj = [](const std::vector<double>& p, std::vector<double>&, void* data) {
       try {
-        return (*static_cast<const std::function<Game_value(double, double)>*>(data))(p[0], p[1]).value;
+        return (*static_cast<const std::function<Game_value(const double*)>*>(data))(p.data()).value;
       } catch (const Input_error&) {
         return 0.0;  // no such configuration
       }
     };
-    opt.set_max_objective(obj, const_cast<std::function<Game_value(double, double)>*>(&game));
+    opt.set_max_objective(obj, const_cast<std::function<Game_value(const double*)>*>(&game));
     double v = 0;
     try {
       opt.optimize(x, v);
     } catch (const std::exception&) {
     }
     try {
-      Game_value here = game(x[0], x[1]);
+      Game_value here = game(x.data());
       if (here.value > best.value) best = here;
     } catch (const Input_error&) {
     }
@@ -90,6 +98,15 @@ Game_value optimise(const std::function<Game_value(double, double)>& game, doubl
   return best;
 }
 
+// A two-parameter game (v, alpha): BOBYQA from (v0, a0) and random restarts.
+Game_value optimise(const std::function<Game_value(double, double)>& game, double v0, double a0, unsigned restarts) {
+  std::mt19937_64 g(2026);
+  std::uniform_real_distribution<double> uv(1.05, 4), ua(0.05, 1.52);
+  std::vector<std::vector<double>> starts{{v0, a0}};
+  for (unsigned r = 1; r <= restarts; ++r) starts.push_back({uv(g), ua(g)});
+  return maximise_game([&game](const double* p) { return game(p[0], p[1]); }, starts,
+                       {nlopt::LN_BOBYQA, {1.02, 0.02}, {4.0, 1.55}, {0.05, 0.05}, 60, 1e-6});
+}
 
 // Theorem 5.2's frame: D = (d, 0), K_{1,2} = (-cos beta, ±sin beta).
 struct Position_frame {
@@ -220,10 +237,6 @@ Game_value position_game(double v, double alpha) {
 Game_value optimise_speed_game(unsigned restarts) { return optimise(speed_game, 1.65, 0.6597, restarts); }
 Game_value optimise_position_game(unsigned restarts) { return optimise(position_game, 2.7169, 0.8953, restarts); }
 
-}  // namespace ponyx
-
-namespace ponyx {
-
 Game_value helper_position_game(double v, double alpha, double m, double qx, double qy) {
   const auto [d, cb, sb] = position_geometry(v, alpha);
   if (!(m > 0 && m < v)) throw Input_error("helper game: the helper's speed m must lie in (0, v)");
@@ -297,7 +310,7 @@ Game_value optimise_helper_position_game(unsigned restarts, unsigned evaluations
   // Parameters (v, alpha, m / v, qx / d, qy / d). The value is a min of
   // maxima, not smooth: Nelder–Mead, not BOBYQA.
   const std::vector<double> lower{1.02, 0.02, 0.02, -1, -1}, upper{4, 1.55, 0.98, 2, 1};
-  auto game = [](const double* p) {
+  std::function<Game_value(const double*)> game = [](const double* p) {
     const double d = position_geometry(p[0], p[1]).d;
     return helper_position_game(p[0], p[1], p[2] * p[0], p[3] * d, p[4] * d);
   };
@@ -319,35 +332,8 @@ Game_value optimise_helper_position_game(unsigned restarts, unsigned evaluations
   }
   std::sort(samples.begin(), samples.end());
   for (std::size_t k = 0; k < std::min<std::size_t>(restarts, samples.size()); ++k) starts.push_back(samples[k].second);
-  Game_value best;
-  best.value = -1;
-  for (std::vector<double> x : starts) {
-    nlopt::opt opt(nlopt::LN_NELDERMEAD, 5);
-    opt.set_lower_bounds(lower);
-    opt.set_upper_bounds(upper);
-    opt.set_initial_step({0.05, 0.02, 0.02, 0.02, 0.02});
-    opt.set_maxeval(static_cast<int>(evaluations));
-    opt.set_xtol_rel(1e-7);
-    auto obj = [](const std::vector<double>& p, std::vector<double>&, void* data) {
-      try {
-        return (*static_cast<decltype(game)*>(data))(p.data()).value;
-      } catch (const Input_error&) {
-        return 0.0;  // no such configuration
-      }
-    };
-    opt.set_max_objective(obj, &game);
-    double v = 0;
-    try {
-      opt.optimize(x, v);
-    } catch (const std::exception&) {
-    }
-    try {
-      Game_value here = game(x.data());
-      if (here.value > best.value) best = here;
-    } catch (const Input_error&) {
-    }
-  }
-  return best;
+  return maximise_game(game, starts,
+                       {nlopt::LN_NELDERMEAD, lower, upper, {0.05, 0.02, 0.02, 0.02, 0.02}, static_cast<int>(evaluations), 1e-7});
 }
 
 }  // namespace ponyx
