@@ -38,18 +38,21 @@ struct Exact_options {
   /// Anytime answers: when max_nodes or the deadline stops the search after
   /// a schedule was found, return the certified interval reached, [least
   /// bound over the unexplored chains, best schedule's time], with
-  /// Result::status "budget" (or "optimal" if it has closed to `gap`)
-  /// instead of throwing Budget_error / Deadline_error. Cancellation still
+  /// Result::status "budget" ("optimal" if it has closed to `gap`, or when
+  /// the search ran to its end) instead of throwing Budget_error /
+  /// Deadline_error. Cancellation still
   /// throws. Point sets and regions of several convex pieces stop as without.
   bool anytime = false;
   /// Threads solving the children of a branch-and-bound node (their chain
   /// programs are independent); 0: all cores. The search visits the same
-  /// nodes in the same order whatever the count: the result is identical.
+  /// nodes in the same order whatever the count: the result is identical
+  /// (a deadline stop excepted, which comes after more nodes on more threads).
   unsigned threads = 1;
-  /// Called on the searching thread whenever the incumbent improves (and
-  /// every 4096 nodes) with the interval then: the least bound of the open
-  /// chains read from the queue's top (indicative), the best time, the
-  /// nodes expanded. Empty: not called.
+  /// Called on the searching thread after a node that improved the
+  /// incumbent, every 4096 nodes and at the end (never twice alike) with
+  /// the interval then: the least bound of the open chains read from the
+  /// queue's top (indicative; the last call's is the result's), the best
+  /// time, the nodes expanded. Empty: not called.
   std::function<void(const Rational& lower, const Rational& upper, std::size_t nodes)> progress;
 };
 

@@ -54,6 +54,9 @@ void add_limit_options(CLI::App& sub, Limits& limits);
 /// already being reported), so the hard stop must not report a second time.
 void disarm_timeout();
 void apply_limits(const Limits& limits, double grace = 0);
+/// The grace of a command that writes what it has at the deadline (batch;
+/// solve and plot with --anytime): 1 s plus a tenth of --timeout.
+inline double answer_grace(const Limits& limits) { return 1 + limits.timeout_seconds / 10; }
 /// The --timeout deadline as the library takes it (none without --timeout).
 std::chrono::steady_clock::time_point deadline_of(const Limits& limits);
 /// Whether apply_limits set an address-space limit (an allocation failure

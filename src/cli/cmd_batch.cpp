@@ -59,7 +59,7 @@ Command add_batch(CLI::App& app) {
   return {sub, [f] {
             // At the deadline batch writes the results finished so far, then
             // stops; the timer ends a line that does not stop by itself.
-            apply_limits(f->solver.limits, 1 + f->solver.limits.timeout_seconds / 10);
+            apply_limits(f->solver.limits, answer_grace(f->solver.limits));
             Batch_options options;
             options.method = method_of(f->solver, false);
             check_bits(f->solver.bits);

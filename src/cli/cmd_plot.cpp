@@ -53,7 +53,7 @@ Command add_plot(CLI::App& app) {
   sub->add_flag("--no-notation", f->no_notation, "Leave out the paper's construction (K, L, C, R, Q, beta, alpha)");
   add_solver_options(*sub, f->solver);
   return {sub, [f, width, font, compare] {
-            apply_limits(f->solver.limits, f->solver.anytime ? 1 + f->solver.limits.timeout_seconds / 10 : 0);
+            apply_limits(f->solver.limits, f->solver.anytime ? answer_grace(f->solver.limits) : 0);
             const Method m = method_of(f->solver, false);
             check_bits(f->solver.bits);
             Svg_options svg;

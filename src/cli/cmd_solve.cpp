@@ -35,13 +35,14 @@ Command add_solve(CLI::App& app) {
                 "Add each method's counters to the result (two-robot: exact_fallbacks, "
                 "filter_evaluations); batch: a summary line on stderr");
   sub->add_option("--threads", f->threads,
-                  "Method exact: threads solving a node's children (0: all cores); the result does not depend on it")
+                  "Method exact: threads solving a node's children (0: all cores); the same result for the same "
+                  "--max-nodes (a --timeout stop gets further with more)")
       ->check(ranged(0u, 1024u))
       ->capture_default_str();
   sub->add_flag("--progress", f->progress,
                 "Method exact: the interval [lower, upper] on standard error as the search narrows it");
   return {sub, [f] {
-            apply_limits(f->solver.limits, f->solver.anytime ? 1 + f->solver.limits.timeout_seconds / 10 : 0);
+            apply_limits(f->solver.limits, f->solver.anytime ? answer_grace(f->solver.limits) : 0);
             const Method m = method_of(f->solver, true);
             if (f->svg_out == "-")
               throw Input_error("--svg: '-' would mix the picture into the JSON on standard output (use plot -o -)");

@@ -54,13 +54,13 @@ Game_value optimise_position_game(unsigned restarts = 4);
 /// speed m (0 < m < v) at Q = (qx, qy), known to every robot. r_1 and r_m
 /// do not know where r_v is, so they commit to moving the message: r_1
 /// carries it S -> C -> H while r_m walks Q -> H, and r_m carries it
-/// H -> B -> D (or r_1 carries it S -> C -> E -> D alone: then x, y = E). r_v, which knows its own start and the
-/// plan, intercepts the message at the earliest time it can reach it and
-/// carries it straight to D. value = min over H (and the walk alone) of
-/// max over K_1, K_2 of T_online / T_opt (the plan's min found by
-/// Nelder–Mead from many starts), the optima certified (3 robots);
-/// (x, y) = H, bend = B, walk_bend = C. Throws Input_error outside 1 < v, 0 < m < v or when beta does
-/// not exist.
+/// H -> B -> D (or r_1 carries it S -> C -> E -> D alone). r_v, which knows
+/// its own start and the plan, intercepts the message at the earliest time
+/// it can reach it and carries it straight to D. value = min over the plans
+/// of max over K_1, K_2 of T_online / T_opt (the min found by Nelder–Mead
+/// from many starts), the optima certified (3 robots); (x, y) = H (E when
+/// alone), bend = B, walk_bend = C. Throws Input_error outside 1 < v,
+/// 0 < m < v or when beta does not exist.
 Game_value helper_position_game(double v, double alpha, double m, double qx, double qy);
 
 /// The adversary's best (v, alpha, m, Q) for helper_position_game:
