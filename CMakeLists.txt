@@ -97,6 +97,7 @@ add_library(ponyx
   src/solvers/geodesic.cpp
   src/solvers/obstacles.cpp
   src/solvers/graph_delivery.cpp
+  src/solvers/graph_delivery_reference.cpp
   src/solvers/grid.cpp
   src/solve/solve.cpp
   src/io/io.cpp
@@ -143,7 +144,7 @@ add_executable(ponyx_cli
   src/cli/cmd_ratio.cpp src/cli/cmd_worst_case.cpp src/cli/cmd_validate.cpp
   src/cli/cmd_generate.cpp src/cli/cmd_paper_claims.cpp src/cli/cmd_compare.cpp
   src/cli/cmd_merge.cpp src/cli/cmd_graph.cpp src/cli/cmd_serve.cpp
-  src/cli/cmd_relay_family.cpp)
+  src/cli/cmd_relay_family.cpp src/cli/huge_pages.cpp)
 target_include_directories(ponyx_cli PRIVATE src)
 set_target_properties(ponyx_cli PROPERTIES OUTPUT_NAME ponyx
   # an installed ponyx finds its libraries from any prefix

@@ -80,6 +80,7 @@ ponyx_test(test_n_robot validation test_n_robot.cpp)
 target_link_libraries(test_n_robot PRIVATE NLopt::nlopt)
 
 ponyx_test(test_graph_delivery unit test_graph_delivery.cpp)
+target_include_directories(test_graph_delivery PRIVATE ${PROJECT_SOURCE_DIR}/src)  # the reference engine
 ponyx_test(test_graph_io unit test_graph_io.cpp)
 
 ponyx_test(test_grid validation test_grid.cpp)

@@ -6,6 +6,8 @@
 // K = 1 is exactly the node-handover model; K > 1 gives feasible schedules
 // of the full model, so the full algorithm must never be slower, and it
 // must be within the discretisation error of them.
+#include "solvers/graph_delivery_internal.hpp"
+
 #include <ponyx/error.hpp>
 #include <ponyx/graph_delivery.hpp>
 
@@ -225,6 +227,125 @@ TEST(GraphDelivery, AgainstBruteForceOnRandomGraphs) {
   }
   EXPECT_GT(cases, 300);
   EXPECT_GE(inside_helped, 15);  // the sample exercises handovers inside edges
+}
+
+// Larger random graphs, beyond the brute force: the engine (fronts, filtered
+// times) against the reference engine (every agent at every state, times
+// in rationals), exactly; lengths integer or rational, releases, repeated
+// speeds. Each schedule is replayed.
+Random_case larger_case(std::mt19937_64& g, bool integer) {
+  Random_case c;
+  c.n = 10 + g() % 60;
+  const long den = integer ? 1 : 1 + static_cast<long>(g() % 6);
+  for (std::size_t v = 1; v < c.n; ++v) c.edges.push_back({static_cast<std::size_t>(g() % v), v, rnd(g, 1, 40, den)});
+  for (std::size_t extra = c.n; extra > 0; --extra) {
+    std::size_t u = g() % c.n, v = g() % c.n;
+    if (u != v) c.edges.push_back({u, v, rnd(g, 1, 40, den)});
+  }
+  const std::size_t k = 1 + g() % 24;
+  for (std::size_t j = 0; j < k; ++j)
+    c.agents.push_back({"a" + std::to_string(j), static_cast<std::size_t>(g() % c.n), rnd(g, 1, 8, 1 + g() % 3),
+                        g() % 3 == 0 ? rnd(g, 0, 30, 2) : Rational(0)});
+  return c;
+}
+
+TEST(GraphDelivery, EngineAgreesWithTheReference) {
+  std::mt19937_64 g(20261223);
+  int cases = 0, inside = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    const Random_case c = larger_case(g, trial % 2 == 0);
+    const std::size_t s = g() % c.n, y = g() % c.n;
+    for (bool inside_edges : {false, true}) {
+      const Graph_delivery fast = fast_delivery(c.n, c.edges, c.agents, s, y, {inside_edges});
+      const Graph_delivery ref = internal::fast_delivery_reference(c.n, c.edges, c.agents, s, y, {inside_edges});
+      ASSERT_EQ(fast.reachable, ref.reachable) << trial;
+      if (!ref.reachable) continue;
+      EXPECT_EQ(fast.time, ref.time) << trial << (inside_edges ? " inside" : " nodes");
+      if (trial % 5 == 0) expect_feasible(c, fast, s, y);
+      cases += inside_edges;
+      inside += inside_edges && !fast.handovers.empty() && fast.handovers.front().offset != 0;
+    }
+  }
+  EXPECT_GT(cases, 400);
+  EXPECT_GT(inside, 20);  // handovers inside edges are exercised
+}
+
+TEST(GraphDelivery, EngineOutsideTheFilterAndTheScale) {
+  // Speeds of 10^-300 put the weights beyond the double filter (exact
+  // comparisons only); denominators whose lcm passes 2^62 send the input to
+  // the reference engine. Both give the reference's times.
+  std::mt19937_64 g(7);
+  for (int trial = 0; trial < 40; ++trial) {
+    Random_case c = larger_case(g, true);
+    const std::size_t s = g() % c.n, y = g() % c.n;
+    if (trial % 2 == 0) {
+      for (Graph_agent& a : c.agents) a.speed *= Rational(1, Integer("1" + std::string(300, '0')));
+    } else {
+      long p = 2;
+      for (Graph_edge& e : c.edges) {
+        e.length /= Rational(p);
+        p = p * 3 % 1000003 + 2;
+      }
+    }
+    const Graph_delivery fast = fast_delivery(c.n, c.edges, c.agents, s, y);
+    const Graph_delivery ref = internal::fast_delivery_reference(c.n, c.edges, c.agents, s, y);
+    ASSERT_EQ(fast.reachable, ref.reachable) << trial;
+    if (ref.reachable) {
+      EXPECT_EQ(fast.time, ref.time) << trial;
+    }
+  }
+}
+
+// Grids with many agents of repeated speeds: long fronts, many ties of
+// exactly equal times (integer lengths), inside-edge cascades.
+TEST(GraphDelivery, EngineAgreesOnGridsWithManyAgents) {
+  std::mt19937_64 g(424242);
+  for (int trial = 0; trial < 30; ++trial) {
+    const std::size_t side = 6 + g() % 10, n = side * side;
+    std::vector<Graph_edge> edges;
+    for (std::size_t i = 0; i < side; ++i)
+      for (std::size_t j = 0; j < side; ++j) {
+        if (j + 1 < side) edges.push_back({i * side + j, i * side + j + 1, rnd(g, 2, 6, 1)});
+        if (i + 1 < side && g() % 4 != 0) edges.push_back({i * side + j, (i + 1) * side + j, rnd(g, 2, 6, 1)});
+      }
+    std::vector<Graph_agent> agents;
+    for (std::size_t a = 0, k = 5 + g() % 60; a < k; ++a)
+      agents.push_back({"a" + std::to_string(a), static_cast<std::size_t>(g() % n), rnd(g, 1, 4, 1),
+                        a % 7 == 3 ? rnd(g, 1, 9, 1) : Rational(0)});
+    const std::size_t s = g() % n, y = g() % n;
+    const Graph_delivery fast = fast_delivery(n, edges, agents, s, y);
+    const Graph_delivery ref = internal::fast_delivery_reference(n, edges, agents, s, y);
+    ASSERT_EQ(fast.reachable, ref.reachable) << trial;
+    if (ref.reachable) {
+      EXPECT_EQ(fast.time, ref.time) << trial;
+    }
+  }
+}
+
+TEST(GraphDelivery, CompactEdgesKeepLengthsExact) {
+  // One denominator, then new ones (every length scaled to the lcm), then
+  // one whose lcm passes 2^62 (rationals from then on): every length reads
+  // back exactly, and the delivery is the same as from the vector.
+  std::vector<Graph_edge> list{{0, 1, Rational(3)}, {1, 2, Rational(5, 2)}, {2, 3, Rational(7, 6)}};
+  Graph_edges edges(list);
+  EXPECT_TRUE(edges.compact());
+  EXPECT_EQ(edges.denominator(), 6);
+  EXPECT_EQ(edges.scaled(1), 15);
+  edges.push_back(3, 4, 9);
+  list.push_back({3, 4, Rational(9)});
+  for (std::size_t i = 0; i < list.size(); ++i) EXPECT_EQ(edges.length(i), list[i].length);
+  Rational huge(1, Integer("1000000000000000000000007"));
+  list.push_back({4, 5, huge});
+  edges.push_back(list.back());
+  EXPECT_FALSE(edges.compact());
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    EXPECT_EQ(edges[i].length, list[i].length) << i;
+    EXPECT_EQ(edges[i].u, list[i].u);
+  }
+  const std::vector<Graph_agent> agents{{"a", 0, 1}, {"b", 5, 3}};
+  EXPECT_EQ(fast_delivery(6, edges, agents, 0, 5).time, fast_delivery(6, list, agents, 0, 5).time);
+  EXPECT_EQ(fast_delivery(6, edges, agents, 0, 5).time,
+            internal::fast_delivery_reference(6, list, agents, 0, 5).time);
 }
 
 TEST(GraphDelivery, DegenerateAndBadInput) {

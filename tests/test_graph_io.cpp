@@ -106,12 +106,15 @@ Graph_instance random_graph(std::mt19937_64& rng, bool integer_lengths) {
     g.node_ids.push_back("n" + std::to_string(i));
     g.coordinates.push_back(std::make_pair(static_cast<double>(rng() % 100), static_cast<double>(rng() % 100) / 4));
   }
+  const auto canonical = [](Rational q) {
+    q.canonicalize();
+    return q;
+  };
   for (std::size_t i = 1; i < n; ++i)  // connected: a random tree, then extra edges
     g.edges.push_back({i, static_cast<std::size_t>(rng() % i),
-                       integer_lengths ? Rational(1 + rng() % 9) : Rational(1 + rng() % 90, 1 + rng() % 7)});
+                       canonical(integer_lengths ? Rational(1 + rng() % 9) : Rational(1 + rng() % 90, 1 + rng() % 7))});
   for (std::size_t e = rng() % n; e > 0; --e)
     g.edges.push_back({static_cast<std::size_t>(rng() % n), static_cast<std::size_t>(rng() % n), Rational(1 + rng() % 9)});
-  for (auto& e : g.edges) e.length.canonicalize();
   const std::size_t k = 1 + rng() % 4;
   for (std::size_t j = 0; j < k; ++j) {
     Rational v(1 + rng() % 12, 1 + rng() % 3);

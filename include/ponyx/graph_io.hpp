@@ -24,7 +24,7 @@ struct Graph_instance {
   std::vector<std::string> node_ids;  ///< index -> the name the file uses
   /// Per node, or empty: drawing coordinates (not used by the solver).
   std::vector<std::optional<std::pair<double, double>>> coordinates;
-  std::vector<Graph_edge> edges;
+  Graph_edges edges;
   std::vector<Graph_agent> agents;
   std::size_t source = 0, target = 0;
 };

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <istream>
 #include <sstream>
@@ -135,13 +136,27 @@ std::string name_of(const json* v, const std::string& field) {
 }
 
 
+// Node names to indices: a hash map, or, when the names are 1 .. N in
+// order (DIMACS), their decimal value (no map to build).
 struct Node_index {
   std::unordered_map<std::string, std::size_t> index;
+  std::size_t numbered = 0;  // N when node i is named i + 1
+  std::optional<std::size_t> find(const std::string& id) const {
+    if (numbered > 0) {
+      std::size_t k = 0;
+      if (!id.empty() && id.size() <= 18 && id[0] != '0' && id.find_first_not_of("0123456789") == std::string::npos &&
+          std::from_chars(id.data(), id.data() + id.size(), k).ec == std::errc() && k >= 1 && k <= numbered)
+        return k - 1;
+    } else if (auto it = index.find(id); it != index.end()) {
+      return it->second;
+    }
+    return std::nullopt;
+  }
   std::size_t at(const json* v, const std::string& field) const {
     const std::string id = name_of(v, field);
-    auto it = index.find(id);
-    if (it == index.end()) bad(field, "unknown node '" + internal::escape_invalid_utf8(id) + "'");
-    return it->second;
+    const std::optional<std::size_t> i = find(id);
+    if (!i) bad(field, "unknown node '" + internal::escape_invalid_utf8(id) + "'");
+    return *i;
   }
 };
 
@@ -180,10 +195,20 @@ void read_agents(const json* agents, Graph_instance& g, const Node_index& nodes,
 namespace {
 Node_index read_agents_and_ends(Graph_instance& g, std::string_view agents_json, const Graph_limits& limits) {
   Node_index nodes;
-  nodes.index.reserve(g.node_ids.size());
-  for (std::size_t i = 0; i < g.node_ids.size(); ++i)
-    if (!nodes.index.emplace(g.node_ids[i], i).second)
-      throw Input_error("node " + internal::escape_invalid_utf8(g.node_ids[i]) + ": a repeated name");
+  char digits[24];
+  bool numbered = true;
+  for (std::size_t i = 0; numbered && i < g.node_ids.size(); ++i) {
+    const auto end = std::to_chars(digits, digits + sizeof digits, i + 1).ptr;
+    numbered = std::string_view(digits, static_cast<std::size_t>(end - digits)) == g.node_ids[i];
+  }
+  if (numbered) {
+    nodes.numbered = g.node_ids.size();
+  } else {
+    nodes.index.reserve(g.node_ids.size());
+    for (std::size_t i = 0; i < g.node_ids.size(); ++i)
+      if (!nodes.index.emplace(g.node_ids[i], i).second)
+        throw Input_error("node " + internal::escape_invalid_utf8(g.node_ids[i]) + ": a repeated name");
+  }
   if (agents_json.empty()) return nodes;  // the graph alone (set_agents follows)
   const json root = parse_tree(agents_json, limits, "agents file");
   check_keys(root, "", {"agents", "source", "target", "name", "comment"});
@@ -284,26 +309,64 @@ Graph_instance parse_graph_json(std::string_view text, bool agents_required, con
 Graph_instance parse_dimacs(std::istream& gr, const std::string& name, std::string_view agents_json,
                             std::istream* coordinates, const Graph_limits& limits) {
   Graph_instance g;
-  std::string line;
+  // The whole file, scanned in place: tokens are views into it.
+  std::string text;
+  {
+    // A file of known size is read at once; a pipe in chunks.
+    const std::istream::pos_type here = gr.tellg();
+    if (here != std::istream::pos_type(-1) && gr.seekg(0, std::ios::end)) {
+      const std::istream::pos_type size = gr.tellg();
+      gr.seekg(here);
+      if (size != std::istream::pos_type(-1) && size >= here) {
+        const auto bytes = static_cast<std::size_t>(size - here);
+        if (bytes > limits.max_bytes)
+          throw Input_error(name + ": more than " + std::to_string(limits.max_bytes) + " bytes");
+        text.reserve(bytes);
+      }
+    }
+    gr.clear(gr.rdstate() & ~std::ios::failbit);
+    std::vector<char> chunk(std::size_t(1) << 20);
+    while (gr.read(chunk.data(), static_cast<std::streamsize>(chunk.size())) || gr.gcount() > 0) {
+      text.append(chunk.data(), static_cast<std::size_t>(gr.gcount()));
+      if (text.size() > limits.max_bytes)
+        throw Input_error(name + ": more than " + std::to_string(limits.max_bytes) + " bytes");
+    }
+    if (gr.bad()) throw Input_error("cannot read " + name);
+  }
   std::size_t row = 0, n = 0, m = 0;
   bool header = false;
   const auto fail = [&](const std::string& why) -> void {
     throw Input_error(name + " line " + std::to_string(row) + ": " + why);
   };
+  const auto shown = [](std::string_view t) { return internal::escape_invalid_utf8(std::string(t.substr(0, 40))); };
   // A positive decimal integer of at most 18 digits.
-  const auto count = [&](const std::string& t, const char* what) {
-    if (t.empty() || t.size() > 18 || t.find_first_not_of("0123456789") != std::string::npos)
-      fail(std::string("expected ") + what + ", got '" + internal::escape_invalid_utf8(t.substr(0, 40)) + "'");
-    return static_cast<std::size_t>(std::stoull(t));
+  const auto count = [&](std::string_view t, const char* what) {
+    std::size_t v = 0;
+    if (t.empty() || t.size() > 18 || t.find_first_not_of("0123456789") != std::string_view::npos ||
+        std::from_chars(t.data(), t.data() + t.size(), v).ec != std::errc())
+      fail(std::string("expected ") + what + ", got '" + shown(t) + "'");
+    return v;
   };
-  while (std::getline(gr, line)) {
+  const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\v' || c == '\f' || c == '\r'; };
+  for (std::size_t at = 0; at < text.size();) {
+    std::size_t end = text.find('\n', at);
+    if (end == std::string::npos) end = text.size();
+    std::string_view line(text.data() + at, end - at);
+    at = end + 1;
     ++row;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (line.empty() || line[0] == 'c') continue;
-    std::istringstream in(line);
-    std::string kind, a, b, c, rest;
-    in >> kind >> a >> b >> c;
-    if (in >> rest) fail("unexpected '" + internal::escape_invalid_utf8(rest.substr(0, 40)) + "' at the end");
+    std::string_view tok[5];
+    std::size_t count_tokens = 0;
+    for (std::size_t i = 0; i < line.size() && count_tokens < 5;) {
+      while (i < line.size() && space(line[i])) ++i;
+      std::size_t j = i;
+      while (j < line.size() && !space(line[j])) ++j;
+      if (j > i) tok[count_tokens++] = line.substr(i, j - i);
+      i = j;
+    }
+    const std::string_view kind = tok[0], a = tok[1], b = tok[2], c = tok[3];
+    if (count_tokens == 5) fail("unexpected '" + shown(tok[4]) + "' at the end");
     if (kind == "p") {
       if (header) fail("a second problem line");
       if (a != "sp") fail("expected the problem line 'p sp NODES ARCS'");
@@ -316,24 +379,32 @@ Graph_instance parse_dimacs(std::istream& gr, const std::string& name, std::stri
     } else if (kind == "a") {
       if (!header) fail("an arc before the problem line 'p sp NODES ARCS'");
       const std::size_t u = count(a, "a node number"), v = count(b, "a node number");
-      if (u < 1 || u > n) fail("node " + a + " out of range 1.." + std::to_string(n));
-      if (v < 1 || v > n) fail("node " + b + " out of range 1.." + std::to_string(n));
+      if (u < 1 || u > n) fail("node " + shown(a) + " out of range 1.." + std::to_string(n));
+      if (v < 1 || v > n) fail("node " + shown(b) + " out of range 1.." + std::to_string(n));
+      std::int64_t whole = 0;
+      if (!c.empty() && c.size() <= 18 && c.find_first_not_of("0123456789") == std::string_view::npos &&
+          std::from_chars(c.data(), c.data() + c.size(), whole).ec == std::errc()) {
+        // the common case, a decimal integer: no rational built
+        if (whole <= 0) fail("arc length must be positive, got " + shown(c));
+        if (g.edges.size() == m) fail("more arcs than the " + std::to_string(m) + " of the problem line");
+        g.edges.push_back(u - 1, v - 1, whole);
+        continue;
+      }
       Rational w;
       std::string why;
-      if (!parse_rational(c, w, why, limits.numbers)) fail("arc length: " + why);
-      if (w <= 0) fail("arc length must be positive, got " + internal::escape_invalid_utf8(c.substr(0, 40)));
+      if (!parse_rational(std::string(c), w, why, limits.numbers)) fail("arc length: " + why);
+      if (w <= 0) fail("arc length must be positive, got " + shown(c));
       if (g.edges.size() == m) fail("more arcs than the " + std::to_string(m) + " of the problem line");
       g.edges.push_back({u - 1, v - 1, std::move(w)});
     } else {
-      fail("expected a line 'c ...', 'p sp N M' or 'a U V W', got '" +
-           internal::escape_invalid_utf8(line.substr(0, 40)) + "'");
+      fail("expected a line 'c ...', 'p sp N M' or 'a U V W', got '" + shown(line) + "'");
     }
   }
-  if (gr.bad()) throw Input_error("cannot read " + name);
   if (!header) throw Input_error(name + ": no problem line 'p sp NODES ARCS'");
   if (g.edges.size() != m)
     throw Input_error(name + ": " + std::to_string(g.edges.size()) + " arcs, the problem line says " +
                       std::to_string(m));
+  std::string().swap(text);
   g.node_ids.reserve(n);
   for (std::size_t i = 0; i < n; ++i) g.node_ids.push_back(std::to_string(i + 1));
   const Node_index nodes = read_agents_and_ends(g, agents_json, limits);
@@ -341,7 +412,7 @@ Graph_instance parse_dimacs(std::istream& gr, const std::string& name, std::stri
     g.coordinates.assign(n, std::nullopt);
     row = 0;
     const std::string co = name + " coordinates";
-    while (std::getline(*coordinates, line)) {
+    for (std::string line; std::getline(*coordinates, line);) {
       ++row;
       if (line.empty() || line[0] == 'c' || line[0] == 'p') continue;
       std::istringstream in(line);
@@ -349,11 +420,11 @@ Graph_instance parse_dimacs(std::istream& gr, const std::string& name, std::stri
       double x = 0, y = 0;
       if (!(in >> kind >> id >> x >> y) || kind != "v")
         throw Input_error(co + " line " + std::to_string(row) + ": expected 'v ID X Y'");
-      auto it = nodes.index.find(id);
-      if (it == nodes.index.end())
+      const std::optional<std::size_t> i = nodes.find(id);
+      if (!i)
         throw Input_error(co + " line " + std::to_string(row) + ": unknown node '" +
                           internal::escape_invalid_utf8(id.substr(0, 40)) + "'");
-      g.coordinates[it->second] = std::make_pair(x, y);
+      g.coordinates[*i] = std::make_pair(x, y);
     }
   }
   return g;
@@ -409,7 +480,10 @@ std::string to_json(const Graph_instance& g, const Graph_delivery& d, int indent
   j["certified"] = true;
   j["reachable"] = d.reachable;
   j["schema_version"] = 1;
-  j["statistics"] = {{"nodes_settled", d.settled}};
+  j["statistics"] = {{"nodes_settled", d.settled},
+                     {"agent_labels", d.agent_labels},
+                     {"package_states", d.package_states},
+                     {"exact_comparisons", d.exact_comparisons}};
   const auto agent = [&](std::size_t i) { return g.agents[i].id; };
   if (!d.reachable) return j.dump(indent);
   j["delivery_time"] = exact_time(d.time);
