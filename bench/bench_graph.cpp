@@ -63,12 +63,11 @@ void BM_GraphRoad(benchmark::State& state) {
 
 }  // namespace
 
-// Growth in n at k = 10 and 100, and in k at n = 10^5.
+// Growth in n (10^4 .. 10^6 nodes) at k = 10 and 100, and in k (1 .. 10^4)
+// at n = 10^5 (bench/plot_graph_growth.py draws both).
 BENCHMARK(BM_GraphRoad)
-    ->ArgsProduct({{100, 316, 1000}, {10, 100}})
-    ->Args({316, 1})
-    ->Args({316, 1000})
-    ->Args({316, 10000})
+    ->ArgsProduct({{100, 173, 316, 548, 1000}, {10, 100}})
+    ->ArgsProduct({{316}, {1, 1000, 10000}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 BENCHMARK_MAIN();

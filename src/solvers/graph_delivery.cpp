@@ -400,12 +400,18 @@ Graph_delivery Engine::run(std::size_t s, std::size_t y) {
     labels.drain([&](const Label& l) { fronts[--at[l.node]] = l; });
   }
 
-  // The first label of u's front of an agent faster than c.
+  // The first label of u's front of an agent faster than c (speeds do not
+  // decrease along a front: a short scan, then a binary search).
   const auto faster_than = [this](std::uint32_t c, std::uint32_t u, const Big_vector<std::size_t>& front,
                                   const Big_vector<Label>& fronts) {
     std::size_t i = front[u];
-    while (i < front[u + 1] && rank_[fronts[i].agent] <= rank_[c]) ++i;
-    return i;
+    const std::size_t end = front[u + 1];
+    for (int step = 0; step < 4; ++step, ++i)
+      if (i == end || rank_[fronts[i].agent] > rank_[c]) return i;
+    return static_cast<std::size_t>(
+        std::partition_point(fronts.begin() + static_cast<std::ptrdiff_t>(i), fronts.begin() + static_cast<std::ptrdiff_t>(end),
+                             [&](const Label& l) { return rank_[l.agent] <= rank_[c]; }) -
+        fronts.begin());
   };
 
   // 2. The package search over states (u, c) in time order. By the
