@@ -271,6 +271,53 @@ TEST(Obstacles, RandomIntervalsHoldAndSchedulesReplay) {
   EXPECT_GE(checked, 5);
 }
 
+// Fleets beyond the pairs' limit among boxes: the relay from fast delivery
+// on the visibility graph of all obstacles is a candidate; whatever wins,
+// the schedule replays (legs avoid the boxes, times allow the moves) and
+// the interval holds the obstacle-free optimum's bound. The sample must
+// contain instances where the graph's relay gave the upper end.
+TEST(Obstacles, VisibilityGraphRelayReplays) {
+  std::mt19937 gen(20261223);
+  std::uniform_int_distribution<int> x(-10, 10), y(-8, 8), v(1, 8), w(1, 4), h(2, 6);
+  int checked = 0, graph_best = 0;
+  for (int trial = 0; trial < 40 && checked < 12; ++trial) {
+    Instance in;
+    in.source = {-10, y(gen) / 2};
+    in.destination = {10, y(gen) / 2};
+    for (int i = 0; i < 3; ++i) {
+      const int x0 = x(gen) / 2, y0 = y(gen) / 2;
+      in.obstacles.push_back({"b" + std::to_string(i), "building", box(x0, y0, x0 + w(gen), y0 + h(gen))});
+    }
+    for (int i = 0, k = 9 + static_cast<int>(gen() % 8); i < k; ++i)
+      in.robots.push_back({"r" + std::to_string(i), {x(gen), y(gen)}, v(gen)});
+    bool clear = true;
+    for (const Obstacle& o : in.obstacles) {
+      clear = clear && !in_open_box(o.polygon, in.source) && !in_open_box(o.polygon, in.destination);
+      for (const Robot& rb : in.robots) clear = clear && !in_open_box(o.polygon, rb.position);
+    }
+    if (!clear) continue;
+    ++checked;
+    SCOPED_TRACE(to_json(in));
+    const Result r = solve(in, Method::automatic, Solve_options{});
+    ASSERT_LE(r.delivery_time.lower, r.delivery_time.upper);
+    for (const auto& [key, value] : r.statistics)
+      if (key == "visibility_graph_relay_best") graph_best += static_cast<int>(value);
+    for (const Trajectory& t : r.trajectories) {
+      const Robot& rb = *std::find_if(in.robots.begin(), in.robots.end(), [&](const Robot& q) { return q.id == t.robot; });
+      EXPECT_EQ(t.waypoints.front().point, rb.position);
+      for (std::size_t i = 0; i + 1 < t.waypoints.size(); ++i) {
+        const Point_2 &p = t.waypoints[i].point, &q = t.waypoints[i + 1].point;
+        for (const Obstacle& o : in.obstacles) EXPECT_FALSE(segment_enters_box(p, q, o.polygon)) << t.robot << " leg " << i;
+        const double move = std::sqrt(squared_distance(p, q).get_d()) / rb.speed.get_d();
+        EXPECT_GE(t.waypoints[i + 1].time.upper.get_d() - t.waypoints[i].time.lower.get_d(), move * (1 - 1e-12));
+      }
+    }
+    EXPECT_EQ(r.trajectories.back().waypoints.back().point, in.destination);
+  }
+  EXPECT_GE(checked, 8);
+  EXPECT_GE(graph_best, 1);
+}
+
 // Among obstacles the relay-chain lemma fails: two walls, each passed by one
 // of two equally slow robots, and a fast robot that passes neither. By hand:
 // a walks 10 to b (at t = 10), b walks the other 10: T = 20; the fast one

@@ -50,6 +50,10 @@ class Geodesic_map {
   /// Whether the obstacles are empty.
   bool empty() const { return obstacles_.empty(); }
 
+  /// Whether the closed segment ab avoids the interior of the obstacles'
+  /// union. Exact.
+  bool visible(const Point_2& a, const Point_2& b) const;
+
   /// The geodesic distance in double precision (infinity when there is no
   /// path): a heuristic's objective, never a certified value.
   double approximate(double ax, double ay, double bx, double by) const;
@@ -57,7 +61,6 @@ class Geodesic_map {
  private:
   bool visible_double(double ax, double ay, double bx, double by) const;
   std::vector<std::vector<double>> vertex_distance_;  // all pairs over the graph, double
-  bool visible(const Point_2& a, const Point_2& b) const;
   std::vector<std::vector<Point_2>> obstacles_;
   std::vector<Point_2> vertices_;
   // Adjacency of the visibility graph: (neighbour, lower, upper length).

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 #include <ponyx/error.hpp>
+#include <ponyx/graph_delivery.hpp>
 #include <ponyx/n_robot.hpp>
 #include <ponyx/obstacles.hpp>
 
@@ -46,6 +47,13 @@ class Worlds {
     const Robot& r = in_.robots[i];
     for (std::size_t o = 0; o < in_.obstacles.size(); ++o)
       if (!passes(r, in_.obstacles[o].kind)) blocking.push_back(o);
+    return map_of(blocking);
+  }
+  // The map of every obstacle: its paths avoid all of them, so every robot
+  // may take them.
+  const Geodesic_map& all() {
+    std::vector<std::size_t> blocking(in_.obstacles.size());
+    for (std::size_t o = 0; o < blocking.size(); ++o) blocking[o] = o;
     return map_of(blocking);
   }
   // The map of the obstacles no robot passes.
@@ -152,6 +160,55 @@ std::vector<Point_2> improved(const Instance& in, Worlds& worlds, const std::vec
   return out;
 }
 
+// A relay proposed by fast delivery on a graph (docs/math.md §4.5, "A relay
+// on the visibility graph"): nodes S, D, the robots' starts and every
+// obstacle vertex; an edge wherever the segment avoids every obstacle (so
+// every robot may take it), its length rounded up to a multiple of a unit
+// |SD| 2^-30 (robots on it are then no later than the graph says). The
+// graph's optimum, handovers inside edges included, gives a chain and its
+// handover points; along_geodesics times them exactly. Nullopt when the
+// graph is too large or has no delivery.
+std::optional<std::pair<std::vector<std::size_t>, std::vector<Point_2>>> relay_on_visibility_graph(
+    const Instance& in, Worlds& worlds) {
+  std::vector<Point_2> nodes{in.source, in.destination};
+  for (const Robot& r : in.robots) nodes.push_back(r.position);
+  for (const Obstacle& o : in.obstacles) nodes.insert(nodes.end(), o.polygon.begin(), o.polygon.end());
+  if (nodes.size() > 300) return std::nullopt;  // O(nodes^2 E) exact segment tests
+  const Geodesic_map& everything = worlds.all();
+  const Interval sd = sqrt_nonneg(Interval(squared_distance(in.source, in.destination), kPrec));
+  const Rational unit = sd.upper() / Rational(Integer(1) << 30);
+  const Rational most = Rational(Integer(1) << 50);  // lengths in units stay far below 2^62 in all
+  Graph_edges edges;
+  std::vector<Rational> lengths;  // in units, exact integers
+  for (std::size_t a = 0; a < nodes.size(); ++a)
+    for (std::size_t b = a + 1; b < nodes.size(); ++b) {
+      if (nodes[a] == nodes[b] || !everything.visible(nodes[a], nodes[b])) continue;
+      const Rational up = sqrt_nonneg(Interval(squared_distance(nodes[a], nodes[b]), kPrec)).upper() / unit;
+      if (up > most) return std::nullopt;
+      Integer m = up.get_num() / up.get_den() + 1;  // > up: strictly above the length
+      edges.push_back(a, b, m.get_si());
+    }
+  std::vector<Graph_agent> agents;
+  for (std::size_t i = 0; i < in.robots.size(); ++i)
+    agents.push_back({in.robots[i].id, 2 + i, in.robots[i].speed / unit});
+  const Graph_delivery d = fast_delivery(nodes.size(), edges, agents, 0, 1);
+  if (!d.reachable || d.chain.empty()) return std::nullopt;
+  std::vector<Point_2> points;
+  for (const Graph_handover& h : d.handovers) {
+    const Point_2 &p = nodes[h.u], &q = nodes[h.v];
+    if (h.offset == 0) {
+      points.push_back(p);
+      continue;
+    }
+    Rational length = 0;  // of the edge u-v in units (one edge a pair of nodes)
+    for (const Graph_leg& leg : d.legs)
+      if (leg.u == h.u && leg.v == h.v) length = leg.length;
+    const Rational f = h.offset / length;
+    points.push_back({p.x + f * (q.x - p.x), p.y + f * (q.y - p.y)});
+  }
+  return std::make_pair(d.chain, points);
+}
+
 }  // namespace
 
 Result solve_with_obstacles(const Instance& in, const Solve_options& so) {
@@ -220,6 +277,7 @@ Result solve_with_obstacles(const Instance& in, const Solve_options& so) {
     if (s && (!best || s->h.back().upper() < best->h.back().upper())) best = std::move(s);
   };
   std::size_t tried = 0;
+  bool graph_relay_best = false;  // the visibility graph's relay gave the best schedule
   // Solos in the order of their obstacle-free time (a lower bound of their
   // time among obstacles): once that reaches the best, no later one is faster.
   {
@@ -269,6 +327,19 @@ Result solve_with_obstacles(const Instance& in, const Solve_options& so) {
           try_chain({a, b}, {Point_2{(in.source.x + in.destination.x) / 2, (in.source.y + in.destination.y) / 2}});
         }
       }
+  // A relay from fast delivery on the visibility graph of every obstacle.
+  if (in.robots.size() > 1)
+    if (const auto relay = relay_on_visibility_graph(in, worlds)) {
+      const std::optional<Rational> before = best ? std::optional<Rational>(best->h.back().upper()) : std::nullopt;
+      if (relay->first.size() == 1) {
+        internal::check_stop(so);
+        consider(along_geodesics(in, worlds, relay->first, {}));
+        ++tried;
+      } else {
+        try_chain(relay->first, relay->second);
+      }
+      graph_relay_best = best && (!before || best->h.back().upper() < *before);
+    }
   if (!best) throw Input_error("obstacles: no robot can bring the message from the source to the destination");
   // One robot: its lone geodesic delivery is the optimum, so its own lower
   // bound (the geodesics' lower ends) applies.
@@ -322,7 +393,9 @@ Result solve_with_obstacles(const Instance& in, const Solve_options& so) {
     }
     r.trajectories.push_back(t);
   }
-  r.statistics = {{"obstacles", in.obstacles.size()}, {"schedules_tried", tried}};
+  r.statistics = {{"obstacles", in.obstacles.size()},
+                  {"schedules_tried", tried},
+                  {"visibility_graph_relay_best", graph_relay_best ? 1 : 0}};
   return r;
 }
 
