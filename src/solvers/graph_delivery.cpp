@@ -2,12 +2,13 @@
 // Fast delivery on a graph (include/ponyx/graph_delivery.hpp; docs/math.md
 // §4.3, "The engine"). Lengths are scaled to 64-bit integers over their
 // common denominator D, so a time is P + L·w_c: an exact anchor P, an
-// integer length L and the carrier's exact weight w_c = 1/(v_c D). Three
-// searches in time order, each stopped at the first certified upper bound
-// T_ub (a lone agent: to s, then to y):
-//   0. one Dijkstra from s (integers) gives T_ub;
-//   1. the agents' Pareto fronts: one multi-agent Dijkstra keeping at node u
-//      only labels (u, j) no agent reached earlier at least as fast;
+// integer length L and the carrier's exact weight w_c = 1/(v_c D).
+//   0. Dijkstras from s and to y (integers): a first upper bound T_ub (a
+//      lone agent: to s, then to y), and the distance to y, by which what
+//      cannot deliver by T_ub is dropped;
+//   1. the agents' Pareto fronts: one integer Dijkstra per agent, fastest
+//      first, keeping (u, j) only when j reaches u before every agent kept
+//      there so far;
 //   2. the package search over states (node, carrier) among the fronts.
 // Comparisons of times are filtered: doubles with a proved relative error
 // bound decide unless two times are within it, then rationals decide.
@@ -47,6 +48,12 @@ __extension__ typedef __int128 Int128;  // GCC and Clang
 constexpr double unit = 0x1p-53;         // unit roundoff of double
 constexpr double tiny = 0x1p-800;        // below it, comparisons go exact
 constexpr double filter_range = 0x1p900;  // weights and releases inside [1/range, range]
+
+// An error bound stored in a float, rounded up.
+float bound_up(double e) {
+  const float f = static_cast<float>(e);
+  return static_cast<double>(f) >= e ? f : std::nextafter(f, std::numeric_limits<float>::infinity());
+}
 
 // Compressed adjacency: the arcs of u are [first[u], first[u + 1]).
 struct Arc {
@@ -212,7 +219,7 @@ class Engine {
     exact_.push_back(q);
     Anchor a;
     a.approx = q.get_d();
-    a.err = static_cast<float>(2 * unit);
+    a.err = bound_up(2 * unit);
     a.value = static_cast<std::uint32_t>(exact_.size() - 1);
     anchors_.push_back(a);
     return static_cast<std::uint32_t>(anchors_.size() - 1);
@@ -222,7 +229,7 @@ class Engine {
   // L and the product each round once, the sum once (all terms >= 0).
   Time time(std::uint32_t anchor, std::uint32_t carrier, std::int64_t L) const {
     const Anchor& a = anchors_[anchor];
-    return {a.approx + static_cast<double>(L) * weight_approx_[carrier], static_cast<float>(a.err + 6 * unit), anchor,
+    return {a.approx + static_cast<double>(L) * weight_approx_[carrier], bound_up(a.err + 6 * unit), anchor,
             carrier, L};
   }
 
