@@ -688,6 +688,14 @@ TEST(Cli, GraphCommand) {
   const nlohmann::json d = nlohmann::json::parse(r.out);
   EXPECT_EQ(d["delivery_time"]["lower"], "1");
   EXPECT_EQ(d["handovers"][0]["edge"]["offset"], "0.5");
+  // the same graph from standard input, with agent sets a line
+  std::ofstream(tmp("sets.jsonl"))
+      << R"({"source": 1, "target": 3, "agents": [{"id": "slow", "start": 1, "speed": 1}, {"id": "fast", "start": 3, "speed": 3}]})"
+      << "\n" << R"({"source": 1, "target": 2, "agents": [{"id": "slow", "start": 1, "speed": 1}]})" << "\n";
+  r = run("graph --format dimacs --agents " + tmp("sets.jsonl") + " -", slurp(tmp("p.gr")));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find(R"({"line":1,)"), std::string::npos);
+  EXPECT_NE(r.out.find(R"({"line":2,)"), std::string::npos);
   // errors
   EXPECT_EQ(run("graph " + tmp("p.gr")).err, "ponyx: error: --agents: required with a DIMACS, DOT or GraphML graph\n");
   std::ofstream(tmp("bad.gr")) << "p sp 3 2\na 1 2 1\na 2 9 1\n";

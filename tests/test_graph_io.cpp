@@ -250,6 +250,17 @@ TEST(GraphIo, DotGraphsGiveTheSameTimes) {
   // braces inside strings and comments do not count
   EXPECT_EQ(message("graph { /* {{{{ */ a -- b [length=1, label=\"" + std::string(100, '{') + "\"] // {{\n }", ab),
             "no error");
+  // An unquoted 1e3 is two DOT tokens (1, then an attribute e3): the reader
+  // took length 1 without a word. Refused; quoted, it is exact.
+  EXPECT_EQ(message("graph {\n a -- b [length=1e3] }", ab),
+            "x.dot line 2: badly delimited number '1e3' (DOT would read it as two tokens; quote it, e.g. "
+            "length=\"1e3\")");
+  EXPECT_EQ(message("graph { a -- b [length=1.5.5] }", ab).rfind("x.dot line 1: badly delimited number '1.5.5'", 0),
+            0u);
+  EXPECT_EQ(message("graph { a -- b [length=0x10] }", ab).rfind("x.dot line 1: badly delimited number '0x10'", 0), 0u);
+  EXPECT_EQ(message("graph { a -- b [length=\"1e3\", pos=\"1.5,-2\"] a1 -- b [length=-2.5] }", ab)
+                .find("badly delimited"),
+            std::string::npos);
 }
 
 // The same random graphs written as GraphML here (lengths and coordinates
@@ -373,6 +384,25 @@ std::string dimacs_message(const std::string& gr, const std::string& agents) {
     return e.what();
   }
   return "no error";
+}
+
+// Pictures of degenerate drawings: nodes all at one point are drawn around
+// it (no NaN coordinates); a node without coordinates is refused by name.
+TEST(GraphIo, SvgOfOnePointAndOfMissingCoordinates) {
+  const std::string agents = R"("agents": [{"start": "a", "speed": 1}], "source": "a", "target": "b")";
+  const Graph_instance one = parse_graph_json(
+      R"({"nodes": [{"id": "a", "x": 3, "y": 3}, {"id": "b", "x": 3, "y": 3}], "edges": [["a", "b", 1]], )" + agents + "}");
+  const std::string svg = render_graph_svg(one, fast_delivery(2, one.edges, one.agents, one.source, one.target));
+  EXPECT_EQ(svg.find("nan"), std::string::npos);
+  EXPECT_NE(svg.find("<circle"), std::string::npos);
+  const Graph_instance partial = parse_graph_json(
+      R"({"nodes": [{"id": "a", "x": 0, "y": 0}, "b"], "edges": [["a", "b", 1]], )" + agents + "}");
+  try {
+    render_graph_svg(partial, fast_delivery(2, partial.edges, partial.agents, partial.source, partial.target));
+    ADD_FAILURE() << "drawn";
+  } catch (const Input_error& e) {
+    EXPECT_EQ(std::string(e.what()), "--svg: node 'b' has no coordinates");
+  }
 }
 
 TEST(GraphIo, MalformedFilesAreNamed) {

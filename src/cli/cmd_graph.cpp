@@ -56,12 +56,18 @@ Command add_graph(CLI::App& app) {
                                   "--agents FILE.jsonl gives it many agent sets)");
               g = parse_graph_json(read_input(f->file), !lines);
             } else if (lines) {
-              std::ifstream file(f->file, std::ios::binary);
-              if (!file) throw Input_error("FILE: cannot open '" + f->file + "'");
+              std::ifstream file;
+              if (f->file == "-") {
+                require_readable_stdin();
+              } else {
+                file.open(f->file, std::ios::binary);
+                if (!file) throw Input_error("FILE: cannot open '" + f->file + "'");
+              }
+              std::istream& in = f->file == "-" ? std::cin : file;
               // the graph alone (empty agents text): its agents come from the lines
-              g = format == "dot"       ? parse_dot(file, f->file, "")
-                  : format == "graphml" ? parse_graphml(file, f->file, "")
-                                        : parse_dimacs(file, f->file, "");
+              g = format == "dot"       ? parse_dot(in, f->file, "")
+                  : format == "graphml" ? parse_graphml(in, f->file, "")
+                                        : parse_dimacs(in, f->file, "");
             } else {
               if (f->agents.empty()) throw Input_error("--agents: required with a DIMACS, DOT or GraphML graph");
               if (f->file == "-") require_readable_stdin();

@@ -15,6 +15,8 @@
 #include <boost/property_tree/ptree.hpp>
 #include <boost/property_tree/xml_parser.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <istream>
 #include <map>
 #include <sstream>
@@ -174,6 +176,11 @@ void check_xml_nesting(const std::string& t, const std::string& name) {
   if (!open.empty()) throw Input_error(name + ": <" + internal::escape_invalid_utf8(open.back()) + "> is not closed");
 }
 
+// A character that continues a DOT identifier or numeral.
+bool id_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || static_cast<unsigned char>(c) >= 0x80;
+}
+
 void check_dot_nesting(const std::string& t, const std::string& name) {
   int braces = 0, angles = 0;
   for (std::size_t i = 0; i < t.size(); ++i) {
@@ -197,6 +204,23 @@ void check_dot_nesting(const std::string& t, const std::string& name) {
       --braces;
     } else if (c == '<') {
       angles = 1;
+    } else if ((std::isdigit(static_cast<unsigned char>(c)) || c == '.') && !(i > 0 && id_char(t[i - 1]))) {
+      // A DOT numeral, -?(.[0-9]+ | [0-9]+(.[0-9]*)?): a letter, digit or
+      // dot right after it makes the reader split it into two tokens
+      // silently (length=1e3 would be length=1, then an attribute e3).
+      std::size_t j = i;
+      while (j < t.size() && std::isdigit(static_cast<unsigned char>(t[j]))) ++j;
+      if (j < t.size() && t[j] == '.')
+        for (++j; j < t.size() && std::isdigit(static_cast<unsigned char>(t[j]));) ++j;
+      if (j < t.size() && id_char(t[j])) {
+        std::size_t end = j;
+        while (end < t.size() && id_char(t[end])) ++end;
+        const auto line = 1 + std::count(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(i), '\n');
+        throw Input_error(name + " line " + std::to_string(line) + ": badly delimited number '" +
+                          internal::escape_invalid_utf8(t.substr(i, std::min<std::size_t>(end - i, 40))) +
+                          "' (DOT would read it as two tokens; quote it, e.g. length=\"1e3\")");
+      }
+      i = j - 1;
     }
   }
 }

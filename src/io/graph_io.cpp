@@ -524,8 +524,17 @@ std::string render_graph_svg(const Graph_instance& g, const Graph_delivery& d) {
       miny = std::min(miny, c->second), maxy = std::max(maxy, c->second);
     }
   if (minx > maxx) throw Input_error("--svg: the nodes have no coordinates to draw");
+  for (std::size_t u = 0; u < n; ++u)
+    if (!g.coordinates[u])
+      throw Input_error("--svg: node '" + internal::escape_invalid_utf8(g.node_ids[u]) + "' has no coordinates");
+  if (!std::isfinite(maxx - minx) || !std::isfinite(maxy - miny))
+    throw Input_error("--svg: coordinates too far apart to draw (beyond the range of doubles)");
   const double W = 720, H = 560, margin = 40, legend = 140;
-  const double span = std::max({maxx - minx, maxy - miny, 1e-300});
+  double span = std::max(maxx - minx, maxy - miny);
+  if (span < 1e-290) {  // all at one point (or closer than doubles can scale): drawn around it
+    span = 1;
+    minx -= 0.5, maxx += 0.5, miny -= 0.5, maxy += 0.5;
+  }
   const double scale = std::min((W - 2 * margin - legend) / std::max(maxx - minx, span * 1e-9),
                                 (H - 2 * margin - 30) / std::max(maxy - miny, span * 1e-9));
   // centred in the drawing area (left of the legend, above the caption)
