@@ -11,7 +11,7 @@ of its first leg from its start by the leg's departure (release + distance
 previous one ended; the package never leaves before it is there; the
 delivery time is the last arrival. Prints "replay: ok" or the first
 violation (exit 1). For files too big for the test suite (10^6 nodes take
-about a minute here).
+about 80 s and 2 GB of memory here).
 """
 import heapq
 import json
