@@ -381,21 +381,19 @@ Graph_instance parse_dimacs(std::istream& gr, const std::string& name, std::stri
       const std::size_t u = count(a, "a node number"), v = count(b, "a node number");
       if (u < 1 || u > n) fail("node " + shown(a) + " out of range 1.." + std::to_string(n));
       if (v < 1 || v > n) fail("node " + shown(b) + " out of range 1.." + std::to_string(n));
+      // The common case, a decimal integer, builds no rational.
       std::int64_t whole = 0;
-      if (!c.empty() && c.size() <= 18 && c.find_first_not_of("0123456789") == std::string_view::npos &&
-          std::from_chars(c.data(), c.data() + c.size(), whole).ec == std::errc()) {
-        // the common case, a decimal integer: no rational built
-        if (whole <= 0) fail("arc length must be positive, got " + shown(c));
-        if (g.edges.size() == m) fail("more arcs than the " + std::to_string(m) + " of the problem line");
-        g.edges.push_back(u - 1, v - 1, whole);
-        continue;
-      }
+      const bool integer = !c.empty() && c.size() <= 18 && c.find_first_not_of("0123456789") == std::string_view::npos &&
+                           std::from_chars(c.data(), c.data() + c.size(), whole).ec == std::errc();
       Rational w;
       std::string why;
-      if (!parse_rational(std::string(c), w, why, limits.numbers)) fail("arc length: " + why);
-      if (w <= 0) fail("arc length must be positive, got " + shown(c));
+      if (!integer && !parse_rational(std::string(c), w, why, limits.numbers)) fail("arc length: " + why);
+      if (integer ? whole <= 0 : w <= 0) fail("arc length must be positive, got " + shown(c));
       if (g.edges.size() == m) fail("more arcs than the " + std::to_string(m) + " of the problem line");
-      g.edges.push_back({u - 1, v - 1, std::move(w)});
+      if (integer)
+        g.edges.push_back(u - 1, v - 1, whole);
+      else
+        g.edges.push_back({u - 1, v - 1, std::move(w)});
     } else {
       fail("expected a line 'c ...', 'p sp N M' or 'a U V W', got '" + shown(line) + "'");
     }

@@ -126,11 +126,7 @@ struct Anchor {
   std::int64_t L = 0;
 };
 
-// A head-on takeover inside an edge (scaled offset from the edge's tail).
-struct Takeover {
-  std::uint32_t agent;
-  Rational time, offset;
-};
+using internal::Graph_takeover;
 
 class Engine {
  public:
@@ -264,13 +260,17 @@ class Engine {
         return (a > b) - (a < b);
       }
     }
-    const double big = std::max(x.approx, y.approx);
-    if (filtered_ && big > tiny) {
-      const double tol = (static_cast<double>(x.err) + static_cast<double>(y.err)) * big * (1 + 8 * unit);
-      if (y.approx - x.approx > tol) return -1;
-      if (x.approx - y.approx > tol) return 1;
-    }
-    return compare_exactly(x, y);
+    const int order = filter(x.approx, x.err, y.approx, y.err);
+    return order != 0 ? order : compare_exactly(x, y);
+  }
+
+  // -1 or 1 when the approximations (relative errors ex, ey) prove the
+  // order, 0 when they cannot.
+  PONYX_INLINE int filter(double x, float ex, double y, float ey) const {
+    const double big = std::max(x, y);
+    if (!filtered_ || !(big > tiny)) return 0;
+    const double tol = (static_cast<double>(ex) + static_cast<double>(ey)) * big * (1 + 8 * unit);
+    return y - x > tol ? -1 : x - y > tol ? 1 : 0;
   }
 
   PONYX_NOINLINE int compare_exactly(const Time& x, const Time& y) {
@@ -431,7 +431,8 @@ Graph_delivery Engine::run(std::size_t s, std::size_t y) {
     std::uint32_t node, prev, edge, takeover;
   };
   internal::Chunked<State> settled;
-  std::vector<std::vector<Takeover>> takeovers;
+  std::vector<std::vector<Graph_takeover>> takeovers;  // offsets unscaled
+  const Rational scale_back = weight_[0] * agents_[0].speed;  // 1 / D
   struct Node {
     std::int64_t to_y;
     std::int64_t last_L = 0;  // the state last offered at u, (anchor, carrier, L)
@@ -452,13 +453,8 @@ Graph_delivery Engine::run(std::size_t s, std::size_t y) {
   std::vector<State> pool;
   std::vector<std::uint32_t> free_slots;
   auto later = [&](const Key& p, const Key& q) {
-    const double big = std::max(p.approx, q.approx);
-    if (filtered_ && big > tiny) {
-      const double tol = (static_cast<double>(p.err) + static_cast<double>(q.err)) * big * (1 + 8 * unit);
-      if (q.approx - p.approx > tol) return false;
-      if (p.approx - q.approx > tol) return true;
-    }
-    return compare(pool[p.slot].t, pool[q.slot].t) > 0;
+    const int order = filter(p.approx, p.err, q.approx, q.err);
+    return order != 0 ? order > 0 : compare(pool[p.slot].t, pool[q.slot].t) > 0;
   };
   std::vector<Key> open;
   // Offers a state unless it is dominated: by a carrier at least as fast
@@ -542,7 +538,7 @@ Graph_delivery Engine::run(std::size_t s, std::size_t y) {
       }
       // The package moves from u (offset 0) towards w (offset l): at `pos`
       // at time `now`, carried at speed 1/w_carrier (scaled lengths).
-      std::vector<Takeover> via;
+      std::vector<Graph_takeover> via;
       Rational pos = 0, now = exact(st.t), len(l);
       std::uint32_t carrier = c;
       for (;;) {
@@ -566,7 +562,7 @@ Graph_delivery Engine::run(std::size_t s, std::size_t y) {
         pos += (pick_time - now) * speed;
         now = pick_time;
         carrier = fronts[*pick].agent;
-        via.push_back({carrier, now, pos});
+        via.push_back({carrier, now, pos * scale_back});
       }
       if (rank_[carrier] <= at[w].best) continue;
       const std::uint32_t at_w = value_anchor(now + (len - pos) * weight_[carrier]);
@@ -580,39 +576,18 @@ Graph_delivery Engine::run(std::size_t s, std::size_t y) {
   r.reachable = true;
   r.time = exact(settled[*goal].t);
   // The route, from y back to s: one leg per carrier and edge piece.
-  const Rational scale_back = weight_[0] * agents_[0].speed;  // 1 / D
   std::vector<std::vector<Graph_leg>> per_edge;
   for (std::uint32_t id = *goal; id != none; id = settled[id].prev) {
     const State& st = settled[id];
     if (st.edge == none) continue;  // a handover at a node
     const State& from = settled[st.prev];
-    const Rational length = edges_.length(st.edge);
-    const std::size_t tail = from.node, head = st.node;
     std::vector<Graph_leg> legs;
-    std::size_t carrier = from.t.carrier;
-    Rational from_offset = 0, depart = exact(from.t);
-    if (st.takeover != none)
-      for (const Takeover& tk : takeovers[st.takeover]) {
-        const Rational offset = tk.offset * scale_back;
-        // a takeover where the piece starts (at the tail, at once) leaves no leg
-        if (offset != from_offset)
-          legs.push_back({carrier, tail, head, length, from_offset, offset, depart,
-                          depart + (offset - from_offset) / agents_[carrier].speed});
-        carrier = tk.agent;
-        from_offset = offset;
-        depart = tk.time;
-      }
-    legs.push_back({carrier, tail, head, length, from_offset, length, depart,
-                    depart + (length - from_offset) / agents_[carrier].speed});
+    internal::append_edge_legs(legs, agents_, from.t.carrier, from.node, st.node, edges_.length(st.edge), exact(from.t),
+                               st.takeover == none ? std::vector<Graph_takeover>() : takeovers[st.takeover]);
     per_edge.push_back(std::move(legs));
   }
   for (auto it = per_edge.rbegin(); it != per_edge.rend(); ++it) r.legs.insert(r.legs.end(), it->begin(), it->end());
-  for (const Graph_leg& leg : r.legs) {
-    if (r.chain.empty() || r.chain.back() != leg.agent) {
-      if (!r.chain.empty()) r.handovers.push_back({r.chain.back(), leg.agent, leg.u, leg.v, leg.enter_offset, leg.depart});
-      r.chain.push_back(leg.agent);
-    }
-  }
+  internal::chain_from_legs(r);
   return r;
 }
 

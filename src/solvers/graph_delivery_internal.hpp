@@ -12,6 +12,23 @@
 PONYX_BEGIN_EXPORTS
 namespace ponyx::internal {
 
+/// A head-on takeover inside an edge: `agent` takes the package at `time`,
+/// at `offset` from the edge's tail.
+struct Graph_takeover {
+  std::size_t agent;
+  Rational time, offset;
+};
+
+/// The legs of the package along one edge (tail, head) of `length`: carried
+/// by `carrier` from the tail leaving at `depart`, then by each takeover's
+/// agent (a takeover at the piece's start leaves no leg), to the head.
+void append_edge_legs(std::vector<Graph_leg>& legs, const std::vector<Graph_agent>& agents, std::size_t carrier,
+                      std::size_t tail, std::size_t head, const Rational& length, Rational depart,
+                      const std::vector<Graph_takeover>& takeovers);
+
+/// The delivery's chain and handovers, read off its legs.
+void chain_from_legs(Graph_delivery& delivery);
+
 /// Input_error on a node out of range, a length or speed <= 0, a release < 0.
 void check_graph_input(std::size_t nodes, const Graph_edges& edges, const std::vector<Graph_agent>& agents,
                        std::size_t s, std::size_t y);

@@ -27,10 +27,7 @@ namespace {
 using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
                                     boost::property<boost::edge_weight_t, Rational>>;
 
-struct Takeover {
-  std::size_t agent;
-  Rational time, offset;
-};
+using Takeover = internal::Graph_takeover;
 
 // How the package reached a node: along edge (from -> node), carried from
 // `from` by `carrier` leaving at `depart`, then taken over inside the edge.
@@ -41,6 +38,32 @@ struct Arrival {
 };
 
 }  // namespace
+
+void internal::append_edge_legs(std::vector<Graph_leg>& legs, const std::vector<Graph_agent>& agents,
+                                std::size_t carrier, std::size_t tail, std::size_t head, const Rational& length,
+                                Rational depart, const std::vector<Graph_takeover>& takeovers) {
+  Rational from_offset = 0;
+  for (const Graph_takeover& tk : takeovers) {
+    // a takeover where the piece starts (at the tail, at once) leaves no leg
+    if (tk.offset != from_offset)
+      legs.push_back({carrier, tail, head, length, from_offset, tk.offset, depart,
+                      depart + (tk.offset - from_offset) / agents[carrier].speed});
+    carrier = tk.agent;
+    from_offset = tk.offset;
+    depart = tk.time;
+  }
+  legs.push_back({carrier, tail, head, length, from_offset, length, depart,
+                  depart + (length - from_offset) / agents[carrier].speed});
+}
+
+void internal::chain_from_legs(Graph_delivery& r) {
+  for (const Graph_leg& leg : r.legs) {
+    if (r.chain.empty() || r.chain.back() != leg.agent) {
+      if (!r.chain.empty()) r.handovers.push_back({r.chain.back(), leg.agent, leg.u, leg.v, leg.enter_offset, leg.depart});
+      r.chain.push_back(leg.agent);
+    }
+  }
+}
 
 void internal::check_graph_input(std::size_t n, const Graph_edges& edges, const std::vector<Graph_agent>& agents,
                                  std::size_t s, std::size_t y) {
@@ -236,31 +259,13 @@ Graph_delivery internal::fast_delivery_reference(std::size_t n, const std::vecto
   for (std::uint32_t st = *goal; st != 0; st = states[st].prev) {
     if (!states[st].via) continue;
     const Arrival& h = vias[states[st].via - 1];
-    const std::size_t w = states[st].u;
     std::vector<Graph_leg> legs;
-    std::size_t carrier = h.carrier;
-    Rational from_offset = 0, depart = h.depart;
-    for (const Takeover& tk : h.takeovers) {
-      Rational arrive = depart + (tk.offset - from_offset) / agents[carrier].speed;
-      // a takeover where the piece starts (at u, at once) leaves no leg
-      if (tk.offset != from_offset) legs.push_back({carrier, h.from, w, h.length, from_offset, tk.offset, depart, arrive});
-      carrier = tk.agent;
-      from_offset = tk.offset;
-      depart = tk.time;
-    }
-    legs.push_back({carrier, h.from, w, h.length, from_offset, h.length, depart,
-                    depart + (h.length - from_offset) / agents[carrier].speed});
+    internal::append_edge_legs(legs, agents, h.carrier, h.from, states[st].u, h.length, h.depart, h.takeovers);
     per_edge.push_back(std::move(legs));
   }
   for (auto it = per_edge.rbegin(); it != per_edge.rend(); ++it)
     r.legs.insert(r.legs.end(), it->begin(), it->end());
-  for (const Graph_leg& leg : r.legs) {
-    if (r.chain.empty() || r.chain.back() != leg.agent) {
-      if (!r.chain.empty())
-        r.handovers.push_back({r.chain.back(), leg.agent, leg.u, leg.v, leg.enter_offset, leg.depart});
-      r.chain.push_back(leg.agent);
-    }
-  }
+  internal::chain_from_legs(r);
   if (r.chain.empty()) r.time = 0;  // s = y: the package is there at time 0
   return r;
 }

@@ -193,17 +193,13 @@ std::optional<std::pair<std::vector<std::size_t>, std::vector<Point_2>>> relay_o
     agents.push_back({in.robots[i].id, 2 + i, in.robots[i].speed / unit});
   const Graph_delivery d = fast_delivery(nodes.size(), edges, agents, 0, 1);
   if (!d.reachable || d.chain.empty()) return std::nullopt;
+  // A handover is where a leg of a new carrier begins.
   std::vector<Point_2> points;
-  for (const Graph_handover& h : d.handovers) {
-    const Point_2 &p = nodes[h.u], &q = nodes[h.v];
-    if (h.offset == 0) {
-      points.push_back(p);
-      continue;
-    }
-    Rational length = 0;  // of the edge u-v in units (one edge a pair of nodes)
-    for (const Graph_leg& leg : d.legs)
-      if (leg.u == h.u && leg.v == h.v) length = leg.length;
-    const Rational f = h.offset / length;
+  for (std::size_t i = 1; i < d.legs.size(); ++i) {
+    const Graph_leg& leg = d.legs[i];
+    if (leg.agent == d.legs[i - 1].agent) continue;
+    const Point_2 &p = nodes[leg.u], &q = nodes[leg.v];
+    const Rational f = leg.enter_offset / leg.length;
     points.push_back({p.x + f * (q.x - p.x), p.y + f * (q.y - p.y)});
   }
   return std::make_pair(d.chain, points);
