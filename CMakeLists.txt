@@ -94,6 +94,7 @@ add_library(ponyx
   src/solvers/two_robot_fast.cpp
   src/solvers/online.cpp
   src/solvers/n_robot.cpp
+  src/solvers/chain_filter.cpp
   src/solvers/geodesic.cpp
   src/solvers/obstacles.cpp
   src/solvers/graph_delivery.cpp

@@ -78,6 +78,7 @@ target_compile_definitions(test_svg PRIVATE PONYX_TEST_TMP="${CMAKE_CURRENT_BINA
 
 ponyx_test(test_n_robot validation test_n_robot.cpp)
 target_link_libraries(test_n_robot PRIVATE NLopt::nlopt)
+target_include_directories(test_n_robot PRIVATE ${PROJECT_SOURCE_DIR}/src)  # the chain filter
 
 ponyx_test(test_graph_delivery unit test_graph_delivery.cpp)
 target_include_directories(test_graph_delivery PRIVATE ${PROJECT_SOURCE_DIR}/src)  # the reference engine

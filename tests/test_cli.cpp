@@ -608,8 +608,8 @@ TEST(Cli, ExactAndGridMethods) {
   EXPECT_EQ(run("solve - --method exact --gap 0", kThree).status, 2);
   // --anytime: a budget or --timeout stop prints the certified interval
   // reached (status budget, exit 0); --progress shows it narrowing. The
-  // 12-robot relay family takes about a minute in full.
-  const std::string relay = data("paper/online/relay-family-n12.json");
+  // 32-robot relay family takes minutes in full.
+  const std::string relay = data("paper/online/relay-family-n32.json");
   for (const std::string stop : {"--max-nodes 5", "--timeout 1"}) {
     Cli_run any = run("solve " + relay + " --algebraic none --anytime --progress " + stop);
     ASSERT_EQ(any.status, 0) << stop << ": " << any.err;

@@ -14,6 +14,7 @@
 #include <ponyx/lab/validate.hpp>
 
 #include "fixtures.hpp"
+#include "solvers/chain_filter.hpp"
 
 #include <gtest/gtest.h>
 #include <nlopt.hpp>
@@ -383,6 +384,69 @@ TEST(NRobot, ChainSolverBoundsAndSchedule) {
   EXPECT_LT(relaxed.upper, b.lower);
   std::reverse(order.begin(), order.end());
   EXPECT_THROW(solve_chain(in, order), Input_error);
+}
+
+// The filter (docs/math.md §4.1: the banded barrier in double, certified in
+// double intervals) against the full chain solve (long-double polish,
+// rational certificate) and the independent minimisation: both intervals
+// are proofs, so they must overlap, and the filter's is ~1e-11 wide.
+TEST(NRobot, FilterBracketsTheFullSolveAndTheReference) {
+  std::mt19937_64 g(41);
+  int declined = 0, compared = 0, agreed = 0, referenced = 0, tight = 0;
+  for (int trial = 0; trial < 240; ++trial) {
+    Instance in = random_instance(g, 3 + static_cast<std::size_t>(trial % 6));
+    if (trial % 4 == 3)  // wide scales: lengths by 10^5, speeds by 10^-4, one robot 10^5 times faster
+      for (Robot& r : in.robots) {
+        r.position = {r.position.x * 100000, r.position.y * 100000};
+        r.speed = r.speed / 10000;
+      }
+    if (trial % 4 == 3) {
+      in.source = {in.source.x * 100000, in.source.y * 100000};
+      in.destination = {in.destination.x * 100000, in.destination.y * 100000};
+      in.robots.back().speed *= 100000;
+    }
+    std::vector<std::size_t> order(in.robots.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::shuffle(order.begin(), order.end(), g);
+    order.resize(2 + g() % (order.size() - 1));
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return in.robots[a].speed < in.robots[b].speed; });
+    order.erase(std::unique(order.begin(), order.end(),
+                            [&](std::size_t a, std::size_t b) { return in.robots[a].speed == in.robots[b].speed; }),
+                order.end());
+    if (order.size() < 2) continue;
+    Rational v_max = 0;
+    for (const Robot& r : in.robots) v_max = std::max(v_max, r.speed);
+    const Rational last_leg = trial % 3 == 0 && v_max > in.robots[order.back()].speed ? v_max : Rational(0);
+    const std::optional<Chain_bound> f = internal::filtered_chain(in, order, last_leg);
+    if (!f) {
+      ++declined;
+      continue;
+    }
+    ++compared;
+    const Chain_bound full = solve_chain(in, order, {last_leg});
+    EXPECT_LE(f->lower, full.upper) << trial;
+    EXPECT_LE(full.lower, f->upper) << trial;
+    tight += d(f->upper - f->lower) <= 1e-10 * d(f->upper);
+
+    if (last_leg == 0) {
+      // its points are a schedule of that time; the reference's schedule
+      // (a local search: on chains with robots that carry nothing it can
+      // stop short) is never below the lower bound, and mostly at the optimum
+      EXPECT_LE(schedule_time(in, order, f->points).lower, f->upper) << trial;
+      const double ref = minimise_chain(in, order);
+      EXPECT_LE(d(f->lower), ref * (1 + 1e-12)) << trial;
+      agreed += std::abs(ref - d(f->upper)) <= 1e-8 * ref;
+      ++referenced;
+    }
+  }
+  std::cerr << "filter: " << compared << " chains certified (" << tight << " to 1e-10), " << declined
+            << " left to the full solve; " << agreed << " of " << referenced << " at the reference's value\n";
+  // degenerate optima (robots that carry nothing, legs of length 0: about
+  // one random chain in five) get wider filter bounds
+  EXPECT_LE(declined, 2);
+  EXPECT_GE(tight, compared * 7 / 10);
+  EXPECT_GE(agreed, referenced * 8 / 10);
 }
 
 TEST(NRobot, AutoUsesExactForThreeOrMoreRobots) {

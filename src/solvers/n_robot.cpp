@@ -24,9 +24,11 @@
 #include <ponyx/n_robot.hpp>
 
 #include "core/choices.hpp"
+#include "core/double_interval.hpp"
 #include "core/interval.hpp"
 #include "core/polygon.hpp"
 #include "core/stop.hpp"
+#include "solvers/chain_filter.hpp"
 
 #include <Eigen/Dense>
 #include <mpfr.h>
@@ -837,6 +839,34 @@ Point_2 snapped(const internal::Region& r, const Point_2& p, const Rational& tol
   return p;
 }
 
+// The frame chain (S at the origin) in doubles, for the banded barrier.
+internal::Chain_frame chain_frame(const Chain_data& c) {
+  internal::Chain_frame f;
+  for (std::size_t j = 0; j < c.k(); ++j) {
+    f.qx.push_back(internal::to_double(c.q[j].x));
+    f.qy.push_back(internal::to_double(c.q[j].y));
+    f.w.push_back(internal::to_double(c.w[j]));
+    f.e.push_back(internal::to_double(c.e[j]));
+  }
+  f.Dx = internal::to_double(c.D.x);
+  f.Dy = internal::to_double(c.D.y);
+  return f;
+}
+
+// The banded barrier's central point as the dense barrier's solution (the
+// polish and the certificate take either).
+Barrier_solution solution_of(const internal::Chain_central_point& cp) {
+  Barrier_solution b;
+  b.mx.assign(cp.mx.begin(), cp.mx.end());
+  b.my.assign(cp.my.begin(), cp.my.end());
+  b.lambda.assign(cp.lambda.begin(), cp.lambda.end());
+  b.yx.assign(cp.yx.begin(), cp.yx.end());
+  b.yy.assign(cp.yy.begin(), cp.yy.end());
+  b.anchor.assign(cp.mx.size(), Anchor{});
+  b.value = cp.value;
+  return b;
+}
+
 Chain_bound solve_chain_data(const Chain_data& g, const std::vector<std::size_t>& chain) {
   const std::size_t k = g.k();
   const bool regions = !g.Sreg.empty() || !g.Dreg.empty();
@@ -884,7 +914,16 @@ Chain_bound solve_chain_data(const Chain_data& g, const std::vector<std::size_t>
   std::vector<char> s_use = initial_edges(local.Sreg), d_use = initial_edges(local.Dreg);
   std::optional<Chain_barrier> relaxed;
   Barrier_solution b;
-  for (int round = 0;; ++round) {
+  bool banded = false;
+  if (!regions) {  // the banded barrier in double, the dense one if it breaks down
+    relaxed.emplace(local, &s_use, &d_use);
+    const internal::Chain_central_point cp = internal::chain_central_point(chain_frame(local), 1e-11);
+    if (cp.ok) {
+      b = solution_of(cp);
+      banded = true;
+    }
+  }
+  for (int round = 0; !banded; ++round) {
     relaxed.emplace(local, &s_use, &d_use);
     b = relaxed->solve();
     const bool more = add_violated(local.Sreg, s_use, b.sx, b.sy) | add_violated(local.Dreg, d_use, b.dx, b.dy);
@@ -900,7 +939,8 @@ Chain_bound solve_chain_data(const Chain_data& g, const std::vector<std::size_t>
   std::vector<Point_2> best_points;
   Point_2 best_S = local.S, best_D = local.D;
   Rational lower, upper;
-  for (const Barrier_solution& c : candidates) {
+  for (std::size_t next = 0; next < candidates.size(); ++next) {
+    const Barrier_solution& c = candidates[next];
     // The schedule's own endpoints: in their regions, exactly.
     Chain_data at = local;
     if (!local.Sreg.empty()) at.S = inside(local.Sreg, c.sx, c.sy);
@@ -929,6 +969,15 @@ Chain_bound solve_chain_data(const Chain_data& g, const std::vector<std::size_t>
         const Rational hs = schedule_intervals(on, M, kPrec).back().upper();
         if (hs < upper) upper = hs, best_points = M, best_S = on.S, best_D = on.D;
       }
+    }
+    // Where the polish declined and the double barrier stopped short of its
+    // gap (a Hessian no longer positive definite in doubles near a
+    // degenerate optimum), the long-double barrier is certified too.
+    if (banded && next + 1 == candidates.size() && (upper - lower) > upper * Rational(1, 1000000000000000000)) {
+      banded = false;
+      Barrier_solution dense = relaxed->solve();
+      candidates.push_back(dense);
+      if (barrier.polish(dense)) candidates.push_back(dense);
     }
   }
   const Rational time_scale = f.l / f.vs;
@@ -1007,16 +1056,29 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
     Chain_bound bound;  // prefix bound (last leg at `beyond`): covers every extension
     bool is_chain;      // no faster robot: the bound is the chain's own
     bool cheap = false; // a one-robot prefix bounded without a chain solve (bound.lower only)
+    bool filtered = false;  // bounds from the double-interval filter (certified, less tight)
   };
   auto later = [](const Node& a, const Node& b) { return a.bound.value > b.bound.value; };
   std::priority_queue<Node, std::vector<Node>, decltype(later)> open(later);
   Exact_stats stats;
+  std::optional<Chain_bound> best;  // the best schedule so far
+  bool best_filtered = false;
   // A prefix's node: its program with the last leg at v_max. Pure, so the
-  // children of a node may be solved on several threads.
+  // children of a node may be solved on several threads; a child that the
+  // incumbent prunes keeps its double-interval bounds.
+  const bool filter = !in.has_regions();
+  // A chain's bounds (the last leg at `last_leg_speed` when it is not 0):
+  // the filter's where it decides, else the full solve; whether filtered.
+  auto bound_of = [&](const std::vector<std::size_t>& chain, const Rational& last_leg_speed) {
+    if (filter && chain.size() >= 2)
+      if (std::optional<Chain_bound> f = internal::filtered_chain(in, chain, last_leg_speed)) return std::pair{std::move(*f), true};
+    return std::pair{solve_chain_data(make_chain_data(in, chain, last_leg_speed), chain), false};
+  };
   auto node_of = [&](const std::vector<std::size_t>& prefix) {
     const std::size_t last = prefix.back();
-    Chain_data d = make_chain_data(in, prefix, v_max);
-    Node node{solve_chain_data(d, prefix), v_max == in.robots[last].speed};
+    auto [bound, filtered] = bound_of(prefix, v_max);
+    Node node{std::move(bound), v_max == in.robots[last].speed};
+    node.filtered = filtered;
     node.bound.value = to_nearest_double(node.bound.lower);
     return node;
   };
@@ -1052,7 +1114,6 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
     for (const auto& p : prefixes) stats.max_chain = std::max(stats.max_chain, p.size());
     return out;
   };
-  std::optional<Chain_bound> best;
   std::optional<Rational> lower;  // min of the bounds of every set of chains closed so far
   // Every delivery takes >= min_i |p_i S|/v_i + |SD|/v_max (the message leaves
   // S when its first carrier arrives, then moves at most at v_max): a floor
@@ -1065,9 +1126,21 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
     for (const Robot& r : in.robots) t_S = std::min(t_S, (to_S(r.position, p) / Interval(r.speed, p)).lower());
     return std::max(Rational(0), Rational(t_S + (sqrt_nonneg(Interval(SD2, p)) / Interval(v_max, p)).lower()));
   }();
-  auto close = [&](const Rational& b) {
+  // Closed filter bounds below the incumbent's time when closed: the ones
+  // that can decide the result's lower end, certified again in full at the
+  // end (each with its chain and last leg's speed). Every other closed
+  // bound is at least the final upper end's filter value.
+  struct Near { std::vector<std::size_t> chain; Rational last_leg_speed; Rational bound; };
+  std::vector<Near> near;
+  std::optional<Rational> lower_far;  // min of the closed bounds not in `near`
+  // `from`: the node whose bound b is, when b is a chain's bound (with the
+  // last leg at `last_leg_speed`), and whether the filter gave it.
+  auto close = [&](const Rational& b, const std::vector<std::size_t>* from = nullptr, bool filtered = false,
+                   const Rational& last_leg_speed = 0) {
     const Rational& c = b < floor_bound ? floor_bound : b;
     if (!lower || c < *lower) lower = c;
+    if (from && filtered && best && c < best->upper) near.push_back({*from, last_leg_speed, c});
+    else if (!lower_far || c < *lower_far) lower_far = c;
   };
   const Rational gap = exact_rational(o.gap);
   auto settled = [&](const Rational& b) { return best && b >= best->upper * (1 - gap); };
@@ -1092,6 +1165,8 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
   // search; the bound of the node being expanded then covers the chains it
   // had not finished, the queue's bounds the rest.
   std::optional<Rational> expanding;
+  std::vector<std::size_t> expanding_chain;  // its node's prefix
+  bool expanding_filtered = false;
   bool stopped = false;
   std::optional<std::pair<Rational, Rational>> reported;
   auto progress = [&](const Rational& lo, const Rational& hi) {
@@ -1114,7 +1189,7 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
     for (std::optional<Node>& c : nodes) {
       if (settled(c->bound.lower)) {
         ++stats.pruned;
-        close(c->bound.lower);
+        close(c->bound.lower, &c->bound.chain, c->filtered, v_max);
       } else {
         open.push(std::move(*c));
       }
@@ -1126,6 +1201,8 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
       if (settled(node.bound.lower)) break;
       open.pop();
       expanding = node.bound.lower;
+      expanding_chain = node.bound.chain;
+      expanding_filtered = node.filtered;
       cheap_open -= node.cheap;
       if (node.cheap) {  // its turn: the real bound of the one-robot prefix
         internal::check_stop(so);
@@ -1174,11 +1251,15 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
         Interval b1 = tS + sigma * (one / vP - one / vm) + SD / vm;
         return std::max(b1.lower(), b2);
       };
-      Chain_bound chain = node.is_chain ? node.bound : solve_chain(in, prefix);
-      if (!node.is_chain) ++stats.chains_solved;
-      const bool improved = !best || chain.upper < best->upper;
-      if (improved) best = chain;
-      close(chain.lower);
+      Node own = node;  // the prefix as a chain of its own
+      if (!node.is_chain) {
+        auto [bound, filtered] = bound_of(prefix, 0);
+        own.bound = std::move(bound), own.filtered = filtered;
+        ++stats.chains_solved;
+      }
+      const bool improved = !best || own.bound.upper < best->upper;
+      if (improved) best = own.bound, best_filtered = own.filtered;
+      close(own.bound.lower, &prefix, own.filtered, node.is_chain ? v_max : Rational(0));
       std::vector<std::vector<std::size_t>> children;
       for (std::size_t j = 0; j < n; ++j) {
         if (!(in.robots[prefix.back()].speed < in.robots[j].speed)) continue;
@@ -1210,7 +1291,7 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
     if (!best) throw Deadline_error(std::string(e.what()) + " before a first schedule was found (--anytime)");
     stopped = true;
   }
-  if (stopped && expanding) close(*expanding);
+  if (stopped && expanding) close(*expanding, &expanding_chain, expanding_filtered, v_max);
   // What is left in the queue is closed by its least bound. The queue is
   // ordered by the bounds rounded to double, which is monotone: only the
   // nodes that tie with the top's rounded bound can hold a smaller one.
@@ -1220,9 +1301,24 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
       stats.pruned_cheaply += cheap_open;
     }
     for (const double top = open.top().bound.value; !open.empty() && open.top().bound.value == top; open.pop())
-      close(open.top().bound.lower);
+      close(open.top().bound.lower, &open.top().bound.chain, open.top().filtered, v_max);
   }
   if (!best || !lower) throw Internal_error("exact: no chain solved");
+  // The bounds that decide the result, certified in full (the polish and
+  // rationals): the best chain's, then every filter bound closed below its
+  // time. The larger of a chain's two lower bounds holds.
+  if (best_filtered) best = solve_chain_data(make_chain_data(in, best->chain, 0), best->chain);
+  lower = lower_far;
+  for (const Near& c : near) {
+    Rational bound = c.bound;
+    if (bound < best->upper) {
+      const Chain_bound full = solve_chain_data(make_chain_data(in, c.chain, c.last_leg_speed), c.chain);
+      if (c.last_leg_speed == 0 && full.upper < best->upper) best = full;
+      bound = std::max(bound, full.lower);
+    }
+    if (!lower || bound < *lower) lower = bound;
+  }
+  if (!lower) lower = best->upper;
   if (stats_out) *stats_out = stats;
 
   // A carrier whose leg has length exactly 0 (it takes the message and hands

@@ -9,6 +9,7 @@
 
 #include "core/ball_decimal.hpp"
 #include "core/double_double.hpp"
+#include "core/double_interval.hpp"
 #include "solvers/oval.hpp"
 #include "solvers/two_robot_formulas.hpp"
 
@@ -25,62 +26,10 @@ namespace ponyx::internal {
 
 namespace {
 
-using I = CGAL::Interval_nt<false>;  // only inside Protect_FPU_rounding<true>
-using Protect = CGAL::Protect_FPU_rounding<true>;
+using I = Double_interval;  // only inside Upward_rounding
+using Protect = Upward_rounding;
 
-// z as a double when it is an integer of at most 53 bits (one limb: the
-// common case, without mpz_sizeinbase and mpz_get_d).
-bool small_integer(mpz_srcptr z, double& d) {
-  const std::size_t size = mpz_size(z);
-  if (size == 0) {
-    d = 0;
-    return true;
-  }
-  if (size != 1) return false;
-  const mp_limb_t limb = mpz_getlimbn(z, 0);
-  if (limb >> 53) return false;
-  d = mpz_sgn(z) > 0 ? static_cast<double>(limb) : -static_cast<double>(limb);
-  return true;
-}
-// q near enough (the double phase's guesses decide nothing): the quotient of
-// two exact doubles where possible, which mpq_get_d takes ~10x longer for.
-double to_double(const Rational& q) {
-  double n, d;
-  if (small_integer(mpq_numref(q.get_mpq_t()), n) && small_integer(mpq_denref(q.get_mpq_t()), d))
-    return n / d;
-  return q.get_d();
-}
-// Encloses z; inside Protect_FPU_rounding<true> only. Longer integers than
-// small_integer's: mpz_get_d truncates toward zero, so z lies between it and
-// its next double away from zero.
-I to_I(mpz_srcptr z) {
-  if (double d; small_integer(z, d)) return I(d);
-  const double d = mpz_get_d(z);
-  return d > 0 ? I(d, std::nextafter(d, HUGE_VAL)) : I(std::nextafter(d, -HUGE_VAL), d);
-}
-// Encloses q; inside Protect_FPU_rounding<true> only. Numerator and
-// denominator enclosed, then one upward-rounded interval division: exact
-// doubles up to 53 bits (CGAL::to_interval goes through MPFR, ~40x slower).
-I to_I(const Rational& q) {
-  const mpz_srcptr n = mpq_numref(q.get_mpq_t()), d = mpq_denref(q.get_mpq_t());
-  if ((mpz_size(n) <= 1 && mpz_size(d) <= 1) ||
-      (mpz_sizeinbase(n, 2) <= 1000 && mpz_sizeinbase(d, 2) <= 1000))
-    return mpz_cmp_ui(d, 1) == 0 ? to_I(n) : to_I(n) / to_I(d);
-  const std::pair<double, double> p = CGAL::to_interval(q);
-  return I(p.first, p.second);
-}
-// Square root of a quantity known to be >= 0, in the upward mode throughout
-// (CGAL::sqrt switches the rounding mode twice): r = √inf rounded up, so
-// inf/r <= √inf, and −((−inf)/r) is inf/r rounded down (-frounding-math keeps
-// the compiler from folding the negations).
-I sqrt_nn(const I& x) {
-  if (!(x.sup() > 0)) return I(0);
-  const double hi = hw_sqrt(x.sup());
-  const double lo = x.inf();
-  if (!(lo > 0)) return I(0, hi);
-  return I(-(-lo / hw_sqrt(lo)), hi);
-}
-double sqrt_nn(double x) { return hw_sqrt(std::max(0.0, x)); }
+using internal::sqrt_nn;  // the double and Double_interval overloads
 Interval sqrt_nn(const Interval& x) { return sqrt_nonneg(x); }
 // Two enclosures of one quantity: their intersection (or, if they were
 // disjoint, which cannot happen with sound enclosures, nothing is claimed).

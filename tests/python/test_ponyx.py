@@ -199,14 +199,9 @@ def test_batch_errors_raise_on_request():
 
 # ------------------------------------------ timeouts, Ctrl-C, threads -----
 
-def fleet(n, seed):
-    g = random.Random(seed)
-    return {"source": [0, 0], "destination": [1, 0], "robots": [
-        {"id": f"r{i}", "position": [f"{g.randint(-10000, 10000)}/1000", f"{g.randint(-10000, 10000)}/1000"],
-         "speed": f"{g.randint(5000, 30000)}/10000"} for i in range(n)]}
-
-
-LONG = json.dumps(fleet(20000, 1))  # exact, gap 1e-30: about 2.5 s on one core
+# the 32-robot relay family: the exact search takes minutes
+with open(os.path.join(DATA, "paper", "online", "relay-family-n32.json")) as f:
+    LONG = f.read()
 
 
 def test_timeout_stops_a_long_exact_solve():
