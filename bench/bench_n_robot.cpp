@@ -4,14 +4,21 @@
 // in [1, 10]; fixed seed), n = 4 .. 64. Counters: chains solved and pruned
 // prefixes per instance, and the fraction of the 2^n - 1 chains (for
 // distinct speeds) that the branch and bound never had to solve; and fleets
-// of 10^3 to 10^5 robots (BM_ExactFleet); one or two threads (BM_ExactThreads).
+// of 10^3 to 10^5 robots (BM_ExactFleet); one or two threads (BM_ExactThreads);
+// one chain of k robots (BM_ChainFilter: the filter of docs/math.md §4.1;
+// BM_ChainFull: solve_chain, the polish and the rational certificate).
 // Run: ./build/bench/bench_n_robot
 #include <ponyx/n_robot.hpp>
 #include <ponyx/lab/validate.hpp>
 
+#include "solvers/chain_filter.hpp"
+
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <numeric>
 #include <random>
 
 namespace {
@@ -93,9 +100,55 @@ void BM_ExactThreads(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
+// Chains of k robots with increasing speeds from the random instances of
+// BM_ExactNRobot (n = 8), each timed alone: median and mean per chain.
+template <class Solve>
+void chain_benchmark(benchmark::State& state, Solve solve) {
+  const std::size_t k = static_cast<std::size_t>(state.range(0));
+  std::mt19937_64 g(99 + k);
+  std::vector<std::pair<ponyx::Instance, std::vector<std::size_t>>> chains;
+  for (const ponyx::Instance& in : make(8, 200)) {
+    std::vector<std::size_t> order(in.robots.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::shuffle(order.begin(), order.end(), g);
+    order.resize(k);
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return in.robots[a].speed < in.robots[b].speed; });
+    if (std::adjacent_find(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+          return in.robots[a].speed == in.robots[b].speed;
+        }) == order.end())
+      chains.emplace_back(in, order);
+  }
+  std::vector<double> times;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto& [in, chain] = chains[i++ % chains.size()];
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(solve(in, chain));
+    times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::nth_element(times.begin(), times.begin() + static_cast<long>(times.size() / 2), times.end());
+  state.counters["median_us"] = times[times.size() / 2];
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_ChainFilter(benchmark::State& state) {
+  chain_benchmark(state, [](const ponyx::Instance& in, const std::vector<std::size_t>& c) {
+    return ponyx::internal::filtered_chain(in, c, 0).has_value();
+  });
+}
+
+void BM_ChainFull(benchmark::State& state) {
+  chain_benchmark(state, [](const ponyx::Instance& in, const std::vector<std::size_t>& c) {
+    return ponyx::solve_chain(in, c).lower > 0;
+  });
+}
+
 }  // namespace
 
 BENCHMARK(BM_ExactThreads)->Args({32, 1})->Args({32, 2})->Args({64, 1})->Args({64, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ExactNRobot)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ExactFleet)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ChainFilter)->DenseRange(2, 8, 2)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ChainFull)->DenseRange(2, 8, 2)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();

@@ -11,7 +11,7 @@ packages=(g++ make cmake libcgal-dev libgmp-dev libmpfr-dev libmpfi-dev libflint
           pkgconf python3 python3-jsonschema
           libcpp-httplib-dev pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
           jupyter-nbconvert python3-ipykernel parallel
-          chromium python3-websocket librsvg2-bin)
+          chromium python3-websocket librsvg2-bin python3-cvxopt)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

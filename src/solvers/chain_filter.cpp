@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 // The filter of the exact n-robot method: see solvers/chain_filter.hpp.
 //
-// Stage j = 1..k-1 holds the variables (M_j.x, M_j.y, dp_j, dc_j, h_j) at
+// Stage j = 1..k-1 holds the variables (dc_j, M_j.x, M_j.y, dp_j, h_j) at
 // offset 5(j-1); dc_k comes last. Every constraint involves two neighbouring
-// stages, so the barrier's Hessian is banded with half bandwidth 8 (leg j's
-// cone ties dc_j to M_{j-1}). Newton steps are taken with an exact line
+// stages, so the barrier's Hessian is banded with half bandwidth 6 (leg j's
+// cone ties M_j to M_{j-1}). Newton steps are taken with an exact line
 // search on the barrier's directional derivative, which needs no logarithm:
 // along a line each slack is affine and each cone's psi a quadratic.
 #include "solvers/chain_filter.hpp"
@@ -19,7 +19,7 @@
 namespace ponyx::internal {
 namespace {
 
-constexpr int kBand = 8;  // half bandwidth of the Hessian
+constexpr int kBand = 6;  // half bandwidth of the Hessian
 // The point is kept in long double: an active row's slack at the last
 // central points is ~1e-12 of the terms it is the difference of, and the
 // duals are 1/(s slack). The linear algebra runs in double.
@@ -32,17 +32,20 @@ struct Tolerances {
   /// The last central point: decrement^2 below this, or no progress.
   static constexpr double final_center = 1e-18;
   /// Barrier parameter growth between central points.
-  static constexpr double growth = 12;
+  static constexpr double growth = 100;
   /// The line search stops when |phi'| has dropped to this fraction.
   static constexpr double line_search = 0.2;
   /// A decrement^2 shrinking by less than this factor in one step, once
   /// below rounding_floor: converged as far as doubles go.
   static constexpr double stalled = 0.25;
-  static constexpr double rounding_floor = 1e-12;
+  static constexpr double rounding_floor = 1e-8;
   /// A breakdown after a step from below this decrement^2 ends the
   /// centring where it is.
   static constexpr double nearly_central = 1e-6;
   static constexpr int max_newton = 400;
+  /// The last centring's steps: where rounding keeps the decrement from
+  /// its tolerance, the point is as central as it gets.
+  static constexpr int max_final_newton = 40;
   /// Legs shorter than this (frame lengths: |SD| <= 1) have no direction.
   static constexpr double collapsed = 1e-9;
 };
@@ -104,6 +107,7 @@ class Banded_barrier {
     H_.assign(static_cast<std::size_t>(N_) * (kBand + 1), 0);
     g_.assign(N_, 0);
     step_.assign(N_, 0);
+    inv_diag_.assign(N_, 0);
     trial_.assign(N_, 0);
   }
 
@@ -251,9 +255,9 @@ class Banded_barrier {
     for (int j = 1; j <= k_; ++j) Lambda[j] = L[j] / total;
   }
 
-  static int mx(int j) { return 5 * (j - 1); }
-  static int dp(int j) { return 5 * (j - 1) + 2; }
-  int dc(int j) const { return j < k_ ? 5 * (j - 1) + 3 : N_ - 1; }
+  int dc(int j) const { return j < k_ ? 5 * (j - 1) : N_ - 1; }
+  static int mx(int j) { return 5 * (j - 1) + 1; }
+  static int dp(int j) { return 5 * (j - 1) + 3; }
   static int h(int j) { return 5 * (j - 1) + 4; }
 
   template <class T>
@@ -281,7 +285,7 @@ class Banded_barrier {
   // d^2 - |z|^2 as (d - |z|)(d + |z|): accurate near the cone's boundary.
   template <class T>
   static T cone_psi(T d, T zx, T zy) {
-    const T n = std::hypot(zx, zy);
+    const T n = std::sqrt(zx * zx + zy * zy);  // frame lengths are O(1)
     return (d - n) * (d + n);
   }
 
@@ -351,8 +355,9 @@ class Banded_barrier {
         if (i == j) {
           if (!(sum > 0)) return -1;
           L(i, i) = std::sqrt(sum);
+          inv_diag_[i] = 1 / L(i, i);
         } else {
-          L(i, j) = sum / L(j, j);
+          L(i, j) = sum * inv_diag_[j];
         }
       }
     }
@@ -360,13 +365,13 @@ class Banded_barrier {
     for (int i = 0; i < N_; ++i) {  // L y = g
       double sum = g_[i];
       for (int m = std::max(0, i - kBand); m < i; ++m) sum -= L(i, m) * step_[m];
-      step_[i] = sum / L(i, i);
+      step_[i] = sum * inv_diag_[i];
       dec += step_[i] * step_[i];
     }
     for (int i = N_ - 1; i >= 0; --i) {  // L^T x = y
       double sum = step_[i];
       for (int m = i + 1; m <= std::min(N_ - 1, i + kBand); ++m) sum -= L(m, i) * step_[m];
-      step_[i] = sum / L(i, i);
+      step_[i] = sum * inv_diag_[i];
     }
     for (double& v : step_) v = -v;
     return dec;
@@ -418,7 +423,8 @@ class Banded_barrier {
   bool center(double s, double tol, int& steps) {
     Line l;
     double previous = std::numeric_limits<double>::infinity();
-    for (int it = 0; it < Tolerances::max_newton; ++it) {
+    const int budget = tol == Tolerances::final_center ? Tolerances::max_final_newton : Tolerances::max_newton;
+    for (int it = 0; it < budget; ++it) {
       // where rounding breaks the system down (the Hessian no longer
       // positive definite in doubles) after steps that had nearly centred x,
       // x is as central as doubles make it
@@ -428,7 +434,7 @@ class Banded_barrier {
       if (!(dec >= 0) || !std::isfinite(dec)) return previous < Tolerances::nearly_central;
       if (dec < tol) return true;
       // Newton converges quadratically below decrement^2 ~ 1e-2; where it
-      // stops shrinking there, rounding is what is left
+      // stops shrinking well below that, rounding is what is left
       if (dec < Tolerances::rounding_floor && dec > Tolerances::stalled * previous) return true;
       previous = dec;
       line(l);
@@ -476,7 +482,7 @@ class Banded_barrier {
   std::vector<double> qx_, qy_, w_, e_;
   double Dx_ = 0, Dy_ = 0;
   std::vector<LD> x_, trial_;
-  std::vector<double> H_, g_, step_;
+  std::vector<double> H_, g_, step_, inv_diag_;
 };
 
 // ---- the certificate in double intervals -------------------------------------

@@ -46,7 +46,7 @@ struct Chain_central_point {
 ///                dc_j >= |M_j - M_{j-1}|,  dp_j >= |M_j - q_j|,
 ///                T = h_{k-1} + dc_k/e_k,  h_0 = |q_0|/w_0,
 /// whose variables ordered by stage make every Newton system banded (half
-/// bandwidth 8), factored in O(k). Stops when the central point is within
+/// bandwidth 6), factored in O(k). Stops when the central point is within
 /// relative gap `central_gap` of optimal (nu/s <= central_gap · T). Needs
 /// k >= 2.
 Chain_central_point chain_central_point(const Chain_frame& c, double central_gap);
