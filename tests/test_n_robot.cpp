@@ -367,6 +367,28 @@ TEST(NRobot, LargeMagnitudesAndTinyScales) {
   }
 }
 
+// Delivery times far below the double range (the time scale of the
+// filter's frame not a normal double, or its bounds subnormal): the filter
+// leaves them to the full solve. The relay r0 -> r2 is optimal; the
+// filter had proved r2 alone a lower bound of 3.2e-325, above the relay's
+// schedule (3.1e-325), and given a gap of 0.046 at 3e-323 (found by an
+// adversarial review against the dense solver).
+TEST(NRobot, TimesBelowTheDoubleRangeKeepTheirProof) {
+  // |SD| = 10^-e, robots 10^-(e+1) from S, speeds 10^p and 5·10^p
+  for (const auto& [e, p] : {std::pair{24L, 300L}, {149L, 173L}, {199L, 200L}}) {  // T ~ 3e-325, 3e-323, 3e-400
+    const Rational unit = decimal_rational(1, -e - 1), v = decimal_rational(1, p);
+    Instance in{{0, 0}, {10 * unit, 0}, {}};
+    in.robots.push_back({"r0", {0, unit}, v});
+    in.robots.push_back({"r2", {6 * unit, -unit}, 5 * v});
+    const Result r = solve_exact(in, {});
+    const Chain_bound relay = solve_chain(in, {0, 1});
+    EXPECT_LE(r.delivery_time.lower, relay.upper) << e;
+    EXPECT_LE(relay.lower, r.delivery_time.upper) << e;
+    EXPECT_EQ(r.chain, (std::vector<std::string>{"r0", "r2"})) << e;
+    EXPECT_LE(*r.relative_gap, 1e-18) << e;
+  }
+}
+
 TEST(NRobot, ChainSolverBoundsAndSchedule) {
   std::mt19937_64 g(11);
   Instance in = random_instance(g, 4);

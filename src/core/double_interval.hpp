@@ -73,13 +73,15 @@ inline Double_interval to_I(const Rational& q) {
 /// Square root of a quantity known to be >= 0, in the upward mode throughout
 /// (CGAL::sqrt switches the rounding mode twice): r = √inf rounded up, so
 /// inf/r <= √inf, and −((−inf)/r) is inf/r rounded down (-frounding-math keeps
-/// the compiler from folding the negations).
+/// the compiler from folding the negations; CGAL::IA_opacify keeps the
+/// quotient inside the upward scope, which GCC would move plain arithmetic
+/// out of).
 inline Double_interval sqrt_nn(const Double_interval& x) {
   if (!(x.sup() > 0)) return Double_interval(0);
   const double hi = hw_sqrt(x.sup());
   const double lo = x.inf();
   if (!(lo > 0)) return Double_interval(0, hi);
-  return Double_interval(-(-lo / hw_sqrt(lo)), hi);
+  return Double_interval(-CGAL::IA_opacify(-lo / hw_sqrt(lo)), hi);
 }
 inline double sqrt_nn(double x) { return hw_sqrt(std::max(0.0, x)); }
 

@@ -20,6 +20,10 @@ namespace ponyx::internal {
 namespace {
 
 constexpr int kBand = 6;  // half bandwidth of the Hessian
+// |exponents| of the frame's scales (and of their quotient, the time
+// scale) beyond which the filter leaves a chain to the full solve: far
+// from the subnormal and overflow ranges of the frame's times.
+constexpr int kScaleExponent = 900;
 // The point is kept in long double: an active row's slack at the last
 // central points is ~1e-12 of the terms it is the difference of, and the
 // duals are 1/(s slack). The linear algebra runs in double.
@@ -519,6 +523,11 @@ std::optional<Interval_chain> interval_chain(const Instance& in, const std::vect
   int el, ev;
   std::frexp(l, &el);
   std::frexp(v, &ev);
+  // the scales and their quotient stay normal doubles, so that scaling is
+  // exact and the bounds' scaled ends are rounded with relative accuracy
+  // (beyond, the full solve's rationals take the chain)
+  if (std::abs(el) > kScaleExponent || std::abs(ev) > kScaleExponent || std::abs(el - ev) > kScaleExponent)
+    return std::nullopt;
   c.length_scale = std::ldexp(1.0, el);
   c.time_scale = std::ldexp(1.0, el - ev);
   const I il(std::ldexp(1.0, -el)), iv(std::ldexp(1.0, -ev));  // exact: powers of two
@@ -558,7 +567,7 @@ std::optional<Interval_bounds> interval_bounds(const Interval_chain& c, const Ch
     for (int repair = 0; Lambda.inf() < need; ++repair) {
       if (repair == 4) return std::nullopt;
       const double before = lambda[j - 1];
-      lambda[j - 1] += need - Lambda.inf();  // rounded upward
+      lambda[j - 1] += need - Lambda.inf();  // Lambda below checks what it gives
       Lambda += I(lambda[j - 1]) - I(before);
     }
   }
@@ -608,10 +617,14 @@ std::optional<Chain_bound> filtered_chain(const Instance& in, const std::vector<
     const Upward_rounding guard;
     const std::optional<Interval_bounds> b = interval_bounds(*c, cp);
     if (!b) return std::nullopt;
-    lo = -(-b->lower * c->time_scale);  // exact unless it underflows: rounded down then
-    hi = b->upper * c->time_scale;
+    // interval products: CGAL keeps them inside the upward-rounding scope
+    // (GCC moves plain arithmetic across the mode switch)
+    const I scale(c->time_scale);
+    lo = (I(b->lower) * scale).inf();
+    hi = (I(b->upper) * scale).sup();
   }
-  if (!std::isfinite(lo) || !std::isfinite(hi)) return std::nullopt;
+  // subnormal bounds are sound but coarse: the full solve is tighter there
+  if (!std::isfinite(lo) || !std::isfinite(hi) || !(hi >= 0x1p-960)) return std::nullopt;
   Chain_bound r;
   r.chain = chain;
   r.source = in.source;
