@@ -61,7 +61,10 @@ inline double hw_sqrt(double x) {
 // with and without the FMA instruction set, the version chosen when the
 // program loads (GCC's target_clones: std::fma is then one instruction
 // instead of a call into libm; both compute the same correctly rounded fma).
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
+// Not under ThreadSanitizer, whose runtime is not up yet when the loader
+// runs the clones' resolvers.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__) && \
+    !defined(__SANITIZE_THREAD__)
 #define PONYX_DD_CLONES __attribute__((target_clones("fma", "default"), flatten))
 #else
 #define PONYX_DD_CLONES
