@@ -136,7 +136,7 @@ class Banded_barrier {
       if (last) break;
       centred = x_;
       centred_s = s;
-      s *= Tolerances::growth;
+      if (outer + 1 < 80) s *= Tolerances::growth;  // the duals below are those of the last centring's s
     }
     for (int j = 1; j < k_; ++j)
       r.mx.push_back(static_cast<double>(x_[mx(j)])), r.my.push_back(static_cast<double>(x_[mx(j) + 1]));
@@ -550,6 +550,10 @@ struct Interval_bounds {
 };
 std::optional<Interval_bounds> interval_bounds(const Interval_chain& c, const Chain_central_point& b) {
   const std::size_t k = c.w.size();
+  if (b.lambda.size() != k || b.yx.size() != k || b.yy.size() != k || b.mx.size() + 1 != k) return std::nullopt;
+  for (const std::vector<double>* v : {&b.lambda, &b.yx, &b.yy, &b.mx, &b.my})
+    for (double x : *v)
+      if (!std::isfinite(x)) return std::nullopt;
   std::vector<double> lambda(k);
   for (std::size_t i = 0; i < k; ++i) lambda[i] = std::max(0.0, b.lambda[i]);
   const std::vector<double>&yx = b.yx, &yy = b.yy;
@@ -624,7 +628,7 @@ std::optional<Chain_bound> filtered_chain(const Instance& in, const std::vector<
     hi = (I(b->upper) * scale).sup();
   }
   // subnormal bounds are sound but coarse: the full solve is tighter there
-  if (!std::isfinite(lo) || !std::isfinite(hi) || !(hi >= 0x1p-960)) return std::nullopt;
+  if (!std::isfinite(lo) || !std::isfinite(hi) || !(hi >= 0x1p-960) || !(lo <= hi)) return std::nullopt;
   Chain_bound r;
   r.chain = chain;
   r.source = in.source;

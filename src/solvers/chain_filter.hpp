@@ -41,10 +41,11 @@ struct Chain_central_point {
   bool ok = false;
 };
 
-/// The path-following barrier method on
-///   min T  s.t.  h_j >= h_{j-1} + dc_j/e_j,  h_j >= dp_j/w_j  (j = 1..k-1),
+/// The path-following barrier method on (0-based robots: robot j reaches
+/// M_j, robot j - 1 carries leg j)
+///   min T  s.t.  h_j >= h_{j-1} + dc_j/e_{j-1},  h_j >= dp_j/w_j  (j = 1..k-1),
 ///                dc_j >= |M_j - M_{j-1}|,  dp_j >= |M_j - q_j|,
-///                T = h_{k-1} + dc_k/e_k,  h_0 = |q_0|/w_0,
+///                T = h_{k-1} + dc_k/e_{k-1},  h_0 = |q_0|/w_0,
 /// whose variables ordered by stage make every Newton system banded (half
 /// bandwidth 6), factored in O(k). Stops when the central point is within
 /// relative gap `central_gap` of optimal (nu/s <= central_gap · T). Needs

@@ -1052,8 +1052,10 @@ class Workers {
  private:
   void start() {
     for (unsigned t = 1; t < threads_; ++t) try {
-        pool_.emplace_back([this] {
-          for (std::size_t seen = 0;;) {
+        // a worker starts at the generation of its start: a stale one would
+        // run an empty pass and count itself done twice
+        pool_.emplace_back([this, started = generation_] {
+          for (std::size_t seen = started;;) {
             {
               std::unique_lock<std::mutex> lock(m_);
               wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
@@ -1356,7 +1358,10 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
   if (stopped && expanding) close(*expanding, &expanding_chain, expanding_filtered, v_max);
   // What is left in the queue is closed by its least bound. The queue is
   // ordered by the bounds rounded to double, which is monotone: only the
-  // nodes that tie with the top's rounded bound can hold a smaller one.
+  // nodes that tie with the top's rounded bound can hold a smaller one. The
+  // top's group may be certified again below (raised); the next group is
+  // closed as it is, and every node after it has a larger bound than all of
+  // that group, so the rest of the queue stays covered whatever is raised.
   if (!open.empty()) {
     if (!stopped) {
       stats.pruned += open.size();
@@ -1364,17 +1369,42 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
     }
     for (const double top = open.top().bound.value; !open.empty() && open.top().bound.value == top; open.pop())
       close(open.top().bound.lower, &open.top().bound.chain, open.top().filtered, v_max);
+    if (!open.empty())
+      for (const double next = open.top().bound.value; !open.empty() && open.top().bound.value == next; open.pop())
+        close(open.top().bound.lower);
   }
   if (!best || !lower) throw Internal_error("exact: no chain solved");
   // The bounds that decide the result, certified in full (the polish and
   // rationals): the best chain's, then every filter bound closed below its
-  // time. The larger of a chain's two lower bounds holds.
-  if (best_filtered) best = solve_chain_data(make_chain_data(in, best->chain, 0), best->chain);
+  // time. The larger of a chain's two lower bounds holds; either is a proof,
+  // so this only tightens the interval. A full solve's schedule replaces a
+  // filter's only when it is no slower. With --anytime a deadline during
+  // these solves leaves the remaining bounds as the filter proved them.
+  std::optional<Chain_bound> best_full;
+  auto full_solve = [&](const std::vector<std::size_t>& chain, const Rational& last_leg_speed) {
+    if (last_leg_speed == 0 && best_full && best_full->chain == chain) return *best_full;
+    return solve_chain_data(make_chain_data(in, chain, last_leg_speed), chain);
+  };
+  bool refine = true;
+  auto may_refine = [&] {
+    if (!refine) return false;
+    try {
+      internal::check_stop(so);
+    } catch (const Deadline_error& e) {
+      if (!o.anytime || dynamic_cast<const Cancelled_error*>(&e)) throw;
+      refine = false;
+    }
+    return refine;
+  };
+  if (best_filtered && may_refine()) {
+    best_full = full_solve(best->chain, 0);
+    if (best_full->upper <= best->upper) best = *best_full;
+  }
   lower = lower_far;
   for (const Near& c : near) {
     Rational bound = c.bound;
-    if (bound < best->upper) {
-      const Chain_bound full = solve_chain_data(make_chain_data(in, c.chain, c.last_leg_speed), c.chain);
+    if (bound < best->upper && may_refine()) {
+      const Chain_bound full = full_solve(c.chain, c.last_leg_speed);
       if (c.last_leg_speed == 0 && full.upper < best->upper) best = full;
       bound = std::max(bound, full.lower);
     }
