@@ -471,6 +471,24 @@ TEST(NRobot, FilterBracketsTheFullSolveAndTheReference) {
   EXPECT_GE(agreed, referenced * 8 / 10);
 }
 
+// The search's statistics say how its bounds were proved: most chains by
+// the filter, a few again in full at the end (docs/math.md §4.1).
+TEST(NRobot, StatisticsCountTheFilter) {
+  std::mt19937_64 g(3);
+  Exact_stats st;
+  Result r;
+  for (int tries = 0; tries < 50 && r.chain.size() < 2; ++tries) r = solve_exact(random_instance(g, 8), {}, &st);
+  ASSERT_GE(r.chain.size(), 2u);  // a relay: chains of two or more robots were bounded
+  EXPECT_GE(st.chains_filtered, 1u);
+  EXPECT_LE(st.chains_filtered, st.chains_solved);
+  EXPECT_GE(st.chains_recertified, 1u);
+  std::size_t shown = 0;
+  for (const auto& [key, value] : r.statistics)
+    shown += (key == "chains_filtered" && value == st.chains_filtered) +
+             (key == "chains_recertified" && value == st.chains_recertified);
+  EXPECT_EQ(shown, 2u);
+}
+
 TEST(NRobot, AutoUsesExactForThreeOrMoreRobots) {
   std::mt19937_64 g(3);
   Instance in = random_instance(g, 3);

@@ -68,6 +68,8 @@ struct Exact_stats {
   std::size_t pruned = 0;          ///< prefixes discarded by their certified bound
   std::size_t pruned_cheaply = 0;  ///< of those, by the closed-form bound (no convex program)
   std::size_t max_chain = 0;       ///< longest prefix looked at
+  std::size_t chains_filtered = 0;    ///< of chains_solved, bounded by the double-interval filter
+  std::size_t chains_recertified = 0; ///< solved again in full at the end (docs/math.md §4.1)
 };
 
 /// The optimum over all relay chains: `delivery_time` is the certified

@@ -1091,7 +1091,9 @@ std::vector<std::pair<std::string, std::size_t>> statistics_of(const Exact_stats
           {"chains_solved", s.chains_solved},
           {"pruned", s.pruned},
           {"pruned_cheaply", s.pruned_cheaply},
-          {"longest_prefix", s.max_chain}};
+          {"longest_prefix", s.max_chain},
+          {"chains_filtered", s.chains_filtered},
+          {"chains_recertified", s.chains_recertified}};
 }
 
 // solve_exact on an instance whose regions (if any) are convex and
@@ -1175,6 +1177,7 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
     for (const std::exception_ptr& e : failed)
       if (e) std::rethrow_exception(e);
     stats.chains_solved += prefixes.size();
+    for (const std::optional<Node>& c : out) stats.chains_filtered += c->filtered;
     for (const auto& p : prefixes) stats.max_chain = std::max(stats.max_chain, p.size());
     return out;
   };
@@ -1320,6 +1323,7 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
         auto [bound, filtered] = bound_of(prefix, 0);
         own.bound = std::move(bound), own.filtered = filtered;
         ++stats.chains_solved;
+        stats.chains_filtered += filtered;
       }
       const bool improved = !best || own.bound.upper < best->upper;
       if (improved) best = own.bound, best_filtered = own.filtered;
@@ -1383,6 +1387,7 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
   std::optional<Chain_bound> best_full;
   auto full_solve = [&](const std::vector<std::size_t>& chain, const Rational& last_leg_speed) {
     if (last_leg_speed == 0 && best_full && best_full->chain == chain) return *best_full;
+    ++stats.chains_recertified;
     return solve_chain_data(make_chain_data(in, chain, last_leg_speed), chain);
   };
   bool refine = true;
@@ -1513,6 +1518,8 @@ Result solve_exact(const Instance& in, const Solve_options& so, Exact_stats* sta
         total.pruned += st.pruned;
         total.pruned_cheaply += st.pruned_cheaply;
         total.max_chain = std::max(total.max_chain, st.max_chain);
+        total.chains_filtered += st.chains_filtered;
+        total.chains_recertified += st.chains_recertified;
         return one;
       },
       so.bits, solved);
