@@ -2,17 +2,15 @@
 #include <ponyx/batch.hpp>
 #include <ponyx/error.hpp>
 
+#include "core/workers.hpp"
 #include "io/text.hpp"
 
 #include <nlohmann/json.hpp>
 
-#include <atomic>
 #include <chrono>
 #include <cerrno>
-#include <condition_variable>
 #include <cstdio>
 #include <istream>
-#include <mutex>
 #include <queue>
 #include <ostream>
 #include <string>
@@ -30,6 +28,15 @@ std::string batch_error_line(std::size_t line, const std::string& message) {
 }
 
 namespace {
+
+// Starts all threads - 1 workers or says why not.
+void start_all(internal::Workers& workers, unsigned threads) {
+  try {
+    workers.start(/*require_all=*/true);
+  } catch (const std::system_error& e) {
+    throw Input_error("--threads: cannot start " + std::to_string(threads) + " threads (" + e.what() + ")");
+  }
+}
 
 struct Line_result {
   std::string json;
@@ -153,69 +160,22 @@ Batch_stats run_batch(std::istream& in, std::ostream& out, const Batch_options& 
   // threads − 1 persistent workers (their allocator caches and scratch stay
   // warm) and the main thread, which reads and writes first, then solves.
   Chunk previous, current, next;
-  std::atomic<std::size_t> index{0};
-  auto work = [&] {
-    for (std::size_t i; (i = index.fetch_add(1)) < current.texts.size();)
-      if (stop_requested(o.solve))
-        current.results[i].finished = false;
-      else
-        current.results[i] = solve_line(current.texts[i], current.numbers[i], o);
+  internal::Workers workers(threads);  // after the chunks: joined before they go
+  start_all(workers, threads);
+  auto solve = [&](std::size_t i) {
+    if (stop_requested(o.solve))
+      current.results[i].finished = false;
+    else
+      current.results[i] = solve_line(current.texts[i], current.numbers[i], o);
   };
-  std::mutex m;
-  std::condition_variable wake, done;
-  std::size_t generation = 0, busy = 0;
-  bool stop = false;
-  std::vector<std::thread> pool;
-  struct Joiner {  // stops the pool on every exit (also by exception)
-    std::vector<std::thread>& pool;
-    std::mutex& m;
-    std::condition_variable& wake;
-    bool& stop;
-    ~Joiner() {
-      {
-        std::lock_guard<std::mutex> lock(m);
-        stop = true;
-      }
-      wake.notify_all();
-      for (std::thread& t : pool) t.join();
-    }
-  } joiner{pool, m, wake, stop};
-  // Created after the joiner: if creating one fails, those made are joined.
-  for (unsigned t = 1; t < threads; ++t) try {
-    pool.emplace_back([&] {
-      for (std::size_t seen = 0;;) {
-        {
-          std::unique_lock<std::mutex> lock(m);
-          wake.wait(lock, [&] { return stop || generation != seen; });
-          if (stop) return;
-          seen = generation;
-        }
-        work();
-        std::lock_guard<std::mutex> lock(m);
-        if (--busy == 0) done.notify_one();
-      }
-    });
-  } catch (const std::system_error& e) {
-    throw Input_error("--threads: cannot start " + std::to_string(threads) + " threads (" + e.what() + ")");
-  }
 
   read(current);
   while (!current.texts.empty()) {
     current.results.assign(current.texts.size(), Line_result{});
-    index = 0;
-    {
-      std::lock_guard<std::mutex> lock(m);
-      busy = pool.size();
-      ++generation;
-    }
-    wake.notify_all();
+    workers.begin(current.texts.size(), solve);
     write(previous);  // overlapped with the workers
     read(next);
-    work();  // the main thread joins them (alone when threads == 1)
-    {
-      std::unique_lock<std::mutex> lock(m);
-      done.wait(lock, [&] { return busy == 0; });
-    }
+    workers.finish();  // the main thread joins them (alone when threads == 1)
     previous = std::move(current);
     current = std::move(next);
     next = Chunk{};
@@ -238,25 +198,11 @@ std::vector<Batch_outcome> solve_many(const std::vector<std::string>& texts, con
   const unsigned threads = static_cast<unsigned>(std::min<std::size_t>(
       o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency()), std::max<std::size_t>(texts.size(), 1)));
   std::vector<Batch_outcome> out(texts.size());
-  std::atomic<std::size_t> index{0};
-  auto work = [&] {
-    for (std::size_t i; (i = index.fetch_add(1)) < texts.size();)
-      if (!stop_requested(o.solve)) out[i] = solve_text(texts[i], o);
-  };
-  std::vector<std::thread> pool;
-  struct Joiner {  // joins the pool on every exit (also by exception)
-    std::vector<std::thread>& pool;
-    ~Joiner() {
-      for (std::thread& t : pool) t.join();
-    }
-  } joiner{pool};
-  for (unsigned t = 1; t < threads; ++t) try {
-      pool.emplace_back(work);
-    } catch (const std::system_error& e) {
-      index = texts.size();  // the started ones stop at their next item
-      throw Input_error("--threads: cannot start " + std::to_string(threads) + " threads (" + e.what() + ")");
-    }
-  work();
+  internal::Workers workers(threads);
+  start_all(workers, threads);
+  workers.run(texts.size(), [&](std::size_t i) {
+    if (!stop_requested(o.solve)) out[i] = solve_text(texts[i], o);
+  });
   return out;
 }
 

@@ -177,12 +177,6 @@ class Banded_barrier {
              : j == k_ ? std::pair{Dx_, Dy_}
                        : std::pair{static_cast<double>(x[mx(j)]), static_cast<double>(x[mx(j) + 1])};
     };
-    auto unit = [](double zx, double zy, double& ux, double& uy) {
-      const double n = std::hypot(zx, zy);
-      if (!(n > Tolerances::collapsed)) return false;
-      ux = zx / n, uy = zy / n;
-      return true;
-    };
     refit(point, r.lambda, Lambda);
     r.yx.assign(k_, 0.0);
     r.yy.assign(k_, 0.0);
@@ -230,12 +224,6 @@ class Banded_barrier {
   template <class Point>
   void refit(const Point& point, std::vector<double>& lambda, std::vector<double>& Lambda) const {
     std::vector<double> ratio(k_, 0.0);
-    auto unit = [](double zx, double zy, double& ux, double& uy) {
-      const double n = std::hypot(zx, zy);
-      if (!(n > Tolerances::collapsed)) return false;
-      ux = zx / n, uy = zy / n;
-      return true;
-    };
     for (int j = 1; j < k_; ++j) {
       const auto [ax, ay] = point(j - 1);
       const auto [mx0, my0] = point(j);
@@ -260,6 +248,14 @@ class Banded_barrier {
   }
 
   int dc(int j) const { return j < k_ ? 5 * (j - 1) : N_ - 1; }
+  // The direction of (zx, zy), unless it is shorter than `collapsed`.
+  static bool unit(double zx, double zy, double& ux, double& uy) {
+    const double n = std::hypot(zx, zy);
+    if (!(n > Tolerances::collapsed)) return false;
+    ux = zx / n, uy = zy / n;
+    return true;
+  }
+
   static int mx(int j) { return 5 * (j - 1) + 1; }
   static int dp(int j) { return 5 * (j - 1) + 3; }
   static int h(int j) { return 5 * (j - 1) + 4; }

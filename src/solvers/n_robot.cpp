@@ -28,6 +28,7 @@
 #include "core/interval.hpp"
 #include "core/polygon.hpp"
 #include "core/stop.hpp"
+#include "core/workers.hpp"
 #include "solvers/chain_filter.hpp"
 
 #include <Eigen/Dense>
@@ -37,15 +38,11 @@
 #include <array>
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <cmath>
 #include <exception>
-#include <functional>
 #include <limits>
-#include <mutex>
 #include <optional>
 #include <queue>
-#include <system_error>
 #include <thread>
 #include <tuple>
 
@@ -1012,79 +1009,6 @@ Certified_number schedule_time(const Instance& in, const std::vector<std::size_t
 
 namespace {
 
-// threads - 1 persistent workers and the calling thread running f(0 .. n-1),
-// each index once: started at the first run of more than one index (a
-// chain's filter takes microseconds, a thread's start about as long), and
-// fewer of them where the system gives no thread (--max-memory).
-class Workers {
- public:
-  explicit Workers(unsigned threads) : threads_(threads) {}
-  Workers(const Workers&) = delete;
-  Workers& operator=(const Workers&) = delete;
-  ~Workers() {
-    {
-      std::lock_guard<std::mutex> lock(m_);
-      stop_ = true;
-    }
-    wake_.notify_all();
-    for (std::thread& t : pool_) t.join();
-  }
-
-  template <class F>
-  void run(std::size_t n, F&& f) {
-    if (n > 1 && pool_.empty() && threads_ > 1) start();
-    std::function<void(std::size_t)> job = std::forward<F>(f);
-    {
-      std::lock_guard<std::mutex> lock(m_);
-      job_ = &job;
-      n_ = n;
-      next_ = 0;
-      busy_ = pool_.size();
-      ++generation_;
-    }
-    wake_.notify_all();
-    work();
-    std::unique_lock<std::mutex> lock(m_);
-    done_.wait(lock, [&] { return busy_ == 0; });
-    job_ = nullptr;
-  }
-
- private:
-  void start() {
-    for (unsigned t = 1; t < threads_; ++t) try {
-        // a worker starts at the generation of its start: a stale one would
-        // run an empty pass and count itself done twice
-        pool_.emplace_back([this, started = generation_] {
-          for (std::size_t seen = started;;) {
-            {
-              std::unique_lock<std::mutex> lock(m_);
-              wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
-              if (stop_) return;
-              seen = generation_;
-            }
-            work();
-            std::lock_guard<std::mutex> lock(m_);
-            if (--busy_ == 0) done_.notify_one();
-          }
-        });
-      } catch (const std::system_error&) {
-        break;
-      }
-  }
-  void work() {
-    for (std::size_t i; (i = next_.fetch_add(1)) < n_;) (*job_)(i);
-  }
-
-  unsigned threads_;
-  std::vector<std::thread> pool_;
-  std::mutex m_;
-  std::condition_variable wake_, done_;
-  std::size_t generation_ = 0, busy_ = 0, n_ = 0;
-  std::atomic<std::size_t> next_{0};
-  std::function<void(std::size_t)>* job_ = nullptr;
-  bool stop_ = false;
-};
-
 // The counters of docs/cli.md "statistics" for method exact.
 std::vector<std::pair<std::string, std::size_t>> statistics_of(const Exact_stats& s) {
   return {{"nodes", s.nodes},
@@ -1163,10 +1087,14 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
   const unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
   // The nodes of `prefixes`, in their order, on up to `threads` threads; the
   // first failure (in that order) is rethrown after every thread has ended.
-  Workers workers(threads);
+  // The workers start at the first batch of more than one node (a chain's
+  // filter takes microseconds, a thread's start about as long), fewer where
+  // the system gives no thread (--max-memory).
+  internal::Workers workers(threads);
   auto nodes_of = [&](const std::vector<std::vector<std::size_t>>& prefixes) {
     std::vector<std::optional<Node>> out(prefixes.size());
     std::vector<std::exception_ptr> failed(prefixes.size());
+    if (prefixes.size() > 1) workers.start();
     workers.run(prefixes.size(), [&](std::size_t i) {
       try {
         out[i] = node_of(prefixes[i]);
