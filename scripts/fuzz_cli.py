@@ -26,7 +26,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 INTS = ["0", "1", "2", "3", "8", "9", "64", "-1", "-0", "+5", "10000", "10001", "4000000000",
         "4000000001", "4294967296", "18446744073709551616", "99999999999999999999999", "1e3",
         "0x10", "1.5", "abc", "", " 5", "5 ", "nan", "inf", "\u0663", "5\u0000"]
-FLOATS = ["0", "0.5", "1", "1e-9", "1e-30", "1e-31", "0.6", "-1", "nan", "inf", "-inf", "1e308",
+FLOATS = ["0", "0.5", "1", "1e-9", "1e-30", "1e-300", "1e-301", "0.6", "-1", "nan", "inf", "-inf", "1e308",
           "1e309", "1e7", "1e8", "0.001", "5e-324", "abc", "", "1,5", "0x1p-3"]
 TEXTS = ["auto", "two-robot", "online", "exact", "grid", "float-closed-form", "float-sampling",
          "float-nlopt", "float-newton", "foo", "", "all", "parameter", "none", "uniform",

@@ -555,10 +555,10 @@ TEST(Cli, ErrorMessagesAreOneShortLine) {
   auto one_line = [](const std::string& err) {
     return !err.empty() && err.rfind("ponyx: error: ", 0) == 0 && err.find('\n') == err.size() - 1;
   };
-  Cli_run gap = run("solve " + file + " --gap 1e-31");  // the parser's own message, reworded
+  Cli_run gap = run("solve " + file + " --gap 1e-301");  // the parser's own message, reworded
   EXPECT_EQ(gap.status, 2);
   EXPECT_TRUE(one_line(gap.err)) << gap.err;
-  EXPECT_NE(gap.err.find("1e-30"), std::string::npos) << gap.err;
+  EXPECT_NE(gap.err.find("1e-300"), std::string::npos) << gap.err;
   Cli_run unknown = run("solve " + file + " --frobnicate");
   EXPECT_EQ(unknown.status, 2);
   EXPECT_TRUE(one_line(unknown.err)) << unknown.err;

@@ -389,6 +389,86 @@ TEST(NRobot, TimesBelowTheDoubleRangeKeepTheirProof) {
   }
 }
 
+// Gaps below what long double proves (about 1e-19): the chains that decide
+// the result are refined and certified again in MPFR (docs/math.md §4.1,
+// "Precision"). References: (1) the relay family lies on a line, where the
+// optimum of a chain is the schedule in which every robot runs head-on to
+// the message and takes it where they meet (projecting any schedule onto
+// the line shortens no leg; on the line the meeting front is the farthest
+// the message can be at any time), an exact rational by the closed form
+// below; (2) the two-robot solver of docs/math.md §2 (Cartesian ovals, a
+// different method) at 128 bits; (3) Example 4.2's T = 3 - 1.41421356...698
+// (the instance's own 30-digit root of 2).
+TEST(NRobot, GapBelowLongDoubleIsMet) {
+  for (int n : {5, 8}) {
+    const Instance in = parse_instance(test::data_file("paper/online/relay-family-n" + std::to_string(n) + ".json"));
+    Solve_options o = with_exact(1e-40, 100000);
+    o.bits = 160;
+    const Result r = solve_exact(in, o);
+    ASSERT_EQ(r.chain.size(), static_cast<std::size_t>(n));
+    // every robot carries, in order of speed, on the x axis (y = 0)
+    Rational x = in.source.x, h = abs(in.robots[0].position.x - x) / in.robots[0].speed;
+    for (int j = 1; j < n; ++j) {
+      const Rational &v = in.robots[j - 1].speed, &w = in.robots[j].speed, &p = in.robots[j].position.x;
+      const Rational m = (p / w - h + x / v) / (1 / v + 1 / w);  // h + (m - x)/v = (p - m)/w
+      h += (m - x) / v;
+      x = m;
+    }
+    const Rational T = h + (in.destination.x - x) / in.robots[n - 1].speed;
+    EXPECT_TRUE(r.delivery_time.lower <= T && T <= r.delivery_time.upper) << n;
+    ASSERT_TRUE(r.relative_gap);
+    EXPECT_LE(*r.relative_gap, 1e-40) << n;
+    EXPECT_LE(d(r.delivery_time.upper - r.delivery_time.lower), 1e-40 * d(T)) << n;
+  }
+  {
+    const Instance in = parse_instance(test::data_file("instances/example-4-2.json"));
+    Solve_options o = with_exact(1e-60, 1000);
+    o.bits = 256;
+    const Result r = solve_exact(in, o);
+    Rational root2;
+    std::string why;
+    ASSERT_TRUE(parse_rational("1.414213562373095048801688724209698", root2, why)) << why;
+    const Rational T = 3 - root2;
+    EXPECT_TRUE(r.delivery_time.lower <= T && T <= r.delivery_time.upper);
+    EXPECT_LE(*r.relative_gap, 1e-60);
+  }
+  std::mt19937_64 g(20261224);
+  int met = 0, tried = 0;
+  Solve_options two_o{};
+  two_o.bits = 128;
+  Solve_options exact_o = with_exact(1e-30, 100000);
+  exact_o.bits = 128;
+  for (int trial = 0; trial < 100; ++trial) {
+    Instance in = random_instance(g, 2);
+    if (in.robots[0].speed == in.robots[1].speed) continue;
+    const Result two = solve_two_robot(in, two_o);
+    const Result ex = solve_exact(in, exact_o);
+    ++tried;
+    EXPECT_LE(ex.delivery_time.lower, two.delivery_time.upper) << trial << to_json(in, -1);
+    EXPECT_LE(two.delivery_time.lower, ex.delivery_time.upper) << trial << to_json(in, -1);
+    met += *ex.relative_gap <= 1e-30;
+  }
+  EXPECT_GE(met, tried * 95 / 100) << met << " of " << tried;
+  // The chain solver's own option: 300 bits on random four-robot chains.
+  for (int trial = 0; trial < 10; ++trial) {
+    const Instance in = random_instance(g, 4);
+    std::vector<std::size_t> order{0, 1, 2, 3};
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return in.robots[a].speed < in.robots[b].speed; });
+    if (in.robots[order[0]].speed == in.robots[order[1]].speed || in.robots[order[1]].speed == in.robots[order[2]].speed ||
+        in.robots[order[2]].speed == in.robots[order[3]].speed)
+      continue;
+    const Chain_bound plain = solve_chain(in, order);
+    Chain_options precise;
+    precise.precision = 300;
+    const Chain_bound fine = solve_chain(in, order, precise);
+    EXPECT_TRUE(fine.lower <= plain.upper && plain.lower <= fine.upper) << trial;
+    EXPECT_LE(d((fine.upper - fine.lower) / fine.upper), 1e-85) << trial;
+    EXPECT_TRUE(schedule_time(in, order, fine.points).contains(fine.upper) ||
+                schedule_time(in, order, fine.points).upper <= fine.upper);
+  }
+}
+
 TEST(NRobot, ChainSolverBoundsAndSchedule) {
   std::mt19937_64 g(11);
   Instance in = random_instance(g, 4);

@@ -47,6 +47,11 @@ struct Chain_bound {
 /// (a faster robot can carry the last part, never faster than that speed).
 struct Chain_options {
   Rational last_leg_speed = 0;
+  /// When > 0, the solution is also refined and certified at this many
+  /// bits (MPFR): the relative gap upper/lower reaches about 2^-precision
+  /// where the chain's optimality system is regular and there are no
+  /// regions (docs/math.md §4.1, "Precision"). 0: long double, gap ~1e-19.
+  unsigned precision = 0;
 };
 
 /// Solves and certifies one chain (indices into instance.robots, speeds

@@ -28,8 +28,10 @@ enum class Algebraic_output {
 /// Method `exact` (n robots, docs/math.md "n robots").
 struct Exact_options {
   /// Target relative gap (upper - lower) / upper of the certified interval,
-  /// in (0, 1) (the CLI's --gap takes 1e-30 to 0.5). This, not
-  /// Solve_options::bits, sets the interval's width.
+  /// in (0, 1) (the CLI's --gap takes 1e-300 to 0.5). This, not
+  /// Solve_options::bits, sets the interval's width; below 2^-58 the
+  /// deciding chains are certified in MPFR at about log2(1/gap) bits
+  /// (docs/math.md §4.1, "Precision").
   double gap = 1e-9;
   std::size_t max_nodes = 1000000;  ///< branch-and-bound nodes (each one or two chain solves)
   /// Larger instances are refused. Each expanded node scans every robot:

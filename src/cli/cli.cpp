@@ -162,11 +162,11 @@ void add_solver_options(CLI::App& sub, Solver_flags& f) {
       [](std::string& s) -> std::string {
         char* end = nullptr;
         const double x = std::strtod(s.c_str(), &end);
-        if (s.empty() || *end != '\0' || !(x >= 1e-30 && x <= 0.5))
-          return "expected a number from 1e-30 to 0.5, got '" + s + "'";
+        if (s.empty() || *end != '\0' || !(x >= 1e-300 && x <= 0.5))
+          return "expected a number from 1e-300 to 0.5, got '" + s + "'";
         return "";
       },
-      "1e-30..0.5");
+      "1e-300..0.5");
   sub.add_option("--gap", f.gap, "Method exact: target relative gap of the certified interval")
       ->check(gap)
       ->capture_default_str();

@@ -54,8 +54,8 @@ Solver_flags flags_of(const httplib::Request& req, std::string& algebraic, const
     else if (key == "gap") {
       char* end = nullptr;
       f.gap = std::strtod(value.c_str(), &end);
-      if (value.empty() || *end != '\0' || !(f.gap >= 1e-30 && f.gap <= 0.5))
-        throw Input_error("--gap: expected a number from 1e-30 to 0.5, got '" + value + "'");
+      if (value.empty() || *end != '\0' || !(f.gap >= 1e-300 && f.gap <= 0.5))
+        throw Input_error("--gap: expected a number from 1e-300 to 0.5, got '" + value + "'");
     } else if (key == "max-nodes") number(f.max_nodes);
     else if (key == "epsilon") f.epsilon = value;
     else if (key == "neighbours") number(f.neighbours);

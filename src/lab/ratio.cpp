@@ -24,6 +24,8 @@ Ratio_result competitive_ratio(const Instance& in, const Solve_options& options)
     throw Input_error("ratio: undefined when source = destination (both times are 0)");
   Solve_options finer = options;
   finer.bits = options.bits + 2;  // the quotient's width is about the sum of both
+  // three or more robots: the exact optimum's gap follows the bits too
+  finer.exact.gap = std::min(finer.exact.gap, std::max(1e-300, std::ldexp(1.0, -finer.bits)));
   Ratio_result r;
   r.online = solve_online(in, finer);
   r.optimum = solve(in, Method::automatic, finer);

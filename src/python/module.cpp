@@ -128,7 +128,7 @@ Solve_options solve_options(const Options& o) {
   else
     throw Input_error("--algebraic: expected all, parameter or none, got '" + o.algebraic + "'");
   s.statistics = o.statistics;
-  if (!(o.gap >= 1e-30 && o.gap <= 0.5)) throw Input_error("--gap: expected a number from 1e-30 to 0.5");
+  if (!(o.gap >= 1e-300 && o.gap <= 0.5)) throw Input_error("--gap: expected a number from 1e-300 to 0.5");
   s.exact.gap = o.gap;
   if (o.max_nodes > 4000000000u) throw Input_error("--max-nodes: must be between 1 and 4000000000");
   if (o.max_nodes) s.exact.max_nodes = s.grid.max_nodes = o.max_nodes;

@@ -26,6 +26,7 @@
 #include "core/choices.hpp"
 #include "core/double_interval.hpp"
 #include "core/interval.hpp"
+#include "core/mp_float.hpp"
 #include "core/polygon.hpp"
 #include "core/stop.hpp"
 #include "core/workers.hpp"
@@ -75,8 +76,8 @@ LD to_ld(const Rational& q) {
 }
 
 // A rational bound of sqrt(q), q >= 0: above when `up`, else below.
-Rational sqrt_bound(const Rational& q, bool up) {
-  Interval r = sqrt_nonneg(Interval(q, kPrec));
+Rational sqrt_bound(const Rational& q, bool up, mpfr_prec_t prec = kPrec) {
+  Interval r = sqrt_nonneg(Interval(q, prec));
   return up ? r.upper() : r.lower();
 }
 
@@ -165,6 +166,22 @@ struct Barrier_solution {
   LD dx = 0, dy = 0;           ///< D' (frame), with a destination region
   LD u0x = 0, u0y = 0;         ///< the pendant leg p_1 -> S' dual, with a source region
   LD value = 0;                ///< t at the end
+};
+
+/// The KKT system of a chain's program on the structure its long-double
+/// polish found (Chain_barrier::polish): the runs of coinciding points and
+/// their anchors, the active pieces, the unknowns u = (free points, active
+/// weights, t) at the polished solution and the Jacobian there. Enough to
+/// refine the solution in any precision (polish_mp).
+struct Kkt_system {
+  std::vector<int> run;        ///< per point 0..k: its run of coinciding points
+  std::vector<Anchor> pin;     ///< per run: free, or where it is fixed
+  std::vector<int> var;        ///< per free run: its unknown's index, else -1
+  std::vector<int> A, slot;    ///< active pieces; per piece its slot in A or -1
+  std::vector<char> leg_zero, pend_zero;
+  int free_points = 0, nA = 0, n = 0;
+  Eigen::Matrix<LD, Eigen::Dynamic, 1> u;
+  Eigen::Matrix<LD, Eigen::Dynamic, Eigen::Dynamic> J;
 };
 
 class Chain_barrier {
@@ -339,7 +356,7 @@ class Chain_barrier {
   /// pendant leg has positive length, else 0 (the certificate checks and
   /// repairs whatever it is given). Returns false, leaving `r` alone, when
   /// Newton does not converge or a weight turns negative.
-  bool polish(Barrier_solution& r) const {
+  bool polish(Barrier_solution& r, Kkt_system* sys = nullptr) const {
     if (has_regions()) return false;
     const int k = k_;
     const LD tau = Barrier_tolerances::collapsed_leg;
@@ -433,9 +450,8 @@ class Chain_barrier {
       return true;
     };
     Vec F(n), Fp(n), Fm(n);
-    if (!residual(u, F)) return false;
-    for (int it = 0; it < 30 && F.norm() > Barrier_tolerances::kkt_converged; ++it) {
-      Mat J(n, n);  // central differences: F is smooth where no leg is ~0
+    Mat J(n, n);
+    auto jacobian = [&] {  // central differences: F is smooth where no leg is ~0
       for (int c = 0; c < n; ++c) {
         LD h = Barrier_tolerances::difference_step * std::max<LD>(1, std::abs(u(c)));
         Vec up = u, um = u;
@@ -444,6 +460,11 @@ class Chain_barrier {
         if (!residual(up, Fp) || !residual(um, Fm)) return false;
         J.col(c) = (Fp - Fm) / (2 * h);
       }
+      return true;
+    };
+    if (!residual(u, F)) return false;
+    for (int it = 0; it < 30 && F.norm() > Barrier_tolerances::kkt_converged; ++it) {
+      if (!jacobian()) return false;
       // Minimum-norm steps: weights of pieces that coincide on a collapsed
       // structure are not unique (any split is a valid dual).
       Vec next = u - Eigen::CompleteOrthogonalDecomposition<Mat>(J).solve(F);
@@ -456,6 +477,10 @@ class Chain_barrier {
     if (!(F.norm() <= Barrier_tolerances::polish_accepted)) return false;
     for (int q = 0; q < nA; ++q)
       if (!(u(2 * free_points + q) > 0)) return false;
+    if (sys) {
+      if (!jacobian()) return false;
+      *sys = Kkt_system{run, pin, var, A, slot, leg_zero, pend_zero, free_points, nA, n, u, J};
+    }
     geometry(u);
     for (int j = 1; j < k; ++j) {
       r.mx[j - 1] = px(u, j);
@@ -684,6 +709,43 @@ Rational least_over(const internal::Region& r, const Rational& gx, const Rationa
 // a source region the pendant leg p_1 -> S' is bounded by Cauchy–Schwarz too
 // (|u_0| <= lambda_0/w_1) and the terms in S' and D', linear, by their least
 // over the region (docs/math.md §4.4).
+// The bound from any weights lambda >= 0 and chain-leg duals y (u_0 with a
+// source region), square roots enclosed at `prec` bits.
+Rational dual_bound(const Chain_data& c, std::vector<Rational> lambda, const std::vector<Rational>& yx,
+                    const std::vector<Rational>& yy, const Rational& u0x, const Rational& u0y, mpfr_prec_t prec) {
+  const std::size_t k = c.k();
+  if (std::all_of(lambda.begin(), lambda.end(), [](const Rational& l) { return l == 0; }))
+    lambda[0] = 1;  // keeps sum lambda > 0
+  // L: every term but lambda_0 |p_1 S| / w_1 (fixed S), in the frame of S.
+  Rational L = c.Dreg.empty() ? Rational(yx[k - 1] * (c.D.x - c.S.x) + yy[k - 1] * (c.D.y - c.S.y))
+                              : least_over(c.Dreg, yx[k - 1], yy[k - 1]) - (yx[k - 1] * c.S.x + yy[k - 1] * c.S.y);
+  for (std::size_t i = 1; i < k; ++i) {
+    Rational ux = yx[i] - yx[i - 1], uy = yy[i] - yy[i - 1];  // u_i = y_{i+1} - y_i
+    L -= ux * (c.q[i].x - c.S.x) + uy * (c.q[i].y - c.S.y);
+    Rational need = c.w[i] * sqrt_bound(ux * ux + uy * uy, true, prec);
+    if (lambda[i] < need) lambda[i] = need;
+  }
+  if (!c.Sreg.empty()) {  // <u_0 - y_1, S'> - <u_0, p_1>, least over the region
+    const Rational &ux = u0x, &uy = u0y;
+    const Rational gx = ux - yx[0], gy = uy - yy[0];
+    L += least_over(c.Sreg, gx, gy) - (gx * c.S.x + gy * c.S.y) - (ux * (c.q[0].x - c.S.x) + uy * (c.q[0].y - c.S.y));
+    Rational need = c.w[0] * sqrt_bound(ux * ux + uy * uy, true, prec);
+    if (lambda[0] < need) lambda[0] = need;
+  }
+  Rational Lambda = 0;
+  for (std::size_t j = 1; j <= k; ++j) {  // leg j: Lambda_j = lambda_0 + ... + lambda_{j-1}
+    Lambda += lambda[j - 1];
+    Rational need = c.e[j - 1] * sqrt_bound(yx[j - 1] * yx[j - 1] + yy[j - 1] * yy[j - 1], true, prec);
+    if (Lambda < need) {
+      lambda[j - 1] += need - Lambda;
+      Lambda = need;
+    }
+  }
+  if (!c.Sreg.empty()) return L / Lambda;
+  Rational c0 = sqrt_bound(squared_distance(c.q[0], c.S), false, prec) / c.w[0];
+  return (lambda[0] * c0 + L) / Lambda;
+}
+
 Rational certified_lower_bound(const Chain_data& c, const Barrier_solution& b) {
   const std::size_t k = c.k();
   auto finite = [](LD v) { return std::isfinite(static_cast<double>(v)); };
@@ -695,37 +757,174 @@ Rational certified_lower_bound(const Chain_data& c, const Barrier_solution& b) {
     yx[i] = rational(b.yx[i], ok);
     yy[i] = rational(b.yy[i], ok);
   }
-  if (std::all_of(lambda.begin(), lambda.end(), [](const Rational& l) { return l == 0; }))
-    lambda[0] = 1;  // keeps sum lambda > 0
-  // L: every term but lambda_0 |p_1 S| / w_1 (fixed S), in the frame of S.
-  Rational L = c.Dreg.empty() ? Rational(yx[k - 1] * (c.D.x - c.S.x) + yy[k - 1] * (c.D.y - c.S.y))
-                              : least_over(c.Dreg, yx[k - 1], yy[k - 1]) - (yx[k - 1] * c.S.x + yy[k - 1] * c.S.y);
-  for (std::size_t i = 1; i < k; ++i) {
-    Rational ux = yx[i] - yx[i - 1], uy = yy[i] - yy[i - 1];  // u_i = y_{i+1} - y_i
-    L -= ux * (c.q[i].x - c.S.x) + uy * (c.q[i].y - c.S.y);
-    Rational need = c.w[i] * sqrt_bound(ux * ux + uy * uy, true);
-    if (lambda[i] < need) lambda[i] = need;
+  const bool ok = finite(b.u0x) && finite(b.u0y);
+  return dual_bound(c, std::move(lambda), yx, yy, rational(b.u0x, ok), rational(b.u0y, ok), kPrec);
+}
+
+// ---- the refinement in higher precision --------------------------------------
+
+// A chain's solution refined in MPFR: the points (frame) and duals, exactly.
+struct Mp_solution {
+  std::vector<Point_2> M;
+  std::vector<Rational> lambda, yx, yy;
+};
+
+// Newton's method on the KKT system `sys` of the chain `c` (the frame of
+// the barrier: S at the origin, no regions), from its long-double solution,
+// with every residual in `prec`-bit MPFR and the long-double Jacobian: each
+// step gains what that Jacobian's accuracy allows (about ten digits), until
+// the residual reaches the precision. `ld`: the long-double polish's
+// solution, whose duals stand in where the refined points do not determine
+// them (collapsed legs). No proof: the certificate checks what it gets.
+std::optional<Mp_solution> polish_mp(const Chain_data& c, const Kkt_system& sys, const Barrier_solution& ld,
+                                     mpfr_prec_t prec) {
+  using internal::Mp;
+  const internal::Mp_precision scope(prec);
+  const int k = static_cast<int>(c.k()), n = sys.n, fp = sys.free_points;
+  const Mp zero;
+  std::vector<Mp> qx, qy, w, e;
+  for (int j = 0; j < k; ++j) {
+    qx.emplace_back(c.q[j].x), qy.emplace_back(c.q[j].y);
+    w.emplace_back(c.w[j]), e.emplace_back(c.e[j]);
   }
-  if (!c.Sreg.empty()) {  // <u_0 - y_1, S'> - <u_0, p_1>, least over the region
-    const bool ok = finite(b.u0x) && finite(b.u0y);
-    const Rational ux = rational(b.u0x, ok), uy = rational(b.u0y, ok);
-    const Rational gx = ux - yx[0], gy = uy - yy[0];
-    L += least_over(c.Sreg, gx, gy) - (gx * c.S.x + gy * c.S.y) - (ux * (c.q[0].x - c.S.x) + uy * (c.q[0].y - c.S.y));
-    Rational need = c.w[0] * sqrt_bound(ux * ux + uy * uy, true);
-    if (lambda[0] < need) lambda[0] = need;
+  const Mp Dx(c.D.x), Dy(c.D.y), c0 = hypot(qx[0], qy[0]) / w[0];
+  auto pinned = [&](const Anchor& a, bool y) -> const Mp& {
+    if (a.kind == Anchor::source) return zero;
+    if (a.kind == Anchor::destination) return y ? Dy : Dx;
+    return y ? qy[a.robot] : qx[a.robot];
+  };
+  auto coord = [&](const std::vector<Mp>& u, int j, bool y) -> const Mp& {
+    const int r = sys.run[j];
+    return sys.var[r] >= 0 ? u[2 * sys.var[r] + y] : pinned(sys.pin[r], y);
+  };
+  auto weight = [&](const std::vector<Mp>& u, int i) { return sys.slot[i] < 0 ? zero : u[2 * fp + sys.slot[i]]; };
+  struct Leg { Mp nx, ny, len; };
+  std::vector<Leg> ch(k + 1), pe(k);
+  auto geometry = [&](const std::vector<Mp>& u) {
+    auto leg = [](Mp zx, Mp zy, Leg& l) {
+      l.len = hypot(zx, zy);
+      if (l.len.sign() <= 0) return false;
+      l.nx = zx / l.len, l.ny = zy / l.len;
+      return true;
+    };
+    bool ok = true;
+    for (int j = 1; j <= k; ++j)
+      if (!leg(coord(u, j, false) - coord(u, j - 1, false), coord(u, j, true) - coord(u, j - 1, true), ch[j]))
+        ok = ok && sys.leg_zero[j];
+    for (int m = 1; m < k; ++m)
+      if (!leg(coord(u, m, false) - qx[m], coord(u, m, true) - qy[m], pe[m])) ok = ok && sys.pend_zero[m];
+    return ok;
+  };
+  // The residual of Chain_barrier::polish, in MPFR; false where a leg it
+  // divides by has length 0.
+  auto residual = [&](const std::vector<Mp>& u, std::vector<Mp>& F) {
+    if (!geometry(u)) return false;
+    F.assign(n, Mp());
+    for (int j = 1; j < k; ++j) {
+      const int r = sys.run[j];
+      if (sys.var[r] < 0 || sys.run[j - 1] == r) continue;
+      int b = j;
+      while (b + 1 < k && sys.run[b + 1] == r) ++b;
+      Mp gx, gy, in, out;
+      for (int m = j; m <= b; ++m) {
+        if (sys.slot[m] < 0) continue;
+        if (sys.pend_zero[m] || ch[j].len.sign() <= 0 || ch[b + 1].len.sign() <= 0) return false;
+        gx += weight(u, m) / w[m] * pe[m].nx;
+        gy += weight(u, m) / w[m] * pe[m].ny;
+      }
+      for (int i = 0; i < j; ++i) in += weight(u, i);
+      for (int i = 0; i <= b; ++i) out += weight(u, i);
+      in = in / e[j - 1], out = out / e[b];
+      F[2 * sys.var[r]] = gx + in * ch[j].nx - out * ch[b + 1].nx;
+      F[2 * sys.var[r] + 1] = gy + in * ch[j].ny - out * ch[b + 1].ny;
+    }
+    for (int a = 0; a < sys.nA; ++a) {
+      const int i = sys.A[a];
+      Mp f = i == 0 ? c0 : pe[i].len / w[i];
+      for (int j = i + 1; j <= k; ++j) f += ch[j].len / e[j - 1];
+      F[2 * fp + a] = f - u[n - 1];
+    }
+    Mp sum(-1.0L);
+    for (int a = 0; a < sys.nA; ++a) sum += u[2 * fp + a];
+    F[n - 1] = sum;
+    return true;
+  };
+  auto norm = [](const std::vector<Mp>& F) {
+    LD s = 0;
+    for (const Mp& f : F) s += f.ld() * f.ld();
+    return std::sqrt(s);
+  };
+  using Vec = Eigen::Matrix<LD, Eigen::Dynamic, 1>;
+  using Mat = Eigen::Matrix<LD, Eigen::Dynamic, Eigen::Dynamic>;
+  const Eigen::CompleteOrthogonalDecomposition<Mat> J(sys.J);
+  std::vector<Mp> u, F, next, Fn;
+  for (int i = 0; i < n; ++i) u.emplace_back(sys.u(i));
+  if (!residual(u, F)) return std::nullopt;
+  LD r = norm(F);
+  const LD target = std::ldexp(LD(1), -static_cast<int>(prec) + 4);
+  for (int it = 0; it < 8 + static_cast<int>(prec) / 8 && r > target; ++it) {
+    Vec f(n);
+    for (int i = 0; i < n; ++i) f(i) = F[i].ld();
+    const Vec d = J.solve(f);
+    if (!d.allFinite()) break;
+    next = u;
+    for (int i = 0; i < n; ++i) next[i] -= Mp(d(i));
+    if (!residual(next, Fn)) break;
+    const LD rn = norm(Fn);
+    if (!(rn < r)) break;
+    std::swap(u, next), std::swap(F, Fn), r = rn;
   }
-  Rational Lambda = 0;
-  for (std::size_t j = 1; j <= k; ++j) {  // leg j: Lambda_j = lambda_0 + ... + lambda_{j-1}
-    Lambda += lambda[j - 1];
-    Rational need = c.e[j - 1] * sqrt_bound(yx[j - 1] * yx[j - 1] + yy[j - 1] * yy[j - 1], true);
-    if (Lambda < need) {
-      lambda[j - 1] += need - Lambda;
-      Lambda = need;
+  if (!(r <= target * 1024) || !geometry(u)) return std::nullopt;
+  Mp_solution s;
+  for (int a = 0; a < sys.nA; ++a)
+    if (u[2 * fp + a].sign() <= 0) return std::nullopt;
+  for (int j = 1; j < k; ++j) {
+    const int rj = sys.run[j];
+    if (sys.var[rj] >= 0) {
+      s.M.push_back({u[2 * sys.var[rj]].exact(), u[2 * sys.var[rj] + 1].exact()});
+    } else {
+      const Anchor& a = sys.pin[rj];
+      s.M.push_back(a.kind == Anchor::source ? c.S : a.kind == Anchor::destination ? c.D : c.q[a.robot]);
     }
   }
-  if (!c.Sreg.empty()) return L / Lambda;
-  Rational c0 = sqrt_bound(squared_distance(c.q[0], c.S), false) / c.w[0];
-  return (lambda[0] * c0 + L) / Lambda;
+  for (int i = 0; i < k; ++i) s.lambda.push_back(weight(u, i).exact());
+  // The duals as Chain_barrier::polish makes them: y_j = Lambda_j/e_j n_j on
+  // legs of positive length, then through u_m = y_{m+1} - y_m = lambda_m/w_m
+  // n'_m forwards and backwards where the pendant leg has positive length;
+  // the long-double polish's duals where still open (the certificate
+  // repairs what they miss).
+  std::vector<Mp> yx(k + 1), yy(k + 1);
+  std::vector<char> known(k + 1, 0);
+  Mp Lambda;
+  for (int j = 1; j <= k; ++j) {
+    Lambda += weight(u, j - 1);
+    known[j] = !sys.leg_zero[j];
+    if (known[j]) {
+      const Mp sj = Lambda / e[j - 1];
+      yx[j] = sj * ch[j].nx, yy[j] = sj * ch[j].ny;
+    }
+  }
+  for (int m = 1; m < k; ++m)
+    if (!known[m + 1] && known[m] && !sys.pend_zero[m]) {
+      const Mp c = weight(u, m) / w[m];
+      yx[m + 1] = yx[m] + c * pe[m].nx, yy[m + 1] = yy[m] + c * pe[m].ny;
+      known[m + 1] = 1;
+    }
+  for (int m = k - 1; m >= 1; --m)
+    if (!known[m] && known[m + 1] && !sys.pend_zero[m]) {
+      const Mp c = weight(u, m) / w[m];
+      yx[m] = yx[m + 1] - c * pe[m].nx, yy[m] = yy[m + 1] - c * pe[m].ny;
+      known[m] = 1;
+    }
+  for (int j = 1; j <= k; ++j) {
+    if (known[j]) {
+      s.yx.push_back(yx[j].exact()), s.yy.push_back(yy[j].exact());
+      continue;
+    }
+    const bool ok = std::isfinite(static_cast<double>(ld.yx[j - 1])) && std::isfinite(static_cast<double>(ld.yy[j - 1]));
+    s.yx.push_back(ok ? exact_of(ld.yx[j - 1]) : Rational(0)), s.yy.push_back(ok ? exact_of(ld.yy[j - 1]) : Rational(0));
+  }
+  return s;
 }
 
 Chain_data make_chain_data(const Instance& in, const std::vector<std::size_t>& chain,
@@ -867,7 +1066,10 @@ Barrier_solution solution_of(const internal::Chain_central_point& cp) {
   return b;
 }
 
-Chain_bound solve_chain_data(const Chain_data& g, const std::vector<std::size_t>& chain) {
+// `prec` > 0: also refine the polished solution in `prec`-bit MPFR and
+// certify it at that precision (relative gap about 2^-prec where the polish
+// applies: no regions, a nondegenerate KKT system).
+Chain_bound solve_chain_data(const Chain_data& g, const std::vector<std::size_t>& chain, mpfr_prec_t prec = 0) {
   const std::size_t k = g.k();
   const bool regions = !g.Sreg.empty() || !g.Dreg.empty();
   Chain_bound r;
@@ -875,10 +1077,11 @@ Chain_bound solve_chain_data(const Chain_data& g, const std::vector<std::size_t>
   r.source = g.S;
   r.destination = g.D;
   if (k == 1 && !regions) {  // no variable: T = (|p S| + |S D|) / e_1
-    r.lower = (sqrt_bound(squared_distance(g.q[0], g.S), false) +
-               sqrt_bound(squared_distance(g.S, g.D), false)) / g.e[0];
-    r.upper = (sqrt_bound(squared_distance(g.q[0], g.S), true) +
-               sqrt_bound(squared_distance(g.S, g.D), true)) / g.e[0];
+    const mpfr_prec_t p = std::max(kPrec, prec + 64);
+    r.lower = (sqrt_bound(squared_distance(g.q[0], g.S), false, p) +
+               sqrt_bound(squared_distance(g.S, g.D), false, p)) / g.e[0];
+    r.upper = (sqrt_bound(squared_distance(g.q[0], g.S), true, p) +
+               sqrt_bound(squared_distance(g.S, g.D), true, p)) / g.e[0];
     r.value = to_nearest_double(r.upper);
     return r;
   }
@@ -934,7 +1137,15 @@ Chain_bound solve_chain_data(const Chain_data& g, const std::vector<std::size_t>
   // bound of each side is kept (each one is proved on its own).
   std::vector<Barrier_solution> candidates{b};
   if (barrier.has_regions()) candidates.push_back(barrier.aligned(b));
-  if (barrier.polish(b)) candidates.push_back(b);
+  std::optional<Kkt_system> system;  // of the last successful polish
+  std::optional<Barrier_solution> polished;
+  auto polish = [&](Barrier_solution& x) {
+    Kkt_system sys;
+    if (!barrier.polish(x, prec > 0 ? &sys : nullptr)) return false;
+    if (prec > 0) system = std::move(sys), polished = x;
+    return true;
+  };
+  if (polish(b)) candidates.push_back(b);
   bool first = true;
   std::vector<Point_2> best_points;
   Point_2 best_S = local.S, best_D = local.D;
@@ -977,9 +1188,17 @@ Chain_bound solve_chain_data(const Chain_data& g, const std::vector<std::size_t>
       banded = false;
       Barrier_solution dense = relaxed->solve();
       candidates.push_back(dense);
-      if (barrier.polish(dense)) candidates.push_back(dense);
+      if (polish(dense)) candidates.push_back(dense);
     }
   }
+  if (system)
+    if (const std::optional<Mp_solution> mp = polish_mp(local, *system, *polished, prec + 32)) {
+      const mpfr_prec_t p = prec + 64;
+      const Rational lo = dual_bound(local, mp->lambda, mp->yx, mp->yy, 0, 0, p);
+      const Rational hi = schedule_intervals(local, mp->M, p).back().upper();
+      if (lo > lower) lower = lo;
+      if (hi < upper) upper = hi, best_points = mp->M, best_S = local.S, best_D = local.D;
+    }
   const Rational time_scale = f.l / f.vs;
   r.lower = lower * time_scale;
   r.upper = upper * time_scale;
@@ -995,7 +1214,9 @@ Chain_bound solve_chain_data(const Chain_data& g, const std::vector<std::size_t>
 
 Chain_bound solve_chain(const Instance& in, const std::vector<std::size_t>& chain,
                         const Chain_options& options) {
-  return solve_chain_data(make_chain_data(in, chain, options.last_leg_speed), chain);
+  if (options.precision > 100000) throw Input_error("chain: precision above 100000 bits");
+  return solve_chain_data(make_chain_data(in, chain, options.last_leg_speed), chain,
+                          static_cast<mpfr_prec_t>(options.precision));
 }
 
 Certified_number schedule_time(const Instance& in, const std::vector<std::size_t>& chain,
@@ -1130,11 +1351,16 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
   std::optional<Rational> lower_far;  // min of the closed bounds not in `near`
   // `from`: the node whose bound b is, when b is a chain's bound (with the
   // last leg at `last_leg_speed`), and whether the filter gave it.
+  // A gap below what long double proves (about 2^-63): the bounds that
+  // decide the result are certified again at the precision it needs, also
+  // those of full solves.
+  const mpfr_prec_t precise =
+      o.gap < 0x1p-58 ? static_cast<mpfr_prec_t>(std::ceil(-std::log2(o.gap))) + 16 : 0;
   auto close = [&](const Rational& b, const std::vector<std::size_t>* from = nullptr, bool filtered = false,
                    const Rational& last_leg_speed = 0) {
     const Rational& c = b < floor_bound ? floor_bound : b;
     if (!lower || c < *lower) lower = c;
-    if (from && filtered && best && c < best->upper) near.push_back({*from, last_leg_speed, c});
+    if (from && (filtered || precise) && best && c < best->upper) near.push_back({*from, last_leg_speed, c});
     else if (!lower_far || c < *lower_far) lower_far = c;
   };
   const Rational gap = exact_rational(o.gap);
@@ -1316,7 +1542,7 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
   auto full_solve = [&](const std::vector<std::size_t>& chain, const Rational& last_leg_speed) {
     if (last_leg_speed == 0 && best_full && best_full->chain == chain) return *best_full;
     ++stats.chains_recertified;
-    return solve_chain_data(make_chain_data(in, chain, last_leg_speed), chain);
+    return solve_chain_data(make_chain_data(in, chain, last_leg_speed), chain, precise);
   };
   bool refine = true;
   auto may_refine = [&] {
@@ -1329,7 +1555,7 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
     }
     return refine;
   };
-  if (best_filtered && may_refine()) {
+  if ((best_filtered || precise) && may_refine()) {
     best_full = full_solve(best->chain, 0);
     if (best_full->upper <= best->upper) best = *best_full;
   }

@@ -558,8 +558,8 @@ def _options(method: Union[str, Method], bits: int, algebraic: str, statistics: 
     if t is not None and not 0 <= t <= 1e7:
         raise InputError(f"--timeout: expected seconds from 0 to 10^7, got {t}")
     g = _real_option("gap", gap)
-    if not 1e-30 <= g <= 0.5:
-        raise InputError(f"--gap: expected a number from 1e-30 to 0.5, got {g}")
+    if not 1e-300 <= g <= 0.5:
+        raise InputError(f"--gap: expected a number from 1e-300 to 0.5, got {g}")
     return {
         "method": m,
         "bits": _int_option("--bits", bits, 1, 10000),
