@@ -370,6 +370,55 @@ TEST(Obstacles, ParseRoundTripAndErrors) {
   EXPECT_EQ(message("[]", R"(, "passes": [""])"), "robots[0].passes[0]: must not be empty");
 }
 
+// Point sets among obstacles: the minimum over the choices, each solved
+// among the obstacles. By-hand references: the robot at (10, 6) takes the
+// message at (10, 5) and goes around the box [9, 11] x [1, 3] to (10, 0),
+// 1 + sqrt 5 + 2 + sqrt 2, where from S = (0, 0) it would need
+// sqrt 136 + 10; the walker of around-a-square delivers at (10, 0) in
+// 2 sqrt 17 + 2 = 10.246 and at (0, 10.3) in 10.3.
+TEST(Obstacles, PointSetsAreTheMinimumOverTheirChoices) {
+  Instance in;
+  in.source_points = {{0, 0}, {10, 5}};
+  in.source = in.source_points[0];
+  in.destination = {10, 0};
+  in.obstacles = {Obstacle{"b1", "building", box(9, 1, 11, 3)}};
+  in.robots = {Robot{"r", {10, 6}, 1, {}}};
+  const Result r = solve(in, Method::automatic, Solve_options{});
+  EXPECT_EQ(r.status, "optimal");
+  EXPECT_EQ(r.source_choice, 1u);
+  EXPECT_EQ(r.point_set_choices, 2u);
+  const double T = 3 + std::sqrt(5.0) + std::sqrt(2.0);
+  EXPECT_NEAR(r.delivery_time.lower.get_d(), T, 1e-12);
+  EXPECT_NEAR(r.delivery_time.upper.get_d(), T, 1e-12);
+  EXPECT_LE(r.delivery_time.lower, r.delivery_time.upper);
+
+  Instance d = obstacle_file("around-a-square");
+  d.destination_points = {{0, Rational(103, 10)}, {10, 0}};
+  d.destination = d.destination_points[0];
+  const Result near = solve(d, Method::automatic, Solve_options{});
+  EXPECT_EQ(near.destination_choice, 1u);  // around the square: 10.246 < 10.3
+  const Rational lo = near.delivery_time.lower - 2, hi = near.delivery_time.upper - 2;
+  EXPECT_LE(lo * lo, 68);
+  EXPECT_GE(hi * hi, 68);
+  d.destination_points[0] = {0, Rational(102, 10)};
+  d.destination = d.destination_points[0];
+  const Result straight = solve(d, Method::automatic, Solve_options{});
+  EXPECT_EQ(straight.destination_choice, 0u);
+  EXPECT_LE(straight.delivery_time.lower, Rational(102, 10));
+  EXPECT_GE(straight.delivery_time.upper, Rational(102, 10));
+  EXPECT_LT(straight.delivery_time.upper - straight.delivery_time.lower, Rational(1, 1000000000));
+
+  // a point no robot can reach names itself
+  Instance walled = in;
+  walled.source_points[1] = {10, 2};
+  try {
+    solve(walled, Method::automatic, Solve_options{});
+    ADD_FAILURE() << "a source inside the building was accepted";
+  } catch (const Input_error& e) {
+    EXPECT_EQ(std::string(e.what()), "source.points[1]: inside obstacle 'b1', which no robot passes");
+  }
+}
+
 TEST(Obstacles, InfeasibleAndUnsupported) {
   Instance in = obstacle_file("around-a-square");
   Instance inside = in;
@@ -390,9 +439,10 @@ TEST(Obstacles, InfeasibleAndUnsupported) {
   for (Method m : {Method::grid, Method::online, Method::two_robot})
     EXPECT_THROW(solve(in, m, Solve_options{}), Unsupported_error);
   EXPECT_THROW(solve_exact(in), Unsupported_error);
-  Instance sets = in;
-  sets.source_points = {in.source, {0, 5}};
-  EXPECT_THROW(solve(sets, Method::automatic, Solve_options{}), Unsupported_error);
+  Instance region = in;
+  region.destination_region = box(9, -1, 11, 1);
+  region.destination = region.destination_region[0];
+  EXPECT_THROW(solve(region, Method::automatic, Solve_options{}), Unsupported_error);
   Instance big = in;
   std::vector<Point_2> many;
   for (int i = 0; i < 101; ++i) many.push_back({100 + i, i * i});  // a convex chain

@@ -42,6 +42,7 @@ Result solve_single(const Instance& in, const Solve_options& options) {
 }
 
 Result solve_one(const Instance& in, Method method, const Solve_options& options) {
+  if (!in.obstacles.empty()) return solve_with_obstacles(in, options);  // docs/math.md §4.5
   if (in.has_regions()) {  // the chain program takes regions (docs/math.md §4.4)
     if (method == Method::grid || method == Method::online)
       throw Unsupported_error(std::string(method == Method::grid ? "grid" : "online") +
@@ -88,7 +89,25 @@ Result solve_point_sets(const Instance& in, Method method, const Solve_options& 
   Result out = internal::minimum_over_choices(
       ns * nd, [&](std::size_t c) { return internal::delivery_lower_bound(one(c)); },
       [&](std::size_t c) {
-        Result r = internal::without_anytime(options, [&] { return solve_one(one(c), method, each); }, "point sets");
+        Result r = internal::without_anytime(
+            options,
+            [&] {
+              try {
+                return solve_one(one(c), method, each);
+              } catch (const Input_error& e) {  // which choice (among obstacles: a walled-in point, say)
+                if (in.obstacles.empty()) throw;
+                std::string where;
+                if (!in.source_points.empty()) where = "source.points[" + std::to_string(c / nd) + "]";
+                if (!in.destination_points.empty())
+                  where += (where.empty() ? "" : " with ") + std::string("destination.points[") +
+                           std::to_string(c % nd) + "]";
+                std::string what = e.what();
+                for (const char* own : {"source: ", "destination: "})
+                  if (what.rfind(own, 0) == 0) what.erase(0, std::string(own).size());
+                throw Input_error(where + ": " + what);
+              }
+            },
+            "point sets");
         if (!in.source_points.empty()) r.source_choice = c / nd;
         if (!in.destination_points.empty()) r.destination_choice = c % nd;
         return r;
@@ -96,6 +115,13 @@ Result solve_point_sets(const Instance& in, Method method, const Solve_options& 
       options.bits, solved);
   out.point_set_choices = ns * nd;
   out.point_set_choices_solved = solved;
+  // Among obstacles the interval may be open: its status follows the
+  // widened interval (docs/math.md §4.5).
+  if (!in.obstacles.empty() && !out.status.empty())
+    out.status = Rational(out.delivery_time.upper - out.delivery_time.lower) <=
+                         out.delivery_time.upper * exact_rational(options.exact.gap)
+                     ? "optimal"
+                     : "budget";
   return out;
 }
 }  // namespace
@@ -107,7 +133,7 @@ Result solve(const Instance& in, Method method, const Solve_options& options) {
   if (!in.obstacles.empty()) {  // docs/math.md §4.5
     if (method != Method::automatic && method != Method::exact)
       throw Unsupported_error("obstacles: only --method auto or exact take them");
-    return solve_with_obstacles(in, options);
+    if (!in.has_point_sets() || in.has_regions()) return solve_with_obstacles(in, options);
   }
   if (in.has_point_sets()) return solve_point_sets(in, method, options);
   return solve_one(in, method, options);

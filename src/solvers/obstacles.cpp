@@ -209,7 +209,8 @@ std::optional<std::pair<std::vector<std::size_t>, std::vector<Point_2>>> relay_o
 
 Result solve_with_obstacles(const Instance& in, const Solve_options& so) {
   if (in.has_point_sets() || in.has_regions())
-    throw Unsupported_error("obstacles: take a single source and destination point (no point sets or regions yet)");
+    throw Unsupported_error("obstacles: take a single source and destination point here (solve() takes point sets "
+                            "among obstacles; regions not yet)");
   validate_instance(in);
   if (!(so.exact.gap > 0 && so.exact.gap < 1)) throw Input_error("--gap: must be in (0, 1)");
   std::size_t vertices = 0;
