@@ -370,6 +370,86 @@ TEST(Obstacles, ParseRoundTripAndErrors) {
   EXPECT_EQ(message("[]", R"(, "passes": [""])"), "robots[0].passes[0]: must not be empty");
 }
 
+// The grid method among obstacles (docs/math.md §4.2, "Obstacles"):
+// by-hand rectilinear optima (around the square: 10 plus the detour 2 to
+// y = +-1 and back; over it, 10), the obstacle-free grid value where the
+// obstacle touches no grid route, and on random boxes (S and D on the x
+// axis, so the grid frame is the plane's) schedules that replay: every leg
+// avoids the boxes its robot cannot pass (the tests' own sampling
+// predicate), every move fits its time, and the time is at least the exact
+// method's certified lower end.
+TEST(Obstacles, GridSchedulesGoAroundAndReplay) {
+  Solve_options o;
+  const Result around = solve(obstacle_file("around-a-square"), Method::grid, o);
+  EXPECT_EQ(around.delivery_time.lower, 12);
+  EXPECT_EQ(around.delivery_time.upper, 12);
+  EXPECT_EQ(around.method, "grid");
+  EXPECT_NE(around.guarantee_bound.find("none among obstacles"), std::string::npos);
+  const Result over = solve(obstacle_file("drone-over-a-square"), Method::grid, o);
+  EXPECT_EQ(over.delivery_time.upper, 10);
+  {
+    Instance far = obstacle_file("around-a-square");
+    far.obstacles[0].polygon = box(40, 40, 42, 42);
+    Instance none = far;
+    none.obstacles.clear();
+    EXPECT_EQ(solve(far, Method::grid, o).delivery_time.upper, solve(none, Method::grid, o).delivery_time.upper);
+  }
+  std::mt19937 gen(20261224);
+  std::uniform_int_distribution<int> c(-5, 5), s(1, 3), v(1, 4);
+  int checked = 0, relays = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    Instance in;
+    in.source = {-8, 0};
+    in.destination = {8, 0};
+    for (int i = 0; i < 2; ++i) {
+      const int x = c(gen), y = c(gen);
+      in.obstacles.push_back({"b" + std::to_string(i), i ? "water" : "building", box(x, y, x + s(gen), y + s(gen))});
+    }
+    in.robots = {{"a", {c(gen) - 4, c(gen)}, v(gen)}, {"b", {c(gen) + 4, c(gen)}, v(gen) + 4, {"water"}},
+                 {"c", {c(gen), c(gen)}, v(gen) + 8, {"building"}}};
+    bool clear = true;
+    for (const Obstacle& ob : in.obstacles)
+      for (const Point_2& p : {in.source, in.destination, in.robots[0].position, in.robots[1].position,
+                               in.robots[2].position})
+        clear = clear && !in_open_box(ob.polygon, p);
+    if (!clear) continue;
+    ++checked;
+    SCOPED_TRACE(to_json(in));
+    Solve_options fine;
+    fine.grid.epsilon_prime = Rational(1, 2);
+    const Result r = solve(in, Method::grid, fine);
+    relays += r.chain.size() > 1;
+    const Result ex = solve(in, Method::exact, Solve_options{});
+    EXPECT_GE(r.delivery_time.upper, ex.delivery_time.lower);
+    for (const Trajectory& t : r.trajectories) {
+      const Robot& rb = *std::find_if(in.robots.begin(), in.robots.end(), [&](const Robot& x) { return x.id == t.robot; });
+      for (std::size_t i = 0; i + 1 < t.waypoints.size(); ++i) {
+        const Point_2 &p = t.waypoints[i].point, &q = t.waypoints[i + 1].point;
+        for (const Obstacle& ob : in.obstacles)
+          if (std::find(rb.passes.begin(), rb.passes.end(), ob.kind) == rb.passes.end())
+            EXPECT_FALSE(segment_enters_box(p, q, ob.polygon)) << t.robot << " leg " << i;
+        const Rational dt = t.waypoints[i + 1].time.upper - t.waypoints[i].time.lower;
+        EXPECT_GE(dt, 0) << t.robot << " leg " << i;
+        EXPECT_GE(dt * dt * rb.speed * rb.speed * (1 + Rational(1, 1000000000)), squared_distance(p, q))
+            << t.robot << " leg " << i;
+      }
+    }
+    ASSERT_FALSE(r.trajectories.empty());
+    EXPECT_EQ(r.trajectories.back().waypoints.back().point, in.destination);
+    EXPECT_EQ(r.trajectories.back().waypoints.back().time.upper, r.delivery_time.upper);
+  }
+  EXPECT_GE(checked, 6);
+  EXPECT_GE(relays, 1);
+  // bad input: a robot inside a box it cannot pass; a wall with no gap
+  Instance inside = obstacle_file("around-a-square");
+  inside.robots[0].position = {5, 0};
+  EXPECT_THROW(solve(inside, Method::grid, o), Input_error);
+  Instance walled = obstacle_file("around-a-square");  // D = (10, 0) inside a ring of four walls
+  walled.obstacles = {{"w", "building", box(8, -3, 9, 3)}, {"e", "building", box(11, -3, 12, 3)},
+                      {"n", "building", box(8, 2, 12, 3)}, {"s", "building", box(8, -3, 12, -2)}};
+  EXPECT_THROW(solve(walled, Method::grid, o), Input_error);
+}
+
 // Point sets among obstacles: the minimum over the choices, each solved
 // among the obstacles. By-hand references: the robot at (10, 6) takes the
 // message at (10, 5) and goes around the box [9, 11] x [1, 3] to (10, 0),
@@ -436,7 +516,7 @@ TEST(Obstacles, InfeasibleAndUnsupported) {
   Instance walled = in;
   walled.destination = {5, 0};  // inside the building nobody passes
   EXPECT_THROW(solve(walled, Method::automatic, Solve_options{}), Input_error);
-  for (Method m : {Method::grid, Method::online, Method::two_robot})
+  for (Method m : {Method::online, Method::two_robot})  // the grid takes obstacles (test above)
     EXPECT_THROW(solve(in, m, Solve_options{}), Unsupported_error);
   EXPECT_THROW(solve_exact(in), Unsupported_error);
   Instance region = in;

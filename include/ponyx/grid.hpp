@@ -27,6 +27,7 @@ struct Grid_stats {
   std::size_t work = 0;            ///< operations on times, weighted by their words (the budget's measure)
   Integer box_nodes;               ///< vertices of the bounding box (the grid the paper builds)
   bool big_integers = false;       ///< times needed GMP integers (beyond the 128-bit path)
+  std::size_t walk_vertices = 0;   ///< among obstacles: vertices settled by the robots' walks
 };
 
 /// Algorithm 3: phase 1 moves each robot to the nearest vertex of its cell
@@ -36,7 +37,12 @@ struct Grid_stats {
 /// The Result: method "grid", certified false (not optimal), delivery_time
 /// the exact achieved time of the returned schedule (enclosed; its closed
 /// form is in notes), chain, handovers at exact grid points, trajectories.
-/// Throws Budget_error (--max-nodes exceeded) or Input_error (bad options).
+/// Obstacles: each robot uses only the grid edges that avoid what it cannot
+/// pass and walks shortest paths on them; the result is a feasible
+/// schedule with no bound claimed (docs/math.md §4.2, "Obstacles").
+/// Throws Budget_error (--max-nodes exceeded) or Input_error (bad options;
+/// among obstacles also a robot that reaches no corner of its cell, or no
+/// grid delivery at all).
 Result solve_grid(const Instance& instance, const Solve_options& options = {},
                   Grid_stats* stats = nullptr);
 

@@ -42,7 +42,8 @@ Result solve_single(const Instance& in, const Solve_options& options) {
 }
 
 Result solve_one(const Instance& in, Method method, const Solve_options& options) {
-  if (!in.obstacles.empty()) return solve_with_obstacles(in, options);  // docs/math.md §4.5
+  if (!in.obstacles.empty())  // docs/math.md §4.5 (§4.2 for the grid)
+    return method == Method::grid ? solve_grid(in, options) : solve_with_obstacles(in, options);
   if (in.has_regions()) {  // the chain program takes regions (docs/math.md §4.4)
     if (method == Method::grid || method == Method::online)
       throw Unsupported_error(std::string(method == Method::grid ? "grid" : "online") +
@@ -131,9 +132,10 @@ Result solve(const Instance& in, Method method, const Solve_options& options) {
   if (options.bits < 1 || options.bits > 10000)
     throw Input_error("--bits: must be between 1 and 10000");
   if (!in.obstacles.empty()) {  // docs/math.md §4.5
-    if (method != Method::automatic && method != Method::exact)
-      throw Unsupported_error("obstacles: only --method auto or exact take them");
-    if (!in.has_point_sets() || in.has_regions()) return solve_with_obstacles(in, options);
+    if (method != Method::automatic && method != Method::exact && method != Method::grid)
+      throw Unsupported_error("obstacles: only --method auto, exact or grid take them");
+    if (!in.has_point_sets() || in.has_regions())
+      return method == Method::grid ? solve_grid(in, options) : solve_with_obstacles(in, options);
   }
   if (in.has_point_sets()) return solve_point_sets(in, method, options);
   return solve_one(in, method, options);

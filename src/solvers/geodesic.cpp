@@ -137,7 +137,9 @@ Geodesic_map::Geodesic_map(std::vector<std::vector<Point_2>> obstacles) : obstac
   }
 }
 
-bool Geodesic_map::visible(const Point_2& a, const Point_2& b) const {
+bool Geodesic_map::visible(const Point_2& a, const Point_2& b) const { return visible_among(obstacles_, a, b); }
+
+bool visible_among(const std::vector<std::vector<Point_2>>& obstacles_, const Point_2& a, const Point_2& b) {
   for (const auto& poly : obstacles_)
     if (!segment_avoids_interior(a, b, poly)) return false;
   if (obstacles_.size() < 2 || a == b) return true;

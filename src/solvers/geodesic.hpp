@@ -24,6 +24,10 @@ constexpr std::size_t max_obstacle_vertices = 100;
 /// (its boundary may be touched or followed). Exact.
 bool segment_avoids_interior(const Point_2& a, const Point_2& b, const std::vector<Point_2>& polygon);
 
+/// Whether the closed segment ab avoids the interior of the union of the
+/// polygons (Geodesic_map::visible without the map). Exact.
+bool visible_among(const std::vector<std::vector<Point_2>>& polygons, const Point_2& a, const Point_2& b);
+
 /// Whether p lies in the open interior of the simple polygon. Exact.
 bool strictly_inside(const std::vector<Point_2>& polygon, const Point_2& p);
 

@@ -16,14 +16,19 @@
 
 #include "core/interval.hpp"
 #include "core/stop.hpp"
+#include "solvers/geodesic.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <array>
 #include <limits>
+#include <map>
 #include <memory>
+#include <optional>
 #include <queue>
+#include <unordered_map>
 
 namespace ponyx {
 namespace {
@@ -144,6 +149,7 @@ struct Robot_data {
   Node vertex;        // after the snap
   Rational gx, gy;    // grid coordinates of the start
   Rational sigma;     // snap length (units, axis-parallel)
+  bool y_first = false;  // the snap moves along y first (among obstacles), else along x
   Integer c, R;       // ticks per unit; release tick
   int rank;           // speed rank (equal speeds, equal rank)
 };
@@ -194,6 +200,196 @@ class Vertex_map {
   std::size_t size_ = 0;
 };
 
+// ---- obstacles on the grid (docs/math.md §4.2, "Obstacles") ---------------
+
+// Units on the grid: straight and diagonal steps, compared exactly.
+struct Units {
+  std::int64_t straight = 0, diagonal = 0;
+  friend bool operator<(const Units& p, const Units& q) {
+    return p.diagonal == q.diagonal ? p.straight < q.straight
+                                    : sign_sqrt2(p.straight - q.straight, p.diagonal - q.diagonal) < 0;
+  }
+};
+
+// The obstacles in grid coordinates (a similarity of the plane: the exact
+// predicates decide the same), grouped into worlds: the obstacles a robot
+// cannot pass. A grid edge is usable by a robot when the closed segment
+// avoids the interior of the union of its world's obstacles (exact, cached);
+// each robot's walks are shortest paths on the usable edges (a Dijkstra from
+// its vertex, grown as far as the search asks).
+class Grid_obstacles {
+ public:
+  Grid_obstacles(const Instance& in, const Frame& f, int neighbours) : neighbours_(neighbours) {
+    std::vector<std::vector<Point_2>> mapped;
+    for (const Obstacle& o : in.obstacles) {
+      std::vector<Point_2> poly;
+      for (const Point_2& p : o.polygon) poly.push_back({f.gx(p), f.gy(p)});
+      Rational x0 = poly[0].x, x1 = x0, y0 = poly[0].y, y1 = y0;
+      for (const Point_2& p : poly)
+        x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+      const Integer lim("1000000000000");
+      const Integer b[4] = {floor_of(x0), ceil_of(x1), floor_of(y0), ceil_of(y1)};
+      for (const Integer& v : b)
+        if (abs(v) > lim) throw Input_error("grid: obstacle '" + o.id + "' lies too far from S and D for this spacing");
+      boxes_.push_back({from_integer<std::int64_t>(b[0]), from_integer<std::int64_t>(b[1]),
+                        from_integer<std::int64_t>(b[2]), from_integer<std::int64_t>(b[3])});
+      mapped.push_back(std::move(poly));
+    }
+    for (const Robot& r : in.robots) {
+      std::vector<char> forbidden;
+      for (const Obstacle& o : in.obstacles)
+        forbidden.push_back(std::find(r.passes.begin(), r.passes.end(), o.kind) == r.passes.end());
+      std::size_t w = 0;
+      while (w < worlds_.size() && worlds_[w].forbidden != forbidden) ++w;
+      if (w == worlds_.size()) {
+        World world;
+        world.forbidden = forbidden;
+        for (std::size_t o = 0; o < mapped.size(); ++o)
+          if (forbidden[o]) world.obstacles.push_back(o);
+        worlds_.push_back(std::move(world));
+      }
+      robot_world_.push_back(static_cast<std::uint32_t>(w));
+    }
+    polygons_ = std::move(mapped);
+  }
+  std::uint32_t world_of(std::size_t robot) const { return robot_world_[robot]; }
+  /// Whether world a's obstacles are among world b's (a passes all b passes).
+  bool within(std::uint32_t a, std::uint32_t b) const {
+    for (std::size_t o = 0; o < polygons_.size(); ++o)
+      if (worlds_[a].forbidden[o] && !worlds_[b].forbidden[o]) return false;
+    return true;
+  }
+  /// The integer box of every obstacle, to widen the search's box.
+  const std::vector<std::array<std::int64_t, 4>>& boxes() const { return boxes_; }
+
+  /// Whether the closed segment ab (grid coordinates) avoids world w's
+  /// forbidden set.
+  bool segment_free(std::uint32_t w, const Point_2& a, const Point_2& b) const {
+    std::vector<std::vector<Point_2>> near;
+    for (std::size_t o : worlds_[w].obstacles) {
+      const auto& bx = boxes_[o];
+      // strictly apart from the obstacle's integer box: no contact at all
+      if (std::max(a.x, b.x) < bx[0] || std::min(a.x, b.x) > bx[1] || std::max(a.y, b.y) < bx[2] ||
+          std::min(a.y, b.y) > bx[3])
+        continue;
+      near.push_back(polygons_[o]);
+    }
+    return near.empty() || internal::visible_among(near, a, b);
+  }
+  /// Whether the grid edge from u to its neighbour v is usable in world w.
+  bool edge_free(std::uint32_t w, Node u, Node v) {
+    if (worlds_[w].obstacles.empty()) return true;
+    const std::int64_t x0 = std::min(u.i, v.i), x1 = std::max(u.i, v.i), y0 = std::min(u.j, v.j), y1 = std::max(u.j, v.j);
+    bool near = false;
+    for (std::size_t o : worlds_[w].obstacles) {
+      const auto& bx = boxes_[o];
+      near = near || !(x1 < bx[0] || x0 > bx[1] || y1 < bx[2] || y0 > bx[3]);
+    }
+    if (!near) return true;
+    const bool ordered = Less{}(u, v);
+    const Edge_key k{w, ordered ? u : v, ordered ? v : u};
+    const auto it = cache_.find(k);
+    if (it != cache_.end()) return it->second;
+    const bool free = segment_free(w, {Rational(u.i), Rational(u.j)}, {Rational(v.i), Rational(v.j)});
+    cache_.emplace(k, free);
+    return free;
+  }
+
+  /// Robot walks: the grid distance from `source` to `at` in world w
+  /// (nullopt: unreachable within the box), and the vertex before `at` on a
+  /// shortest path. Each (world, source) keeps its Dijkstra, grown on demand;
+  /// `settled_total` counts the vertices settled in all (the budget).
+  std::optional<Units> distance(std::uint32_t w, Node source, Node at) {
+    Field& f = field(w, source);
+    const std::uint64_t k = key(at);
+    for (;;) {
+      const auto it = f.done.find(k);
+      if (it != f.done.end()) return it->second.first;
+      if (f.open.empty()) return std::nullopt;
+      settle(f, w);
+    }
+  }
+  Node before(std::uint32_t w, Node source, Node at) { return field(w, source).done.at(key(at)).second; }
+  void set_box(Node lo, Node hi, std::size_t budget) { lo_ = lo, hi_ = hi, budget_ = budget; }
+  std::size_t settled_total = 0;
+
+ private:
+  struct Less {
+    bool operator()(Node a, Node b) const { return a.i != b.i ? a.i < b.i : a.j < b.j; }
+  };
+  struct Edge_key {
+    std::uint32_t w;
+    Node a, b;
+    bool operator<(const Edge_key& o) const {
+      if (w != o.w) return w < o.w;
+      if (a.i != o.a.i || a.j != o.a.j) return Less{}(a, o.a);
+      return Less{}(b, o.b);
+    }
+  };
+  std::uint64_t key(Node n) const {
+    return static_cast<std::uint64_t>(n.i - lo_.i) * static_cast<std::uint64_t>(hi_.j - lo_.j + 1) +
+           static_cast<std::uint64_t>(n.j - lo_.j);
+  }
+  struct Entry {  // a tentative distance in the queue (stale ones are skipped)
+    Units d;
+    Node at;
+  };
+  struct Later {
+    bool operator()(const Entry& p, const Entry& q) const { return q.d < p.d; }
+  };
+  struct Field {
+    std::unordered_map<std::uint64_t, std::pair<Units, Node>> done, reached;  // distance, predecessor
+    std::priority_queue<Entry, std::vector<Entry>, Later> open;
+  };
+  Field& field(std::uint32_t w, Node source) {
+    auto [it, fresh] = fields_.try_emplace({w, source, source});
+    if (fresh) {
+      it->second.reached[key(source)] = {Units{}, source};
+      it->second.open.push({Units{}, source});
+    }
+    return it->second;
+  }
+  void settle(Field& f, std::uint32_t w) {
+    const Entry e = f.open.top();
+    f.open.pop();
+    const std::uint64_t ku = key(e.at);
+    if (f.done.count(ku)) return;
+    const auto& best = f.reached.at(ku);
+    if (best.first < e.d) return;  // stale
+    f.done.emplace(ku, best);
+    if (++settled_total > budget_)
+      throw Budget_error("grid: the robots' walks around the obstacles need more than --max-nodes=" +
+                         std::to_string(budget_) + " grid vertices; raise --max-nodes or --epsilon");
+    const Node u = e.at;
+    const Units d = e.d;
+    static const int di[8] = {1, -1, 0, 0, 1, 1, -1, -1}, dj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+    for (int s = 0; s < neighbours_; ++s) {
+      const Node v{u.i + di[s], u.j + dj[s]};
+      if (v.i < lo_.i || v.i > hi_.i || v.j < lo_.j || v.j > hi_.j) continue;
+      const std::uint64_t kv = key(v);
+      if (f.done.count(kv) || !edge_free(w, u, v)) continue;
+      const Units dv{d.straight + (s < 4), d.diagonal + (s >= 4)};
+      const auto r = f.reached.find(kv);
+      if (r != f.reached.end() && !(dv < r->second.first)) continue;
+      f.reached[kv] = {dv, u};
+      f.open.push({dv, v});
+    }
+  }
+  struct World {
+    std::vector<char> forbidden;       // per obstacle
+    std::vector<std::size_t> obstacles;  // the forbidden ones
+  };
+  int neighbours_;
+  std::vector<std::vector<Point_2>> polygons_;
+  std::vector<std::array<std::int64_t, 4>> boxes_;  // x0, x1, y0, y1 (integers around each obstacle)
+  std::vector<World> worlds_;
+  std::vector<std::uint32_t> robot_world_;
+  std::map<Edge_key, bool> cache_;
+  std::map<Edge_key, Field> fields_;  // key (w, source, source)
+  Node lo_{0, 0}, hi_{0, 0};
+  std::size_t budget_ = 0;
+};
+
 template <class Int>
 class Search {
  public:
@@ -211,12 +407,24 @@ class Search {
   // 64-bit path), the weight of one operation in the work budget.
   Search(const std::vector<Robot_data>& robots, Node box_lo, Node box_hi, std::int64_t N,
          const Grid_options& o, Grid_stats& stats, std::size_t words,
-         std::chrono::steady_clock::time_point deadline, const std::atomic<bool>* cancel)
+         std::chrono::steady_clock::time_point deadline, const std::atomic<bool>* cancel,
+         Grid_obstacles* obstacles)
       : robots_(robots), lo_(box_lo), hi_(box_hi), N_(N), o_(o), stats_(stats), words_(words),
-        deadline_(deadline), cancel_(cancel) {
+        deadline_(deadline), cancel_(cancel), obs_(obstacles) {
     for (const Robot_data& r : robots) {
       c_.push_back(from_integer<Int>(r.c));
       R_.push_back(from_integer<Int>(r.R));
+      world_.push_back(obs_ ? obs_->world_of(r.index) : 0);
+    }
+    if (obs_) {  // covers_[w][q]: world w's obstacles are among those of every robot of rank q
+      int ranks = 0;
+      for (const Robot_data& r : robots) ranks = std::max(ranks, r.rank + 1);
+      std::uint32_t worlds = 0;
+      for (std::uint32_t w : world_) worlds = std::max(worlds, w + 1);
+      covers_.assign(worlds, std::vector<char>(ranks, 1));
+      for (std::uint32_t w = 0; w < worlds; ++w)
+        for (std::size_t r = 0; r < robots.size(); ++r)
+          if (!obs_->within(w, world_[r])) covers_[w][robots[r].rank] = 0;
     }
     c_min_ = *std::min_element(c_.begin(), c_.end());
     // A robot r carries only labels at times t >= a_r(u) (u its vertex), and
@@ -236,7 +444,7 @@ class Search {
     for (std::uint32_t r = 0; r < robots_.size(); ++r) {
       auto [straight, diagonal] = grid_distance(robots_[r].vertex, D, o_.neighbours);
       const Time<Int> bound{Int(R_[r] + c_min_ * Int(straight)), Int(c_min_ * Int(diagonal))};
-      if (o_.leave_out_robots && lone < bound) {
+      if (o_.leave_out_robots && !obs_ && lone < bound) {  // among obstacles the lone delivery is no grid path
         useful_[r] = false;
         ++stats_.robots_left_out;
       }
@@ -256,7 +464,8 @@ class Search {
     auto later = [](const Entry& p, const Entry& q) { return q.first < p.first; };
     std::priority_queue<Entry, std::vector<Entry>, decltype(later)> open(later);
     for (std::uint32_t r = 0; r < robots_.size(); ++r)
-      if (useful_[r]) offer({0, 0}, r, arrival(r, {0, 0}), kNone, open);
+      if (useful_[r])
+        if (const std::optional<Time<Int>> a = reach(r, {0, 0})) offer({0, 0}, r, *a, kNone, open);
     const int steps = o_.neighbours;
     static const int di[8] = {1, -1, 0, 0, 1, 1, -1, -1}, dj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
     while (!open.empty()) {
@@ -280,7 +489,18 @@ class Search {
       handover_.clear();
       const std::size_t checks_before = stats_.handover_checks;
       const int carrier_rank = robots_[cur.carrier].rank;
+      // Among obstacles every faster robot that can reach u is offered (the
+      // two rules above rest on straight grid distances and on faster robots
+      // passing what slower ones pass); offer() keeps the Pareto front.
+      if (obs_)
+        for (const Candidate& x : fastest_first_) {
+          if (x.rank <= carrier_rank) break;
+          ++stats_.handover_checks;
+          const std::optional<Time<Int>> a = reach(x.robot, cur.at);
+          if (a) handover_.push_back({x.robot, cur.t < *a ? *a : cur.t});
+        }
       for (const Candidate& x : fastest_first_) {
+        if (obs_) break;
         if (x.rank <= carrier_rank) break;
         ++stats_.handover_checks;
         auto [straight, diagonal] = grid_distance(x.vertex, cur.at, o_.neighbours);
@@ -303,6 +523,9 @@ class Search {
       charge(checks_before);
       for (int s = 0; s < steps; ++s) {
         Node w{cur.at.i + di[s], cur.at.j + dj[s]};
+        if (obs_ && (w.i < lo_.i || w.i > hi_.i || w.j < lo_.j || w.j > hi_.j ||
+                     !obs_->edge_free(world_[cur.carrier], cur.at, w)))
+          continue;
         Time<Int> step = s < 4 ? Time<Int>{c_[cur.carrier], 0} : Time<Int>{0, c_[cur.carrier]};
         offer(w, cur.carrier, cur.t + step, l, open);
       }
@@ -321,6 +544,18 @@ class Search {
     auto [straight, diagonal] = grid_distance(robots_[r].vertex, at, o_.neighbours);
     return {Int(R_[r] + c_[r] * Int(straight)), Int(c_[r] * Int(diagonal))};
   }
+  /// Robot r's earliest arrival at `at`: its release plus its walk (among
+  /// obstacles the walk's shortest path on its usable edges; nullopt where
+  /// there is none).
+  std::optional<Time<Int>> reach(std::uint32_t r, Node at) const {
+    if (!obs_) return arrival(r, at);
+    const std::optional<Units> d = obs_->distance(world_[r], robots_[r].vertex, at);
+    if (!d) return std::nullopt;
+    return Time<Int>{Int(R_[r] + c_[r] * Int(d->straight)), Int(c_[r] * Int(d->diagonal))};
+  }
+  /// The vertex before `at` on robot r's walk (obstacles only).
+  Node before(std::uint32_t r, Node at) const { return obs_->before(world_[r], robots_[r].vertex, at); }
+  bool obstacles() const { return obs_ != nullptr; }
 
  private:
   Time<Int> priority(std::uint32_t l) const {
@@ -357,8 +592,9 @@ class Search {
     for (std::uint32_t x = head; x != kNone; x = pool_[x].next) {
       Label& other = pool_[x];
       if (other.dead) continue;
-      if (robots_[other.carrier].rank >= rank && other.t <= t) return;
-      if (!other.settled && robots_[other.carrier].rank <= rank && t <= other.t) other.dead = true;
+      if (robots_[other.carrier].rank >= rank && other.t <= t && follows(other.carrier, carrier)) return;
+      if (!other.settled && robots_[other.carrier].rank <= rank && t <= other.t && follows(carrier, other.carrier))
+        other.dead = true;
     }
     if (pool_.size() >= kNone - 1) throw Input_error("grid: too many labels");
     // A label's bytes: its own, and its times' digits on the heap (GMP).
@@ -372,6 +608,16 @@ class Search {
     open.push({priority(head), head});
   }
 
+  // Whether carrier a (no slower than b) can do whatever b's label can:
+  // carry along any route b's continuation takes, so a passes what every
+  // robot of rank rank_b .. rank_a passes (always without obstacles).
+  bool follows(std::uint32_t a, std::uint32_t b) const {
+    if (!obs_) return true;
+    for (int q = robots_[b].rank; q <= robots_[a].rank; ++q)
+      if (!covers_[world_[a]][q]) return false;
+    return true;
+  }
+
   const std::vector<Robot_data>& robots_;
   Node lo_, hi_;
   std::int64_t N_;
@@ -382,6 +628,9 @@ class Search {
   std::size_t words_;
   std::chrono::steady_clock::time_point deadline_;
   const std::atomic<bool>* cancel_;
+  Grid_obstacles* obs_;                      // null: no obstacles
+  std::vector<std::uint32_t> world_;         // per robot (obstacles)
+  std::vector<std::vector<char>> covers_;    // per world, per rank (obstacles)
   struct Candidate {  // a robot's data for the handover scan, contiguous
     Node vertex;
     Int c, R;
@@ -421,11 +670,15 @@ Certified_number real_time(const Integer& A, const Integer& B, const Rational& q
 template <class Int>
 Result run_grid(const Instance& in, const Solve_options& so, const Grid_options& o, Grid_stats& stats,
                 const Frame& f, std::vector<Robot_data>& robots, Node lo, Node hi, const Integer& M,
-                std::size_t words) {
+                std::size_t words, Grid_obstacles* obstacles) {
   const std::int64_t N = from_integer<std::int64_t>(f.N);
-  Search<Int> search(robots, lo, hi, N, o, stats, words, so.deadline, so.cancel);
+  Search<Int> search(robots, lo, hi, N, o, stats, words, so.deadline, so.cancel, obstacles);
   std::uint32_t goal = search.run();
-  if (goal == Search<Int>::kNone) throw Internal_error("grid: D not reached");
+  if (goal == Search<Int>::kNone) {
+    if (!obstacles) throw Internal_error("grid: D not reached");
+    throw Input_error("grid: no grid delivery reaches D around the obstacles (a passage narrower than the "
+                      "spacing |SD|/" + f.N.get_str() + "? lower --epsilon, or use --method exact)");
+  }
   // The labels from S to D.
   std::vector<std::uint32_t> path;
   for (std::uint32_t l = goal; l != Search<Int>::kNone; l = search.label(l).pred) path.push_back(l);
@@ -471,14 +724,26 @@ Result run_grid(const Instance& in, const Solve_options& so, const Grid_options&
     tr.robot = robot.id;
     tr.waypoints.push_back({robot.position, Certified_number::from_rational(0)});
     Rational cx = Rational(to_integer(rd.vertex.i)), cy = Rational(to_integer(rd.vertex.j));
-    Rational ticks_corner = Rational(abs(rd.gx - cx)) * Rational(rd.c);
-    tr.waypoints.push_back({f.point(cx, rd.gy), real_time(0, 0, ticks_corner, f, M, so.bits)});
+    Rational ticks_corner = Rational(rd.y_first ? abs(rd.gy - cy) : abs(rd.gx - cx)) * Rational(rd.c);
+    tr.waypoints.push_back(
+        {rd.y_first ? f.point(rd.gx, cy) : f.point(cx, rd.gy), real_time(0, 0, ticks_corner, f, M, so.bits)});
     tr.waypoints.push_back({vertex_point(rd.vertex), real_time(0, 0, rd.sigma * Rational(rd.c), f, M, so.bits)});
     // Walk to the pick-up vertex: diagonal steps first (8-neighbour), then
     // straight; the robot leaves its vertex at its release tick R.
     Node from = rd.vertex, to = search.label(st.labels.front()).at;
     tr.waypoints.push_back({vertex_point(from), real_time(rd.R, 0, 0, f, M, so.bits)});
-    if (from.i != to.i || from.j != to.j) {
+    if (search.obstacles() && (from.i != to.i || from.j != to.j)) {
+      // its shortest walk around the obstacles, at its turns
+      std::vector<Node> walk{to};
+      while (walk.back().i != from.i || walk.back().j != from.j) walk.push_back(search.before(st.carrier, walk.back()));
+      std::reverse(walk.begin(), walk.end());
+      for (std::size_t k = 1; k < walk.size(); ++k) {
+        if (k + 1 < walk.size() && walk[k].i - walk[k - 1].i == walk[k + 1].i - walk[k].i &&
+            walk[k].j - walk[k - 1].j == walk[k + 1].j - walk[k].j)
+          continue;
+        tr.waypoints.push_back({vertex_point(walk[k]), time_of(*search.reach(st.carrier, walk[k]))});
+      }
+    } else if (from.i != to.i || from.j != to.j) {
       std::int64_t di = to.i - from.i, dj = to.j - from.j;
       Node corner = from;
       if (o.neighbours == 8) {
@@ -527,7 +792,7 @@ Result run_grid(const Instance& in, const Solve_options& so, const Grid_options&
 }  // namespace
 
 Result solve_grid(const Instance& in, const Solve_options& so, Grid_stats* stats_out) {
-  require_single_endpoints(in, "grid");
+  if (in.has_point_sets() || in.has_regions()) require_single_endpoints(in, "grid");
   const Grid_options& o = so.grid;
   if (in.robots.empty()) throw Input_error("robots: at least one robot is required");
   if (o.neighbours != 4 && o.neighbours != 8) throw Input_error("--neighbours: must be 4 or 8");
@@ -593,6 +858,21 @@ Result solve_grid(const Instance& in, const Solve_options& so, Grid_stats* stats
   std::vector<Robot_data> robots;
   robots.reserve(in.robots.size());
   Integer ilo = 0, ihi = N, jlo = 0, jhi = 0;
+  std::optional<Grid_obstacles> obstacles;
+  if (!in.obstacles.empty()) {
+    validate_instance(in);
+    obstacles.emplace(in, f, o.neighbours);
+    for (std::size_t i = 0; i < in.robots.size(); ++i)
+      for (const Obstacle& ob : in.obstacles)
+        if (std::find(in.robots[i].passes.begin(), in.robots[i].passes.end(), ob.kind) == in.robots[i].passes.end() &&
+            internal::strictly_inside(ob.polygon, in.robots[i].position))
+          throw Input_error("robots[" + std::to_string(i) + "].position: inside obstacle '" + ob.id +
+                            "', which it cannot pass");
+    // paths around the obstacles may leave the box of S, D and the robots
+    for (const auto& b : obstacles->boxes())
+      ilo = std::min(ilo, Integer(b[0] - 1)), ihi = std::max(ihi, Integer(b[1] + 1)),
+      jlo = std::min(jlo, Integer(b[2] - 1)), jhi = std::max(jhi, Integer(b[3] + 1));
+  }
   for (std::size_t i = 0; i < in.robots.size(); ++i) {
     const Robot& rb = in.robots[i];
     Robot_data d;
@@ -600,6 +880,37 @@ Result solve_grid(const Instance& in, const Solve_options& so, Grid_stats* stats
     d.gx = f.gx(rb.position);
     d.gy = f.gy(rb.position);
     Integer vi = floor_of(d.gx + Rational(1, 2)), vj = floor_of(d.gy + Rational(1, 2));  // nearest vertex
+    if (obstacles) {
+      // Among obstacles: the nearest corner of the robot's cell that an
+      // axis-parallel L reaches without entering what it cannot pass (x
+      // first, then y first); none: an error.
+      const std::uint32_t w = obstacles->world_of(i);
+      const Integer x0 = floor_of(d.gx), y0 = floor_of(d.gy);
+      std::vector<std::pair<Rational, std::pair<Integer, Integer>>> corners;
+      for (const Integer& cx : {x0, Integer(x0 + 1)})
+        for (const Integer& cy : {y0, Integer(y0 + 1)})
+          corners.push_back({abs(d.gx - Rational(cx)) + abs(d.gy - Rational(cy)), {cx, cy}});
+      std::stable_sort(corners.begin(), corners.end(), [&](const auto& a, const auto& b) {
+        if (a.first != b.first) return a.first < b.first;
+        return a.second == std::pair{vi, vj} && b.second != std::pair{vi, vj};  // the usual choice first
+      });
+      bool found = false;
+      const Point_2 start{d.gx, d.gy};
+      for (const auto& [len, c] : corners) {
+        const Point_2 v{Rational(c.first), Rational(c.second)};
+        for (bool y_first : {false, true}) {
+          const Point_2 turn = y_first ? Point_2{d.gx, v.y} : Point_2{v.x, d.gy};
+          if (obstacles->segment_free(w, start, turn) && obstacles->segment_free(w, turn, v)) {
+            vi = c.first, vj = c.second, d.y_first = y_first, found = true;
+            break;
+          }
+        }
+        if (found) break;
+      }
+      if (!found)
+        throw Input_error("grid: robots[" + std::to_string(i) + "] ('" + rb.id +
+                          "') reaches no corner of its grid cell around the obstacles; lower --epsilon");
+    }
     d.sigma = abs(d.gx - Rational(vi)) + abs(d.gy - Rational(vj));
     d.c = M * Integer(rb.speed.get_den()) / Integer(rb.speed.get_num());
     d.R = ceil_of(d.sigma * Rational(d.c));
@@ -613,6 +924,7 @@ Result solve_grid(const Instance& in, const Solve_options& so, Grid_stats* stats
   stats.box_nodes = (ihi - ilo + 1) * (jhi - jlo + 1);
   Node lo{from_integer<std::int64_t>(ilo), from_integer<std::int64_t>(jlo)};
   Node hi{from_integer<std::int64_t>(ihi), from_integer<std::int64_t>(jhi)};
+  if (obstacles) obstacles->set_box(lo, hi, o.max_nodes);
   // The largest time any label can hold: a release plus a walk across the box
   // and back (ticks); 64-bit arithmetic when 4x that fits in 62 bits.
   Integer span = 2 * ((ihi - ilo) + (jhi - jlo) + 4), worst = 0;
@@ -620,12 +932,17 @@ Result solve_grid(const Instance& in, const Solve_options& so, Grid_stats* stats
   const bool fits64 = 4 * worst < (Integer(1) << 62), fits128 = 4 * worst < (Integer(1) << 124);
   stats.big_integers = !fits128;
   const std::size_t words = fits64 ? 1 : fits128 ? 2 : mpz_size(worst.get_mpz_t()) + 1;
-  Result r = fits64    ? run_grid<std::int64_t>(in, so, o, stats, f, robots, lo, hi, M, words)
-             : fits128 ? run_grid<int128>(in, so, o, stats, f, robots, lo, hi, M, words)
-                       : run_grid<Integer>(in, so, o, stats, f, robots, lo, hi, M, words);
+  Grid_obstacles* obs = obstacles ? &*obstacles : nullptr;
+  Result r = fits64    ? run_grid<std::int64_t>(in, so, o, stats, f, robots, lo, hi, M, words, obs)
+             : fits128 ? run_grid<int128>(in, so, o, stats, f, robots, lo, hi, M, words, obs)
+                       : run_grid<Integer>(in, so, o, stats, f, robots, lo, hi, M, words, obs);
   const std::string eps = to_exact_string(o.epsilon_prime);
   r.guarantee = Guarantee::approximation;
-  r.guarantee_bound = o.neighbours == 4
+  if (obstacles) stats.walk_vertices = obstacles->settled_total;
+  r.guarantee_bound = obstacles
+                    ? "none among obstacles: the exact time of a feasible grid schedule (Theorem 3.2's bound "
+                      "needs the obstacles clear of the optimal legs' grid boxes: docs/math.md 4.2)"
+                    : o.neighbours == 4
                     ? "T <= sqrt(2) T_opt + " + eps + " (paper Theorem 3.2, epsilon' = " + eps + ")"
                     : "T <= sqrt(4 - 2 sqrt 2) T_opt + " + eps +
                           " (Theorem 3.2's argument with the octile metric, stretch 1.0824; epsilon' = " + eps + ")";
@@ -635,6 +952,7 @@ Result solve_grid(const Instance& in, const Solve_options& so, Grid_stats* stats
                   {"handover_checks", stats.handover_checks},
                   {"robots_left_out", stats.robots_left_out},
                   {"big_integers", stats.big_integers ? 1u : 0u}};
+  if (obstacles) r.statistics.push_back({"walk_vertices", stats.walk_vertices});
   if (stats_out) *stats_out = stats;
   return r;
 }
