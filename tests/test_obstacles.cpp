@@ -499,6 +499,41 @@ TEST(Obstacles, PointSetsAreTheMinimumOverTheirChoices) {
   }
 }
 
+// Regions among obstacles (docs/math.md §4.5, "Regions"): a certified
+// interval between the obstacle-free optimum over the regions and the best
+// schedule from the candidate end points. By hand: the walker of
+// around-a-square reaching the square [9, 11] x [-1, 1] goes round the
+// building to its corner (6, +-1), then to the region's corner (9, +-1):
+// T_opt = sqrt 17 + 5, against 9 without the building.
+TEST(Obstacles, RegionsGiveACertifiedInterval) {
+  Instance in = obstacle_file("around-a-square");
+  in.destination_region = box(9, -1, 11, 1);
+  in.destination = in.destination_region[0];
+  const Result r = solve(in, Method::automatic, Solve_options{});
+  EXPECT_EQ(r.delivery_time.lower, 9);
+  const Rational hi = r.delivery_time.upper - 5;  // hi^2 >= 17 > lo^2 ...
+  EXPECT_GE(hi * hi, 17);
+  EXPECT_LT(r.delivery_time.upper, Rational(91232, 10000));  // ... and the schedule is that optimum
+  EXPECT_EQ(r.status, "budget");
+  ASSERT_TRUE(r.destination_point);
+  EXPECT_EQ(r.destination_point->x, 9);
+  EXPECT_EQ(abs(r.destination_point->y), 1);
+  ASSERT_FALSE(r.trajectories.empty());
+  EXPECT_EQ(r.trajectories.back().waypoints.back().point, *r.destination_point);
+  for (const Trajectory& t : r.trajectories)
+    for (std::size_t i = 0; i + 1 < t.waypoints.size(); ++i)
+      EXPECT_FALSE(segment_enters_box(t.waypoints[i].point, t.waypoints[i + 1].point, in.obstacles[0].polygon));
+  // a source region: the schedule starts from a point of it
+  Instance src = obstacle_file("around-a-square");
+  src.source_region = box(-2, -2, -1, -1);
+  src.source = src.source_region[0];
+  src.robots[0].position = {-3, 0};
+  const Result s = solve(src, Method::automatic, Solve_options{});
+  ASSERT_TRUE(s.source_point);
+  EXPECT_LE(s.delivery_time.lower, s.delivery_time.upper);
+  EXPECT_TRUE(s.source_point->x >= -2 && s.source_point->x <= -1 && s.source_point->y >= -2 && s.source_point->y <= -1);
+}
+
 TEST(Obstacles, InfeasibleAndUnsupported) {
   Instance in = obstacle_file("around-a-square");
   Instance inside = in;
@@ -522,7 +557,7 @@ TEST(Obstacles, InfeasibleAndUnsupported) {
   Instance region = in;
   region.destination_region = box(9, -1, 11, 1);
   region.destination = region.destination_region[0];
-  EXPECT_THROW(solve(region, Method::automatic, Solve_options{}), Unsupported_error);
+  EXPECT_THROW(solve(region, Method::grid, Solve_options{}), Unsupported_error);
   Instance big = in;
   std::vector<Point_2> many;
   for (int i = 0; i < 101; ++i) many.push_back({100 + i, i * i});  // a convex chain

@@ -18,8 +18,10 @@
 PONYX_BEGIN_EXPORTS
 namespace ponyx {
 
-/// The certified interval for an instance with obstacles (single source and
-/// destination points; Unsupported_error otherwise). One robot: the exact
+/// The certified interval for an instance with obstacles (source and
+/// destination points or regions; point sets: Unsupported_error, solve()
+/// takes them). Regions: [the obstacle-free optimum over the regions, the
+/// best schedule from a few points of them] (docs/math.md §4.5). One robot: the exact
 /// geodesic time, enclosed to ~2^-120. Several: [proved lower bound, the
 /// best of the schedules tried] — every robot alone along its geodesics, the
 /// obstacle-free optimal chain and every pair of robots (both orders: among

@@ -207,10 +207,59 @@ std::optional<std::pair<std::vector<std::size_t>, std::vector<Point_2>>> relay_o
 
 }  // namespace
 
+// Regions among obstacles (docs/math.md §4.5, "Regions"): the lower end is
+// the obstacle-free optimum over the regions (obstacles only lengthen
+// paths); the upper end the best schedule of the point instances from the
+// obstacle-free optimum's source and destination points and from the
+// regions' vertices (points of the closed regions).
+static Result regions_with_obstacles(const Instance& in, const Solve_options& so) {
+  validate_instance(in);
+  Instance free = in;
+  free.obstacles.clear();
+  for (Robot& rb : free.robots) rb.passes.clear();
+  Solve_options inner = so;
+  inner.exact.progress = nullptr;
+  const Result unobstructed = solve_exact(free, inner);
+  std::vector<std::pair<Point_2, Point_2>> ends;
+  const Point_2 s0 = in.source_region.empty() ? in.source : unobstructed.source_point.value_or(in.source_region[0]);
+  const Point_2 d0 =
+      in.destination_region.empty() ? in.destination : unobstructed.destination_point.value_or(in.destination_region[0]);
+  ends.push_back({s0, d0});
+  // the vertices too (regions of at most 12; the first 12 otherwise)
+  for (std::size_t i = 0; i < in.source_region.size() && i < 12; ++i) ends.push_back({in.source_region[i], d0});
+  for (std::size_t i = 0; i < in.destination_region.size() && i < 12; ++i) ends.push_back({s0, in.destination_region[i]});
+  std::optional<Result> best;
+  std::string first_error;
+  for (const auto& [S, D] : ends) {
+    internal::check_stop(so);
+    Instance at = in;
+    at.source = S, at.destination = D;
+    at.source_region.clear(), at.destination_region.clear();
+    try {
+      Result r = solve_with_obstacles(at, so);
+      if (!in.source_region.empty()) r.source_point = S;
+      if (!in.destination_region.empty()) r.destination_point = D;
+      if (!best || r.delivery_time.upper < best->delivery_time.upper) best = std::move(r);
+    } catch (const Input_error& e) {  // that point is walled in or unreachable: the next one
+      if (first_error.empty()) first_error = e.what();
+    }
+  }
+  if (!best)
+    throw Input_error("obstacles: no point of the regions tried gives a delivery (" + first_error + ")");
+  Result r = std::move(*best);
+  const Rational upper = r.delivery_time.upper;
+  const Rational lower = std::min(unobstructed.delivery_time.lower, upper);
+  r.delivery_time = Certified_number::from_bounds(lower, upper, so.bits);
+  r.relative_gap = upper == 0 ? 0.0 : Rational((upper - lower) / upper).get_d();
+  r.status = upper == 0 || (upper - lower) <= upper * exact_rational(so.exact.gap) ? "optimal" : "budget";
+  return r;
+}
+
 Result solve_with_obstacles(const Instance& in, const Solve_options& so) {
-  if (in.has_point_sets() || in.has_regions())
-    throw Unsupported_error("obstacles: take a single source and destination point here (solve() takes point sets "
-                            "among obstacles; regions not yet)");
+  if (in.has_point_sets())
+    throw Unsupported_error("obstacles: take a single source and destination point or regions here (solve() takes "
+                            "point sets among obstacles)");
+  if (in.has_regions()) return regions_with_obstacles(in, so);
   validate_instance(in);
   if (!(so.exact.gap > 0 && so.exact.gap < 1)) throw Input_error("--gap: must be in (0, 1)");
   std::size_t vertices = 0;
