@@ -6,7 +6,8 @@
 // distinct speeds) that the branch and bound never had to solve; and fleets
 // of 10^3 to 10^5 robots (BM_ExactFleet); one or two threads (BM_ExactThreads);
 // one chain of k robots (BM_ChainFilter: the filter of docs/math.md §4.1;
-// BM_ChainFull: solve_chain, the polish and the rational certificate).
+// BM_ChainFull: solve_chain, the polish and the rational certificate); the
+// cost of the target gap (BM_ExactGap).
 // Run: ./build/bench/bench_n_robot
 #include <ponyx/n_robot.hpp>
 #include <ponyx/lab/validate.hpp>
@@ -144,6 +145,24 @@ void BM_ChainFull(benchmark::State& state) {
   });
 }
 
+// The precision of docs/math.md §4.1, "Precision": random 8-robot instances
+// at the target gap 10^-range (9: the default, long double; 30, 100, 300:
+// the deciding chains certified again in MPFR).
+void BM_ExactGap(benchmark::State& state) {
+  const std::vector<ponyx::Instance> all = make(8, 20);
+  ponyx::Solve_options o;
+  o.exact.gap = std::pow(10.0, -static_cast<double>(state.range(0)));
+  std::size_t i = 0, met = 0, runs = 0;
+  for (auto _ : state) {
+    ponyx::Result r = ponyx::solve_exact(all[i++ % all.size()], o);
+    benchmark::DoNotOptimize(r.delivery_time.lower);
+    met += *r.relative_gap <= o.exact.gap;
+    ++runs;
+  }
+  state.counters["gap_met"] = static_cast<double>(met) / static_cast<double>(runs);
+  state.SetItemsProcessed(state.iterations());
+}
+
 }  // namespace
 
 BENCHMARK(BM_ExactThreads)->Args({32, 1})->Args({32, 2})->Args({64, 1})->Args({64, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -151,4 +170,5 @@ BENCHMARK(BM_ExactNRobot)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(bench
 BENCHMARK(BM_ExactFleet)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ChainFilter)->DenseRange(2, 8, 2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ChainFull)->DenseRange(2, 8, 2)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ExactGap)->Arg(9)->Arg(30)->Arg(100)->Arg(300)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
