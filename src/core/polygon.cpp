@@ -5,6 +5,7 @@
 
 #include <ponyx/error.hpp>
 
+#include "core/double_interval.hpp"
 #include "core/interval.hpp"
 
 #include <CGAL/Partition_traits_2.h>
@@ -77,6 +78,13 @@ std::optional<Point_2> segment_meet(const Point_2& a, const Point_2& b, const Po
 }  // namespace
 
 int orientation(const Point_2& a, const Point_2& b, const Point_2& c) {
+  {  // filter: the determinant in double intervals decides unless it may be 0
+    const Upward_rounding upward;
+    const Double_interval ax = to_I(a.x), ay = to_I(a.y);
+    const Double_interval d = (to_I(b.x) - ax) * (to_I(c.y) - ay) - (to_I(b.y) - ay) * (to_I(c.x) - ax);
+    if (d.inf() > 0) return 1;
+    if (d.sup() < 0) return -1;
+  }
   return sgn((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
 }
 
