@@ -139,6 +139,38 @@ void BM_ChainFilter(benchmark::State& state) {
   });
 }
 
+// Chains where every robot carries (the common case in the search, where
+// the filter's Newton step on the optimality conditions applies): the
+// first k robots of random relay-like instances, robot j at distance ~j
+// along SD with speed growing with j, and a random offset.
+void BM_ChainFilterCarrying(benchmark::State& state) {
+  const std::size_t k = static_cast<std::size_t>(state.range(0));
+  std::mt19937_64 g(1234 + k);
+  std::vector<std::pair<ponyx::Instance, std::vector<std::size_t>>> chains;
+  for (int t = 0; t < 200; ++t) {
+    ponyx::Instance in{{0, 0}, {static_cast<long>(k), 0}, {}};
+    for (std::size_t j = 0; j < k; ++j) {
+      const ponyx::Rational x(static_cast<long>(1000 * j + g() % 600), 1000), y(static_cast<long>(g() % 2001) - 1000, 1000);
+      const ponyx::Rational v(static_cast<long>(1000 + 700 * j + g() % 300), 1000);
+      in.robots.push_back({"r" + std::to_string(j), {x, y}, v});
+    }
+    std::vector<std::size_t> order(k);
+    std::iota(order.begin(), order.end(), 0);
+    chains.emplace_back(in, order);
+  }
+  std::vector<double> times;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto& [in, chain] = chains[i++ % chains.size()];
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(ponyx::internal::filtered_chain(in, chain, 0).has_value());
+    times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::nth_element(times.begin(), times.begin() + static_cast<long>(times.size() / 2), times.end());
+  state.counters["median_us"] = times[times.size() / 2];
+  state.SetItemsProcessed(state.iterations());
+}
+
 void BM_ChainFull(benchmark::State& state) {
   chain_benchmark(state, [](const ponyx::Instance& in, const std::vector<std::size_t>& c) {
     return ponyx::solve_chain(in, c).lower > 0;
@@ -169,6 +201,7 @@ BENCHMARK(BM_ExactThreads)->Args({32, 1})->Args({32, 2})->Args({64, 1})->Args({6
 BENCHMARK(BM_ExactNRobot)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ExactFleet)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ChainFilter)->DenseRange(2, 8, 2)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ChainFilterCarrying)->DenseRange(2, 8, 2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ChainFull)->DenseRange(2, 8, 2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ExactGap)->Arg(9)->Arg(30)->Arg(100)->Arg(300)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -115,9 +115,13 @@ class Banded_barrier {
     trial_.assign(N_, 0);
   }
 
-  Chain_central_point solve(double central_gap) {
+  // To the central point within `central_gap` of optimal, the last one
+  // centred to `final_tolerance`; a second call continues the path from the
+  // first one's end.
+  Chain_central_point solve(double central_gap, double final_tolerance = Tolerances::final_center) {
     Chain_central_point r;
-    double s = nu_ / std::max(objective(x_.data()), 1e-300);
+    r.newton_steps = steps_;
+    double s = s_ > 0 ? s_ * Tolerances::growth : nu_ / std::max(objective(x_.data()), 1e-300);
     // Where rounding breaks a later centring down (a Hessian no longer
     // positive definite in doubles), the last central point is the answer:
     // its gap is larger, and the certificate proves what it proves.
@@ -126,7 +130,7 @@ class Banded_barrier {
     for (int outer = 0; outer < 80; ++outer) {
       const double T = objective(x_.data());
       const bool last = nu_ / s <= central_gap * T;
-      if (!center(s, last ? Tolerances::final_center : Tolerances::rough_center, r.newton_steps)) {
+      if (!center(s, last ? final_tolerance : Tolerances::rough_center, r.newton_steps)) {
         if (centred.empty()) return r;
         x_ = centred;  // the last central point, centred as far as it goes
         s = centred_s;
@@ -138,6 +142,8 @@ class Banded_barrier {
       centred_s = s;
       if (outer + 1 < 80) s *= Tolerances::growth;  // the duals below are those of the last centring's s
     }
+    s_ = s;
+    steps_ = r.newton_steps;
     for (int j = 1; j < k_; ++j)
       r.mx.push_back(static_cast<double>(x_[mx(j)])), r.my.push_back(static_cast<double>(x_[mx(j) + 1]));
     duals(s, r);
@@ -482,6 +488,8 @@ class Banded_barrier {
   std::vector<double> qx_, qy_, w_, e_;
   double Dx_ = 0, Dy_ = 0;
   std::vector<LD> x_, trial_;
+  double s_ = 0;     // the last centring's barrier parameter (0: none yet)
+  int steps_ = 0;    // Newton steps so far
   std::vector<double> H_, g_, step_, inv_diag_;
 };
 
@@ -588,6 +596,186 @@ std::optional<Interval_bounds> interval_bounds(const Interval_chain& c, const Ch
   return Interval_bounds{lower.inf(), T.sup()};
 }
 
+// Newton's method on the optimality conditions of the chain program where
+// the pieces marked `active` are (the others' weights 0) and no leg has
+// length 0 (the common case: every robot of the chain carries), from a
+// rough central point: unknowns the points M_1..M_{k-1}, the active
+// weights and T; equations f_i(M) = T (i active), sum lambda = 1 and
+// stationarity at every M_j,
+//   lambda_j/w_j u_j + Lambda_j/e_{j-1} n_j - Lambda_{j+1}/e_j n_{j+1} = 0
+// (u_j the unit vector from q_j to M_j, n_j leg j's; Lambda_j = lambda_0 +
+// ... + lambda_{j-1}), with its exact Jacobian, dense (k <= kkt_max_k),
+// damped. Whether it converged with every active weight positive and every
+// other piece at most T (a negative weight clears its mark); then `cp`
+// holds the point, the weights, the legs' duals Lambda_j/e_{j-1} n_j and T,
+// else it is unchanged. It proves nothing: the certificate checks what it
+// gets.
+constexpr int kkt_max_k = 12;
+bool kkt_refine(const Chain_frame& c, Chain_central_point& cp, std::vector<char>& active) {
+  const int k = static_cast<int>(c.k()), P = 2 * (k - 1);
+  if (k < 2 || k > kkt_max_k || static_cast<int>(active.size()) != k) return false;
+  std::vector<int> slot(k, -1);
+  int nA = 0;
+  for (int i = 0; i < k; ++i)
+    if (active[i]) slot[i] = nA++;
+  if (nA == 0) return false;
+  const int n = P + nA + 1;
+  std::vector<double> u(n);
+  for (int j = 1; j < k; ++j) u[2 * (j - 1)] = cp.mx[j - 1], u[2 * (j - 1) + 1] = cp.my[j - 1];
+  double sum = 0;
+  for (int i = 0; i < k; ++i) sum += active[i] ? cp.lambda[i] : 0;
+  if (!(sum > 0)) return false;
+  for (int i = 0; i < k; ++i)
+    if (active[i]) u[P + slot[i]] = cp.lambda[i] / sum;
+  u[n - 1] = cp.value;
+  const double c0 = std::hypot(c.qx[0], c.qy[0]) / c.w[0];
+  struct Unit { double x, y, len; };
+  std::vector<Unit> leg(k + 1), pend(k);
+  std::vector<double> F(n), J(static_cast<std::size_t>(n) * n), Lambda(k + 1), f(k);
+  auto px = [&](const std::vector<double>& v, int j) { return j == 0 ? 0.0 : j == k ? c.Dx : v[2 * (j - 1)]; };
+  auto py = [&](const std::vector<double>& v, int j) { return j == 0 ? 0.0 : j == k ? c.Dy : v[2 * (j - 1) + 1]; };
+  auto weight = [&](const std::vector<double>& v, int i) { return slot[i] < 0 ? 0.0 : v[P + slot[i]]; };
+  auto unit = [](double x, double y) {
+    const double l = std::hypot(x, y);
+    return Unit{x / l, y / l, l};
+  };
+  // F at v; false where a leg is too short to have a direction
+  auto residual = [&](const std::vector<double>& v) {
+    for (int j = 1; j <= k; ++j) {
+      leg[j] = unit(px(v, j) - px(v, j - 1), py(v, j) - py(v, j - 1));
+      if (!(leg[j].len > Tolerances::collapsed)) return false;
+    }
+    for (int j = 1; j < k; ++j) {
+      pend[j] = unit(px(v, j) - c.qx[j], py(v, j) - c.qy[j]);
+      if (!(pend[j].len > Tolerances::collapsed)) return false;
+    }
+    Lambda[0] = 0;
+    for (int j = 1; j <= k; ++j) Lambda[j] = Lambda[j - 1] + weight(v, j - 1);
+    for (int j = 1; j < k; ++j) {
+      const double a = weight(v, j) / c.w[j], b = Lambda[j] / c.e[j - 1], d = Lambda[j + 1] / c.e[j];
+      F[2 * (j - 1)] = a * pend[j].x + b * leg[j].x - d * leg[j + 1].x;
+      F[2 * (j - 1) + 1] = a * pend[j].y + b * leg[j].y - d * leg[j + 1].y;
+    }
+    double tail = 0;  // sum of the legs after M_i, by speed
+    for (int i = k - 1; i >= 0; --i) {
+      tail += leg[i + 1].len / c.e[i];
+      f[i] = (i == 0 ? c0 : pend[i].len / c.w[i]) + tail;
+      if (slot[i] >= 0) F[P + slot[i]] = f[i] - v[n - 1];
+    }
+    double s = -1;
+    for (int q = 0; q < nA; ++q) s += v[P + q];
+    F[n - 1] = s;
+    return true;
+  };
+  // J at the point of the last residual: rows as F, columns as u
+  auto jacobian = [&](const std::vector<double>& v) {
+    std::fill(J.begin(), J.end(), 0.0);
+    auto at = [&](int r, int col) -> double& { return J[static_cast<std::size_t>(r) * n + col]; };
+    // d unit(z)/dz = (I - n n^T)/|z|, added with factor f to the 2x2 block
+    auto add_proj = [&](int r, int col, const Unit& e, double g0) {
+      const double g = g0 / e.len;
+      at(r, col) += g * (1 - e.x * e.x), at(r, col + 1) += g * (-e.x * e.y);
+      at(r + 1, col) += g * (-e.x * e.y), at(r + 1, col + 1) += g * (1 - e.y * e.y);
+    };
+    for (int j = 1; j < k; ++j) {
+      const int r = 2 * (j - 1), mj = 2 * (j - 1);
+      const double a = weight(v, j) / c.w[j], b = Lambda[j] / c.e[j - 1], d = Lambda[j + 1] / c.e[j];
+      add_proj(r, mj, pend[j], a);
+      add_proj(r, mj, leg[j], b);
+      add_proj(r, mj, leg[j + 1], d);
+      if (j > 1) add_proj(r, mj - 2, leg[j], -b);
+      if (j + 1 < k) add_proj(r, mj + 2, leg[j + 1], -d);
+      for (int i = 0; i <= j; ++i) {  // weights: lambda_j directly, every lambda_i (i < j) through Lambda_j
+        if (slot[i] < 0) continue;
+        double gx = -leg[j + 1].x / c.e[j], gy = -leg[j + 1].y / c.e[j];
+        if (i < j) gx += leg[j].x / c.e[j - 1], gy += leg[j].y / c.e[j - 1];
+        else gx += pend[j].x / c.w[j], gy += pend[j].y / c.w[j];
+        at(r, P + slot[i]) += gx, at(r + 1, P + slot[i]) += gy;
+      }
+    }
+    for (int i = 0; i < k; ++i) {
+      if (slot[i] < 0) continue;
+      const int r = P + slot[i];
+      if (i >= 1) at(r, 2 * (i - 1)) += pend[i].x / c.w[i], at(r, 2 * (i - 1) + 1) += pend[i].y / c.w[i];
+      for (int m = std::max(i, 1); m < k; ++m) {  // M_m in legs m (as its end, m > i) and m + 1 (as its start)
+        double gx = -leg[m + 1].x / c.e[m], gy = -leg[m + 1].y / c.e[m];
+        if (m > i) gx += leg[m].x / c.e[m - 1], gy += leg[m].y / c.e[m - 1];
+        at(r, 2 * (m - 1)) += gx, at(r, 2 * (m - 1) + 1) += gy;
+      }
+      at(r, n - 1) = -1;
+    }
+    for (int q = 0; q < nA; ++q) at(n - 1, P + q) = 1;
+  };
+  // Gaussian elimination with partial pivoting: step = J^-1 F; false if singular
+  std::vector<double> step(n);
+  auto solve = [&] {
+    std::vector<double> A = J, b = F;
+    for (int col = 0; col < n; ++col) {
+      int piv = col;
+      for (int r = col + 1; r < n; ++r)
+        if (std::abs(A[static_cast<std::size_t>(r) * n + col]) > std::abs(A[static_cast<std::size_t>(piv) * n + col])) piv = r;
+      const double p = A[static_cast<std::size_t>(piv) * n + col];
+      if (!(std::abs(p) > 1e-300)) return false;
+      if (piv != col) {
+        for (int q = 0; q < n; ++q) std::swap(A[static_cast<std::size_t>(piv) * n + q], A[static_cast<std::size_t>(col) * n + q]);
+        std::swap(b[piv], b[col]);
+      }
+      for (int r = col + 1; r < n; ++r) {
+        const double f = A[static_cast<std::size_t>(r) * n + col] / p;
+        if (f == 0) continue;
+        for (int q = col; q < n; ++q) A[static_cast<std::size_t>(r) * n + q] -= f * A[static_cast<std::size_t>(col) * n + q];
+        b[r] -= f * b[col];
+      }
+    }
+    for (int r = n - 1; r >= 0; --r) {
+      double x = b[r];
+      for (int q = r + 1; q < n; ++q) x -= A[static_cast<std::size_t>(r) * n + q] * step[q];
+      step[r] = x / A[static_cast<std::size_t>(r) * n + r];
+    }
+    return true;
+  };
+  auto norm = [&] {
+    double s2 = 0;
+    for (double f : F) s2 += f * f;
+    return std::sqrt(s2);
+  };
+  if (!residual(u)) return false;
+  double r = norm();
+  std::vector<double> next(n);
+  for (int it = 0; it < 16; ++it) {
+    jacobian(u);
+    if (!solve()) return false;
+    // damped: the step halved until the residual's norm decreases
+    double a = 1, rn = 0;
+    bool moved = false;
+    for (int half = 0; half < 12 && !moved; ++half, a /= 2) {
+      for (int q = 0; q < n; ++q) next[q] = u[q] - a * step[q];
+      moved = residual(next) && (rn = norm()) < r;
+    }
+    if (!moved) break;  // as far as doubles go
+    u.swap(next);
+    r = rn;
+    if (r < 1e-15 * std::max(1.0, std::abs(u[n - 1]))) break;
+  }
+  if (!residual(u) || !(norm() < 1e-11 * std::max(1.0, std::abs(u[n - 1])))) return false;
+  // a negative weight: that piece should be inactive (the caller may drop
+  // it); an inactive piece above T: it should be active
+  bool ok = true;
+  for (int i = 0; i < k; ++i)
+    if (slot[i] >= 0 && !(u[P + slot[i]] > 0)) active[i] = 0, ok = false;
+    else if (slot[i] < 0 && !(f[i] <= u[n - 1] * (1 + 1e-12))) ok = false;
+  if (!ok) return false;
+  for (int j = 1; j < k; ++j) cp.mx[j - 1] = u[2 * (j - 1)], cp.my[j - 1] = u[2 * (j - 1) + 1];
+  for (int i = 0; i < k; ++i) cp.lambda[i] = weight(u, i);
+  cp.yx.assign(k, 0.0), cp.yy.assign(k, 0.0);
+  for (int j = 1; j <= k; ++j) {
+    const double s = Lambda[j] / c.e[j - 1];
+    cp.yx[j - 1] = s * leg[j].x, cp.yy[j - 1] = s * leg[j].y;
+  }
+  cp.value = u[n - 1];
+  return true;
+}
+
 }  // namespace
 
 Chain_central_point chain_central_point(const Chain_frame& c, double central_gap) {
@@ -610,7 +798,22 @@ std::optional<Chain_bound> filtered_chain(const Instance& in, const std::vector<
     }
     f.Dx = mid(c->Dx), f.Dy = mid(c->Dy);
   }
-  const Chain_central_point cp = chain_central_point(f, 1e-11);
+  // The common case first: a rough central point, then Newton's method on
+  // the optimality conditions; otherwise on along the path to 1e-11.
+  Chain_central_point cp;
+  bool refined = false;
+  if (chain.size() < 2) return std::nullopt;
+  Banded_barrier barrier(f);
+  if (chain.size() <= static_cast<std::size_t>(kkt_max_k)) {
+    cp = barrier.solve(1e-2, Tolerances::rough_center);
+    if (!cp.ok) return std::nullopt;  // broke down: the full solve takes it
+    // every piece active (dropping the pieces whose weight comes out
+    // negative and solving again gained nothing measurable: there the
+    // legs have mostly collapsed too)
+    std::vector<char> active(chain.size(), 1);
+    refined = kkt_refine(f, cp, active);
+  }
+  if (!refined) cp = barrier.solve(1e-11);  // on along the path
   if (!cp.ok) return std::nullopt;
   double lo, hi;
   {
