@@ -783,6 +783,21 @@ Chain_central_point chain_central_point(const Chain_frame& c, double central_gap
   return Banded_barrier(c).solve(central_gap);
 }
 
+Chain_central_point chain_optimum(const Chain_frame& c) {
+  if (c.k() < 2) return {};
+  Banded_barrier barrier(c);
+  if (c.k() <= static_cast<std::size_t>(kkt_max_k)) {
+    Chain_central_point cp = barrier.solve(1e-2, Tolerances::rough_center);
+    if (!cp.ok) return cp;  // broke down
+    // every piece active (dropping the pieces whose weight comes out
+    // negative and solving again gained nothing measurable: there the
+    // legs have mostly collapsed too)
+    std::vector<char> active(c.k(), 1);
+    if (kkt_refine(c, cp, active)) return cp;
+  }
+  return barrier.solve(1e-11);  // on along the path
+}
+
 std::optional<Chain_bound> filtered_chain(const Instance& in, const std::vector<std::size_t>& chain,
                                           const Rational& last_leg_speed) {
   std::optional<Interval_chain> c;
@@ -798,23 +813,8 @@ std::optional<Chain_bound> filtered_chain(const Instance& in, const std::vector<
     }
     f.Dx = mid(c->Dx), f.Dy = mid(c->Dy);
   }
-  // The common case first: a rough central point, then Newton's method on
-  // the optimality conditions; otherwise on along the path to 1e-11.
-  Chain_central_point cp;
-  bool refined = false;
-  if (chain.size() < 2) return std::nullopt;
-  Banded_barrier barrier(f);
-  if (chain.size() <= static_cast<std::size_t>(kkt_max_k)) {
-    cp = barrier.solve(1e-2, Tolerances::rough_center);
-    if (!cp.ok) return std::nullopt;  // broke down: the full solve takes it
-    // every piece active (dropping the pieces whose weight comes out
-    // negative and solving again gained nothing measurable: there the
-    // legs have mostly collapsed too)
-    std::vector<char> active(chain.size(), 1);
-    refined = kkt_refine(f, cp, active);
-  }
-  if (!refined) cp = barrier.solve(1e-11);  // on along the path
-  if (!cp.ok) return std::nullopt;
+  const Chain_central_point cp = chain_optimum(f);
+  if (!cp.ok) return std::nullopt;  // broke down: the full solve takes it
   double lo, hi;
   {
     const Upward_rounding guard;

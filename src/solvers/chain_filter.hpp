@@ -52,6 +52,12 @@ struct Chain_central_point {
 /// k >= 2.
 Chain_central_point chain_central_point(const Chain_frame& c, double central_gap);
 
+/// The chain's float optimum as the filter takes it: where every robot
+/// carries (k <= 12), the barrier to a rough central point (gap 1e-2) and
+/// Newton's method on the optimality conditions; otherwise, or where that
+/// fails, the barrier on along its path to 1e-11 (docs/math.md §4.1).
+Chain_central_point chain_optimum(const Chain_frame& c);
+
 /// Certified bounds of one chain (indices into in.robots, at least two,
 /// speeds strictly increasing; no regions, no obstacles) with the last leg
 /// at `last_leg_speed` when it is not 0, as solve_chain's: the barrier above

@@ -1118,7 +1118,10 @@ Chain_bound solve_chain_data(const Chain_data& g, const std::vector<std::size_t>
   std::optional<Chain_barrier> relaxed;
   Barrier_solution b;
   bool banded = false;
-  if (!regions) {  // the banded barrier in double, the dense one if it breaks down
+  // The banded barrier in double, the dense one if it breaks down. Not the
+  // filter's Newton finish (chain_optimum): from the barrier's own point
+  // the polish finds collapsed structures, and exact optima, more often.
+  if (!regions) {
     relaxed.emplace(local, &s_use, &d_use);
     const internal::Chain_central_point cp = internal::chain_central_point(chain_frame(local), 1e-11);
     if (cp.ok) {
