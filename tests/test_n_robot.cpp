@@ -469,6 +469,52 @@ TEST(NRobot, GapBelowLongDoubleIsMet) {
   }
 }
 
+// Instances from an adversarial review (data/validation/adversarial). Each
+// must meet the gap; the far-offset and beyond-double-range cases must
+// agree with their exactly translated or scaled originals (a time scales
+// exactly with lengths: T(c x) = c T(x)), which are ordinary instances.
+TEST(NRobot, AdversarialInstances) {
+  auto load = [](const std::string& name) {
+    return parse_instance(test::data_file("validation/adversarial/" + name + ".json"));
+  };
+  auto overlap = [](const Result& a, const Rational& scale, const Result& b) {
+    return a.delivery_time.lower <= b.delivery_time.upper * scale && b.delivery_time.lower * scale <= a.delivery_time.upper;
+  };
+  {  // S far from the origin: the same as the instance translated to S = 0
+    const Instance far = load("far-offset");
+    Instance near = far;
+    for (Point_2* p : {&near.source, &near.destination}) *p = {p->x - far.source.x, p->y - far.source.y};
+    for (Robot& r : near.robots) r.position = {r.position.x - far.source.x, r.position.y - far.source.y};
+    const Result a = solve_exact(far), b = solve_exact(near);
+    EXPECT_LE(*a.relative_gap, 1e-9);
+    EXPECT_EQ(a.chain.size(), 3u);
+    EXPECT_TRUE(overlap(a, 1, b));
+  }
+  {  // lengths x 10^310: times beyond the double range keep the search's order
+    const Instance base = parse_instance(test::data_file("paper/online/relay-family-n4.json"));
+    Instance big = base;
+    Rational c;
+    mpz_ui_pow_ui(c.get_num_mpz_t(), 10, 310);
+    for (Point_2* p : {&big.source, &big.destination}) *p = {p->x * c, p->y * c};
+    for (Robot& r : big.robots) r.position = {r.position.x * c, r.position.y * c};
+    const Result a = solve_exact(big), b = solve_exact(base);
+    EXPECT_LE(*a.relative_gap, 1e-9);
+    EXPECT_EQ(a.chain.size(), 4u);
+    EXPECT_TRUE(overlap(a, c, b));
+  }
+  {  // a fast robot at 10^200: its chain's cheap bound is kept
+    const Result a = solve_exact(load("far-fast-robot"));
+    EXPECT_LE(*a.relative_gap, 1e-9);
+  }
+  {  // twelve robots at S: T = |SD|/12 exactly, settled by the floor bound
+    Solve_options o = with_exact(1e-60, 200);  // a budget the search once needed thousands of nodes beyond
+    const Result a = solve_exact(load("twelve-at-source"), o);
+    EXPECT_LE(a.delivery_time.lower, Rational(1, 12));
+    EXPECT_GE(a.delivery_time.upper, Rational(1, 12));
+    EXPECT_LE(*a.relative_gap, 1e-60);
+  }
+}
+
 TEST(NRobot, ChainSolverBoundsAndSchedule) {
   std::mt19937_64 g(11);
   Instance in = random_instance(g, 4);

@@ -6,6 +6,7 @@
 // the obstacles, and the JSON contract.
 #include <ponyx/error.hpp>
 #include <ponyx/io.hpp>
+#include <ponyx/grid.hpp>
 #include <ponyx/n_robot.hpp>
 #include <ponyx/obstacles.hpp>
 #include <ponyx/solve.hpp>
@@ -425,9 +426,11 @@ TEST(Obstacles, GridSchedulesGoAroundAndReplay) {
       const Robot& rb = *std::find_if(in.robots.begin(), in.robots.end(), [&](const Robot& x) { return x.id == t.robot; });
       for (std::size_t i = 0; i + 1 < t.waypoints.size(); ++i) {
         const Point_2 &p = t.waypoints[i].point, &q = t.waypoints[i + 1].point;
-        for (const Obstacle& ob : in.obstacles)
-          if (std::find(rb.passes.begin(), rb.passes.end(), ob.kind) == rb.passes.end())
+        for (const Obstacle& ob : in.obstacles) {
+          if (std::find(rb.passes.begin(), rb.passes.end(), ob.kind) == rb.passes.end()) {
             EXPECT_FALSE(segment_enters_box(p, q, ob.polygon)) << t.robot << " leg " << i;
+          }
+        }
         const Rational dt = t.waypoints[i + 1].time.upper - t.waypoints[i].time.lower;
         EXPECT_GE(dt, 0) << t.robot << " leg " << i;
         EXPECT_GE(dt * dt * rb.speed * rb.speed * (1 + Rational(1, 1000000000)), squared_distance(p, q))
@@ -440,6 +443,17 @@ TEST(Obstacles, GridSchedulesGoAroundAndReplay) {
   }
   EXPECT_GE(checked, 6);
   EXPECT_GE(relays, 1);
+  {  // equal speeds, different passes: each robot dominates its own labels
+    const Instance eq =
+        parse_instance(test::data_file("validation/adversarial/grid-equal-speeds-different-passes.json"));
+    Solve_options quarter;
+    quarter.grid.epsilon_prime = Rational(1, 4);
+    quarter.grid.max_nodes = 20000;  // the search once needed far more
+    Grid_stats st;
+    const Result g = solve_grid(eq, quarter, &st);
+    EXPECT_LT(st.labels_settled, 5000u);
+    EXPECT_EQ(g.delivery_time.upper, 11);  // b, who passes the pond: 1 down to the SD line, 10 along it
+  }
   // bad input: a robot inside a box it cannot pass; a wall with no gap
   Instance inside = obstacle_file("around-a-square");
   inside.robots[0].position = {5, 0};

@@ -512,16 +512,25 @@ std::optional<Interval_chain> interval_chain(const Instance& in, const std::vect
   const I Sx = to_I(in.source.x), Sy = to_I(in.source.y);
   double l = 0, v = 0;
   auto widen = [&](const I& x) { l = std::max({l, std::abs(x.inf()), std::abs(x.sup())}); };
+  // a - s enclosed: in double intervals, or from the exact difference where
+  // they cancel (S far from the origin, say)
+  auto minus = [](const Rational& a, const I& ia, const Rational& s, const I& is) {
+    const I d = ia - is;
+    if (d.sup() - d.inf() <= 0x1p-40 * std::max(std::abs(d.inf()), std::abs(d.sup()))) return d;
+    return to_I(Rational(a - s));
+  };
   for (std::size_t j = 0; j < chain.size(); ++j) {
     const Robot& r = in.robots[chain[j]];
-    c.qx.push_back(to_I(r.position.x) - Sx), c.qy.push_back(to_I(r.position.y) - Sy);
+    c.qx.push_back(minus(r.position.x, to_I(r.position.x), in.source.x, Sx));
+    c.qy.push_back(minus(r.position.y, to_I(r.position.y), in.source.y, Sy));
     c.w.push_back(to_I(r.speed));
     widen(c.qx.back()), widen(c.qy.back());
     v = std::max(v, c.w.back().sup());
   }
   c.e = c.w;
   if (last_leg_speed != 0) c.e.back() = to_I(last_leg_speed), v = std::max(v, c.e.back().sup());
-  c.Dx = to_I(in.destination.x) - Sx, c.Dy = to_I(in.destination.y) - Sy;
+  c.Dx = minus(in.destination.x, to_I(in.destination.x), in.source.x, Sx);
+  c.Dy = minus(in.destination.y, to_I(in.destination.y), in.source.y, Sy);
   widen(c.Dx), widen(c.Dy);
   if (!(l > 0) || !std::isfinite(l) || !(v > 0) || !std::isfinite(v)) return std::nullopt;
   int el, ev;

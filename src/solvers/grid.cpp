@@ -609,11 +609,13 @@ class Search {
   }
 
   // Whether carrier a (no slower than b) can do whatever b's label can:
-  // carry along any route b's continuation takes, so a passes what every
-  // robot of rank rank_b .. rank_a passes (always without obstacles).
+  // carry along any route b's continuation takes, whose carriers are b and
+  // robots faster than b, so a passes what b passes and what every robot of
+  // rank rank_b + 1 .. rank_a passes (always without obstacles).
   bool follows(std::uint32_t a, std::uint32_t b) const {
     if (!obs_) return true;
-    for (int q = robots_[b].rank; q <= robots_[a].rank; ++q)
+    if (a != b && !obs_->within(world_[a], world_[b])) return false;
+    for (int q = robots_[b].rank + 1; q <= robots_[a].rank; ++q)
       if (!covers_[world_[a]][q]) return false;
     return true;
   }
@@ -868,6 +870,14 @@ Result solve_grid(const Instance& in, const Solve_options& so, Grid_stats* stats
             internal::strictly_inside(ob.polygon, in.robots[i].position))
           throw Input_error("robots[" + std::to_string(i) + "].position: inside obstacle '" + ob.id +
                             "', which it cannot pass");
+    for (const Obstacle& ob : in.obstacles) {  // S or D walled in for everyone
+      bool nobody = true;
+      for (const Robot& rb : in.robots)
+        nobody = nobody && std::find(rb.passes.begin(), rb.passes.end(), ob.kind) == rb.passes.end();
+      for (const auto& [p, name] : {std::pair{&in.source, "source"}, std::pair{&in.destination, "destination"}})
+        if (nobody && internal::strictly_inside(ob.polygon, *p))
+          throw Input_error(std::string(name) + ": inside obstacle '" + ob.id + "', which no robot passes");
+    }
     // paths around the obstacles may leave the box of S, D and the robots
     for (const auto& b : obstacles->boxes())
       ilo = std::min(ilo, Integer(b[0] - 1)), ihi = std::max(ihi, Integer(b[1] + 1)),
@@ -909,7 +919,8 @@ Result solve_grid(const Instance& in, const Solve_options& so, Grid_stats* stats
       }
       if (!found)
         throw Input_error("grid: robots[" + std::to_string(i) + "] ('" + rb.id +
-                          "') reaches no corner of its grid cell around the obstacles; lower --epsilon");
+                          "') reaches no corner of its grid cell around the obstacles (walled in by obstacles "
+                          "it cannot pass, or a gap narrower than the spacing: then lower --epsilon)");
     }
     d.sigma = abs(d.gx - Rational(vi)) + abs(d.gy - Rational(vj));
     d.c = M * Integer(rb.speed.get_den()) / Integer(rb.speed.get_num());

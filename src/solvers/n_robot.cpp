@@ -1300,12 +1300,22 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
       if (std::optional<Chain_bound> f = internal::filtered_chain(in, chain, last_leg_speed)) return std::pair{std::move(*f), true};
     return std::pair{solve_chain_data(make_chain_data(in, chain, last_leg_speed), chain), false};
   };
+  // The queue's order: bounds rounded to double in a unit near the floor
+  // bound below (a power of two), so that times beyond the double range
+  // keep their order (monotone, as the end's tie groups need).
+  long unit_exponent = 0;  // the unit 2^unit_exponent, set from the floor bound
+  auto queue_value = [&](const Rational& b) {
+    Rational q;
+    if (unit_exponent >= 0) mpq_div_2exp(q.get_mpq_t(), b.get_mpq_t(), static_cast<mp_bitcnt_t>(unit_exponent));
+    else mpq_mul_2exp(q.get_mpq_t(), b.get_mpq_t(), static_cast<mp_bitcnt_t>(-unit_exponent));
+    return to_nearest_double(q);
+  };
   auto node_of = [&](const std::vector<std::size_t>& prefix) {
     const std::size_t last = prefix.back();
     auto [bound, filtered] = bound_of(prefix, v_max);
     Node node{std::move(bound), v_max == in.robots[last].speed};
     node.filtered = filtered;
-    node.bound.value = to_nearest_double(node.bound.lower);
+    node.bound.value = queue_value(node.bound.lower);
     return node;
   };
   const unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
@@ -1338,13 +1348,16 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
   // S when its first carrier arrives, then moves at most at v_max): a floor
   // under every closed bound, which a chain's own certificate may not reach
   // (legs of length 0, robots at S).
-  const Rational floor_bound = [&] {
-    const mpfr_prec_t p = 64;
+  const Rational floor_bound = [&] {  // at the precision the gap needs (docs/math.md §4.1, "Precision")
+    const mpfr_prec_t p = 64 + (o.gap < 0x1p-58 ? static_cast<mpfr_prec_t>(std::ceil(-std::log2(o.gap))) + 16 : 0);
     Interval first = to_S(in.robots[0].position, p) / Interval(in.robots[0].speed, p);
     Rational t_S = first.lower();
     for (const Robot& r : in.robots) t_S = std::min(t_S, (to_S(r.position, p) / Interval(r.speed, p)).lower());
     return std::max(Rational(0), Rational(t_S + (sqrt_nonneg(Interval(SD2, p)) / Interval(v_max, p)).lower()));
   }();
+  if (floor_bound > 0)
+    unit_exponent = static_cast<long>(mpz_sizeinbase(floor_bound.get_num_mpz_t(), 2)) -
+                    static_cast<long>(mpz_sizeinbase(floor_bound.get_den_mpz_t(), 2));
   // Closed filter bounds below the incumbent's time when closed: the ones
   // that can decide the result's lower end, certified again in full at the
   // end (each with its chain and last leg's speed). Every other closed
@@ -1367,7 +1380,12 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
     else if (!lower_far || c < *lower_far) lower_far = c;
   };
   const Rational gap = exact_rational(o.gap);
-  auto settled = [&](const Rational& b) { return best && b >= best->upper * (1 - gap); };
+  // (floored: every delivery takes at least floor_bound, so a bound that
+  // the floor lifts to the gap settles too, as many equal chains of robots
+  // at S would otherwise be expanded one by one at a small gap)
+  auto settled = [&](const Rational& b) {
+    return best && (b < floor_bound ? floor_bound : b) >= best->upper * (1 - gap);
+  };
 
   // Every chain starting with robot i takes >= |p_i S|/v_i + |SD|/v_max (i
   // reaches S, then the message moves at most at v_max): the roots enter the
@@ -1381,7 +1399,7 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
       root.bound.chain = {i};
       root.bound.lower =
           (to_S(in.robots[i].position, p) / Interval(in.robots[i].speed, p) + sd_vmax).lower();
-      root.bound.value = to_nearest_double(root.bound.lower);
+      root.bound.value = queue_value(root.bound.lower);
       open.push(std::move(root));
     }
   }
@@ -1486,12 +1504,24 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
       if (improved) best = own.bound, best_filtered = own.filtered;
       close(own.bound.lower, &prefix, own.filtered, node.is_chain ? v_max : Rational(0));
       std::vector<std::vector<std::size_t>> children;
+      // each child's bound is also at least its cheap bound (which holds
+      // for every extension too), where the chain program's is weaker
+      std::vector<Rational> children_cheap;
+      auto raised = [&](std::vector<std::optional<Node>> nodes) {
+        for (std::size_t c = 0; c < nodes.size(); ++c)
+          if (children_cheap[c] > nodes[c]->bound.lower) {
+            nodes[c]->bound.lower = children_cheap[c];
+            nodes[c]->bound.value = queue_value(children_cheap[c]);
+          }
+        return nodes;
+      };
       for (std::size_t j = 0; j < n; ++j) {
         if (!(in.robots[prefix.back()].speed < in.robots[j].speed)) continue;
         // a node may solve a chain per robot: the clock is read per child too
         internal::check_stop(so);
+        Rational cheap = 0;
         if (best) {  // a cheap certified bound first: most children end here
-          Rational cheap = cheap_bound(j);
+          cheap = cheap_bound(j);
           if (settled(cheap)) {
             ++stats.pruned;
             ++stats.pruned_cheaply;
@@ -1501,13 +1531,16 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
         }
         children.push_back(prefix);
         children.back().push_back(j);
+        children_cheap.push_back(std::move(cheap));
         // the children's programs a few per thread at a time, the clock read
         // between (one thread: each child as it comes)
         if (children.size() < 4 * threads - 3) continue;
-        file(nodes_of(children));
+        file(raised(nodes_of(children)));
         children.clear();
+        children_cheap.clear();
       }
-      if (!children.empty()) file(nodes_of(children));
+      if (!children.empty()) file(raised(nodes_of(children)));
+      children_cheap.clear();
       expanding.reset();
       if (improved || stats.nodes % 4096 == 0) report();
     }
@@ -1567,7 +1600,10 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
     Rational bound = c.bound;
     if (bound < best->upper && may_refine()) {
       const Chain_bound full = full_solve(c.chain, c.last_leg_speed);
-      if (c.last_leg_speed == 0 && full.upper < best->upper) best = full;
+      // the chain's own program (also a last leg at its own robot's speed):
+      // its schedule is real
+      const bool own = c.last_leg_speed == 0 || c.last_leg_speed == in.robots[c.chain.back()].speed;
+      if (own && full.upper < best->upper) best = full;
       bound = std::max(bound, full.lower);
     }
     if (!lower || bound < *lower) lower = bound;
