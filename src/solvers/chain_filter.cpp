@@ -606,44 +606,37 @@ std::optional<Interval_bounds> interval_bounds(const Interval_chain& c, const Ch
 }
 
 // Newton's method on the optimality conditions of the chain program where
-// the pieces marked `active` are (the others' weights 0) and no leg has
-// length 0 (the common case: every robot of the chain carries), from a
-// rough central point: unknowns the points M_1..M_{k-1}, the active
-// weights and T; equations f_i(M) = T (i active), sum lambda = 1 and
-// stationarity at every M_j,
+// every piece is active and no leg has length 0 (the common case: every
+// robot of the chain carries), from a rough central point: unknowns the
+// points M_1..M_{k-1}, the weights lambda_0..lambda_{k-1} and T; equations
+// f_i(M) = T, sum lambda = 1 and stationarity at every M_j,
 //   lambda_j/w_j u_j + Lambda_j/e_{j-1} n_j - Lambda_{j+1}/e_j n_{j+1} = 0
 // (u_j the unit vector from q_j to M_j, n_j leg j's; Lambda_j = lambda_0 +
 // ... + lambda_{j-1}), with its exact Jacobian, dense (k <= kkt_max_k),
-// damped. Whether it converged with every active weight positive and every
-// other piece at most T (a negative weight clears its mark); then `cp`
-// holds the point, the weights, the legs' duals Lambda_j/e_{j-1} n_j and T,
-// else it is unchanged. It proves nothing: the certificate checks what it
+// damped. Whether it converged with every weight positive; then `cp` holds
+// the point, the weights, the legs' duals Lambda_j/e_{j-1} n_j and T, else
+// it is unchanged. (Dropping the pieces whose weight comes out negative and
+// solving again gained nothing measurable: there the legs have mostly
+// collapsed too.) It proves nothing: the certificate checks what it
 // gets.
 constexpr int kkt_max_k = 12;
-bool kkt_refine(const Chain_frame& c, Chain_central_point& cp, std::vector<char>& active) {
-  const int k = static_cast<int>(c.k()), P = 2 * (k - 1);
-  if (k < 2 || k > kkt_max_k || static_cast<int>(active.size()) != k) return false;
-  std::vector<int> slot(k, -1);
-  int nA = 0;
-  for (int i = 0; i < k; ++i)
-    if (active[i]) slot[i] = nA++;
-  if (nA == 0) return false;
-  const int n = P + nA + 1;
+bool kkt_refine(const Chain_frame& c, Chain_central_point& cp) {
+  const int k = static_cast<int>(c.k()), P = 2 * (k - 1), n = P + k + 1;
+  if (k < 2 || k > kkt_max_k) return false;
   std::vector<double> u(n);
   for (int j = 1; j < k; ++j) u[2 * (j - 1)] = cp.mx[j - 1], u[2 * (j - 1) + 1] = cp.my[j - 1];
   double sum = 0;
-  for (int i = 0; i < k; ++i) sum += active[i] ? cp.lambda[i] : 0;
+  for (int i = 0; i < k; ++i) sum += cp.lambda[i];
   if (!(sum > 0)) return false;
-  for (int i = 0; i < k; ++i)
-    if (active[i]) u[P + slot[i]] = cp.lambda[i] / sum;
+  for (int i = 0; i < k; ++i) u[P + i] = cp.lambda[i] / sum;
   u[n - 1] = cp.value;
   const double c0 = std::hypot(c.qx[0], c.qy[0]) / c.w[0];
   struct Unit { double x, y, len; };
   std::vector<Unit> leg(k + 1), pend(k);
-  std::vector<double> F(n), J(static_cast<std::size_t>(n) * n), Lambda(k + 1), f(k);
+  std::vector<double> F(n), J(static_cast<std::size_t>(n) * n), Lambda(k + 1);
   auto px = [&](const std::vector<double>& v, int j) { return j == 0 ? 0.0 : j == k ? c.Dx : v[2 * (j - 1)]; };
   auto py = [&](const std::vector<double>& v, int j) { return j == 0 ? 0.0 : j == k ? c.Dy : v[2 * (j - 1) + 1]; };
-  auto weight = [&](const std::vector<double>& v, int i) { return slot[i] < 0 ? 0.0 : v[P + slot[i]]; };
+  auto weight = [&](const std::vector<double>& v, int i) { return v[P + i]; };
   auto unit = [](double x, double y) {
     const double l = std::hypot(x, y);
     return Unit{x / l, y / l, l};
@@ -668,11 +661,10 @@ bool kkt_refine(const Chain_frame& c, Chain_central_point& cp, std::vector<char>
     double tail = 0;  // sum of the legs after M_i, by speed
     for (int i = k - 1; i >= 0; --i) {
       tail += leg[i + 1].len / c.e[i];
-      f[i] = (i == 0 ? c0 : pend[i].len / c.w[i]) + tail;
-      if (slot[i] >= 0) F[P + slot[i]] = f[i] - v[n - 1];
+      F[P + i] = (i == 0 ? c0 : pend[i].len / c.w[i]) + tail - v[n - 1];
     }
     double s = -1;
-    for (int q = 0; q < nA; ++q) s += v[P + q];
+    for (int q = 0; q < k; ++q) s += v[P + q];
     F[n - 1] = s;
     return true;
   };
@@ -695,16 +687,14 @@ bool kkt_refine(const Chain_frame& c, Chain_central_point& cp, std::vector<char>
       if (j > 1) add_proj(r, mj - 2, leg[j], -b);
       if (j + 1 < k) add_proj(r, mj + 2, leg[j + 1], -d);
       for (int i = 0; i <= j; ++i) {  // weights: lambda_j directly, every lambda_i (i < j) through Lambda_j
-        if (slot[i] < 0) continue;
         double gx = -leg[j + 1].x / c.e[j], gy = -leg[j + 1].y / c.e[j];
         if (i < j) gx += leg[j].x / c.e[j - 1], gy += leg[j].y / c.e[j - 1];
         else gx += pend[j].x / c.w[j], gy += pend[j].y / c.w[j];
-        at(r, P + slot[i]) += gx, at(r + 1, P + slot[i]) += gy;
+        at(r, P + i) += gx, at(r + 1, P + i) += gy;
       }
     }
     for (int i = 0; i < k; ++i) {
-      if (slot[i] < 0) continue;
-      const int r = P + slot[i];
+      const int r = P + i;
       if (i >= 1) at(r, 2 * (i - 1)) += pend[i].x / c.w[i], at(r, 2 * (i - 1) + 1) += pend[i].y / c.w[i];
       for (int m = std::max(i, 1); m < k; ++m) {  // M_m in legs m (as its end, m > i) and m + 1 (as its start)
         double gx = -leg[m + 1].x / c.e[m], gy = -leg[m + 1].y / c.e[m];
@@ -713,7 +703,7 @@ bool kkt_refine(const Chain_frame& c, Chain_central_point& cp, std::vector<char>
       }
       at(r, n - 1) = -1;
     }
-    for (int q = 0; q < nA; ++q) at(n - 1, P + q) = 1;
+    for (int q = 0; q < k; ++q) at(n - 1, P + q) = 1;
   };
   // Gaussian elimination with partial pivoting: step = J^-1 F; false if singular
   std::vector<double> step(n);
@@ -767,13 +757,8 @@ bool kkt_refine(const Chain_frame& c, Chain_central_point& cp, std::vector<char>
     if (r < 1e-15 * std::max(1.0, std::abs(u[n - 1]))) break;
   }
   if (!residual(u) || !(norm() < 1e-11 * std::max(1.0, std::abs(u[n - 1])))) return false;
-  // a negative weight: that piece should be inactive (the caller may drop
-  // it); an inactive piece above T: it should be active
-  bool ok = true;
   for (int i = 0; i < k; ++i)
-    if (slot[i] >= 0 && !(u[P + slot[i]] > 0)) active[i] = 0, ok = false;
-    else if (slot[i] < 0 && !(f[i] <= u[n - 1] * (1 + 1e-12))) ok = false;
-  if (!ok) return false;
+    if (!(u[P + i] > 0)) return false;
   for (int j = 1; j < k; ++j) cp.mx[j - 1] = u[2 * (j - 1)], cp.my[j - 1] = u[2 * (j - 1) + 1];
   for (int i = 0; i < k; ++i) cp.lambda[i] = weight(u, i);
   cp.yx.assign(k, 0.0), cp.yy.assign(k, 0.0);
@@ -798,11 +783,7 @@ Chain_central_point chain_optimum(const Chain_frame& c) {
   if (c.k() <= static_cast<std::size_t>(kkt_max_k)) {
     Chain_central_point cp = barrier.solve(1e-2, Tolerances::rough_center);
     if (!cp.ok) return cp;  // broke down
-    // every piece active (dropping the pieces whose weight comes out
-    // negative and solving again gained nothing measurable: there the
-    // legs have mostly collapsed too)
-    std::vector<char> active(c.k(), 1);
-    if (kkt_refine(c, cp, active)) return cp;
+    if (kkt_refine(c, cp)) return cp;
   }
   return barrier.solve(1e-11);  // on along the path
 }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 #include "solvers/geodesic.hpp"
 
+#include <ponyx/error.hpp>
+
 #include "core/interval.hpp"
 #include "core/polygon.hpp"
 
@@ -71,6 +73,28 @@ int orientation_sign(const std::vector<Point_2>& poly) {
 }
 
 }  // namespace
+
+bool passes(const Robot& r, const std::string& kind) {
+  return std::find(r.passes.begin(), r.passes.end(), kind) != r.passes.end();
+}
+
+void check_robots_outside_obstacles(const Instance& in) {
+  for (std::size_t i = 0; i < in.robots.size(); ++i)
+    for (const Obstacle& o : in.obstacles)
+      if (!passes(in.robots[i], o.kind) && strictly_inside(o.polygon, in.robots[i].position))
+        throw Input_error("robots[" + std::to_string(i) + "].position: inside obstacle '" + o.id +
+                          "', which it cannot pass");
+}
+
+void check_endpoints_outside_obstacles(const Instance& in) {
+  for (const Obstacle& o : in.obstacles) {
+    bool nobody = true;
+    for (const Robot& rb : in.robots) nobody = nobody && !passes(rb, o.kind);
+    for (const auto& [p, name] : {std::pair{&in.source, "source"}, std::pair{&in.destination, "destination"}})
+      if (nobody && strictly_inside(o.polygon, *p))
+        throw Input_error(std::string(name) + ": inside obstacle '" + o.id + "', which no robot passes");
+  }
+}
 
 bool strictly_inside(const std::vector<Point_2>& poly, const Point_2& p) {
   return !on_boundary(poly, p) && inside_closed(poly, p);

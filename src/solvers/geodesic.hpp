@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <vector>
 
 PONYX_BEGIN_EXPORTS
@@ -27,6 +28,17 @@ bool segment_avoids_interior(const Point_2& a, const Point_2& b, const std::vect
 /// Whether the closed segment ab avoids the interior of the union of the
 /// polygons (Geodesic_map::visible without the map). Exact.
 bool visible_among(const std::vector<std::vector<Point_2>>& polygons, const Point_2& a, const Point_2& b);
+
+/// Whether robot r may cross the obstacles of `kind`.
+bool passes(const Robot& r, const std::string& kind);
+
+/// Input_error when a robot starts strictly inside an obstacle it cannot
+/// pass ("robots[i].position: inside obstacle 'id', which it cannot pass").
+void check_robots_outside_obstacles(const Instance& instance);
+
+/// Input_error when S or D lies strictly inside an obstacle that no robot
+/// passes ("source: inside obstacle 'id', which no robot passes").
+void check_endpoints_outside_obstacles(const Instance& instance);
 
 /// Whether p lies in the open interior of the simple polygon. Exact.
 bool strictly_inside(const std::vector<Point_2>& polygon, const Point_2& p);

@@ -238,7 +238,7 @@ class Grid_obstacles {
     for (const Robot& r : in.robots) {
       std::vector<char> forbidden;
       for (const Obstacle& o : in.obstacles)
-        forbidden.push_back(std::find(r.passes.begin(), r.passes.end(), o.kind) == r.passes.end());
+        forbidden.push_back(!internal::passes(r, o.kind));
       std::size_t w = 0;
       while (w < worlds_.size() && worlds_[w].forbidden != forbidden) ++w;
       if (w == worlds_.size()) {
@@ -342,7 +342,7 @@ class Grid_obstacles {
     std::priority_queue<Entry, std::vector<Entry>, Later> open;
   };
   Field& field(std::uint32_t w, Node source) {
-    auto [it, fresh] = fields_.try_emplace({w, source, source});
+    auto [it, fresh] = fields_.try_emplace({w, key(source)});
     if (fresh) {
       it->second.reached[key(source)] = {Units{}, source};
       it->second.open.push({Units{}, source});
@@ -385,7 +385,7 @@ class Grid_obstacles {
   std::vector<World> worlds_;
   std::vector<std::uint32_t> robot_world_;
   std::map<Edge_key, bool> cache_;
-  std::map<Edge_key, Field> fields_;  // key (w, source, source)
+  std::map<std::pair<std::uint32_t, std::uint64_t>, Field> fields_;  // by world and source vertex
   Node lo_{0, 0}, hi_{0, 0};
   std::size_t budget_ = 0;
 };
@@ -492,29 +492,30 @@ class Search {
       // Among obstacles every faster robot that can reach u is offered (the
       // two rules above rest on straight grid distances and on faster robots
       // passing what slower ones pass); offer() keeps the Pareto front.
-      if (obs_)
+      if (obs_) {
         for (const Candidate& x : fastest_first_) {
           if (x.rank <= carrier_rank) break;
           ++stats_.handover_checks;
           const std::optional<Time<Int>> a = reach(x.robot, cur.at);
           if (a) handover_.push_back({x.robot, cur.t < *a ? *a : cur.t});
         }
-      for (const Candidate& x : fastest_first_) {
-        if (obs_) break;
-        if (x.rank <= carrier_rank) break;
-        ++stats_.handover_checks;
-        auto [straight, diagonal] = grid_distance(x.vertex, cur.at, o_.neighbours);
-        Time<Int> a{Int(x.R + x.c * Int(straight)), Int(x.c * Int(diagonal))};  // arrival(r, u)
-        if (cur.t < a) {
-          if (!(cur.at.i == x.vertex.i && cur.at.j == x.vertex.j)) {
-            Int both = Int(c_[cur.carrier] + x.c);
-            Time<Int> reach = steps == 4 ? Time<Int>{both, 0} : Time<Int>{0, both};
-            if (!(a < cur.t + reach)) continue;
+      } else {
+        for (const Candidate& x : fastest_first_) {
+          if (x.rank <= carrier_rank) break;
+          ++stats_.handover_checks;
+          auto [straight, diagonal] = grid_distance(x.vertex, cur.at, o_.neighbours);
+          Time<Int> a{Int(x.R + x.c * Int(straight)), Int(x.c * Int(diagonal))};  // arrival(r, u)
+          if (cur.t < a) {
+            if (!(cur.at.i == x.vertex.i && cur.at.j == x.vertex.j)) {
+              Int both = Int(c_[cur.carrier] + x.c);
+              Time<Int> reach = steps == 4 ? Time<Int>{both, 0} : Time<Int>{0, both};
+              if (!(a < cur.t + reach)) continue;
+            }
+            handover_.push_back({x.robot, a});
+          } else {
+            handover_.push_back({x.robot, cur.t});
+            break;
           }
-          handover_.push_back({x.robot, a});
-        } else {
-          handover_.push_back({x.robot, cur.t});
-          break;
         }
       }
       std::sort(handover_.begin(), handover_.end(),
@@ -864,20 +865,8 @@ Result solve_grid(const Instance& in, const Solve_options& so, Grid_stats* stats
   if (!in.obstacles.empty()) {
     validate_instance(in);
     obstacles.emplace(in, f, o.neighbours);
-    for (std::size_t i = 0; i < in.robots.size(); ++i)
-      for (const Obstacle& ob : in.obstacles)
-        if (std::find(in.robots[i].passes.begin(), in.robots[i].passes.end(), ob.kind) == in.robots[i].passes.end() &&
-            internal::strictly_inside(ob.polygon, in.robots[i].position))
-          throw Input_error("robots[" + std::to_string(i) + "].position: inside obstacle '" + ob.id +
-                            "', which it cannot pass");
-    for (const Obstacle& ob : in.obstacles) {  // S or D walled in for everyone
-      bool nobody = true;
-      for (const Robot& rb : in.robots)
-        nobody = nobody && std::find(rb.passes.begin(), rb.passes.end(), ob.kind) == rb.passes.end();
-      for (const auto& [p, name] : {std::pair{&in.source, "source"}, std::pair{&in.destination, "destination"}})
-        if (nobody && internal::strictly_inside(ob.polygon, *p))
-          throw Input_error(std::string(name) + ": inside obstacle '" + ob.id + "', which no robot passes");
-    }
+    internal::check_robots_outside_obstacles(in);
+    internal::check_endpoints_outside_obstacles(in);
     // paths around the obstacles may leave the box of S, D and the robots
     for (const auto& b : obstacles->boxes())
       ilo = std::min(ilo, Integer(b[0] - 1)), ihi = std::max(ihi, Integer(b[1] + 1)),

@@ -1348,8 +1348,13 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
   // S when its first carrier arrives, then moves at most at v_max): a floor
   // under every closed bound, which a chain's own certificate may not reach
   // (legs of length 0, robots at S).
-  const Rational floor_bound = [&] {  // at the precision the gap needs (docs/math.md §4.1, "Precision")
-    const mpfr_prec_t p = 64 + (o.gap < 0x1p-58 ? static_cast<mpfr_prec_t>(std::ceil(-std::log2(o.gap))) + 16 : 0);
+  // A gap below what long double proves (about 2^-63): the bounds that
+  // decide the result are certified again at the precision it needs, also
+  // those of full solves (docs/math.md §4.1, "Precision").
+  const mpfr_prec_t precise =
+      o.gap < 0x1p-58 ? static_cast<mpfr_prec_t>(std::ceil(-std::log2(o.gap))) + 16 : 0;
+  const Rational floor_bound = [&] {  // at the precision the gap needs
+    const mpfr_prec_t p = 64 + precise;
     Interval first = to_S(in.robots[0].position, p) / Interval(in.robots[0].speed, p);
     Rational t_S = first.lower();
     for (const Robot& r : in.robots) t_S = std::min(t_S, (to_S(r.position, p) / Interval(r.speed, p)).lower());
@@ -1367,11 +1372,6 @@ Result solve_exact_convex(const Instance& in, const Solve_options& so, Exact_sta
   std::optional<Rational> lower_far;  // min of the closed bounds not in `near`
   // `from`: the node whose bound b is, when b is a chain's bound (with the
   // last leg at `last_leg_speed`), and whether the filter gave it.
-  // A gap below what long double proves (about 2^-63): the bounds that
-  // decide the result are certified again at the precision it needs, also
-  // those of full solves.
-  const mpfr_prec_t precise =
-      o.gap < 0x1p-58 ? static_cast<mpfr_prec_t>(std::ceil(-std::log2(o.gap))) + 16 : 0;
   auto close = [&](const Rational& b, const std::vector<std::size_t>* from = nullptr, bool filtered = false,
                    const Rational& last_leg_speed = 0) {
     const Rational& c = b < floor_bound ? floor_bound : b;

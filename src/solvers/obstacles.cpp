@@ -33,9 +33,7 @@ Interval path_length(const std::vector<Point_2>& path, mpfr_prec_t prec) {
 }
 
 // Whether the robot may cross obstacles of this kind.
-bool passes(const Robot& r, const std::string& kind) {
-  return std::find(r.passes.begin(), r.passes.end(), kind) != r.passes.end();
-}
+using internal::passes;
 
 // One geodesic map per set of obstacles a robot cannot pass.
 class Worlds {
@@ -205,14 +203,14 @@ std::optional<std::pair<std::vector<std::size_t>, std::vector<Point_2>>> relay_o
   return std::make_pair(d.chain, points);
 }
 
-}  // namespace
+Result points_with_obstacles(const Instance& in, const Solve_options& so, Worlds& worlds);
 
 // Regions among obstacles (docs/math.md §4.5, "Regions"): the lower end is
 // the obstacle-free optimum over the regions (obstacles only lengthen
 // paths); the upper end the best schedule of the point instances from the
 // obstacle-free optimum's source and destination points and from the
 // regions' vertices (points of the closed regions).
-static Result regions_with_obstacles(const Instance& in, const Solve_options& so) {
+Result regions_with_obstacles(const Instance& in, const Solve_options& so, Worlds& worlds) {
   validate_instance(in);
   Instance free = in;
   free.obstacles.clear();
@@ -236,7 +234,7 @@ static Result regions_with_obstacles(const Instance& in, const Solve_options& so
     at.source = S, at.destination = D;
     at.source_region.clear(), at.destination_region.clear();
     try {
-      Result r = solve_with_obstacles(at, so);
+      Result r = points_with_obstacles(at, so, worlds);  // the same obstacles and robots: the same maps
       if (!in.source_region.empty()) r.source_point = S;
       if (!in.destination_region.empty()) r.destination_point = D;
       if (!best || r.delivery_time.upper < best->delivery_time.upper) best = std::move(r);
@@ -255,11 +253,20 @@ static Result regions_with_obstacles(const Instance& in, const Solve_options& so
   return r;
 }
 
+}  // namespace
+
 Result solve_with_obstacles(const Instance& in, const Solve_options& so) {
   if (in.has_point_sets())
     throw Unsupported_error("obstacles: take a single source and destination point or regions here (solve() takes "
                             "point sets among obstacles)");
-  if (in.has_regions()) return regions_with_obstacles(in, so);
+  Worlds worlds(in);
+  return in.has_regions() ? regions_with_obstacles(in, so, worlds) : points_with_obstacles(in, so, worlds);
+}
+
+namespace {
+
+// Single source and destination points; `worlds` of in's obstacles and robots.
+Result points_with_obstacles(const Instance& in, const Solve_options& so, Worlds& worlds) {
   validate_instance(in);
   if (!(so.exact.gap > 0 && so.exact.gap < 1)) throw Input_error("--gap: must be in (0, 1)");
   std::size_t vertices = 0;
@@ -267,13 +274,7 @@ Result solve_with_obstacles(const Instance& in, const Solve_options& so) {
   if (vertices > internal::max_obstacle_vertices)
     throw Unsupported_error("obstacles: " + std::to_string(vertices) + " vertices in all, more than the limit of " +
                             std::to_string(internal::max_obstacle_vertices) + " (the visibility graph is built exactly)");
-  Worlds worlds(in);
-  for (std::size_t i = 0; i < in.robots.size(); ++i)
-    for (const Obstacle& o : in.obstacles)
-      if (!passes(in.robots[i], o.kind) &&
-          internal::strictly_inside(o.polygon, in.robots[i].position))
-        throw Input_error("robots[" + std::to_string(i) + "].position: inside obstacle '" + o.id +
-                          "', which it cannot pass");
+  internal::check_robots_outside_obstacles(in);
   Result r;
   r.method = "exact";
   r.certified = true;
@@ -286,14 +287,7 @@ Result solve_with_obstacles(const Instance& in, const Solve_options& so) {
   }
   Rational v_max = 0;
   for (const Robot& rb : in.robots) v_max = std::max(v_max, rb.speed);
-  for (const Obstacle& o : in.obstacles) {  // S or D walled in for everyone
-    bool nobody = true;
-    for (const Robot& rb : in.robots)
-      nobody = nobody && !passes(rb, o.kind);
-    for (const auto& [p, name] : {std::pair{&in.source, "source"}, std::pair{&in.destination, "destination"}})
-      if (nobody && internal::strictly_inside(o.polygon, *p))
-        throw Input_error(std::string(name) + ": inside obstacle '" + o.id + "', which no robot passes");
-  }
+  internal::check_endpoints_outside_obstacles(in);
 
   // Lower bounds. Obstacles only lengthen paths: the obstacle-free optimum.
   Instance free = in;  // (the chain solver refuses obstacles)
@@ -445,4 +439,5 @@ Result solve_with_obstacles(const Instance& in, const Solve_options& so) {
   return r;
 }
 
+}  // namespace
 }  // namespace ponyx
