@@ -101,25 +101,12 @@ void BM_ExactThreads(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
-// Chains of k robots with increasing speeds from the random instances of
-// BM_ExactNRobot (n = 8), each timed alone: median and mean per chain.
+using Chains = std::vector<std::pair<ponyx::Instance, std::vector<std::size_t>>>;
+
+// Each chain timed alone, in turn: the mean per chain, and the median as a
+// counter.
 template <class Solve>
-void chain_benchmark(benchmark::State& state, Solve solve) {
-  const std::size_t k = static_cast<std::size_t>(state.range(0));
-  std::mt19937_64 g(99 + k);
-  std::vector<std::pair<ponyx::Instance, std::vector<std::size_t>>> chains;
-  for (const ponyx::Instance& in : make(8, 200)) {
-    std::vector<std::size_t> order(in.robots.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::shuffle(order.begin(), order.end(), g);
-    order.resize(k);
-    std::sort(order.begin(), order.end(),
-              [&](std::size_t a, std::size_t b) { return in.robots[a].speed < in.robots[b].speed; });
-    if (std::adjacent_find(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-          return in.robots[a].speed == in.robots[b].speed;
-        }) == order.end())
-      chains.emplace_back(in, order);
-  }
+void time_chains(benchmark::State& state, const Chains& chains, Solve solve) {
   std::vector<double> times;
   std::size_t i = 0;
   for (auto _ : state) {
@@ -133,11 +120,33 @@ void chain_benchmark(benchmark::State& state, Solve solve) {
   state.SetItemsProcessed(state.iterations());
 }
 
-void BM_ChainFilter(benchmark::State& state) {
-  chain_benchmark(state, [](const ponyx::Instance& in, const std::vector<std::size_t>& c) {
-    return ponyx::internal::filtered_chain(in, c, 0).has_value();
-  });
+bool filtered(const ponyx::Instance& in, const std::vector<std::size_t>& chain) {
+  return ponyx::internal::filtered_chain(in, chain, 0).has_value();
 }
+
+// Chains of k robots with increasing speeds from the random instances of
+// BM_ExactNRobot (n = 8), each timed alone: median and mean per chain.
+template <class Solve>
+void chain_benchmark(benchmark::State& state, Solve solve) {
+  const std::size_t k = static_cast<std::size_t>(state.range(0));
+  std::mt19937_64 g(99 + k);
+  Chains chains;
+  for (const ponyx::Instance& in : make(8, 200)) {
+    std::vector<std::size_t> order(in.robots.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::shuffle(order.begin(), order.end(), g);
+    order.resize(k);
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return in.robots[a].speed < in.robots[b].speed; });
+    if (std::adjacent_find(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+          return in.robots[a].speed == in.robots[b].speed;
+        }) == order.end())
+      chains.emplace_back(in, order);
+  }
+  time_chains(state, chains, solve);
+}
+
+void BM_ChainFilter(benchmark::State& state) { chain_benchmark(state, filtered); }
 
 // Chains where every robot carries (the common case in the search, where
 // the filter's Newton step on the optimality conditions applies): the
@@ -146,7 +155,7 @@ void BM_ChainFilter(benchmark::State& state) {
 void BM_ChainFilterCarrying(benchmark::State& state) {
   const std::size_t k = static_cast<std::size_t>(state.range(0));
   std::mt19937_64 g(1234 + k);
-  std::vector<std::pair<ponyx::Instance, std::vector<std::size_t>>> chains;
+  Chains chains;
   for (int t = 0; t < 200; ++t) {
     ponyx::Instance in{{0, 0}, {static_cast<long>(k), 0}, {}};
     for (std::size_t j = 0; j < k; ++j) {
@@ -158,17 +167,7 @@ void BM_ChainFilterCarrying(benchmark::State& state) {
     std::iota(order.begin(), order.end(), 0);
     chains.emplace_back(in, order);
   }
-  std::vector<double> times;
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const auto& [in, chain] = chains[i++ % chains.size()];
-    const auto t0 = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(ponyx::internal::filtered_chain(in, chain, 0).has_value());
-    times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
-  }
-  std::nth_element(times.begin(), times.begin() + static_cast<long>(times.size() / 2), times.end());
-  state.counters["median_us"] = times[times.size() / 2];
-  state.SetItemsProcessed(state.iterations());
+  time_chains(state, chains, filtered);
 }
 
 void BM_ChainFull(benchmark::State& state) {

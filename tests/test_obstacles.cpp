@@ -50,6 +50,41 @@ bool segment_enters_box(const Point_2& a, const Point_2& b, const std::vector<Po
   return false;
 }
 
+// A schedule replayed against the instance: every leg avoids the boxes its
+// robot cannot pass (the sampling predicate above), every move fits its
+// time (|pq| <= v dt, up to 1e-12 relative: squares compared exactly), and
+// the last route ends at D.
+void expect_replays(const Instance& in, const Result& r) {
+  ASSERT_FALSE(r.trajectories.empty());
+  for (const Trajectory& t : r.trajectories) {
+    const Robot& rb = *std::find_if(in.robots.begin(), in.robots.end(), [&](const Robot& x) { return x.id == t.robot; });
+    for (std::size_t i = 0; i + 1 < t.waypoints.size(); ++i) {
+      const Point_2 &p = t.waypoints[i].point, &q = t.waypoints[i + 1].point;
+      for (const Obstacle& o : in.obstacles) {
+        if (std::find(rb.passes.begin(), rb.passes.end(), o.kind) == rb.passes.end()) {
+          EXPECT_FALSE(segment_enters_box(p, q, o.polygon)) << t.robot << " leg " << i;
+        }
+      }
+      const Rational dt = t.waypoints[i + 1].time.upper - t.waypoints[i].time.lower;
+      EXPECT_GE(dt, 0) << t.robot << " leg " << i;
+      EXPECT_GE(dt * dt * rb.speed * rb.speed * (1 + Rational(1, 500000000000)), squared_distance(p, q))
+          << t.robot << " leg " << i;
+    }
+  }
+  EXPECT_EQ(r.trajectories.back().waypoints.back().point, in.destination);
+}
+
+// The message of the Input_error that f throws ("" when it throws none).
+template <class F>
+std::string input_error(F f) {
+  try {
+    f();
+  } catch (const Input_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
 TEST(Obstacles, SegmentPredicates) {
   const std::vector<Point_2> sq = box(4, -1, 6, 1);
   EXPECT_FALSE(internal::segment_avoids_interior({0, 0}, {10, 0}, sq));   // straight through
@@ -253,21 +288,7 @@ TEST(Obstacles, RandomIntervalsHoldAndSchedulesReplay) {
           best = std::min(best, t);
         }
     EXPECT_LE(r.delivery_time.lower.get_d(), best * (1 + 1e-12));
-    // replay
-    for (const Trajectory& t : r.trajectories) {
-      const Robot& rb = *std::find_if(in.robots.begin(), in.robots.end(), [&](const Robot& x) { return x.id == t.robot; });
-      for (std::size_t i = 0; i + 1 < t.waypoints.size(); ++i) {
-        const Point_2 &p = t.waypoints[i].point, &q = t.waypoints[i + 1].point;
-        for (const Obstacle& o : in.obstacles) {
-          if (std::find(rb.passes.begin(), rb.passes.end(), o.kind) == rb.passes.end()) {
-            EXPECT_FALSE(segment_enters_box(p, q, o.polygon)) << t.robot << " leg " << i;
-          }
-        }
-        const double move = std::sqrt(squared_distance(p, q).get_d()) / rb.speed.get_d();
-        EXPECT_GE(t.waypoints[i + 1].time.upper.get_d() - t.waypoints[i].time.lower.get_d(), move * (1 - 1e-12));
-      }
-    }
-    EXPECT_EQ(r.trajectories.back().waypoints.back().point, in.destination);
+    expect_replays(in, r);
   }
   EXPECT_GE(checked, 5);
 }
@@ -306,14 +327,8 @@ TEST(Obstacles, VisibilityGraphRelayReplays) {
     for (const Trajectory& t : r.trajectories) {
       const Robot& rb = *std::find_if(in.robots.begin(), in.robots.end(), [&](const Robot& q) { return q.id == t.robot; });
       EXPECT_EQ(t.waypoints.front().point, rb.position);
-      for (std::size_t i = 0; i + 1 < t.waypoints.size(); ++i) {
-        const Point_2 &p = t.waypoints[i].point, &q = t.waypoints[i + 1].point;
-        for (const Obstacle& o : in.obstacles) EXPECT_FALSE(segment_enters_box(p, q, o.polygon)) << t.robot << " leg " << i;
-        const double move = std::sqrt(squared_distance(p, q).get_d()) / rb.speed.get_d();
-        EXPECT_GE(t.waypoints[i + 1].time.upper.get_d() - t.waypoints[i].time.lower.get_d(), move * (1 - 1e-12));
-      }
     }
-    EXPECT_EQ(r.trajectories.back().waypoints.back().point, in.destination);
+    expect_replays(in, r);  // no robot passes anything here
   }
   EXPECT_GE(checked, 8);
   EXPECT_GE(graph_best, 1);
@@ -338,12 +353,8 @@ TEST(Obstacles, AnEquallyFastRobotTakesOver) {
   walled.destination = {5, 0};  // inside b, which only a passes: fine
   EXPECT_NO_THROW(solve(walled, Method::automatic, Solve_options{}));
   walled.obstacles[0].kind = "nobody";
-  try {
-    solve(walled, Method::automatic, Solve_options{});
-    ADD_FAILURE() << "accepted";
-  } catch (const Input_error& e) {
-    EXPECT_EQ(std::string(e.what()), "destination: inside obstacle 'b', which no robot passes");
-  }
+  EXPECT_EQ(input_error([&] { solve(walled, Method::automatic, Solve_options{}); }),
+            "destination: inside obstacle 'b', which no robot passes");
 }
 
 TEST(Obstacles, ParseRoundTripAndErrors) {
@@ -422,23 +433,7 @@ TEST(Obstacles, GridSchedulesGoAroundAndReplay) {
     relays += r.chain.size() > 1;
     const Result ex = solve(in, Method::exact, Solve_options{});
     EXPECT_GE(r.delivery_time.upper, ex.delivery_time.lower);
-    for (const Trajectory& t : r.trajectories) {
-      const Robot& rb = *std::find_if(in.robots.begin(), in.robots.end(), [&](const Robot& x) { return x.id == t.robot; });
-      for (std::size_t i = 0; i + 1 < t.waypoints.size(); ++i) {
-        const Point_2 &p = t.waypoints[i].point, &q = t.waypoints[i + 1].point;
-        for (const Obstacle& ob : in.obstacles) {
-          if (std::find(rb.passes.begin(), rb.passes.end(), ob.kind) == rb.passes.end()) {
-            EXPECT_FALSE(segment_enters_box(p, q, ob.polygon)) << t.robot << " leg " << i;
-          }
-        }
-        const Rational dt = t.waypoints[i + 1].time.upper - t.waypoints[i].time.lower;
-        EXPECT_GE(dt, 0) << t.robot << " leg " << i;
-        EXPECT_GE(dt * dt * rb.speed * rb.speed * (1 + Rational(1, 1000000000)), squared_distance(p, q))
-            << t.robot << " leg " << i;
-      }
-    }
-    ASSERT_FALSE(r.trajectories.empty());
-    EXPECT_EQ(r.trajectories.back().waypoints.back().point, in.destination);
+    expect_replays(in, r);
     EXPECT_EQ(r.trajectories.back().waypoints.back().time.upper, r.delivery_time.upper);
   }
   EXPECT_GE(checked, 6);
@@ -505,12 +500,8 @@ TEST(Obstacles, PointSetsAreTheMinimumOverTheirChoices) {
   // a point no robot can reach names itself
   Instance walled = in;
   walled.source_points[1] = {10, 2};
-  try {
-    solve(walled, Method::automatic, Solve_options{});
-    ADD_FAILURE() << "a source inside the building was accepted";
-  } catch (const Input_error& e) {
-    EXPECT_EQ(std::string(e.what()), "source.points[1]: inside obstacle 'b1', which no robot passes");
-  }
+  EXPECT_EQ(input_error([&] { solve(walled, Method::automatic, Solve_options{}); }),
+            "source.points[1]: inside obstacle 'b1', which no robot passes");
 }
 
 // Regions among obstacles (docs/math.md §4.5, "Regions"): a certified
@@ -552,16 +543,8 @@ TEST(Obstacles, InfeasibleAndUnsupported) {
   Instance in = obstacle_file("around-a-square");
   Instance inside = in;
   inside.robots[0].position = {5, 0};
-  EXPECT_THROW(
-      {
-        try {
-          solve(inside, Method::automatic, Solve_options{});
-        } catch (const Input_error& e) {
-          EXPECT_EQ(std::string(e.what()), "robots[0].position: inside obstacle 'b1', which it cannot pass");
-          throw;
-        }
-      },
-      Input_error);
+  EXPECT_EQ(input_error([&] { solve(inside, Method::automatic, Solve_options{}); }),
+            "robots[0].position: inside obstacle 'b1', which it cannot pass");
   Instance walled = in;
   walled.destination = {5, 0};  // inside the building nobody passes
   EXPECT_THROW(solve(walled, Method::automatic, Solve_options{}), Input_error);
