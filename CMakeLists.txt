@@ -97,6 +97,7 @@ add_library(ponyx
   src/solvers/chain_filter.cpp
   src/solvers/geodesic.cpp
   src/solvers/obstacles.cpp
+  src/solvers/obstacle_search.cpp
   src/solvers/graph_delivery.cpp
   src/solvers/graph_delivery_reference.cpp
   src/solvers/grid.cpp

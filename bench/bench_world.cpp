@@ -3,9 +3,10 @@
 //   BM_Regions/k: k robots (uniform in [-10, 10]^2, speeds 1..5), an
 //     L-shaped source region (two convex pieces) and a triangular
 //     destination region; counter worst_gap.
-//   BM_Obstacles/k: k robots, four octagons of 8 vertices (random
-//     positions, none containing S, D or a start); counters mean_gap,
-//     worst_gap and optimal (the fraction whose interval closed to 1e-9).
+//   BM_Obstacles/k/g: k robots, four octagons of 8 vertices (random
+//     positions, none containing S, D or a start), --gap 10^-g; counters
+//     mean_gap, worst_gap, optimal (the fraction whose interval closed to
+//     the gap) and median_s (the median time of one solve, seconds).
 // Fixed seeds; 10 instances each, cycled.
 // Run: ./build/bench/bench_world
 #include <ponyx/obstacles.hpp>
@@ -13,6 +14,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <random>
 
 namespace {
@@ -89,10 +93,15 @@ void BM_Regions(benchmark::State& state) {
 
 void BM_Obstacles(benchmark::State& state) {
   const std::vector<Instance> all = obstacles(static_cast<int>(state.range(0)));
+  ponyx::Solve_options o;
+  o.exact.gap = std::pow(10.0, -static_cast<double>(state.range(1)));
   std::size_t i = 0;
   double worst = 0, sum = 0, closed = 0, n = 0;
+  std::vector<double> seconds;
   for (auto _ : state) {
-    const ponyx::Result r = ponyx::solve(all[i++ % all.size()], ponyx::Method::automatic, {});
+    const auto t0 = std::chrono::steady_clock::now();
+    const ponyx::Result r = ponyx::solve(all[i++ % all.size()], ponyx::Method::automatic, o);
+    seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     benchmark::DoNotOptimize(r.delivery_time.lower);
     const double gap = r.relative_gap.value_or(0);
     worst = std::max(worst, gap);
@@ -103,11 +112,20 @@ void BM_Obstacles(benchmark::State& state) {
   state.counters["worst_gap"] = worst;
   state.counters["mean_gap"] = sum / n;
   state.counters["optimal"] = closed / n;
+  std::sort(seconds.begin(), seconds.end());
+  state.counters["median_s"] = seconds[seconds.size() / 2];
 }
 
 }  // namespace
 
 BENCHMARK(BM_Regions)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Obstacles)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Obstacles)
+    ->Args({1, 9})
+    ->Args({2, 6})
+    ->Args({3, 6})
+    ->Args({2, 9})
+    ->Args({3, 9})
+    ->Iterations(10)
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

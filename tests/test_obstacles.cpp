@@ -349,12 +349,139 @@ TEST(Obstacles, AnEquallyFastRobotTakesOver) {
   EXPECT_EQ(r.chain, (std::vector<std::string>{"a", "bb"}));
   EXPECT_EQ(r.delivery_time.upper, 20);
   EXPECT_LE(r.delivery_time.lower, 20);
+  // Every handover on the segment from (10, 0) to (20, 0) is optimal: the
+  // branch and bound closes the interval over that tie all the same.
+  EXPECT_EQ(r.status, "optimal");
+  EXPECT_GE(r.delivery_time.lower, Rational(20) * (1 - exact_rational(1e-9)));
   Instance walled = in;
   walled.destination = {5, 0};  // inside b, which only a passes: fine
   EXPECT_NO_THROW(solve(walled, Method::automatic, Solve_options{}));
   walled.obstacles[0].kind = "nobody";
   EXPECT_EQ(input_error([&] { solve(walled, Method::automatic, Solve_options{}); }),
             "destination: inside obstacle 'b', which no robot passes");
+}
+
+// The branch and bound over handover points (docs/math.md §4.5, "Closing
+// the interval") on random boxes (2-3 robots, some passing some kinds): the
+// lower end stays below a reference computed without it (every pair of
+// robots in both orders over a lattice of handover points, timed along the
+// library's geodesics, tested above), the schedule replays, and the interval
+// closes to 1e-6 on at least 95 % of the instances (measured: all of 120).
+TEST(Obstacles, SearchClosesRandomIntervals) {
+  std::mt19937 gen(20261224);
+  std::uniform_int_distribution<int> c(-6, 6), s(1, 4), v(1, 5), coin(0, 2);
+  int checked = 0, closed = 0, searched = 0;
+  for (int trial = 0; trial < 60 && checked < 20; ++trial) {
+    Instance in;
+    in.source = {-9, c(gen) / 2};
+    in.destination = {9, c(gen) / 2};
+    for (int i = 0, k = 1 + static_cast<int>(gen() % 3); i < k; ++i) {
+      const int x = c(gen), y = c(gen);
+      in.obstacles.push_back({"o" + std::to_string(i), i % 2 ? "water" : "building", box(x, y, x + s(gen), y + s(gen))});
+    }
+    for (int i = 0, k = 2 + static_cast<int>(gen() % 2); i < k; ++i) {
+      Robot rb{"r" + std::to_string(i), {c(gen) + c(gen) / 2, c(gen)}, v(gen)};
+      if (coin(gen) == 0) rb.passes = {"water"};
+      if (coin(gen) == 0) rb.passes.push_back("building");
+      in.robots.push_back(rb);
+    }
+    bool clear = true;
+    for (const Obstacle& o : in.obstacles) {
+      clear = clear && !in_open_box(o.polygon, in.source) && !in_open_box(o.polygon, in.destination);
+      for (const Robot& rb : in.robots) clear = clear && !in_open_box(o.polygon, rb.position);
+    }
+    if (!clear) continue;
+    ++checked;
+    SCOPED_TRACE(to_json(in));
+    Solve_options o;
+    o.exact.gap = 1e-6;
+    const Result r = solve(in, Method::automatic, o);
+    ASSERT_LE(r.delivery_time.lower, r.delivery_time.upper);
+    closed += r.status == "optimal";
+    for (const auto& [key, value] : r.statistics)
+      if (key == "search_nodes") searched += value > 0;
+    std::vector<Geodesic_map> maps;
+    for (const Robot& rb : in.robots) {
+      std::vector<std::vector<Point_2>> blocking;
+      for (const Obstacle& ob : in.obstacles)
+        if (std::find(rb.passes.begin(), rb.passes.end(), ob.kind) == rb.passes.end()) blocking.push_back(ob.polygon);
+      maps.emplace_back(blocking);
+    }
+    auto geo = [&](std::size_t i, const Point_2& p, const Point_2& q) {
+      const auto g = maps[i].between(p, q);
+      return g ? g->upper.get_d() : std::numeric_limits<double>::infinity();
+    };
+    double best = std::numeric_limits<double>::infinity();
+    const std::size_t n = in.robots.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const double vi = in.robots[i].speed.get_d(), to_s = geo(i, in.robots[i].position, in.source);
+      best = std::min(best, (to_s + geo(i, in.source, in.destination)) / vi);
+      for (std::size_t j = 0; j < n; ++j) {
+        if (j == i) continue;
+        const double vj = in.robots[j].speed.get_d();
+        for (int x = -10; x <= 10; x += 2)
+          for (int y = -7; y <= 7; ++y) {
+            const Point_2 M{x, y};
+            best = std::min(best, std::max((to_s + geo(i, in.source, M)) / vi, geo(j, in.robots[j].position, M) / vj) +
+                                      geo(j, M, in.destination) / vj);
+          }
+      }
+    }
+    EXPECT_LE(r.delivery_time.lower.get_d(), best * (1 + 1e-12));
+    expect_replays(in, r);
+  }
+  EXPECT_GE(checked, 15);
+  EXPECT_GE(searched, 3);  // instances where obstacles matter
+  EXPECT_GE(closed * 100, checked * 95);
+}
+
+// The city block closes: its interval, [9.0009, 9.0536] from the first
+// bounds and schedules alone, shrinks to 1e-9 around a better schedule.
+TEST(Obstacles, SearchClosesTheCityBlock) {
+  const Result r = solve(obstacle_file("city-block"), Method::automatic, Solve_options{});
+  EXPECT_EQ(r.status, "optimal");
+  EXPECT_LE(*r.relative_gap, 1e-9);
+  EXPECT_LT(r.delivery_time.upper, Rational(905358541, 100000000));
+  EXPECT_GT(r.delivery_time.lower, Rational(9000876, 1000000));
+}
+
+// Walls of boxes that share edges (docs/math.md §4.5, "Union"): the search's
+// bounds treat the shared stretches as inside the union. References: an
+// independent float solver (its own visibility graph and a local search over
+// every chain; real schedules, so upper bounds of the optimum) and, for the
+// robot that starts on a shared edge and cannot move, 3 + 4√5 by hand.
+TEST(Obstacles, SearchClosesAcrossSharedEdges) {
+  struct Case {
+    const char* name;
+    double reference;
+  };
+  for (const Case& k : {Case{"shared-edge-wall", 7.571342885102474}, Case{"split-wall", 10.662458949493796},
+                        Case{"start-on-a-shared-edge", 3 + 4 * std::sqrt(5.0)}}) {
+    SCOPED_TRACE(k.name);
+    const Result r = solve(obstacle_file(k.name), Method::automatic, Solve_options{});
+    EXPECT_EQ(r.status, "optimal");
+    EXPECT_LE(r.delivery_time.lower.get_d(), k.reference * (1 + 1e-12));
+    EXPECT_LE(r.delivery_time.upper.get_d(), k.reference * (1 + 2e-9));
+  }
+}
+
+// Five robots: chains of five carriers (four handover points) are searched
+// too; a small budget gives an open interval that still holds the
+// independent float reference's schedule time (an upper bound of the
+// optimum, 8.2433177730) above its lower end.
+TEST(Obstacles, SearchCoversFiveRobotChains) {
+  Instance in = obstacle_file("city-block");
+  in.robots.push_back({"boat", {11, 0}, Rational(3, 2), {"water"}});
+  in.robots.push_back({"runner", {-3, -6}, Rational(5, 2)});
+  Solve_options o;
+  o.exact.max_nodes = 3000;
+  const Result r = solve(in, Method::automatic, o);
+  EXPECT_LE(r.delivery_time.lower.get_d(), 8.243317772977532 * (1 + 1e-12));
+  EXPECT_LE(r.delivery_time.lower, r.delivery_time.upper);
+  for (const auto& [key, value] : r.statistics)
+    if (key == "search_chains") {
+      EXPECT_GT(value, 15u);  // more than three robots make: sequences of four and five
+    }
 }
 
 TEST(Obstacles, ParseRoundTripAndErrors) {

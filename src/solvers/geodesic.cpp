@@ -128,7 +128,8 @@ Geodesic_map::Geodesic_map(std::vector<std::vector<Point_2>> obstacles) : obstac
     for (const Point_2& v : poly)
       if (std::find(vertices_.begin(), vertices_.end(), v) == vertices_.end()) vertices_.push_back(v);
   // A vertex strictly inside another obstacle is no bend point of any path.
-  std::vector<char> usable(vertices_.size(), 1);
+  usable_.assign(vertices_.size(), 1);
+  std::vector<char>& usable = usable_;
   for (std::size_t i = 0; i < vertices_.size(); ++i)
     for (const auto& poly : obstacles_)
       if (strictly_inside(poly, vertices_[i])) usable[i] = 0;
@@ -159,6 +160,50 @@ Geodesic_map::Geodesic_map(std::vector<std::vector<Point_2>> obstacles) : obstac
       }
     }
   }
+}
+
+namespace {
+// q >= 0 as a double rounded down (mpq_get_d truncates towards zero).
+double down(const Rational& q) { return q.get_d(); }
+// a + b rounded down (the sum rounded to nearest, then one step down).
+double down_sum(double a, double b) {
+  const double s = a + b;
+  return std::isfinite(s) ? std::nextafter(s, -std::numeric_limits<double>::infinity()) : s;
+}
+}  // namespace
+
+std::vector<std::vector<double>> Geodesic_map::vertex_lower_bounds() const {
+  const std::size_t V = vertices_.size();
+  std::vector<std::vector<double>> out(V, std::vector<double>(V, std::numeric_limits<double>::infinity()));
+  for (std::size_t s = 0; s < V; ++s) {
+    std::vector<double>& d = out[s];
+    d[s] = 0;
+    using Item = std::pair<double, std::size_t>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
+    q.push({0, s});
+    while (!q.empty()) {
+      const auto [du, u] = q.top();
+      q.pop();
+      if (du > d[u]) continue;
+      for (const Edge& e : adjacent_[u]) {
+        const double nd = down_sum(du, down(e.lower));
+        if (nd < d[e.to]) d[e.to] = nd, q.push({nd, e.to});
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<double> Geodesic_map::lower_bounds_from(const Point_2& p,
+                                                    const std::vector<std::vector<double>>& G) const {
+  const std::size_t V = vertices_.size();
+  std::vector<double> first(V, std::numeric_limits<double>::infinity()), out = first;
+  for (std::size_t i = 0; i < V; ++i)
+    if (usable_[i] && visible(p, vertices_[i])) first[i] = down(length(p, vertices_[i]).first);
+  for (std::size_t i = 0; i < V; ++i)
+    if (std::isfinite(first[i]))
+      for (std::size_t w = 0; w < V; ++w) out[w] = std::min(out[w], down_sum(first[i], G[i][w]));
+  return out;
 }
 
 bool Geodesic_map::visible(const Point_2& a, const Point_2& b) const { return visible_among(obstacles_, a, b); }

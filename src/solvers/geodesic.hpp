@@ -74,11 +74,25 @@ class Geodesic_map {
   /// path): a heuristic's objective, never a certified value.
   double approximate(double ax, double ay, double bx, double by) const;
 
+  /// The obstacles' distinct vertices, and the obstacles themselves.
+  const std::vector<Point_2>& vertices() const { return vertices_; }
+  const std::vector<std::vector<Point_2>>& obstacles() const { return obstacles_; }
+  /// Whether vertex i may be a bend of a path (it is not strictly inside an obstacle).
+  bool usable(std::size_t i) const { return usable_[i]; }
+  /// Proved lower bounds of the geodesic between every two vertices, as
+  /// doubles rounded down (infinity: no path; a vertex that is no bend point
+  /// reaches only itself).
+  std::vector<std::vector<double>> vertex_lower_bounds() const;
+  /// Proved lower bounds, rounded down, of the geodesic from p to every
+  /// vertex, given G = vertex_lower_bounds().
+  std::vector<double> lower_bounds_from(const Point_2& p, const std::vector<std::vector<double>>& G) const;
+
  private:
   bool visible_double(double ax, double ay, double bx, double by) const;
   std::vector<std::vector<double>> vertex_distance_;  // all pairs over the graph, double
   std::vector<std::vector<Point_2>> obstacles_;
   std::vector<Point_2> vertices_;
+  std::vector<char> usable_;
   // Adjacency of the visibility graph: (neighbour, lower, upper length).
   struct Edge {
     std::size_t to;

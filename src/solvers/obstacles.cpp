@@ -8,6 +8,7 @@
 #include "core/polygon.hpp"
 #include "core/stop.hpp"
 #include "solvers/geodesic.hpp"
+#include "solvers/obstacle_search.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -228,13 +229,17 @@ Result regions_with_obstacles(const Instance& in, const Solve_options& so, World
   for (std::size_t i = 0; i < in.destination_region.size() && i < 12; ++i) ends.push_back({s0, in.destination_region[i]});
   std::optional<Result> best;
   std::string first_error;
+  // Each point instance gives only a schedule here (its lower end is not
+  // used): a small search each.
+  Solve_options each = so;
+  each.exact.max_nodes = std::min<std::size_t>(so.exact.max_nodes, 2000);
   for (const auto& [S, D] : ends) {
     internal::check_stop(so);
     Instance at = in;
     at.source = S, at.destination = D;
     at.source_region.clear(), at.destination_region.clear();
     try {
-      Result r = points_with_obstacles(at, so, worlds);  // the same obstacles and robots: the same maps
+      Result r = points_with_obstacles(at, each, worlds);  // the same obstacles and robots: the same maps
       if (!in.source_region.empty()) r.source_point = S;
       if (!in.destination_region.empty()) r.destination_point = D;
       if (!best || r.delivery_time.upper < best->delivery_time.upper) best = std::move(r);
@@ -388,6 +393,31 @@ Result points_with_obstacles(const Instance& in, const Solve_options& so, Worlds
     const auto a = w.between(in.robots[0].position, in.source), b = w.between(in.source, in.destination);
     lower = std::max(lower, Rational((a->lower + b->lower) / in.robots[0].speed));
   }
+  // The branch and bound over handover points (docs/math.md §4.5, "Closing
+  // the interval"): a lower bound over every chain, and better schedules.
+  internal::Obstacle_search_result searched;
+  if (in.robots.size() > 1 && lower < best->h.back().upper() * (1 - exact_rational(so.exact.gap))) {
+    internal::Obstacle_search_options opt;
+    opt.gap = so.exact.gap;
+    opt.max_nodes = std::min<std::size_t>(so.exact.max_nodes, internal::max_obstacle_search_nodes);
+    opt.deadline = so.deadline;
+    opt.check_cancel = [&so] {
+      if (so.cancel && so.cancel->load(std::memory_order_relaxed)) throw Cancelled_error();
+    };
+    const internal::Schedule_proposer propose = [&](const std::vector<std::size_t>& chain,
+                                                    const std::vector<Point_2>& points) -> std::optional<Rational> {
+      std::optional<Schedule> s = along_geodesics(in, worlds, chain, points);
+      ++tried;
+      if (!s) return std::nullopt;
+      const Rational u = s->h.back().upper();
+      consider(std::move(s));
+      return u;
+    };
+    searched = internal::search_obstacles(
+        in, [&](std::size_t i) -> const Geodesic_map& { return worlds.of(i); }, best->h.back().upper(), propose,
+        opt);
+    if (searched.chains > 0) lower = std::max(lower, searched.lower);
+  }
   const Rational upper = best->h.back().upper();
   if (lower > upper) throw Internal_error("obstacles: a lower bound above a schedule");
   r.delivery_time = Certified_number::from_bounds(lower, upper, so.bits);
@@ -435,7 +465,10 @@ Result points_with_obstacles(const Instance& in, const Solve_options& so, Worlds
   }
   r.statistics = {{"obstacles", in.obstacles.size()},
                   {"schedules_tried", tried},
-                  {"visibility_graph_relay_best", graph_relay_best ? 1 : 0}};
+                  {"visibility_graph_relay_best", graph_relay_best ? 1 : 0},
+                  {"search_chains", searched.chains},
+                  {"search_nodes", searched.nodes},
+                  {"search_complete", searched.complete ? 1 : 0}};
   return r;
 }
 
