@@ -446,17 +446,20 @@ TEST(Obstacles, SearchClosesTheCityBlock) {
 }
 
 // Walls of boxes that share edges (docs/math.md §4.5, "Union"): the search's
-// bounds treat the shared stretches as inside the union. References: an
+// bounds treat the shared stretches as inside the union; a U-shaped pocket
+// whose lid touches it at two corners (paths through a reflex vertex into
+// the interior are blocked by its cap). References: an
 // independent float solver (its own visibility graph and a local search over
 // every chain; real schedules, so upper bounds of the optimum) and, for the
 // robot that starts on a shared edge and cannot move, 3 + 4√5 by hand.
-TEST(Obstacles, SearchClosesAcrossSharedEdges) {
+TEST(Obstacles, SearchClosesAtDegenerateWalls) {
   struct Case {
     const char* name;
     double reference;
   };
   for (const Case& k : {Case{"shared-edge-wall", 7.571342885102474}, Case{"split-wall", 10.662458949493796},
-                        Case{"start-on-a-shared-edge", 3 + 4 * std::sqrt(5.0)}}) {
+                        Case{"start-on-a-shared-edge", 3 + 4 * std::sqrt(5.0)},
+                        Case{"u-pocket", 5.0357976987160935}}) {
     SCOPED_TRACE(k.name);
     const Result r = solve(obstacle_file(k.name), Method::automatic, Solve_options{});
     EXPECT_EQ(r.status, "optimal");

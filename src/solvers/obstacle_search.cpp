@@ -91,6 +91,14 @@ bool chord_inside(const std::vector<Point_2>& poly, const Point_2& p, const Poin
   return strictly_inside(poly, {(p.x + q.x) / 2, (p.y + q.y) / 2});
 }
 
+// +1 for a counterclockwise polygon, -1 for a clockwise one. Exact.
+int orientation_of(const std::vector<Point_2>& poly) {
+  Rational area = 0;
+  for (std::size_t k = 0, n = poly.size(); k < n; ++k)
+    area += poly[k].x * poly[(k + 1) % n].y - poly[k].y * poly[(k + 1) % n].x;
+  return area > 0 ? 1 : -1;
+}
+
 // One robot's world: what it cannot pass.
 struct World {
   const Geodesic_map* map = nullptr;
@@ -377,12 +385,8 @@ class Search {
       }
       w.polygon_box.push_back(b);
       std::vector<std::array<double, 2>> pd;
-      Rational area = 0;
-      for (std::size_t k = 0, s = poly.size(); k < s; ++k) {
-        pd.push_back({poly[k].x.get_d(), poly[k].y.get_d()});
-        area += poly[k].x * poly[(k + 1) % s].y - poly[k].y * poly[(k + 1) % s].x;
-      }
-      w.polygon_double.push_back({pd, area > 0 ? 1 : -1});
+      for (const Point_2& q : poly) pd.push_back({q.x.get_d(), q.y.get_d()});
+      w.polygon_double.push_back({pd, orientation_of(poly)});
     }
     w.walls = w.edges;
     // Chords: diagonals (all of them up to 12 vertices, else to the next
@@ -399,6 +403,24 @@ class Search {
       }
       for (const auto& [p, q] : chords)
         if (chord_inside(poly, p, q)) add_wall(w, p, q);
+      // Caps: a short chord across the interior next to each vertex (between
+      // its edges near a convex vertex, between their extensions beyond a
+      // reflex one), which a segment entering the interior through the
+      // vertex crosses.
+      for (std::size_t i = 0; i < k; ++i) {
+        const Point_2 &a = poly[(i + k - 1) % k], &v = poly[i], &b = poly[(i + 1) % k];
+        const int o = orientation(a, v, b);
+        if (o == 0) continue;
+        const Rational sign = o == orientation_of(poly) ? 1 : -1;  // convex: towards the neighbours
+        for (Rational t(1, 4), h = 0; h < 12; t /= 2, h += 1) {
+          const Point_2 p{v.x + sign * t * (a.x - v.x), v.y + sign * t * (a.y - v.y)};
+          const Point_2 q{v.x + sign * t * (b.x - v.x), v.y + sign * t * (b.y - v.y)};
+          if (chord_inside(poly, p, q)) {
+            add_wall(w, p, q);
+            break;
+          }
+        }
+      }
     }
     // Across an edge two obstacles share (the union's interior): from a point
     // inside one through the middle of the common stretch to a point inside
@@ -407,10 +429,7 @@ class Search {
     std::vector<int> turn;  // +1: counterclockwise (interior left of each edge)
     std::vector<std::size_t> first_edge;
     for (const auto& poly : polys) {
-      Rational area = 0;
-      for (std::size_t k = 0, n = poly.size(); k < n; ++k)
-        area += poly[k].x * poly[(k + 1) % n].y - poly[k].y * poly[(k + 1) % n].x;
-      turn.push_back(area > 0 ? 1 : -1);
+      turn.push_back(orientation_of(poly));
       first_edge.push_back(first_edge.empty() ? 0 : first_edge.back() + polys[first_edge.size() - 1].size());
     }
     for (std::size_t a = 0; a < polys.size(); ++a)
