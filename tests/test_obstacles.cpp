@@ -468,6 +468,18 @@ TEST(Obstacles, SearchClosesAtDegenerateWalls) {
   }
 }
 
+// The grid-DP peer's two obstacle cases (data/obstacles/README.md): the
+// certified optimum closes to the default gap and beats the times the peer
+// reports for its grid (9.57075 and 9.02203).
+TEST(Obstacles, PeerCasesCloseBelowThePeersTimes) {
+  for (const auto& [name, peer] : {std::pair{"peer-input17", 9.57075}, std::pair{"peer-input18", 9.02203}}) {
+    SCOPED_TRACE(name);
+    const Result r = solve(obstacle_file(name), Method::automatic, Solve_options{});
+    EXPECT_EQ(r.status, "optimal");
+    EXPECT_LT(r.delivery_time.upper.get_d(), peer);
+  }
+}
+
 // Five robots: chains of five carriers (four handover points) are searched
 // too; a small budget gives an open interval that still holds the
 // independent float reference's schedule time (an upper bound of the
