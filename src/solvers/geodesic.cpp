@@ -127,6 +127,11 @@ Geodesic_map::Geodesic_map(std::vector<std::vector<Point_2>> obstacles) : obstac
   for (const auto& poly : obstacles_)
     for (const Point_2& v : poly)
       if (std::find(vertices_.begin(), vertices_.end(), v) == vertices_.end()) vertices_.push_back(v);
+  for (const auto& poly : obstacles_) {
+    obstacles_double_.emplace_back();
+    for (const Point_2& v : poly) obstacles_double_.back().push_back({v.x.get_d(), v.y.get_d()});
+  }
+  for (const Point_2& v : vertices_) vertices_double_.push_back({v.x.get_d(), v.y.get_d()});
   // A vertex strictly inside another obstacle is no bend point of any path.
   usable_.assign(vertices_.size(), 1);
   std::vector<char>& usable = usable_;
@@ -301,12 +306,12 @@ bool Geodesic_map::visible_double(double ax, double ay, double bx, double by) co
     const double v = (qx - px) * (ry - py) - (qy - py) * (rx - px);
     return v > 0 ? 1 : v < 0 ? -1 : 0;
   };
-  for (const auto& poly : obstacles_) {
+  for (const auto& poly : obstacles_double_) {
     const std::size_t n = poly.size();
     bool crossing = false;
     for (std::size_t i = 0; i < n && !crossing; ++i) {
-      const double cx = poly[i].x.get_d(), cy = poly[i].y.get_d();
-      const double dx = poly[(i + 1) % n].x.get_d(), dy = poly[(i + 1) % n].y.get_d();
+      const double cx = poly[i][0], cy = poly[i][1];
+      const double dx = poly[(i + 1) % n][0], dy = poly[(i + 1) % n][1];
       crossing = orient(ax, ay, bx, by, cx, cy) * orient(ax, ay, bx, by, dx, dy) < 0 &&
                  orient(cx, cy, dx, dy, ax, ay) * orient(cx, cy, dx, dy, bx, by) < 0;
     }
@@ -316,8 +321,8 @@ bool Geodesic_map::visible_double(double ax, double ay, double bx, double by) co
     const double mx = (ax + bx) / 2, my = (ay + by) / 2;
     bool in = false;
     for (std::size_t i = 0; i < n; ++i) {
-      const double px = poly[i].x.get_d(), py = poly[i].y.get_d();
-      const double qx = poly[(i + 1) % n].x.get_d(), qy = poly[(i + 1) % n].y.get_d();
+      const double px = poly[i][0], py = poly[i][1];
+      const double qx = poly[(i + 1) % n][0], qy = poly[(i + 1) % n][1];
       if ((py > my) != (qy > my) && mx < px + (my - py) * (qx - px) / (qy - py)) in = !in;
     }
     if (in) return false;
@@ -330,7 +335,7 @@ double Geodesic_map::approximate(double ax, double ay, double bx, double by) con
   const std::size_t V = vertices_.size();
   std::vector<double> from_a(V), to_b(V);
   for (std::size_t i = 0; i < V; ++i) {
-    const double vx = vertices_[i].x.get_d(), vy = vertices_[i].y.get_d();
+    const double vx = vertices_double_[i][0], vy = vertices_double_[i][1];
     from_a[i] = visible_double(ax, ay, vx, vy) ? std::hypot(vx - ax, vy - ay) : std::numeric_limits<double>::infinity();
     to_b[i] = visible_double(vx, vy, bx, by) ? std::hypot(bx - vx, by - vy) : std::numeric_limits<double>::infinity();
   }

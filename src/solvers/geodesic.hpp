@@ -9,6 +9,7 @@
 #include <ponyx/export.hpp>
 #include <ponyx/instance.hpp>
 
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -93,6 +94,9 @@ class Geodesic_map {
   std::vector<std::vector<Point_2>> obstacles_;
   std::vector<Point_2> vertices_;
   std::vector<char> usable_;
+  // the same in double, for approximate()
+  std::vector<std::vector<std::array<double, 2>>> obstacles_double_;
+  std::vector<std::array<double, 2>> vertices_double_;
   // Adjacency of the visibility graph: (neighbour, lower, upper length).
   struct Edge {
     std::size_t to;

@@ -113,29 +113,38 @@ std::optional<Schedule> along_geodesics(const Instance& in, Worlds& worlds, cons
   return s;
 }
 
+// The time of `chain` through the handover points x (x0, y0, x1, y1, ...)
+// in double precision (geodesics by Geodesic_map::approximate): a
+// heuristic's objective, never a certified value; infinity when a carrier
+// cannot reach a point.
+double approximate_time(const Instance& in, Worlds& worlds, const std::vector<std::size_t>& chain,
+                        const std::vector<double>& x) {
+  const std::size_t k = chain.size();
+  const double Sx = in.source.x.get_d(), Sy = in.source.y.get_d();
+  const double Dx = in.destination.x.get_d(), Dy = in.destination.y.get_d();
+  double h = 0;
+  for (std::size_t j = 0; j < k; ++j) {
+    const Robot& r = in.robots[chain[j]];
+    const Geodesic_map& map = worlds.of(chain[j]);
+    const double v = r.speed.get_d();
+    const double fx = j == 0 ? Sx : x[2 * j - 2], fy = j == 0 ? Sy : x[2 * j - 1];
+    const double tx = j + 1 == k ? Dx : x[2 * j], ty = j + 1 == k ? Dy : x[2 * j + 1];
+    const double arrive = map.approximate(r.position.x.get_d(), r.position.y.get_d(), fx, fy) / v;
+    h = std::max(j == 0 ? 0.0 : h, arrive) + map.approximate(fx, fy, tx, ty) / v;
+  }
+  return std::isfinite(h) ? h : std::numeric_limits<double>::infinity();
+}
+
 // A compass search on the handover points of `chain` in double precision
-// (geodesics by Geodesic_map::approximate): a heuristic that only proposes
-// points; along_geodesics then times them exactly.
+// (approximate_time): a heuristic that only proposes points;
+// along_geodesics then times them exactly.
 std::vector<Point_2> improved(const Instance& in, Worlds& worlds, const std::vector<std::size_t>& chain,
                               const std::vector<Point_2>& start) {
   const std::size_t k = chain.size();
   if (k < 2) return start;
   const double Sx = in.source.x.get_d(), Sy = in.source.y.get_d();
   const double Dx = in.destination.x.get_d(), Dy = in.destination.y.get_d();
-  std::vector<const Geodesic_map*> maps;
-  for (std::size_t c : chain) maps.push_back(&worlds.of(c));
-  auto time_of = [&](const std::vector<double>& x) {
-    double h = 0;
-    for (std::size_t j = 0; j < k; ++j) {
-      const Robot& r = in.robots[chain[j]];
-      const double v = r.speed.get_d();
-      const double fx = j == 0 ? Sx : x[2 * j - 2], fy = j == 0 ? Sy : x[2 * j - 1];
-      const double tx = j + 1 == k ? Dx : x[2 * j], ty = j + 1 == k ? Dy : x[2 * j + 1];
-      const double arrive = maps[j]->approximate(r.position.x.get_d(), r.position.y.get_d(), fx, fy) / v;
-      h = std::max(j == 0 ? 0.0 : h, arrive) + maps[j]->approximate(fx, fy, tx, ty) / v;
-    }
-    return std::isfinite(h) ? h : std::numeric_limits<double>::infinity();
-  };
+  auto time_of = [&](const std::vector<double>& x) { return approximate_time(in, worlds, chain, x); };
   std::vector<double> x;
   for (const Point_2& p : start) x.push_back(p.x.get_d()), x.push_back(p.y.get_d());
   double scale = std::hypot(Dx - Sx, Dy - Sy);
@@ -406,6 +415,10 @@ Result points_with_obstacles(const Instance& in, const Solve_options& so, Worlds
     };
     const internal::Schedule_proposer propose = [&](const std::vector<std::size_t>& chain,
                                                     const std::vector<Point_2>& points) -> std::optional<Rational> {
+      // timed exactly only where the double estimate may beat the best
+      std::vector<double> x;
+      for (const Point_2& p : points) x.push_back(p.x.get_d()), x.push_back(p.y.get_d());
+      if (!(approximate_time(in, worlds, chain, x) < best->h.back().upper().get_d() * (1 + 1e-9))) return std::nullopt;
       std::optional<Schedule> s = along_geodesics(in, worlds, chain, points);
       ++tried;
       if (!s) return std::nullopt;
