@@ -418,7 +418,7 @@ Result points_with_obstacles(const Instance& in, const Solve_options& so, Worlds
       // timed exactly only where the double estimate may beat the best
       std::vector<double> x;
       for (const Point_2& p : points) x.push_back(p.x.get_d()), x.push_back(p.y.get_d());
-      if (!(approximate_time(in, worlds, chain, x) < best->h.back().upper().get_d() * (1 + 1e-9))) return std::nullopt;
+      if (!(approximate_time(in, worlds, chain, x) < best->h.back().upper().get_d() * (1 + 1e-6))) return std::nullopt;
       std::optional<Schedule> s = along_geodesics(in, worlds, chain, points);
       ++tried;
       if (!s) return std::nullopt;
