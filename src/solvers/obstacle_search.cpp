@@ -612,6 +612,12 @@ Region Search::region(const Chain& c, const Node& node, int var) {
       }
       if (t0 <= t1) out.candidates.push_back({e.a, d, I(t0, t1)});
     }
+  // and the vertices in the box: where obstacles meet all around a vertex,
+  // it may be a free point whose edges are all shared (skipped above)
+  for (const World* w : ws)
+    for (const IP& v : w->vertex)
+      if (!(v.x.sup() < b[0] || v.x.inf() > b[1] || v.y.sup() < b[2] || v.y.inf() > b[3]))
+        out.candidates.push_back({v, {I(0), I(0)}, I(0)});
   return out;
 }
 
