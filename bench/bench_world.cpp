@@ -125,6 +125,7 @@ BENCHMARK(BM_Obstacles)
     ->Args({3, 6})
     ->Args({2, 9})
     ->Args({3, 9})
+    ->Args({4, 6})
     ->Iterations(10)
     ->Unit(benchmark::kMillisecond);
 
