@@ -459,7 +459,7 @@ TEST(Obstacles, SearchClosesAtDegenerateWalls) {
   };
   for (const Case& k : {Case{"shared-edge-wall", 7.571342885102474}, Case{"split-wall", 10.662458949493796},
                         Case{"start-on-a-shared-edge", 3 + 4 * std::sqrt(5.0)},
-                        Case{"u-pocket", 5.0357976987160935}}) {
+                        Case{"u-pocket", 5.0357976987160935}, Case{"t-junction", 7.044206874891435}}) {
     SCOPED_TRACE(k.name);
     const Result r = solve(obstacle_file(k.name), Method::automatic, Solve_options{});
     EXPECT_EQ(r.status, "optimal");

@@ -30,8 +30,9 @@ namespace ponyx {
 /// each also after a compass search of the handover points; then, up to 5
 /// robots, a branch and bound over boxes of handover points with proved
 /// geodesic bounds closes the interval and finds better schedules
-/// (docs/math.md §4.5, "Closing the interval"; at most
-/// min(options.exact.max_nodes, 200 000) boxes, until options.deadline).
+/// (docs/math.md §4.5, "Closing the interval"; at most 200 000 boxes, or
+/// options.exact.max_nodes when it is not its default; until
+/// options.deadline).
 /// `status` is "optimal" when the relative gap is at most options.exact.gap,
 /// else "budget". Throws Input_error when a robot starts strictly inside an
 /// obstacle it cannot pass, or when no robot can deliver.

@@ -39,7 +39,9 @@ I orient(const IP& p, const IP& q, const IP& r) { return (q.x - p.x) * (r.y - p.
 struct Edge {
   IP a, b;
   double x0, x1, y0, y1;  // its bounding box (outward)
-  bool shared = false;    // all of it lies on another obstacle's edge, the two on either side
+  // parameter ranges (rounded inwards) where it lies on another obstacle's
+  // edge, the two on either side: inside the union
+  std::vector<std::pair<double, double>> shared;
 };
 
 // The segment pq crosses the open edge e properly (each orientation decided):
@@ -448,7 +450,11 @@ class Search {
             // b turns left and f runs along e
             const bool along = (f1.x - f0.x) * dx + (f1.y - f0.y) * dy > 0;
             if ((turn[a] > 0) == ((turn[b] > 0) == along)) continue;
-            if (t0 == 0 && t1 == 1) w.edges[first_edge[a] + i].shared = true;
+            {
+              double lo = t0.get_d(), hi = t1.get_d();  // (truncated: hi <= t1)
+              if (Rational(lo) < t0) lo = std::nextafter(lo, 2.0);
+              if (lo <= hi) w.edges[first_edge[a] + i].shared.push_back({lo, hi});
+            }
             if (b < a) continue;  // each stretch and its chord once
             w.shared.push_back({{e0.x + t0 * dx, e0.y + t0 * dy}, {e0.x + t1 * dx, e0.y + t1 * dy}});
             const Rational tm = (t0 + t1) / 2;
@@ -599,7 +605,7 @@ Region Search::region(const Chain& c, const Node& node, int var) {
   Upward_rounding guard;
   for (const World* w : ws)
     for (const Edge& e : w->edges) {
-      if (e.shared || e.x1 < b[0] || e.x0 > b[1] || e.y1 < b[2] || e.y0 > b[3]) continue;
+      if (e.x1 < b[0] || e.x0 > b[1] || e.y1 < b[2] || e.y0 > b[3]) continue;
       const IP d{e.b.x - e.a.x, e.b.y - e.a.y};
       double t0 = 0, t1 = 1;
       for (int axis = 0; axis < 2; ++axis) {
@@ -610,7 +616,22 @@ Region Search::region(const Chain& c, const Node& node, int var) {
         t0 = std::max(t0, std::min(u.inf(), v.inf()));
         t1 = std::min(t1, std::max(u.sup(), v.sup()));
       }
-      if (t0 <= t1) out.candidates.push_back({e.a, d, I(t0, t1)});
+      // the pieces off the stretches it shares
+      std::vector<std::pair<double, double>> pieces{{t0, t1}};
+      for (const auto& [s0, s1] : e.shared) {
+        std::vector<std::pair<double, double>> rest;
+        for (const auto& [p0, p1] : pieces) {
+          if (s1 <= p0 || s0 >= p1) {
+            rest.push_back({p0, p1});
+            continue;
+          }
+          if (p0 < s0) rest.push_back({p0, s0});
+          if (s1 < p1) rest.push_back({s1, p1});
+        }
+        pieces = rest;
+      }
+      for (const auto& [p0, p1] : pieces)
+        if (p0 <= p1) out.candidates.push_back({e.a, d, I(p0, p1)});
     }
   // and the vertices in the box: where obstacles meet all around a vertex,
   // it may be a free point whose edges are all shared (skipped above)

@@ -20,7 +20,8 @@ namespace ponyx::internal {
 /// Chains (ordered sequences of distinct robots) the search covers at most;
 /// larger fleets are not searched.
 constexpr std::size_t max_searched_chains = 400;
-/// Boxes the search bounds at most (Exact_options::max_nodes, if smaller).
+/// Boxes the search bounds at most by default (an Exact_options::max_nodes
+/// other than its default replaces it).
 constexpr std::size_t max_obstacle_search_nodes = 200000;
 
 struct Obstacle_search_options {

@@ -408,7 +408,10 @@ Result points_with_obstacles(const Instance& in, const Solve_options& so, Worlds
   if (in.robots.size() > 1 && lower < best->h.back().upper() * (1 - exact_rational(so.exact.gap))) {
     internal::Obstacle_search_options opt;
     opt.gap = so.exact.gap;
-    opt.max_nodes = std::min<std::size_t>(so.exact.max_nodes, internal::max_obstacle_search_nodes);
+    // Exact_options' default budget is the chain search's; this search's
+    // default is its own, an explicit one is taken as it is
+    opt.max_nodes = so.exact.max_nodes == Exact_options{}.max_nodes ? internal::max_obstacle_search_nodes
+                                                                     : so.exact.max_nodes;
     opt.deadline = so.deadline;
     opt.check_cancel = [&so] {
       if (so.cancel && so.cancel->load(std::memory_order_relaxed)) throw Cancelled_error();
