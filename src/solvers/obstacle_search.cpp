@@ -27,7 +27,7 @@ using I = Double_interval;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::size_t kMaxBranches = 64;  // kept branches of a term for the convex bound
 constexpr std::size_t kMaxTuples = 4096;   // tuples of candidate points
-constexpr std::size_t kMaxProposals = 2000;  // schedules timed exactly
+constexpr std::size_t kMaxProposals = 2000;  // schedules proposed
 
 struct IP {  // an enclosed point
   I x, y;
@@ -508,7 +508,7 @@ class Search {
   // The node's bound (inside: the relaxation of docs/math.md §4.5); fills
   // the node's inherited proofs and its start point. `primal`: the least
   // value of the convex programs, with its point.
-  double bound(Node& node, double parent_lb, std::vector<double>& best_x, double& primal);
+  double bound(Node& node, double parent_lb, std::vector<double>& best_x, double& primal, bool& resolved);
   Region region(const Chain& c, const Node& node, int var);
 
   const Instance& in_;
@@ -642,7 +642,7 @@ Region Search::region(const Chain& c, const Node& node, int var) {
   return out;
 }
 
-double Search::bound(Node& node, double parent_lb, std::vector<double>& best_x, double& primal) {
+double Search::bound(Node& node, double parent_lb, std::vector<double>& best_x, double& primal, bool& resolved) {
   const Chain& c = chains_[node.chain];
   const int m = static_cast<int>(c.robots.size()), nv = m - 1;
   const std::size_t T = c.terms.size();
@@ -791,8 +791,11 @@ double Search::bound(Node& node, double parent_lb, std::vector<double>& best_x, 
     regions.push_back(region(c, node, v));
     if (regions.back().constrained && regions.back().candidates.empty()) return kInf;  // no free point in the box
   }
-  for (std::size_t t = 0; t < T; ++t)
+  resolved = true;
+  for (std::size_t t = 0; t < T; ++t) {
     if (count[t] > kMaxBranches) return lb;
+    resolved = resolved && count[t] == 1;  // one branch a term: the relaxation's geodesics
+  }
   // The convex program of the branches least at the start point (docs/math.md
   // §4.5): its point x0 and multipliers. Every kept branch is then bounded
   // below by a linear function through x0 (|z| >= g·z for |g| <= 1), each
@@ -1042,7 +1045,8 @@ Obstacle_search_result Search::run() {
   auto settle = [&](Node&& nd, double parent_lb) {
     std::vector<double> x;
     double primal = kInf;
-    nd.lb = bound(nd, parent_lb, x, primal);
+    bool resolved = false;
+    nd.lb = bound(nd, parent_lb, x, primal, resolved);
     ++res.nodes;
     if (!x.empty()) nd.x = x;
     // A schedule through the program's point, where the node's bound is
@@ -1053,7 +1057,7 @@ Obstacle_search_result Search::run() {
       for (std::size_t v = 0; v + 1 < chains_[nd.chain].robots.size(); ++v)
         points.push_back({exact_rational(x[2 * v]), exact_rational(x[2 * v + 1])});
       ++proposals_;
-      const auto u = propose_(chains_[nd.chain].robots, points);
+      const auto u = propose_(chains_[nd.chain].robots, points, !resolved);
       if (u && *u < upper_) {
         upper_ = *u;
         upper_d_ = std::nextafter(upper_.get_d(), kInf);

@@ -41,8 +41,10 @@ struct Obstacle_search_result {
 
 /// Proposes the schedule of `chain` through `points` along geodesics: returns
 /// its time's upper end when it is feasible (the caller keeps the best).
-using Schedule_proposer =
-    std::function<std::optional<Rational>(const std::vector<std::size_t>& chain, const std::vector<Point_2>& points)>;
+/// `screen`: the points come from a relaxation that may differ from the real
+/// geodesics, so a cheap estimate may decide first whether to time them.
+using Schedule_proposer = std::function<std::optional<Rational>(
+    const std::vector<std::size_t>& chain, const std::vector<Point_2>& points, bool screen)>;
 
 /// Lower bound of the optimum over every chain of distinct robots (at most
 /// max_searched_chains of them), by a best-first branch and bound over boxes

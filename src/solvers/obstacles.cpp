@@ -417,11 +417,13 @@ Result points_with_obstacles(const Instance& in, const Solve_options& so, Worlds
       if (so.cancel && so.cancel->load(std::memory_order_relaxed)) throw Cancelled_error();
     };
     const internal::Schedule_proposer propose = [&](const std::vector<std::size_t>& chain,
-                                                    const std::vector<Point_2>& points) -> std::optional<Rational> {
-      // timed exactly only where the double estimate may beat the best
+                                                    const std::vector<Point_2>& points,
+                                                    bool screen) -> std::optional<Rational> {
+      // screened: timed exactly only where the double estimate may beat the best
       std::vector<double> x;
       for (const Point_2& p : points) x.push_back(p.x.get_d()), x.push_back(p.y.get_d());
-      if (!(approximate_time(in, worlds, chain, x) < best->h.back().upper().get_d() * (1 + 1e-6))) return std::nullopt;
+      if (screen && !(approximate_time(in, worlds, chain, x) < best->h.back().upper().get_d() * (1 + 1e-6)))
+        return std::nullopt;
       std::optional<Schedule> s = along_geodesics(in, worlds, chain, points);
       ++tried;
       if (!s) return std::nullopt;
