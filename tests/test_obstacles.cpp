@@ -38,6 +38,34 @@ bool in_open_box(const std::vector<Point_2>& b, const Point_2& p) {
   return b[0].x < p.x && p.x < b[1].x && b[0].y < p.y && p.y < b[2].y;
 }
 
+// S, D and every robot's start outside the interior of every (box) obstacle.
+bool clear_of_boxes(const Instance& in) {
+  for (const Obstacle& o : in.obstacles) {
+    if (in_open_box(o.polygon, in.source) || in_open_box(o.polygon, in.destination)) return false;
+    for (const Robot& rb : in.robots)
+      if (in_open_box(o.polygon, rb.position)) return false;
+  }
+  return true;
+}
+
+// Each robot's geodesic map: the obstacles it cannot pass.
+std::vector<Geodesic_map> robot_maps(const Instance& in) {
+  std::vector<Geodesic_map> maps;
+  for (const Robot& rb : in.robots) {
+    std::vector<std::vector<Point_2>> blocking;
+    for (const Obstacle& o : in.obstacles)
+      if (std::find(rb.passes.begin(), rb.passes.end(), o.kind) == rb.passes.end()) blocking.push_back(o.polygon);
+    maps.emplace_back(blocking);
+  }
+  return maps;
+}
+
+// The upper end of the geodesic from p to q (infinity: no path).
+double geodesic_upper(const Geodesic_map& map, const Point_2& p, const Point_2& q) {
+  const auto g = map.between(p, q);
+  return g ? g->upper.get_d() : std::numeric_limits<double>::infinity();
+}
+
 // A segment enters a box's interior iff some point of it does; for boxes the
 // segment's intersection with the open box is an open interval of t, so
 // sampling t = i/N for large N finds it unless the overlap is shorter than
@@ -252,28 +280,15 @@ TEST(Obstacles, RandomIntervalsHoldAndSchedulesReplay) {
       in.obstacles.push_back({"b" + std::to_string(i), i ? "water" : "building", box(x, y, x + s(gen), y + s(gen))});
     }
     in.robots = {{"a", {c(gen) - 4, c(gen)}, v(gen)}, {"b", {c(gen) + 4, c(gen)}, v(gen) + 4, {"water"}}};
-    bool clear = true;
-    for (const Obstacle& o : in.obstacles)
-      for (const Point_2& p : {in.source, in.destination, in.robots[0].position, in.robots[1].position})
-        clear = clear && !in_open_box(o.polygon, p);
-    if (!clear) continue;
+    if (!clear_of_boxes(in)) continue;
     ++checked;
     SCOPED_TRACE(to_json(in));
     const Result r = solve(in, Method::automatic, Solve_options{});
     ASSERT_TRUE(r.certified);
     EXPECT_LE(r.delivery_time.lower, r.delivery_time.upper);
     // the lattice reference, along the library's geodesics (tested above)
-    std::vector<Geodesic_map> maps;
-    for (const Robot& rb : in.robots) {
-      std::vector<std::vector<Point_2>> blocking;
-      for (const Obstacle& o : in.obstacles)
-        if (std::find(rb.passes.begin(), rb.passes.end(), o.kind) == rb.passes.end()) blocking.push_back(o.polygon);
-      maps.emplace_back(blocking);
-    }
-    auto geo = [&](std::size_t i, const Point_2& p, const Point_2& q) {
-      const auto g = maps[i].between(p, q);
-      return g ? g->upper.get_d() : std::numeric_limits<double>::infinity();
-    };
+    const std::vector<Geodesic_map> maps = robot_maps(in);
+    auto geo = [&](std::size_t i, const Point_2& p, const Point_2& q) { return geodesic_upper(maps[i], p, q); };
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < 2; ++i)
       best = std::min(best, (geo(i, in.robots[i].position, in.source) + geo(i, in.source, in.destination)) / in.robots[i].speed.get_d());
@@ -312,12 +327,7 @@ TEST(Obstacles, VisibilityGraphRelayReplays) {
     }
     for (int i = 0, k = 9 + static_cast<int>(gen() % 8); i < k; ++i)
       in.robots.push_back({"r" + std::to_string(i), {x(gen), y(gen)}, v(gen)});
-    bool clear = true;
-    for (const Obstacle& o : in.obstacles) {
-      clear = clear && !in_open_box(o.polygon, in.source) && !in_open_box(o.polygon, in.destination);
-      for (const Robot& rb : in.robots) clear = clear && !in_open_box(o.polygon, rb.position);
-    }
-    if (!clear) continue;
+    if (!clear_of_boxes(in)) continue;
     ++checked;
     SCOPED_TRACE(to_json(in));
     const Result r = solve(in, Method::automatic, Solve_options{});
@@ -385,12 +395,7 @@ TEST(Obstacles, SearchClosesRandomIntervals) {
       if (coin(gen) == 0) rb.passes.push_back("building");
       in.robots.push_back(rb);
     }
-    bool clear = true;
-    for (const Obstacle& o : in.obstacles) {
-      clear = clear && !in_open_box(o.polygon, in.source) && !in_open_box(o.polygon, in.destination);
-      for (const Robot& rb : in.robots) clear = clear && !in_open_box(o.polygon, rb.position);
-    }
-    if (!clear) continue;
+    if (!clear_of_boxes(in)) continue;
     ++checked;
     SCOPED_TRACE(to_json(in));
     Solve_options o;
@@ -400,17 +405,8 @@ TEST(Obstacles, SearchClosesRandomIntervals) {
     closed += r.status == "optimal";
     for (const auto& [key, value] : r.statistics)
       if (key == "search_nodes") searched += value > 0;
-    std::vector<Geodesic_map> maps;
-    for (const Robot& rb : in.robots) {
-      std::vector<std::vector<Point_2>> blocking;
-      for (const Obstacle& ob : in.obstacles)
-        if (std::find(rb.passes.begin(), rb.passes.end(), ob.kind) == rb.passes.end()) blocking.push_back(ob.polygon);
-      maps.emplace_back(blocking);
-    }
-    auto geo = [&](std::size_t i, const Point_2& p, const Point_2& q) {
-      const auto g = maps[i].between(p, q);
-      return g ? g->upper.get_d() : std::numeric_limits<double>::infinity();
-    };
+    const std::vector<Geodesic_map> maps = robot_maps(in);
+    auto geo = [&](std::size_t i, const Point_2& p, const Point_2& q) { return geodesic_upper(maps[i], p, q); };
     double best = std::numeric_limits<double>::infinity();
     const std::size_t n = in.robots.size();
     for (std::size_t i = 0; i < n; ++i) {
@@ -561,12 +557,7 @@ TEST(Obstacles, GridSchedulesGoAroundAndReplay) {
     }
     in.robots = {{"a", {c(gen) - 4, c(gen)}, v(gen)}, {"b", {c(gen) + 4, c(gen)}, v(gen) + 4, {"water"}},
                  {"c", {c(gen), c(gen)}, v(gen) + 8, {"building"}}};
-    bool clear = true;
-    for (const Obstacle& ob : in.obstacles)
-      for (const Point_2& p : {in.source, in.destination, in.robots[0].position, in.robots[1].position,
-                               in.robots[2].position})
-        clear = clear && !in_open_box(ob.polygon, p);
-    if (!clear) continue;
+    if (!clear_of_boxes(in)) continue;
     ++checked;
     SCOPED_TRACE(to_json(in));
     Solve_options fine;

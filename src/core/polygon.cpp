@@ -33,15 +33,6 @@ std::vector<K::Point_2> to_cgal(const Region& r) {
   return v;
 }
 
-Rational twice_area(const Region& r) {
-  Rational a = 0;
-  for (std::size_t i = 0, n = r.size(); i < n; ++i) {
-    const Point_2 &p = r[i], &q = r[(i + 1) % n];
-    a += p.x * q.y - p.y * q.x;
-  }
-  return a;
-}
-
 // Squared distance from p to the segment ab (a != b): rational, since the
 // foot of the perpendicular is.
 Rational squared_distance_to_segment(const Point_2& p, const Point_2& a, const Point_2& b) {
@@ -105,6 +96,20 @@ void check_region(const Region& polygon, const std::string& field) {
   if (!CGAL::is_simple_2(v.begin(), v.end(), K()))
     throw Input_error(field + ": the polygon is not simple (two of its edges meet away from a shared vertex)");
   if (twice_area(polygon) == 0) throw Input_error(field + ": the polygon has zero area");  // simple: unreachable
+}
+
+Rational twice_area(const Region& r) {
+  Rational a = 0;
+  for (std::size_t i = 0, n = r.size(); i < n; ++i) {
+    const Point_2 &p = r[i], &q = r[(i + 1) % n];
+    a += p.x * q.y - p.y * q.x;
+  }
+  return a;
+}
+
+bool on_open_segment(const Point_2& p, const Point_2& q, const Point_2& c) {
+  return !(c == p) && !(c == q) && orientation(p, q, c) == 0 && std::min(p.x, q.x) <= c.x &&
+         c.x <= std::max(p.x, q.x) && std::min(p.y, q.y) <= c.y && c.y <= std::max(p.y, q.y);
 }
 
 Region counterclockwise(const Region& p) {

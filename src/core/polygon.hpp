@@ -31,6 +31,12 @@ void check_region(const Region& polygon, const std::string& field);
 /// Sign of the cross product (b - a) x (c - a): > 0 when a, b, c turn left.
 int orientation(const Point_2& a, const Point_2& b, const Point_2& c);
 
+/// Twice the signed area of the polygon: > 0 when its vertices run counterclockwise.
+Rational twice_area(const Region& polygon);
+
+/// Whether c lies on the segment pq and is neither of its ends. Exact.
+bool on_open_segment(const Point_2& p, const Point_2& q, const Point_2& c);
+
 /// The polygon counterclockwise (reversed when given clockwise).
 Region counterclockwise(const Region& simple_polygon);
 

@@ -64,13 +64,6 @@ std::vector<Rational> cut_parameters(const Point_2& a, const Point_2& b, const P
   return t;
 }
 
-// +1 for a counterclockwise polygon, -1 for a clockwise one.
-int orientation_sign(const std::vector<Point_2>& poly) {
-  Rational a = 0;
-  for (std::size_t i = 0, n = poly.size(); i < n; ++i)
-    a += poly[i].x * poly[(i + 1) % n].y - poly[i].y * poly[(i + 1) % n].x;
-  return sgn(a);
-}
 
 }  // namespace
 
@@ -147,37 +140,11 @@ Geodesic_map::Geodesic_map(std::vector<std::vector<Point_2>> obstacles) : obstac
       adjacent_[j].push_back({i, lo, hi});
     }
   // All pairs in double, for approximate().
-  const std::size_t V = vertices_.size();
-  vertex_distance_.assign(V, std::vector<double>(V, std::numeric_limits<double>::infinity()));
-  for (std::size_t s = 0; s < V; ++s) {
-    std::vector<double>& d = vertex_distance_[s];
-    d[s] = 0;
-    using Item = std::pair<double, std::size_t>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
-    q.push({0, s});
-    while (!q.empty()) {
-      const auto [du, u] = q.top();
-      q.pop();
-      if (du > d[u]) continue;
-      for (const Edge& e : adjacent_[u]) {
-        const double nd = du + e.upper.get_d();
-        if (nd < d[e.to]) d[e.to] = nd, q.push({nd, e.to});
-      }
-    }
-  }
+  vertex_distance_ = all_pairs([](double du, const Edge& e) { return du + e.upper.get_d(); });
 }
 
-namespace {
-// q >= 0 as a double rounded down (mpq_get_d truncates towards zero).
-double down(const Rational& q) { return q.get_d(); }
-// a + b rounded down (the sum rounded to nearest, then one step down).
-double down_sum(double a, double b) {
-  const double s = a + b;
-  return std::isfinite(s) ? std::nextafter(s, -std::numeric_limits<double>::infinity()) : s;
-}
-}  // namespace
-
-std::vector<std::vector<double>> Geodesic_map::vertex_lower_bounds() const {
+template <class Step>
+std::vector<std::vector<double>> Geodesic_map::all_pairs(Step step) const {
   const std::size_t V = vertices_.size();
   std::vector<std::vector<double>> out(V, std::vector<double>(V, std::numeric_limits<double>::infinity()));
   for (std::size_t s = 0; s < V; ++s) {
@@ -191,12 +158,26 @@ std::vector<std::vector<double>> Geodesic_map::vertex_lower_bounds() const {
       q.pop();
       if (du > d[u]) continue;
       for (const Edge& e : adjacent_[u]) {
-        const double nd = down_sum(du, down(e.lower));
+        const double nd = step(du, e);
         if (nd < d[e.to]) d[e.to] = nd, q.push({nd, e.to});
       }
     }
   }
   return out;
+}
+
+namespace {
+// q >= 0 as a double rounded down (mpq_get_d truncates towards zero).
+double down(const Rational& q) { return q.get_d(); }
+// a + b rounded down (the sum rounded to nearest, then one step down).
+double down_sum(double a, double b) {
+  const double s = a + b;
+  return std::isfinite(s) ? std::nextafter(s, -std::numeric_limits<double>::infinity()) : s;
+}
+}  // namespace
+
+std::vector<std::vector<double>> Geodesic_map::vertex_lower_bounds() const {
+  return all_pairs([](double du, const Edge& e) { return down_sum(du, down(e.lower)); });
 }
 
 std::vector<double> Geodesic_map::lower_bounds_from(const Point_2& p,
@@ -230,7 +211,7 @@ bool visible_among(const std::vector<std::vector<Point_2>>& obstacles_, const Po
     const Point_2 mid{a.x + m * dx, a.y + m * dy};
     bool left = false, right = false;
     for (const auto& poly : obstacles_) {
-      const int turn = orientation_sign(poly);
+      const int turn = sgn(twice_area(poly));
       for (std::size_t e = 0, n = poly.size(); e < n; ++e) {
         const Point_2 &p = poly[e], &q = poly[(e + 1) % n];
         if (orientation(p, q, a) != 0 || orientation(p, q, b) != 0 || !on_segment(mid, p, q)) continue;

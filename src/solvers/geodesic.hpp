@@ -90,6 +90,10 @@ class Geodesic_map {
 
  private:
   bool visible_double(double ax, double ay, double bx, double by) const;
+  // Dijkstra from every vertex over the visibility graph, each edge's
+  // step(d, edge) giving the length through it.
+  template <class Step>
+  std::vector<std::vector<double>> all_pairs(Step step) const;
   std::vector<std::vector<double>> vertex_distance_;  // all pairs over the graph, double
   std::vector<std::vector<Point_2>> obstacles_;
   std::vector<Point_2> vertices_;

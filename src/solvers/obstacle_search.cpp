@@ -80,26 +80,17 @@ bool all_blocked(const std::array<IP, A>& from, const std::array<IP, B>& to, con
 // (a chord): no edge crosses it, no vertex lies on it, its midpoint is
 // strictly inside. Exact.
 bool chord_inside(const std::vector<Point_2>& poly, const Point_2& p, const Point_2& q) {
-  auto on_open = [&](const Point_2& c) {
-    return !(c == p) && !(c == q) && orientation(p, q, c) == 0 && std::min(p.x, q.x) <= c.x &&
-           c.x <= std::max(p.x, q.x) && std::min(p.y, q.y) <= c.y && c.y <= std::max(p.y, q.y);
-  };
   for (std::size_t i = 0, n = poly.size(); i < n; ++i) {
     const Point_2 &c = poly[i], &d = poly[(i + 1) % n];
     if (orientation(p, q, c) * orientation(p, q, d) < 0 && orientation(c, d, p) * orientation(c, d, q) < 0)
       return false;
-    if (on_open(c)) return false;
+    if (on_open_segment(p, q, c)) return false;
   }
   return strictly_inside(poly, {(p.x + q.x) / 2, (p.y + q.y) / 2});
 }
 
 // +1 for a counterclockwise polygon, -1 for a clockwise one. Exact.
-int orientation_of(const std::vector<Point_2>& poly) {
-  Rational area = 0;
-  for (std::size_t k = 0, n = poly.size(); k < n; ++k)
-    area += poly[k].x * poly[(k + 1) % n].y - poly[k].y * poly[(k + 1) % n].x;
-  return area > 0 ? 1 : -1;
-}
+int orientation_of(const std::vector<Point_2>& poly) { return twice_area(poly) > 0 ? 1 : -1; }
 
 // One robot's world: what it cannot pass.
 struct World {
@@ -377,11 +368,7 @@ class Search {
     for (const auto& poly : m.obstacles()) {
       std::array<double, 4> b{kInf, -kInf, kInf, -kInf};
       for (std::size_t k = 0, s = poly.size(); k < s; ++k) {
-        Edge e;
-        e.a = {to_I(poly[k].x), to_I(poly[k].y)};
-        e.b = {to_I(poly[(k + 1) % s].x), to_I(poly[(k + 1) % s].y)};
-        e.x0 = std::min(e.a.x.inf(), e.b.x.inf()), e.x1 = std::max(e.a.x.sup(), e.b.x.sup());
-        e.y0 = std::min(e.a.y.inf(), e.b.y.inf()), e.y1 = std::max(e.a.y.sup(), e.b.y.sup());
+        const Edge e = make_edge(poly[k], poly[(k + 1) % s]);
         b = {std::min(b[0], e.x0), std::max(b[1], e.x1), std::min(b[2], e.y0), std::max(b[3], e.y1)};
         w.edges.push_back(e);
       }
@@ -471,15 +458,16 @@ class Search {
           }
     return w;
   }
-  // Inside Upward_rounding.
-  static void add_wall(World& w, const Point_2& p, const Point_2& q) {
+  // The segment pq enclosed, with its bounding box. Inside Upward_rounding.
+  static Edge make_edge(const Point_2& p, const Point_2& q) {
     Edge e;
     e.a = {to_I(p.x), to_I(p.y)};
     e.b = {to_I(q.x), to_I(q.y)};
     e.x0 = std::min(e.a.x.inf(), e.b.x.inf()), e.x1 = std::max(e.a.x.sup(), e.b.x.sup());
     e.y0 = std::min(e.a.y.inf(), e.b.y.inf()), e.y1 = std::max(e.a.y.sup(), e.b.y.sup());
-    w.walls.push_back(e);
+    return e;
   }
+  static void add_wall(World& w, const Point_2& p, const Point_2& q) { w.walls.push_back(make_edge(p, q)); }
   const Point_2& fixed_point(int f) const {
     return f == 0 ? in_.source : f == 1 ? in_.destination : in_.robots[static_cast<std::size_t>(f - 2)].position;
   }
@@ -497,9 +485,7 @@ class Search {
     if (it != w.immobile.end()) return it->second;
     const Point_2& c = fixed_point(f);
     bool on = false;
-    for (const auto& [p, q] : w.shared)
-      on = on || (orientation(p, q, c) == 0 && std::min(p.x, q.x) <= c.x && c.x <= std::max(p.x, q.x) &&
-                  std::min(p.y, q.y) <= c.y && c.y <= std::max(p.y, q.y) && !(c == p) && !(c == q));
+    for (const auto& [p, q] : w.shared) on = on || on_open_segment(p, q, c);
     return w.immobile.emplace(f, on).first->second;
   }
   double threshold() const { return upper_d_ * (1 - o_.gap / 2); }
@@ -596,10 +582,7 @@ Region Search::region(const Chain& c, const Node& node, int var) {
     bool inside = false;
     for (const auto* p : polys) inside = inside || strictly_inside(*p, corner);
     for (const World* w : ws)
-      for (const auto& [p, q] : w->shared)
-        inside = inside || (orientation(p, q, corner) == 0 && std::min(p.x, q.x) <= corner.x &&
-                            corner.x <= std::max(p.x, q.x) && std::min(p.y, q.y) <= corner.y &&
-                            corner.y <= std::max(p.y, q.y) && !(corner == p) && !(corner == q));
+      for (const auto& [p, q] : w->shared) inside = inside || on_open_segment(p, q, corner);
     if (!inside) out.candidates.push_back({{I(x), I(y)}, {I(0), I(0)}, I(0)});
   }
   Upward_rounding guard;
